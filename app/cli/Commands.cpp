@@ -1,0 +1,25 @@
+#include "cli/Command.h"
+
+namespace hew::cli {
+
+// Registrars are defined in their command's file. Keep one line per command.
+void registerSolveCommand(CLI::App& app, CommandContext& context);
+void registerStudyHandEyeCommand(CLI::App& app, CommandContext& context);
+
+const std::vector<Registrar>& commandRegistrars() {
+  static const std::vector<Registrar> registrars = {
+      &registerSolveCommand,
+      &registerStudyHandEyeCommand,
+  };
+  return registrars;
+}
+
+CLI::App* studyCommand(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App* a) { return a->get_name() == "study"; }))
+    return sub;
+  CLI::App* study = app.add_subcommand("study", "Reproduce one of the thesis' studies (CSV out)");
+  study->require_subcommand(1);
+  return study;
+}
+
+}  // namespace hew::cli

@@ -1,0 +1,127 @@
+#pragma once
+// Data types of the hand-eye solvers (thesis chapter 2). Frames, once and for all:
+//
+//   thesis            frame-explicit name                      OpenCV calibrateHandEye
+//   A_i (eq. 2.2)     cameraFromTarget of sample i             R_target2cam, t_target2cam
+//   A = A2 A1⁻¹       camera2FromCamera1                       (built inside)
+//   B_i (eq. 2.3)     baseFromGripper of sample i              R_gripper2base, t_gripper2base
+//   B = B2⁻¹ B1       gripper2FromGripper1                     (built inside)
+//   X in AX = XB      cameraFromGripper (we report gripperFromCamera = X⁻¹)   R_cam2gripper
+//   Y in MY = M'YB    targetFromGripper at the first sample (X = A1 Y, eq. 2.8)
+
+#include "geometry/Rigid3.h"
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hew::handeye {
+
+using geometry::Rigid3;
+
+enum class Setup { EyeInHand, EyeToHand };
+const char* setupName(Setup s);  // "eye-in-hand", "eye-to-hand"
+
+// Which pairs of samples make the motions (A, B).
+enum class MotionSet {
+  Auto,         // all pairs up to 20 samples (190 motions), consecutive pairs beyond
+  First,        // every sample against the first (thesis eq. 2.9)
+  Consecutive,  // (1,2), (2,3), ...
+  AllPairs      // every i < j, N(N−1)/2 motions (what OpenCV builds)
+};
+const char* motionSetName(MotionSet m);  // "auto", "first", "consecutive", "all-pairs"
+
+enum class Method {
+  TsaiLenz,          // axis-angle m = tan(θ/2) n, eq. 2.40, then translation 2.6.2
+  Quaternion,        // eigenvector of the 4×4 matrix of eq. 2.41, then translation 2.6.2
+  Nonlinear,         // simultaneous rotation+translation, eq. 2.43, Ceres + quaternion manifold
+  NonlinearReduced   // the same objective summed exactly into 12 residuals (cf. eq. 2.44)
+};
+const char* methodName(Method m);  // "tsai-lenz", "quaternion", "nonlinear", "nonlinear-reduced"
+
+// One robot pose with the camera's view of the target at that pose.
+struct PoseSample {
+  std::string id;
+  Rigid3 baseFromGripper;   // B_i
+  Rigid3 cameraFromTarget;  // A_i
+};
+
+// A motion between samples `from` and `to` (indices into the samples).
+struct Motion {
+  size_t from = 0, to = 0;
+  Rigid3 camera2FromCamera1;    // A = A_to A_from⁻¹
+  Rigid3 gripper2FromGripper1;  // B = B_to⁻¹ B_from
+};
+
+// 1σ uncertainty of an estimated transform, in its own frame's tangent space
+// (rotation as a rotation vector right-multiplied, translation in metres).
+struct Uncertainty {
+  bool available = false;
+  double rotationDeg = 0.0;     // 1σ of the rotation angle error (sqrt of the trace of the
+                                // 3×3 rotation covariance), degrees
+  double translationM = 0.0;    // 1σ of the translation error norm (sqrt of the trace), m
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  // [rot rad; t m]
+  std::string note;             // how it was computed, or why it is unavailable
+};
+
+// Spread of the transform that should be constant over the samples (eye-in-hand:
+// baseFromTarget = baseFromGripper · gripperFromCamera · cameraFromTarget), each sample
+// against their chordal mean.
+struct SpreadResiduals {
+  std::vector<double> rotationDeg;   // per sample
+  std::vector<double> translationM;  // per sample
+  double rotationDegMean = 0.0, rotationDegMax = 0.0, rotationDegRms = 0.0;
+  double translationMMean = 0.0, translationMMax = 0.0, translationMRms = 0.0;
+};
+
+// Per-motion residuals of AX = XB: angle of (A X)⁻¹(X B) and norm of its translation.
+struct MotionResiduals {
+  std::vector<double> rotationDeg;
+  std::vector<double> translationM;
+  double rotationDegMean = 0.0, translationMMean = 0.0;
+};
+
+// Screw invariants of one motion (thesis eq. 2.22–2.23): a consistent sample pair has
+// θ_A = θ_B and d_A = d_B.
+struct MotionInvariants {
+  size_t from = 0, to = 0;
+  double angleCameraDeg = 0.0, angleGripperDeg = 0.0;
+  double pitchCameraM = 0.0, pitchGripperM = 0.0;  // translation along the axis
+  double angleMismatchDeg = 0.0;                   // |θ_A − θ_B|
+  double pitchMismatchM = 0.0;                     // ||d_A| − |d_B|| near π, |d_A − d_B| otherwise
+  bool inconsistent = false;                       // beyond the thresholds of the options
+};
+
+struct Diagnostics {
+  size_t sampleCount = 0;
+  size_t motionCount = 0;
+  std::string motionSet;                 // the set actually used
+  double minMotionAngleDeg = 0.0, maxMotionAngleDeg = 0.0, medianMotionAngleDeg = 0.0;
+  // Singular values of the stacked unit rotation axes (n × 3) of the gripper motions,
+  // divided by sqrt(n): the smallest is 0 when all axes are parallel.
+  Eigen::Vector3d axisSingularValues = Eigen::Vector3d::Zero();
+  double largestAxisSpreadDeg = 0.0;     // the largest angle between two motion axes
+  std::vector<MotionInvariants> invariants;
+  std::vector<std::string> inconsistentSamples;  // ids flagged by the invariants
+  std::vector<std::string> warnings;             // worth reading, not blocking
+  bool nearPiMotions = false;                    // motions within 10° of π (axis signs fixed)
+  bool degenerate = false;
+  std::string degenerateReason;                  // actionable message when degenerate
+};
+
+struct MethodResult {
+  Method method = Method::TsaiLenz;
+  bool ok = false;
+  std::string error;                 // when !ok: why
+  Rigid3 cameraFromGripper;          // X
+  Rigid3 gripperFromCamera;          // X⁻¹, what we report for eye-in-hand
+  Rigid3 baseFromTarget;             // the chordal mean of B_i X⁻¹ A_i
+  SpreadResiduals spread;
+  MotionResiduals motionResiduals;
+  Uncertainty uncertainty;           // of gripperFromCamera
+  int iterations = 0;                // nonlinear methods
+  double timeUs = 0.0;               // solve time (this method alone)
+};
+
+}  // namespace hew::handeye

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs everything HandEye Workbench needs to build and test on Debian 12 (bookworm),
+# compiler and CMake included. Idempotent: packages already present are skipped, so a
+# second run costs one dpkg query. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # core
+  libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libapriltag-dev
+  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
+  # widgets / app (Qt6 first, then VTK; VTK's CMake config wants MPI's C bindings)
+  qt6-base-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libopenmpi-dev
+  libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "bootstrap: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "bootstrap: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# --no-install-recommends: libvtk9-dev otherwise pulls a JDK, GDAL's extras and docs.
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "bootstrap: done"

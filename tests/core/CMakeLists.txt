@@ -1,0 +1,5 @@
+foreach(area geometry handeye camera targets pose session sim jobs acquisition)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
