@@ -1,0 +1,3 @@
+hew_core_library(handeye
+  SOURCES HandEye.cpp RotationSolvers.cpp NonlinearSolver.cpp ProjectionHandEye.cpp
+  DEPS hew::geometry Ceres::ceres)

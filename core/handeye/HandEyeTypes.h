@@ -117,9 +117,12 @@ struct MethodResult {
   Rigid3 cameraFromGripper;          // X
   Rigid3 gripperFromCamera;          // X⁻¹, what we report for eye-in-hand
   Rigid3 baseFromTarget;             // the chordal mean of B_i X⁻¹ A_i
+  // Eye-to-hand (camera fixed, target on the flange): the outputs by their frames.
+  Rigid3 baseFromCamera;             // eye-to-hand hand-eye result
+  Rigid3 gripperFromTarget;          // eye-to-hand: where the target sits on the flange
   SpreadResiduals spread;
   MotionResiduals motionResiduals;
-  Uncertainty uncertainty;           // of gripperFromCamera
+  Uncertainty uncertainty;           // of gripperFromCamera (eye-to-hand: of baseFromCamera)
   int iterations = 0;                // nonlinear methods
   double timeUs = 0.0;               // solve time (this method alone)
 };

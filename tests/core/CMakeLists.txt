@@ -1,4 +1,4 @@
-foreach(area geometry handeye camera targets pose session sim jobs acquisition)
+foreach(area geometry handeye ${HEW_CORE_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,181 @@
+#include "cli/HandEyeJson.h"
+
+#include "geometry/Rotation.h"
+#include "session/PoseCsv.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace hew::cli {
+
+namespace {
+constexpr double kDeg = 180.0 / M_PI;
+
+// JSON has no NaN: a non-finite number would be written as null; we never emit one.
+double finite(double v) { return std::isfinite(v) ? v : 0.0; }
+}  // namespace
+
+nlohmann::json rigidToJson(const geometry::Rigid3& t) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double v : t.toRowMajor()) a.push_back(finite(v));
+  return a;
+}
+
+nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t) {
+  const Eigen::Vector4d q = t.quaternionXyzw();
+  const auto aa = geometry::axisAngleFromRotation(t.rotation());
+  const auto rpy = geometry::rollPitchYawFromRotation(t.rotation());
+  return {{"translation_m", {t.translation().x(), t.translation().y(), t.translation().z()}},
+          {"quaternion_xyzw", {q(0), q(1), q(2), q(3)}},
+          {"axis", {aa.axis.x(), aa.axis.y(), aa.axis.z()}},
+          {"angle_deg", aa.angle * kDeg},
+          {"rpy_deg", {{"roll_x", rpy.roll * kDeg}, {"pitch_y", rpy.pitch * kDeg}, {"yaw_z", rpy.yaw * kDeg}}}};
+}
+
+nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const handeye::HandEyeOptions& options) {
+  using namespace handeye;
+  nlohmann::json j;
+  j["setup"] = setupName(report.setup);
+  j["motion_set"] = report.diagnostics.motionSet;
+  j["sample_ids"] = report.sampleIds;
+  j["results"] = nlohmann::json::array();
+  for (const auto& r : report.results) {
+    nlohmann::json e;
+    e["method"] = methodName(r.method);
+    e["ok"] = r.ok;
+    if (!r.ok) {
+      e["error"] = r.error;
+      e["time_us"] = finite(r.timeUs);
+      j["results"].push_back(e);
+      continue;
+    }
+    nlohmann::json transforms, details;
+    if (report.setup == Setup::EyeInHand) {
+      transforms["gripper_from_camera"] = rigidToJson(r.gripperFromCamera);
+      transforms["camera_from_gripper"] = rigidToJson(r.cameraFromGripper);
+      transforms["base_from_target"] = rigidToJson(r.baseFromTarget);
+      details["gripper_from_camera"] = rigidDetailsToJson(r.gripperFromCamera);
+      details["base_from_target"] = rigidDetailsToJson(r.baseFromTarget);
+    } else {
+      transforms["base_from_camera"] = rigidToJson(r.baseFromCamera);
+      transforms["camera_from_base"] = rigidToJson(r.baseFromCamera.inverse());
+      transforms["gripper_from_target"] = rigidToJson(r.gripperFromTarget);
+      details["base_from_camera"] = rigidDetailsToJson(r.baseFromCamera);
+      details["gripper_from_target"] = rigidDetailsToJson(r.gripperFromTarget);
+    }
+    e["transforms"] = transforms;
+    e["details"] = details;
+    const auto& s = r.spread;
+    e["residuals"] = {{"of", report.setup == Setup::EyeInHand ? "base_from_target" : "base_from_camera"},
+                      {"rotation_deg_mean", finite(s.rotationDegMean)},
+                      {"rotation_deg_rms", finite(s.rotationDegRms)},
+                      {"rotation_deg_max", finite(s.rotationDegMax)},
+                      {"translation_m_mean", finite(s.translationMMean)},
+                      {"translation_m_rms", finite(s.translationMRms)},
+                      {"translation_m_max", finite(s.translationMMax)},
+                      {"per_sample_rotation_deg", s.rotationDeg},
+                      {"per_sample_translation_m", s.translationM}};
+    e["residuals_motion"] = {{"rotation_deg_mean", finite(r.motionResiduals.rotationDegMean)},
+                             {"translation_m_mean", finite(r.motionResiduals.translationMMean)},
+                             {"per_motion_rotation_deg", r.motionResiduals.rotationDeg},
+                             {"per_motion_translation_m", r.motionResiduals.translationM}};
+    nlohmann::json u = {{"available", r.uncertainty.available}, {"note", r.uncertainty.note},
+                        {"of", report.setup == Setup::EyeInHand ? "gripper_from_camera" : "base_from_camera"}};
+    if (r.uncertainty.available) {
+      u["rotation_deg_1sigma"] = finite(r.uncertainty.rotationDeg);
+      u["translation_m_1sigma"] = finite(r.uncertainty.translationM);
+      nlohmann::json cov = nlohmann::json::array();
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) cov.push_back(finite(r.uncertainty.covariance(a, b)));
+      u["covariance_rad_m_row_major"] = cov;
+      u["per_axis_rotation_deg_1sigma"] = {std::sqrt(r.uncertainty.covariance(0, 0)) * kDeg,
+                                           std::sqrt(r.uncertainty.covariance(1, 1)) * kDeg,
+                                           std::sqrt(r.uncertainty.covariance(2, 2)) * kDeg};
+      u["per_axis_translation_m_1sigma"] = {std::sqrt(r.uncertainty.covariance(3, 3)),
+                                            std::sqrt(r.uncertainty.covariance(4, 4)),
+                                            std::sqrt(r.uncertainty.covariance(5, 5))};
+    }
+    e["uncertainty"] = u;
+    e["iterations"] = r.iterations;
+    e["time_us"] = finite(r.timeUs);
+    j["results"].push_back(e);
+  }
+  j["selected_method"] = report.selected >= 0 ? nlohmann::json(methodName(report.results[static_cast<size_t>(report.selected)].method))
+                                              : nlohmann::json(nullptr);
+  const auto& d = report.diagnostics;
+  nlohmann::json inv = nlohmann::json::array();
+  for (const auto& m : d.invariants)
+    inv.push_back({{"from", report.sampleIds[m.from]},
+                   {"to", report.sampleIds[m.to]},
+                   {"angle_camera_deg", m.angleCameraDeg},
+                   {"angle_gripper_deg", m.angleGripperDeg},
+                   {"pitch_camera_m", m.pitchCameraM},
+                   {"pitch_gripper_m", m.pitchGripperM},
+                   {"angle_mismatch_deg", m.angleMismatchDeg},
+                   {"pitch_mismatch_m", m.pitchMismatchM},
+                   {"inconsistent", m.inconsistent}});
+  j["diagnostics"] = {{"sample_count", d.sampleCount},
+                      {"motion_count", d.motionCount},
+                      {"motion_angle_deg_min", d.minMotionAngleDeg},
+                      {"motion_angle_deg_median", d.medianMotionAngleDeg},
+                      {"motion_angle_deg_max", d.maxMotionAngleDeg},
+                      {"axis_singular_values", {d.axisSingularValues(0), d.axisSingularValues(1), d.axisSingularValues(2)}},
+                      {"axis_spread_deg", d.largestAxisSpreadDeg},
+                      {"near_pi_motions", d.nearPiMotions},
+                      {"inconsistent_samples", d.inconsistentSamples},
+                      {"warnings", d.warnings},
+                      {"screw_invariants", inv},
+                      {"thresholds",
+                       {{"invariant_angle_deg", options.invariantAngleToleranceDeg},
+                        {"invariant_pitch_m", options.invariantPitchToleranceM},
+                        {"min_motion_angle_deg", options.minMotionAngleDeg},
+                        {"min_axis_spread_deg", options.minAxisSpreadDeg}}}};
+  return j;
+}
+
+std::string handEyeReportToText(const handeye::HandEyeReport& report) {
+  using namespace handeye;
+  std::ostringstream s;
+  const bool inHand = report.setup == Setup::EyeInHand;
+  s << "setup " << setupName(report.setup) << ", " << report.diagnostics.sampleCount << " samples, "
+    << report.diagnostics.motionCount << " motions (" << report.diagnostics.motionSet << ")\n";
+  s << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "rot mean°" << std::setw(13)
+    << "trans mean mm" << std::setw(12) << "1σ rot°" << std::setw(11) << "1σ mm" << std::setw(11) << "time µs" << "\n";
+  for (size_t i = 0; i < report.results.size(); ++i) {
+    const auto& r = report.results[i];
+    s << std::left << std::setw(19) << (std::string(methodName(r.method)) + (static_cast<int>(i) == report.selected ? " *" : ""));
+    if (!r.ok) {
+      s << "failed: " << r.error << "\n";
+      continue;
+    }
+    s << std::right << std::fixed << std::setprecision(4) << std::setw(12) << r.spread.rotationDegMean
+      << std::setw(13) << std::setprecision(3) << r.spread.translationMMean * 1000.0;
+    if (r.uncertainty.available)
+      s << std::setw(12) << std::setprecision(4) << r.uncertainty.rotationDeg << std::setw(11) << std::setprecision(3)
+        << r.uncertainty.translationM * 1000.0;
+    else
+      s << std::setw(12) << "-" << std::setw(11) << "-";
+    s << std::setw(11) << std::setprecision(0) << r.timeUs << "\n";
+  }
+  if (report.selected >= 0) {
+    const auto& r = report.results[static_cast<size_t>(report.selected)];
+    const geometry::Rigid3& x = inHand ? r.gripperFromCamera : r.baseFromCamera;
+    const geometry::Rigid3& z = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    const Eigen::Vector4d q = x.quaternionXyzw(), qz = z.quaternionXyzw();
+    s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << " (" << methodName(r.method)
+      << "): t = [" << x.translation().transpose() << "] m, q_xyzw = [" << q.transpose() << "]\n";
+    s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = [" << z.translation().transpose()
+      << "] m, q_xyzw = [" << qz.transpose() << "]\n";
+  }
+  for (const auto& w : report.diagnostics.warnings) s << "warning: " << w << "\n";
+  return s.str();
+}
+
+bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string* why) {
+  const Status st = session::writeFileAtomically(path, j.dump(2) + "\n");
+  if (!st.isOk() && why) *why = st.message();
+  return st.isOk();
+}
+
+}  // namespace hew::cli

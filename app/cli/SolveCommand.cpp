@@ -1,0 +1,166 @@
+// `handeye-workbench solve`: AX = XB from CSV pose files, or MY = M'YB from projection
+// matrices, with every solver side by side (README "Headless solve").
+#include "cli/Command.h"
+#include "cli/HandEyeJson.h"
+#include "handeye/HandEye.h"
+#include "handeye/ProjectionHandEye.h"
+#include "session/PoseCsv.h"
+
+#include <iostream>
+#include <map>
+
+namespace hew::cli {
+
+namespace {
+
+struct SolveArgs {
+  std::string robotPoses, cameraPoses, projectionMatrices, json;
+  std::string setup = "eye-in-hand", method = "all", motions = "auto";
+};
+
+int runSolve(const SolveArgs& a) {
+  using namespace handeye;
+  HandEyeOptions options;
+  if (!parseSetup(a.setup, &options.setup)) {
+    std::cerr << "error: --setup must be eye-in-hand or eye-to-hand, not '" << a.setup << "'\n";
+    return 2;
+  }
+  if (!parseMotionSet(a.motions, &options.motions)) {
+    std::cerr << "error: --motions must be auto, first, consecutive or all-pairs, not '" << a.motions << "'\n";
+    return 2;
+  }
+  if (a.method != "all") {
+    Method m;
+    if (!parseMethod(a.method, &m)) {
+      std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all, not '"
+                << a.method << "'\n";
+      return 2;
+    }
+    options.methods = {m};
+  }
+  if (a.cameraPoses.empty() == a.projectionMatrices.empty()) {
+    std::cerr << "error: give exactly one of --camera-poses (camera_from_target) and --projection-matrices\n";
+    return 2;
+  }
+  auto robot = session::readPoseCsv(a.robotPoses, "robot poses (base_from_gripper)");
+  if (!robot) {
+    std::cerr << "error: " << robot.status().message() << "\n";
+    return 2;
+  }
+
+  std::map<std::string, size_t> robotIndex;
+  for (size_t i = 0; i < robot->size(); ++i) robotIndex[(*robot)[i].id] = i;
+  std::vector<std::string> unmatched;
+
+  Expected<HandEyeReport> report = Status::internal("not solved");
+  nlohmann::json extra;
+  if (!a.cameraPoses.empty()) {
+    auto camera = session::readPoseCsv(a.cameraPoses, "camera poses (camera_from_target)");
+    if (!camera) {
+      std::cerr << "error: " << camera.status().message() << "\n";
+      return 2;
+    }
+    std::map<std::string, const geometry::Rigid3*> cameraById;
+    for (const auto& c : *camera) cameraById[c.id] = &c.pose;
+    std::vector<PoseSample> samples;
+    for (const auto& r : *robot) {
+      auto it = cameraById.find(r.id);
+      if (it == cameraById.end()) {
+        unmatched.push_back(r.id);
+        continue;
+      }
+      samples.push_back({r.id, r.pose, *it->second});
+    }
+    for (const auto& c : *camera)
+      if (!robotIndex.count(c.id)) unmatched.push_back(c.id);
+    report = solveHandEye(samples, options);
+  } else {
+    auto projections = session::readProjectionCsv(a.projectionMatrices);
+    if (!projections) {
+      std::cerr << "error: " << projections.status().message() << "\n";
+      return 2;
+    }
+    std::vector<ProjectionSample> samples;
+    std::map<std::string, bool> seen;
+    for (const auto& p : *projections) {
+      auto it = robotIndex.find(p.id);
+      if (it == robotIndex.end()) {
+        unmatched.push_back(p.id);
+        continue;
+      }
+      seen[p.id] = true;
+      samples.push_back({p.id, (*robot)[it->second].pose, p.projection});
+    }
+    for (const auto& r : *robot)
+      if (!seen.count(r.id)) unmatched.push_back(r.id);
+    auto projectionReport = solveProjectionHandEye(samples, options);
+    if (projectionReport) {
+      nlohmann::json ys = nlohmann::json::array();
+      for (size_t i = 0; i < projectionReport->targetFromGripper.size(); ++i)
+        ys.push_back(rigidToJson(projectionReport->targetFromGripper[i]));
+      extra = {{"first_sample_id", projectionReport->firstSampleId}, {"target_from_gripper", ys},
+               {"max_rotation_defect", projectionReport->maxRotationDefect}};
+      report = std::move(projectionReport->handEye);
+    } else {
+      report = projectionReport.status();
+    }
+  }
+  if (!unmatched.empty()) {
+    std::cerr << "warning: " << unmatched.size() << " id(s) present in only one file, ignored:";
+    for (size_t i = 0; i < unmatched.size() && i < 10; ++i) std::cerr << " " << unmatched[i];
+    std::cerr << (unmatched.size() > 10 ? " ..." : "") << "\n";
+  }
+  if (!report) {
+    std::cerr << "error: " << report.status().message() << "\n";
+    return report.status().code() == StatusCode::Degenerate ? 1 : 2;
+  }
+  nlohmann::json j = handEyeReportToJson(*report, options);
+  if (!extra.is_null()) {
+    j["problem"] = "projection-matrices";
+    j["first_sample_id"] = extra["first_sample_id"];
+    j["max_rotation_defect"] = extra["max_rotation_defect"];
+    for (size_t i = 0; i < j["results"].size() && i < extra["target_from_gripper"].size(); ++i) {
+      if (!j["results"][i]["ok"].get<bool>()) continue;
+      // Y = targetFromGripper at the first sample; gripper_from_camera is not observable
+      // without decomposing M, so the "camera" entries are those of the first target frame.
+      j["results"][i]["transforms"].erase("gripper_from_camera");
+      j["results"][i]["transforms"].erase("camera_from_gripper");
+      j["results"][i]["details"].erase("gripper_from_camera");
+      j["results"][i]["transforms"]["target_from_gripper"] = extra["target_from_gripper"][i];
+      j["results"][i]["transforms"]["first_sample_id"] = extra["first_sample_id"];
+    }
+  } else {
+    j["problem"] = "hand-eye";
+  }
+  std::cout << handEyeReportToText(*report);
+  if (!a.json.empty()) {
+    std::string why;
+    if (!writeJsonFile(a.json, j, &why)) {
+      std::cerr << "error: " << why << "\n";
+      return 2;
+    }
+    std::cout << "wrote " << a.json << "\n";
+  }
+  return report->selected >= 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void registerSolveCommand(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* cmd = app.add_subcommand("solve", "Hand-eye calibration from pose files (AX = XB) or projection matrices (MY = M'YB)");
+  cmd->add_option("--robot-poses", args->robotPoses, "CSV id,tx,ty,tz,qx,qy,qz,qw of base_from_gripper (m)")->required();
+  cmd->add_option("--camera-poses", args->cameraPoses, "CSV id,tx,ty,tz,qx,qy,qz,qw of camera_from_target (m)");
+  cmd->add_option("--projection-matrices", args->projectionMatrices, "CSV id,m11..m34 (replaces --camera-poses)");
+  cmd->add_option("--setup", args->setup, "eye-in-hand (camera on the flange) or eye-to-hand (camera fixed)")
+      ->capture_default_str();
+  cmd->add_option("--method", args->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all")
+      ->capture_default_str();
+  cmd->add_option("--motions", args->motions,
+                  "auto (all pairs up to 20 samples, consecutive beyond), first, consecutive, all-pairs")
+      ->capture_default_str();
+  cmd->add_option("--json", args->json, "write the result JSON here");
+  cmd->callback([args, &context] { context.exitCode = runSolve(*args); });
+}
+
+}  // namespace hew::cli

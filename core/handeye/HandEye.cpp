@@ -1,0 +1,475 @@
+#include "handeye/HandEye.h"
+
+#include "geometry/Rotation.h"
+#include "geometry/RotationMean.h"
+#include "handeye/NonlinearSolver.h"
+#include "handeye/RotationSolvers.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+namespace hew::handeye {
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+constexpr double kRad = M_PI / 180.0;
+
+using Clock = std::chrono::steady_clock;
+double microsecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// The problem of section 2.5 for AX = XB from motions, axes in canonical orientation.
+RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, double minAxisAngleRad) {
+  RotationTranslationProblem pr;
+  pr.reserve(motions.size());
+  for (const Motion& m : motions) {
+    const auto aa = geometry::axisAngleFromRotation(m.camera2FromCamera1.rotation());
+    const auto bb = geometry::axisAngleFromRotation(m.gripper2FromGripper1.rotation());
+    pr.v.push_back(bb.axis);       // n_B
+    pr.vPrime.push_back(aa.axis);  // n_A
+    pr.k.push_back(m.camera2FromCamera1.rotation());
+    pr.p.push_back(m.gripper2FromGripper1.translation());
+    pr.pPrime.push_back(m.camera2FromCamera1.translation());
+    pr.angle.push_back(std::max(aa.angle, bb.angle));
+    pr.useAxis.push_back(std::min(aa.angle, bb.angle) >= minAxisAngleRad);
+  }
+  return pr;
+}
+
+SpreadResiduals spreadOf(const std::vector<Rigid3>& perSample, Rigid3* mean) {
+  SpreadResiduals s;
+  *mean = geometry::meanTransform(perSample);
+  double sr2 = 0.0, st2 = 0.0;
+  for (const auto& x : perSample) {
+    const double r = geometry::angleBetween(mean->rotation(), x.rotation()) * kDeg;
+    const double t = (x.translation() - mean->translation()).norm();
+    s.rotationDeg.push_back(r);
+    s.translationM.push_back(t);
+    s.rotationDegMean += r;
+    s.translationMMean += t;
+    s.rotationDegMax = std::max(s.rotationDegMax, r);
+    s.translationMMax = std::max(s.translationMMax, t);
+    sr2 += r * r;
+    st2 += t * t;
+  }
+  const double n = static_cast<double>(std::max<size_t>(perSample.size(), 1));
+  s.rotationDegMean /= n;
+  s.translationMMean /= n;
+  s.rotationDegRms = std::sqrt(sr2 / n);
+  s.translationMRms = std::sqrt(st2 / n);
+  return s;
+}
+
+MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigid3& x) {
+  MotionResiduals out;
+  for (const Motion& m : motions) {
+    const Rigid3 e = (m.camera2FromCamera1 * x).inverse() * (x * m.gripper2FromGripper1);
+    out.rotationDeg.push_back(geometry::rotationAngle(e.rotation()) * kDeg);
+    out.translationM.push_back(e.translation().norm());
+    out.rotationDegMean += out.rotationDeg.back();
+    out.translationMMean += out.translationM.back();
+  }
+  if (!motions.empty()) {
+    out.rotationDegMean /= static_cast<double>(motions.size());
+    out.translationMMean /= static_cast<double>(motions.size());
+  }
+  return out;
+}
+
+// Covariance of (ω, δt) for X = cameraFromGripper (R = Exp(ω) R̂) carried to X⁻¹.
+Eigen::Matrix<double, 6, 6> covarianceOfInverse(const Rigid3& x, const Eigen::Matrix<double, 6, 6>& c) {
+  const Eigen::Matrix3d rt = x.rotation().transpose();
+  Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Zero();
+  g.topLeftCorner<3, 3>() = -rt;
+  g.bottomLeftCorner<3, 3>() = -rt * geometry::skew(x.translation());
+  g.bottomRightCorner<3, 3>() = -rt;
+  return g * c * g.transpose();
+}
+
+void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<Motion>& motions,
+                     const RotationTranslationProblem& pr, const HandEyeOptions& o, Diagnostics& d) {
+  d.sampleCount = samples.size();
+  d.motionCount = motions.size();
+  std::vector<double> angles;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  int axisCount = 0;
+  for (size_t i = 0; i < pr.size(); ++i) {
+    angles.push_back(geometry::rotationAngle(motions[i].gripper2FromGripper1.rotation()) * kDeg);
+    if (pr.useAxis[i]) {
+      scatter += pr.v[i] * pr.v[i].transpose();
+      ++axisCount;
+    }
+  }
+  if (!angles.empty()) {
+    std::vector<double> sorted = angles;
+    std::sort(sorted.begin(), sorted.end());
+    d.minMotionAngleDeg = sorted.front();
+    d.maxMotionAngleDeg = sorted.back();
+    d.medianMotionAngleDeg = sorted[sorted.size() / 2];
+  }
+  if (axisCount > 0) {
+    // Singular values of the stacked axes (n×3) / sqrt(n) = sqrt(eig(Σ n nᵀ / n)).
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter / axisCount);
+    for (int k = 0; k < 3; ++k) d.axisSingularValues(k) = std::sqrt(std::max(0.0, es.eigenvalues()(2 - k)));
+    const Eigen::Vector3d principal = es.eigenvectors().col(2);
+    double spread = 0.0;
+    for (size_t i = 0; i < pr.size(); ++i)
+      if (pr.useAxis[i]) spread = std::max(spread, std::acos(std::min(1.0, std::abs(pr.v[i].dot(principal)))));
+    d.largestAxisSpreadDeg = spread * kDeg;
+  }
+
+  // Screw invariants (eq. 2.22–2.23) with the oriented axes.
+  std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
+  for (size_t i = 0; i < pr.size(); ++i) {
+    MotionInvariants inv;
+    inv.from = motions[i].from;
+    inv.to = motions[i].to;
+    inv.angleCameraDeg = geometry::rotationAngle(motions[i].camera2FromCamera1.rotation()) * kDeg;
+    inv.angleGripperDeg = angles[i];
+    inv.pitchCameraM = pr.pPrime[i].dot(pr.vPrime[i]);
+    inv.pitchGripperM = pr.p[i].dot(pr.v[i]);
+    inv.angleMismatchDeg = std::abs(inv.angleCameraDeg - inv.angleGripperDeg);
+    inv.pitchMismatchM = pr.useAxis[i] ? std::abs(inv.pitchCameraM - inv.pitchGripperM)
+                                       : std::abs(pr.pPrime[i].norm() - pr.p[i].norm());
+    inv.inconsistent = inv.angleMismatchDeg > o.invariantAngleToleranceDeg ||
+                       inv.pitchMismatchM > o.invariantPitchToleranceM;
+    for (size_t s : {inv.from, inv.to}) {
+      ++motionsPerSample[s];
+      if (inv.inconsistent) ++flaggedPerSample[s];
+    }
+    d.invariants.push_back(inv);
+  }
+  for (size_t s = 0; s < samples.size(); ++s)
+    if (motionsPerSample[s] > 0 && 2 * flaggedPerSample[s] > motionsPerSample[s])
+      d.inconsistentSamples.push_back(samples[s].id);
+
+  // Degeneracy, in the order a technician can fix it.
+  int bigMotions = 0;
+  for (double a : angles)
+    if (a >= o.minMotionAngleDeg) ++bigMotions;
+  if (samples.size() < 3) {
+    d.degenerate = true;
+    d.degenerateReason = "only " + std::to_string(samples.size()) +
+                         " samples: hand-eye calibration needs at least 3 poses (2 motions) whose rotation axes differ; "
+                         "take 10 or more";
+  } else if (bigMotions < 2) {
+    d.degenerate = true;
+    d.degenerateReason = "rotation angles too small: the largest motion between samples rotates by " +
+                         fixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
+                         fixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
+  } else if (d.largestAxisSpreadDeg < o.minAxisSpreadDeg) {
+    d.degenerate = true;
+    d.degenerateReason = "rotation axes of all motions are within " + fixed(d.largestAxisSpreadDeg, 2) +
+                         "° of each other (smallest singular values of the stacked axes " +
+                         fixed(d.axisSingularValues(1), 4) + ", " + fixed(d.axisSingularValues(2), 4) +
+                         "): rotate the gripper about a different axis";
+  }
+  if (!d.degenerate) {
+    if (d.largestAxisSpreadDeg < 15.0)
+      d.warnings.push_back("rotation axes span only " + fixed(d.largestAxisSpreadDeg, 1) +
+                           "°: the translation along the common axis is poorly determined; vary the rotation axes");
+    if (d.medianMotionAngleDeg < 10.0)
+      d.warnings.push_back("median motion angle is " + fixed(d.medianMotionAngleDeg, 1) +
+                           "°: larger rotations between poses (30° or more) give a more accurate result");
+    for (const auto& id : d.inconsistentSamples)
+      d.warnings.push_back("sample " + id +
+                           " is inconsistent with the others (camera and robot motions disagree in rotation angle or "
+                           "translation along the axis): check it or exclude it");
+  }
+}
+
+}  // namespace
+
+const char* setupName(Setup s) { return s == Setup::EyeInHand ? "eye-in-hand" : "eye-to-hand"; }
+
+const char* motionSetName(MotionSet m) {
+  switch (m) {
+    case MotionSet::Auto: return "auto";
+    case MotionSet::First: return "first";
+    case MotionSet::Consecutive: return "consecutive";
+    case MotionSet::AllPairs: return "all-pairs";
+  }
+  return "?";
+}
+
+const char* methodName(Method m) {
+  switch (m) {
+    case Method::TsaiLenz: return "tsai-lenz";
+    case Method::Quaternion: return "quaternion";
+    case Method::Nonlinear: return "nonlinear";
+    case Method::NonlinearReduced: return "nonlinear-reduced";
+  }
+  return "?";
+}
+
+bool parseMethod(const std::string& name, Method* out) {
+  for (Method m : {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear, Method::NonlinearReduced})
+    if (name == methodName(m)) {
+      *out = m;
+      return true;
+    }
+  return false;
+}
+
+bool parseMotionSet(const std::string& name, MotionSet* out) {
+  for (MotionSet m : {MotionSet::Auto, MotionSet::First, MotionSet::Consecutive, MotionSet::AllPairs})
+    if (name == motionSetName(m)) {
+      *out = m;
+      return true;
+    }
+  return false;
+}
+
+bool parseSetup(const std::string& name, Setup* out) {
+  if (name == "eye-in-hand") *out = Setup::EyeInHand;
+  else if (name == "eye-to-hand") *out = Setup::EyeToHand;
+  else return false;
+  return true;
+}
+
+bool HandEyeOptions::check(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (methods.empty()) return fail("no solver method selected");
+  if (!(minAxisAngleDeg >= 0.0 && minAxisAngleDeg < 90.0)) return fail("min axis angle must be in [0, 90) degrees");
+  if (!(minMotionAngleDeg >= 0.0 && minMotionAngleDeg < 180.0)) return fail("min motion angle must be in [0, 180) degrees");
+  if (!(minAxisSpreadDeg >= 0.0 && minAxisSpreadDeg < 90.0)) return fail("min axis spread must be in [0, 90) degrees");
+  if (!(nearPiDeg >= 0.0 && nearPiDeg < 90.0)) return fail("near-pi band must be in [0, 90) degrees");
+  if (!(invariantAngleToleranceDeg > 0.0) || !(invariantPitchToleranceM > 0.0))
+    return fail("invariant tolerances must be positive");
+  return true;
+}
+
+MotionSet resolveMotionSet(size_t n, MotionSet set) {
+  if (set != MotionSet::Auto) return set;
+  return n <= 20 ? MotionSet::AllPairs : MotionSet::Consecutive;
+}
+
+std::vector<std::pair<size_t, size_t>> motionPairs(size_t n, MotionSet set) {
+  std::vector<std::pair<size_t, size_t>> pairs;
+  switch (resolveMotionSet(n, set)) {
+    case MotionSet::First:
+      for (size_t j = 1; j < n; ++j) pairs.emplace_back(0, j);
+      break;
+    case MotionSet::Consecutive:
+      for (size_t j = 1; j < n; ++j) pairs.emplace_back(j - 1, j);
+      break;
+    case MotionSet::AllPairs:
+    case MotionSet::Auto:
+      pairs.reserve(n * (n - 1) / 2);
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j) pairs.emplace_back(i, j);
+      break;
+  }
+  return pairs;
+}
+
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, const HandEyeOptions& o) {
+  const auto start = Clock::now();
+  std::string why;
+  if (!o.check(&why)) return Status::invalidInput(why);
+  {
+    std::set<std::string> ids;
+    for (const auto& s : samplesIn) {
+      if (!ids.insert(s.id).second) return Status::invalidInput("sample id '" + s.id + "' appears twice");
+      std::string w;
+      if (!geometry::isValidRigid(s.baseFromGripper.matrix(), 1e-6, &w))
+        return Status::invalidInput("sample " + s.id + ": robot pose base_from_gripper: " + w);
+      if (!geometry::isValidRigid(s.cameraFromTarget.matrix(), 1e-6, &w))
+        return Status::invalidInput("sample " + s.id + ": camera pose camera_from_target: " + w);
+    }
+  }
+  // Eye-to-hand: with B'_i = gripperFromBase_i the equations are those of eye-in-hand, and
+  // X' = cameraFromBase, the constant B'_i X'⁻¹ A_i = gripperFromTarget.
+  std::vector<PoseSample> samples = samplesIn;
+  if (o.setup == Setup::EyeToHand)
+    for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
+
+  HandEyeReport report;
+  report.setup = o.setup;
+  for (const auto& s : samples) report.sampleIds.push_back(s.id);
+  const MotionSet set = resolveMotionSet(samples.size(), o.motions);
+  report.diagnostics.motionSet = motionSetName(set);
+  const auto pairs = motionPairs(samples.size(), set);
+  std::vector<Motion> motions;
+  motions.reserve(pairs.size());
+  for (const auto& [i, j] : pairs) {
+    Motion m;
+    m.from = i;
+    m.to = j;
+    m.camera2FromCamera1 = samples[j].cameraFromTarget * samples[i].cameraFromTarget.inverse();  // eq. 2.2
+    m.gripper2FromGripper1 = samples[j].baseFromGripper.inverse() * samples[i].baseFromGripper;  // eq. 2.3
+    motions.push_back(m);
+  }
+  RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRad);
+
+  // Near-π axes: the screw convention first, then a first estimate from the motions whose
+  // axis sign is certain, then every near-π axis against that estimate.
+  const double nearPi = o.nearPiDeg * kRad;
+  AxisOrientationReport orient = orientNearPiAxes(pr, nullptr, nearPi);
+  if (orient.nearPiCount > 0) {
+    report.diagnostics.nearPiMotions = true;
+    RotationTranslationProblem reliable;
+    for (size_t i = 0; i < pr.size(); ++i) {
+      const bool ambiguousAndUnresolved = pr.angle[i] >= M_PI - nearPi &&
+                                          std::abs(pr.p[i].dot(pr.v[i])) <= std::max(1e-4, 0.05 * pr.p[i].norm());
+      if (ambiguousAndUnresolved) continue;
+      reliable.v.push_back(pr.v[i]);
+      reliable.vPrime.push_back(pr.vPrime[i]);
+      reliable.k.push_back(pr.k[i]);
+      reliable.p.push_back(pr.p[i]);
+      reliable.pPrime.push_back(pr.pPrime[i]);
+      reliable.angle.push_back(pr.angle[i]);
+      reliable.useAxis.push_back(pr.useAxis[i]);
+    }
+    auto first = solveRotationQuaternion(reliable);
+    if (first) {
+      orient = orientNearPiAxes(pr, &*first, nearPi);
+    } else if (!orient.resolved) {
+      report.diagnostics.warnings.push_back(
+          "motions near 180° whose axis direction could not be decided: the result may be wrong; add poses with "
+          "smaller rotations between them");
+    }
+  }
+  fillDiagnostics(samples, motions, pr, o, report.diagnostics);
+  if (report.diagnostics.degenerate) return Status::degenerate(report.diagnostics.degenerateReason);
+  const double prepareUs = microsecondsSince(start);
+
+  std::vector<std::pair<size_t, size_t>> motionSamples = pairs;
+  for (Method method : o.methods) {
+    const auto t0 = Clock::now();
+    MethodResult r;
+    r.method = method;
+    Expected<Eigen::Matrix3d> rotation = Status::internal("no rotation");
+    Expected<Eigen::Vector3d> translation = Status::internal("no translation");
+    switch (method) {
+      case Method::TsaiLenz:
+        rotation = solveRotationTsaiLenz(pr);
+        if (rotation) translation = solveTranslationLinear(pr, *rotation);
+        break;
+      case Method::Quaternion:
+        rotation = solveRotationQuaternion(pr);
+        if (rotation) translation = solveTranslationLinear(pr, *rotation);
+        break;
+      case Method::Nonlinear:
+      case Method::NonlinearReduced: {
+        // Start from the quaternion method (its cost is part of this method's time).
+        auto r0 = solveRotationQuaternion(pr);
+        if (!r0) {
+          rotation = r0.status();
+          break;
+        }
+        auto tt0 = solveTranslationLinear(pr, *r0);
+        if (!tt0) {
+          rotation = tt0.status();
+          break;
+        }
+        NonlinearOptions no;
+        no.reduced = method == Method::NonlinearReduced;
+        no.motionSamples = &motionSamples;
+        no.computeCovariance = o.computeUncertainty;
+        auto nl = solveNonlinear(pr, *r0, *tt0, no);
+        if (!nl) {
+          rotation = nl.status();
+          break;
+        }
+        rotation = nl->rotation;
+        translation = nl->translation;
+        r.iterations = nl->iterations;
+        r.uncertainty.note = nl->covarianceNote;
+        if (nl->covarianceOk) {
+          const Rigid3 x(nl->rotation, nl->translation);
+          r.uncertainty.covariance = covarianceOfInverse(x, nl->covariance);
+          r.uncertainty.available = true;
+        }
+        break;
+      }
+    }
+    r.timeUs = microsecondsSince(t0) + prepareUs;
+    if (!rotation || !translation) {
+      r.ok = false;
+      r.error = !rotation ? rotation.status().message() : translation.status().message();
+      report.results.push_back(r);
+      continue;
+    }
+    r.cameraFromGripper = Rigid3(geometry::projectToRotation(*rotation), *translation);
+    if (!r.cameraFromGripper.allFinite()) {
+      r.ok = false;
+      r.error = "the solver produced a non-finite transform";
+      report.results.push_back(r);
+      continue;
+    }
+    r.gripperFromCamera = r.cameraFromGripper.inverse();
+    std::vector<Rigid3> perSample;
+    perSample.reserve(samples.size());
+    for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.gripperFromCamera * s.cameraFromTarget);
+    Rigid3 meanConstant;
+    if (o.setup == Setup::EyeInHand) {
+      r.spread = spreadOf(perSample, &meanConstant);
+      r.baseFromTarget = meanConstant;
+    } else {
+      // Here gripperFromCamera is baseFromCamera and the constant is gripperFromTarget; the
+      // spread a technician reads is that of baseFromCamera as each sample sees it.
+      r.gripperFromTarget = geometry::meanTransform(perSample);
+      r.baseFromCamera = r.gripperFromCamera;
+      std::vector<Rigid3> baseFromCameraPerSample;
+      for (const auto& s : samplesIn)
+        baseFromCameraPerSample.push_back(s.baseFromGripper * r.gripperFromTarget * s.cameraFromTarget.inverse());
+      Rigid3 mean;
+      r.spread = spreadOf(baseFromCameraPerSample, &mean);
+    }
+    r.motionResiduals = motionResidualsOf(motions, r.cameraFromGripper);
+    if (r.uncertainty.available) {
+      const auto& c = r.uncertainty.covariance;
+      r.uncertainty.rotationDeg = std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDeg;
+      r.uncertainty.translationM = std::sqrt(std::max(0.0, c.bottomRightCorner<3, 3>().trace()));
+      if (!std::isfinite(r.uncertainty.rotationDeg) || !std::isfinite(r.uncertainty.translationM)) {
+        r.uncertainty = Uncertainty{};
+        r.uncertainty.note = "covariance not finite";
+      }
+    } else if (r.uncertainty.note.empty()) {
+      r.uncertainty.note = "closed-form method: no covariance (see the nonlinear results)";
+    }
+    r.ok = true;
+    report.results.push_back(r);
+  }
+
+  // Recommend the result with the lowest spread: rotation and translation spreads, each
+  // relative to the best among the results, added.
+  double bestR = 1e300, bestT = 1e300;
+  for (const auto& r : report.results)
+    if (r.ok) {
+      bestR = std::min(bestR, r.spread.rotationDegMean);
+      bestT = std::min(bestT, r.spread.translationMMean);
+    }
+  double bestScore = 1e300;
+  for (size_t i = 0; i < report.results.size(); ++i) {
+    const auto& r = report.results[i];
+    if (!r.ok) continue;
+    const double score = r.spread.rotationDegMean / std::max(bestR, 1e-12) +
+                         r.spread.translationMMean / std::max(bestT, 1e-15);
+    if (score < bestScore - 1e-9) {
+      bestScore = score;
+      report.selected = static_cast<int>(i);
+    }
+  }
+  return report;
+}
+
+}  // namespace hew::handeye

@@ -1,0 +1,33 @@
+#pragma once
+// Closed-form solvers for the common problem of section 2.5.
+
+#include "base/Status.h"
+#include "handeye/RotationTranslationProblem.h"
+
+#include <Eigen/Core>
+
+namespace hew::handeye {
+
+// Tsai–Lenz (section 2.6.1, eq. 2.40): S(v + v') m = v' − v with m = tan(θ/2) n, solved
+// by least squares. m is singular when R itself rotates by π (a camera mounted 180° about
+// the flange axis), so the solver pre-rotates: with R0 a rotation, it solves
+// v' = (R R0ᵀ)(R0 v) for the residual rotation, with R0 the first of I and 90° turns about
+// x, y, z whose system is well conditioned, then again with R0 = the estimate (at most three
+// times, until the residual rotation is below 90°), so that m stays well conditioned.
+Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem& problem);
+
+// Unit quaternion (eq. 2.41): the eigenvector of the smallest eigenvalue of
+// 𝒜 = Σ (Q(v'_i) − W(v_i))ᵀ (Q(v'_i) − W(v_i)).
+Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProblem& problem);
+
+// Section 2.6.2: t = G† y with G = [K_i − I], y = [R p_i − p'_i], through the 3×3 normal
+// equations (accumulated, no 3n×3 matrix is formed).
+Expected<Eigen::Vector3d> solveTranslationLinear(const RotationTranslationProblem& problem,
+                                                 const Eigen::Matrix3d& rotation);
+
+// Orients near-π axes (see AxisOrientationReport). `firstEstimate` is optional.
+AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
+                                       const Eigen::Matrix3d* firstEstimate,
+                                       double nearPiRad);
+
+}  // namespace hew::handeye

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine, builds the workbench and solves the sample eye-in-hand
+# session of projects/ headless, printing every solver's result.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash packaging/bootstrap-debian.sh
+cmake --preset default > /dev/null
+cmake --build --preset default --target handeye-workbench -- -j"$(nproc)"
+./build/default/app/handeye-workbench solve \
+  --robot-poses projects/sample-eye-in-hand/robot_poses.csv \
+  --camera-poses projects/sample-eye-in-hand/camera_poses.csv \
+  --json build/default/sample-result.json

@@ -1,0 +1,105 @@
+// End-to-end: the `solve` command on the sample session, its JSON contract, and bad input.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int exitCode;
+  std::string output;  // stdout + stderr
+};
+
+RunResult run(const std::string& args) {
+  const std::string cmd = std::string(HEW_CLI_EXE) + " " + args + " 2>&1";
+  RunResult r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kSample = std::string(HEW_SOURCE_DIR) + "/projects/sample-eye-in-hand/";
+
+fs::path tempDir() {
+  const fs::path d = fs::temp_directory_path() / ("hew-solve-test-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
+
+}  // namespace
+
+TEST(SolveCommand, SampleSessionJsonContract) {
+  const fs::path out = tempDir() / "result.json";
+  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+                     "camera_poses.csv --json " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["results"].size(), 4u);
+  EXPECT_EQ(j["setup"], "eye-in-hand");
+  ASSERT_TRUE(j["selected_method"].is_string());
+  std::ifstream truthFile(kSample + "truth.json");
+  const auto truth = nlohmann::json::parse(truthFile);
+  for (const auto& res : j["results"]) {
+    ASSERT_TRUE(res["ok"].get<bool>()) << res.dump();
+    const auto& m = res["transforms"]["gripper_from_camera"];
+    ASSERT_EQ(m.size(), 16u);
+    // Within 1 mm of the truth used to generate the sample (noise 0.5 mm per pose).
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(m[static_cast<size_t>(4 * k + 3)].get<double>(), truth["gripper_from_camera"]["translation_m"][static_cast<size_t>(k)].get<double>(), 1e-3);
+    EXPECT_LT(res["residuals"]["rotation_deg_mean"].get<double>(), 0.2);
+    EXPECT_LT(res["residuals"]["translation_m_mean"].get<double>(), 0.002);
+    EXPECT_TRUE(res.contains("time_us"));
+  }
+  EXPECT_TRUE(j["results"][2]["uncertainty"]["available"].get<bool>());
+  EXPECT_GT(j["results"][2]["uncertainty"]["rotation_deg_1sigma"].get<double>(), 0.0);
+  EXPECT_EQ(j["diagnostics"]["sample_count"], 12);
+}
+
+TEST(SolveCommand, EyeToHandAndMethodSelection) {
+  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+                     "camera_poses.csv --method quaternion --motions consecutive --setup eye-in-hand");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("consecutive"), std::string::npos);
+  EXPECT_EQ(r.output.find("tsai-lenz"), std::string::npos);
+}
+
+TEST(SolveCommand, BadInputGivesAClearMessageAndExitCode) {
+  const fs::path d = tempDir();
+  auto r = run("solve --robot-poses /nonexistent.csv --camera-poses " + kSample + "camera_poses.csv");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("cannot open robot poses"), std::string::npos) << r.output;
+
+  write(d / "bad.csv", "id,tx,ty,tz,qx,qy,qz,qw\na,0,0,0,0,0,0,1\nb,0,0,zero,0,0,0,1\n");
+  r = run("solve --robot-poses " + (d / "bad.csv").string() + " --camera-poses " + kSample + "camera_poses.csv");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("line 3 column 4"), std::string::npos) << r.output;
+
+  write(d / "wxyz.csv", "id,tx,ty,tz,qx,qy,qz,qw\na,0,0,0,1,0,0,0.5\n");
+  r = run("solve --robot-poses " + (d / "wxyz.csv").string() + " --camera-poses " + kSample + "camera_poses.csv");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("norm"), std::string::npos) << r.output;
+
+  r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample + "camera_poses.csv --method magic");
+  EXPECT_EQ(r.exitCode, 2);
+
+  // Degenerate: two matched samples only.
+  write(d / "two.csv", "id,tx,ty,tz,qx,qy,qz,qw\npose01,0,0,0,0,0,0,1\npose02,0.1,0,0,0,0,0.1,0.99498743710662\n");
+  r = run("solve --robot-poses " + (d / "two.csv").string() + " --camera-poses " + kSample + "camera_poses.csv");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("at least 3"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "never-written.json"));
+}

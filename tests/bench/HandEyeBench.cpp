@@ -1,0 +1,137 @@
+// Time per hand-eye solve for n = 10, 100, 1000 poses: our methods and OpenCV's
+// calibrateHandEye on the same samples, in the same process. After the runs a table prints
+// each of ours against OpenCV's fastest method at the same n (the ratio, not absolutes:
+// the machines are shared and noisy).
+//   ./build/tests/bench/HandEyeBench
+#include "geometry/Rotation.h"
+#include "handeye/HandEye.h"
+
+#include <benchmark/benchmark.h>
+#include <opencv2/calib3d.hpp>
+
+#include <Eigen/Geometry>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+
+using namespace hew;
+using hew::geometry::Rigid3;
+
+namespace {
+
+std::vector<handeye::PoseSample> makeSamples(int n) {
+  std::mt19937 rng(static_cast<unsigned>(n));
+  std::normal_distribution<double> g;
+  auto rot = [&](double sigma) {
+    return geometry::rotationFromRotationVector(sigma * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+  };
+  const Rigid3 gripperFromCamera(rot(1.0), Eigen::Vector3d(0.05, -0.03, 0.1));
+  const Rigid3 baseFromTarget(rot(1.0), Eigen::Vector3d(0.6, 0.1, 0.0));
+  std::vector<handeye::PoseSample> s;
+  for (int i = 0; i < n; ++i) {
+    Rigid3 cameraFromTarget(rot(0.6), Eigen::Vector3d(0.05 * g(rng), 0.05 * g(rng), 0.5 + 0.05 * g(rng)));
+    Rigid3 baseFromGripper = baseFromTarget * cameraFromTarget.inverse() * gripperFromCamera.inverse();
+    cameraFromTarget = Rigid3(rot(0.001) * cameraFromTarget.rotation(), cameraFromTarget.translation() + 0.0005 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    s.push_back({std::to_string(i), baseFromGripper, cameraFromTarget});
+  }
+  return s;
+}
+
+struct CvData {
+  std::vector<cv::Mat> rG, tG, rC, tC;
+};
+
+CvData toCv(const std::vector<handeye::PoseSample>& samples) {
+  CvData d;
+  for (const auto& s : samples) {
+    cv::Mat r1(3, 3, CV_64F), t1(3, 1, CV_64F), r2(3, 3, CV_64F), t2(3, 1, CV_64F);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        r1.at<double>(i, j) = s.baseFromGripper.rotation()(i, j);
+        r2.at<double>(i, j) = s.cameraFromTarget.rotation()(i, j);
+      }
+      t1.at<double>(i) = s.baseFromGripper.translation()(i);
+      t2.at<double>(i) = s.cameraFromTarget.translation()(i);
+    }
+    d.rG.push_back(r1);
+    d.tG.push_back(t1);
+    d.rC.push_back(r2);
+    d.tC.push_back(t2);
+  }
+  return d;
+}
+
+void BM_Ours(benchmark::State& state, handeye::Method method, handeye::MotionSet set) {
+  const auto samples = makeSamples(static_cast<int>(state.range(0)));
+  handeye::HandEyeOptions o;
+  o.methods = {method};
+  o.motions = set;
+  o.computeUncertainty = false;
+  for (auto _ : state) {
+    auto r = handeye::solveHandEye(samples, o);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+void BM_OpenCV(benchmark::State& state, cv::HandEyeCalibrationMethod method) {
+  const auto d = toCv(makeSamples(static_cast<int>(state.range(0))));
+  cv::Mat r, t;
+  for (auto _ : state) {
+    cv::calibrateHandEye(d.rG, d.tG, d.rC, d.tC, r, t, method);
+    benchmark::DoNotOptimize(r.data);
+  }
+}
+
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& run : runs)
+      if (run.run_type == Run::RT_Iteration) times[run.benchmark_name()] = run.GetAdjustedRealTime();
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> times;  // ns
+};
+
+}  // namespace
+
+#define OURS(name, method, set, ...) \
+  BENCHMARK_CAPTURE(BM_Ours, name, handeye::Method::method, handeye::MotionSet::set)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100)->Arg(1000)
+OURS(tsai_default, TsaiLenz, Auto);
+OURS(quaternion_default, Quaternion, Auto);
+OURS(nonlinear_default, Nonlinear, Auto);
+OURS(nonlinear_reduced_default, NonlinearReduced, Auto);
+BENCHMARK_CAPTURE(BM_Ours, tsai_allpairs, handeye::Method::TsaiLenz, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_Ours, quaternion_allpairs, handeye::Method::Quaternion, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_Ours, nonlinear_allpairs, handeye::Method::Nonlinear, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_Ours, nonlinear_reduced_allpairs, handeye::Method::NonlinearReduced, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_OpenCV, opencv_tsai, cv::CALIB_HAND_EYE_TSAI)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100)->Arg(1000)->Iterations(3);
+BENCHMARK_CAPTURE(BM_OpenCV, opencv_park, cv::CALIB_HAND_EYE_PARK)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_OpenCV, opencv_horaud, cv::CALIB_HAND_EYE_HORAUD)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_OpenCV, opencv_andreff, cv::CALIB_HAND_EYE_ANDREFF)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+BENCHMARK_CAPTURE(BM_OpenCV, opencv_daniilidis, cv::CALIB_HAND_EYE_DANIILIDIS)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::cout << "\nRatio = OpenCV's fastest method at the same n / ours (higher is better for us)\n";
+  for (int n : {10, 100, 1000}) {
+    double fastest = 1e300;
+    std::string fastestName;
+    for (const auto& [name, t] : reporter.times)
+      if (name.rfind("BM_OpenCV/", 0) == 0 && name.size() > 3 && name.substr(name.rfind('/') + 1) == std::to_string(n) && t < fastest) {
+        fastest = t;
+        fastestName = name;
+      }
+    if (fastestName.empty()) continue;
+    std::cout << "n = " << n << ": OpenCV fastest " << fastestName << " " << std::fixed << std::setprecision(1)
+              << fastest / 1000.0 << " us\n";
+    for (const auto& [name, t] : reporter.times)
+      if (name.rfind("BM_Ours/", 0) == 0 && name.substr(name.rfind('/') + 1) == std::to_string(n))
+        std::cout << "  " << std::left << std::setw(44) << name << std::right << std::setw(12) << std::setprecision(1)
+                  << t / 1000.0 << " us   ratio " << std::setprecision(1) << fastest / t << "x\n";
+  }
+  benchmark::Shutdown();
+  return 0;
+}

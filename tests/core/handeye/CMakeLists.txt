@@ -1,0 +1,2 @@
+hew_add_gtest(handeye_test SOURCES HandEyeSolversTest.cpp ProjectionHandEyeTest.cpp
+  DEPS hew::handeye LABELS unit)
