@@ -6,7 +6,9 @@
 #include "handeye/ProjectionHandEye.h"
 #include "session/PoseCsv.h"
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <map>
 
 namespace hew::cli {
@@ -14,9 +16,32 @@ namespace hew::cli {
 namespace {
 
 struct SolveArgs {
-  std::string robotPoses, cameraPoses, projectionMatrices, json;
+  std::string robotPoses, cameraPoses, projectionMatrices, imagePoints, json;
   std::string setup = "eye-in-hand", method = "all", motions = "auto";
 };
+
+// Rows id,u,v (pixels) after a header.
+Expected<std::vector<std::pair<std::string, Eigen::Vector2d>>> readImagePoints(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Status::ioError("cannot open image points file '" + path + "'");
+  std::vector<std::pair<std::string, Eigen::Vector2d>> out;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    if (++lineNo == 1 || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream s(line);
+    std::string id, u, v;
+    if (!std::getline(s, id, ',') || !std::getline(s, u, ',') || !std::getline(s, v, ','))
+      return Status::invalidInput("image points file '" + path + "' line " + std::to_string(lineNo) + ": expected id,u,v");
+    try {
+      out.emplace_back(id, Eigen::Vector2d(std::stod(u), std::stod(v)));
+    } catch (const std::exception&) {
+      return Status::invalidInput("image points file '" + path + "' line " + std::to_string(lineNo) + ": u and v must be numbers");
+    }
+  }
+  if (out.empty()) return Status::invalidInput("image points file '" + path + "' has no rows");
+  return out;
+}
 
 int runSolve(const SolveArgs& a) {
   using namespace handeye;
@@ -53,7 +78,7 @@ int runSolve(const SolveArgs& a) {
   std::vector<std::string> unmatched;
 
   Expected<HandEyeReport> report = Status::internal("not solved");
-  nlohmann::json extra;
+  nlohmann::json extra, linesOfSight;
   if (!a.cameraPoses.empty()) {
     auto camera = session::readPoseCsv(a.cameraPoses, "camera poses (camera_from_target)");
     if (!camera) {
@@ -94,6 +119,26 @@ int runSolve(const SolveArgs& a) {
     for (const auto& r : *robot)
       if (!seen.count(r.id)) unmatched.push_back(r.id);
     auto projectionReport = solveProjectionHandEye(samples, options);
+    if (projectionReport && !a.imagePoints.empty()) {
+      // Lines of sight of points of the first image, in the gripper frame (section 2.2.3).
+      auto points = readImagePoints(a.imagePoints);
+      if (!points) {
+        std::cerr << "error: " << points.status().message() << "\n";
+        return 2;
+      }
+      const auto& sel = projectionReport->handEye.selected;
+      if (sel >= 0 && !samples.empty()) {
+        nlohmann::json lines = nlohmann::json::array();
+        for (const auto& [id, uv] : *points) {
+          const Line3 l = lineOfSightInGripper(samples.front().projection,
+                                               projectionReport->targetFromGripper[static_cast<size_t>(sel)], uv.x(), uv.y());
+          lines.push_back({{"id", id}, {"u_px", uv.x()}, {"v_px", uv.y()},
+                           {"point_m", {l.point.x(), l.point.y(), l.point.z()}},
+                           {"direction", {l.direction.x(), l.direction.y(), l.direction.z()}}});
+        }
+        linesOfSight = lines;
+      }
+    }
     if (projectionReport) {
       nlohmann::json ys = nlohmann::json::array();
       for (size_t i = 0; i < projectionReport->targetFromGripper.size(); ++i)
@@ -119,6 +164,7 @@ int runSolve(const SolveArgs& a) {
     j["problem"] = "projection-matrices";
     j["first_sample_id"] = extra["first_sample_id"];
     j["max_rotation_defect"] = extra["max_rotation_defect"];
+    if (!linesOfSight.is_null()) j["lines_of_sight_in_gripper"] = linesOfSight;
     for (size_t i = 0; i < j["results"].size() && i < extra["target_from_gripper"].size(); ++i) {
       if (!j["results"][i]["ok"].get<bool>()) continue;
       // Y = targetFromGripper at the first sample; gripper_from_camera is not observable
@@ -159,6 +205,8 @@ void registerSolveCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--motions", args->motions,
                   "auto (all pairs up to 20 samples, consecutive beyond), first, consecutive, all-pairs")
       ->capture_default_str();
+  cmd->add_option("--image-points", args->imagePoints,
+                  "with --projection-matrices: CSV id,u,v of points of the first image; their lines of sight in the gripper frame go into the JSON");
   cmd->add_option("--json", args->json, "write the result JSON here");
   cmd->callback([args, &context] { context.exitCode = runSolve(*args); });
 }

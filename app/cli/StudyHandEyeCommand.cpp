@@ -73,6 +73,27 @@ std::vector<Rigid3> cameraPositions(std::mt19937& rng, int count) {
   return a;
 }
 
+// Camera motions for the thesis protocol: axes uniform on the sphere with every pair at
+// least 30° apart, angles uniform in [30°, 180°], translations 0.1–0.3 m in a uniform
+// direction. (Two motions with nearly parallel axes or small angles leave the translation
+// undetermined; the thesis' figures assume well-posed motions.)
+std::vector<Rigid3> cameraMotions(std::mt19937& rng, int count) {
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> angle(kPi / 6.0, kPi), length(0.1, 0.3);
+  std::vector<Eigen::Vector3d> axes;
+  std::vector<Rigid3> out;
+  while (static_cast<int>(out.size()) < count) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    bool separated = true;
+    for (const auto& other : axes) separated = separated && std::abs(axis.dot(other)) < std::cos(kPi / 6.0);
+    if (!separated && axes.size() < 6) continue;  // beyond 6 axes the sphere is crowded: accept
+    axes.push_back(axis);
+    const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    out.emplace_back(geometry::rotationFromAxisAngle(axis, angle(rng)), length(rng) * dir);
+  }
+  return out;
+}
+
 struct Accumulator {
   double sumRot2 = 0.0, sumTr2 = 0.0;
   int count = 0, failures = 0;
@@ -102,19 +123,19 @@ void writeRow(std::ostream& out, const Row& r, const std::string& method, const 
   out << '\n';
 }
 
-// Thesis protocol: n motions from n + 1 camera positions, B = X⁻¹ A X, noise on the
+// Thesis protocol: n camera motions (cameraMotions), B = X⁻¹ A X, noise on the
 // motions' rotation axes (angle kept) and translations; our three solvers.
 void motionProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, const Noise& trNoise, int trials,
                     std::ostream& out) {
   Accumulator acc[3];
   for (int trial = 0; trial < trials; ++trial) {
     const Rigid3 x = randomX(rng, false);
-    const auto positions = cameraPositions(rng, row.n + 1);
+    const auto motions = cameraMotions(rng, row.n);
     std::vector<Rigid3> as, bs;
     double nominal = 0.0;
     for (int i = 0; i < row.n; ++i) {
-      const Rigid3 a = positions[static_cast<size_t>(i + 1)] * positions[static_cast<size_t>(i)].inverse();
-      const Rigid3 b = x.inverse() * a * x;
+      const Rigid3& a = motions[static_cast<size_t>(i)];
+      const Rigid3 b = x.inverse() * a * x;  // A X = X B
       as.push_back(a);
       bs.push_back(b);
       nominal += a.translation().norm() + b.translation().norm();

@@ -53,20 +53,21 @@ Rigid3 Rigid3::operator*(const Rigid3& rhs) const {
 }
 
 bool isValidRigid(const Eigen::Matrix4d& m, double tolerance, std::string* why) {
+  // The common case (valid) builds no message: this runs once per sample per solve.
+  const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
+  if (m.allFinite() && (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() <= tolerance && isRotation(r, tolerance))
+    return true;
+  if (!why) return false;
   std::ostringstream s;
   if (!m.allFinite()) {
     s << "the transform contains NaN or infinite values";
   } else if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > tolerance) {
     s << "the last row is not (0 0 0 1)";
-  } else if (!isRotation(m.topLeftCorner<3, 3>(), tolerance)) {
-    const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
-    s << "the 3x3 block is not a rotation (|RᵀR − I| = "
-      << (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() << ", det = " << r.determinant()
-      << ")";
   } else {
-    return true;
+    s << "the 3x3 block is not a rotation (|RᵀR − I| = "
+      << (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() << ", det = " << r.determinant() << ")";
   }
-  if (why) *why = s.str();
+  *why = s.str();
   return false;
 }
 

@@ -11,7 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
-#include <set>
+#include <string_view>
+#include <unordered_set>
 #include <sstream>
 
 namespace hew::handeye {
@@ -50,7 +51,9 @@ RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, doub
   return pr;
 }
 
-SpreadResiduals spreadOf(const std::vector<Rigid3>& perSample, Rigid3* mean) {
+}  // namespace
+
+SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* mean) {
   SpreadResiduals s;
   *mean = geometry::meanTransform(perSample);
   double sr2 = 0.0, st2 = 0.0;
@@ -74,6 +77,8 @@ SpreadResiduals spreadOf(const std::vector<Rigid3>& perSample, Rigid3* mean) {
   return s;
 }
 
+namespace {
+
 MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigid3& x) {
   MotionResiduals out;
   for (const Motion& m : motions) {
@@ -88,16 +93,6 @@ MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigi
     out.translationMMean /= static_cast<double>(motions.size());
   }
   return out;
-}
-
-// Covariance of (ω, δt) for X = cameraFromGripper (R = Exp(ω) R̂) carried to X⁻¹.
-Eigen::Matrix<double, 6, 6> covarianceOfInverse(const Rigid3& x, const Eigen::Matrix<double, 6, 6>& c) {
-  const Eigen::Matrix3d rt = x.rotation().transpose();
-  Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Zero();
-  g.topLeftCorner<3, 3>() = -rt;
-  g.bottomLeftCorner<3, 3>() = -rt * geometry::skew(x.translation());
-  g.bottomRightCorner<3, 3>() = -rt;
-  return g * c * g.transpose();
 }
 
 void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<Motion>& motions,
@@ -285,7 +280,8 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
   {
-    std::set<std::string> ids;
+    std::unordered_set<std::string_view> ids;
+    ids.reserve(samplesIn.size());
     for (const auto& s : samplesIn) {
       if (!ids.insert(s.id).second) return Status::invalidInput("sample id '" + s.id + "' appears twice");
       std::string w;
@@ -421,7 +417,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.gripperFromCamera * s.cameraFromTarget);
     Rigid3 meanConstant;
     if (o.setup == Setup::EyeInHand) {
-      r.spread = spreadOf(perSample, &meanConstant);
+      r.spread = spreadResiduals(perSample, &meanConstant);
       r.baseFromTarget = meanConstant;
     } else {
       // Here gripperFromCamera is baseFromCamera and the constant is gripperFromTarget; the
@@ -432,7 +428,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
       for (const auto& s : samplesIn)
         baseFromCameraPerSample.push_back(s.baseFromGripper * r.gripperFromTarget * s.cameraFromTarget.inverse());
       Rigid3 mean;
-      r.spread = spreadOf(baseFromCameraPerSample, &mean);
+      r.spread = spreadResiduals(baseFromCameraPerSample, &mean);
     }
     r.motionResiduals = motionResidualsOf(motions, r.cameraFromGripper);
     if (r.uncertainty.available) {

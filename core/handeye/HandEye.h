@@ -46,6 +46,10 @@ struct HandEyeReport {
 Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
                                      const HandEyeOptions& options);
 
+// Spread of per-sample copies of a transform that should be constant: each against their
+// mean (chordal mean rotation, arithmetic mean translation), which is returned in `mean`.
+SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* mean);
+
 // The motions of a motion set (indices into samples). Auto resolves by sample count.
 std::vector<std::pair<size_t, size_t>> motionPairs(size_t sampleCount, MotionSet set);
 MotionSet resolveMotionSet(size_t sampleCount, MotionSet set);

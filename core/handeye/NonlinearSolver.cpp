@@ -160,6 +160,16 @@ void residualSigmas(const RotationTranslationProblem& pr, const Eigen::Matrix3d&
 
 }  // namespace
 
+Eigen::Matrix<double, 6, 6> covarianceOfInverse(const geometry::Rigid3& x, const Eigen::Matrix<double, 6, 6>& c) {
+  // R⁻¹ = R̂ᵀExp(−ω) = Exp(−R̂ᵀω) R̂ᵀ and t' = −R̂ᵀ(I − [ω]×)(t̂ + δt) ≈ t̂' − R̂ᵀδt − R̂ᵀ[t̂]×ω.
+  const Eigen::Matrix3d rt = x.rotation().transpose();
+  Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Zero();
+  g.topLeftCorner<3, 3>() = -rt;
+  g.bottomLeftCorner<3, 3>() = -rt * geometry::skew(x.translation());
+  g.bottomRightCorner<3, 3>() = -rt;
+  return g * c * g.transpose();
+}
+
 double weightedFullCost(const RotationTranslationProblem& pr, const Eigen::Matrix3d& r,
                         const Eigen::Vector3d& t, double s1, double s2) {
   double cost = 0.0;

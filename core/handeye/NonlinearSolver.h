@@ -13,6 +13,7 @@
 // the solution), this reduction is exact everywhere.
 
 #include "base/Status.h"
+#include "geometry/Rigid3.h"
 #include "handeye/RotationTranslationProblem.h"
 
 #include <Eigen/Core>
@@ -45,6 +46,10 @@ struct NonlinearResult {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
   std::string covarianceNote;
 };
+
+// Carries a covariance of (ω, δt) of T (R = Exp(ω) R̂, t = t̂ + δt) to the same
+// parametrisation of T⁻¹.
+Eigen::Matrix<double, 6, 6> covarianceOfInverse(const geometry::Rigid3& t, const Eigen::Matrix<double, 6, 6>& c);
 
 // The weighted full cost of eq. (2.43) at (R, t), for tests of the reduced form.
 double weightedFullCost(const RotationTranslationProblem& problem, const Eigen::Matrix3d& r,

@@ -1,4 +1,5 @@
 // End-to-end: the `solve` command on the sample session, its JSON contract, and bad input.
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -6,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -102,4 +105,64 @@ TEST(SolveCommand, BadInputGivesAClearMessageAndExitCode) {
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("at least 3"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "never-written.json"));
+}
+
+TEST(SolveCommand, ProjectionMatricesAndLinesOfSight) {
+  // Projection matrices M_i = K [R|t] of the sample's camera poses, scaled arbitrarily.
+  const fs::path d = tempDir();
+  std::ifstream in(kSample + "camera_poses.csv");
+  std::string line;
+  std::getline(in, line);
+  std::ofstream out(d / "proj.csv");
+  out << "id,m11,m12,m13,m14,m21,m22,m23,m24,m31,m32,m33,m34\n";
+  int row = 0;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string id;
+    std::getline(s, id, ',');
+    double v[7];
+    for (double& x : v) {
+      std::string f;
+      std::getline(s, f, ',');
+      x = std::stod(f);
+    }
+    const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+    Eigen::Matrix<double, 3, 4> rt;
+    rt.leftCols<3>() = q.normalized().toRotationMatrix();
+    rt.col(3) = Eigen::Vector3d(v[0], v[1], v[2]);
+    Eigen::Matrix3d k;
+    k << 600, 0, 320, 0, 600, 240, 0, 0, 1;
+    const Eigen::Matrix<double, 3, 4> m = ((row++ % 2) ? -3.0 : 0.5) * (k * rt);
+    out << id;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) out << ',' << std::setprecision(17) << m(r, c);
+    out << "\n";
+  }
+  out.close();
+  std::ofstream(d / "uv.csv") << "id,u,v\nc,320,240\n";
+  const fs::path json = d / "proj.json";
+  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --projection-matrices " + (d / "proj.csv").string() +
+                     " --image-points " + (d / "uv.csv").string() + " --json " + json.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream jin(json);
+  const auto j = nlohmann::json::parse(jin);
+  EXPECT_EQ(j["problem"], "projection-matrices");
+  EXPECT_EQ(j["first_sample_id"], "pose01");
+  ASSERT_TRUE(j["results"][0]["transforms"].contains("target_from_gripper"));
+  ASSERT_EQ(j["lines_of_sight_in_gripper"].size(), 1u);
+  // The base_from_target spread is the same as from the camera poses (same data).
+  EXPECT_LT(j["results"][0]["residuals"]["translation_m_mean"].get<double>(), 0.002);
+}
+
+TEST(StudyCommand, QuickRunWritesTheCsv) {
+  const fs::path d = tempDir() / "study";
+  const auto r = run("study handeye --trials 3 --out " + d.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(d / "handeye-study.csv");
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "protocol,noise,parts,x_rotation,level_pct,n,method,e_rot,e_tr_rel,failures,coverage_1sigma");
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, (4 * 12 + 8) * 3 + (12 + 3) * 8);
 }

@@ -87,10 +87,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs)
-      if (run.run_type == Run::RT_Iteration) times[run.benchmark_name()] = run.GetAdjustedRealTime();
+      if (run.run_type == Run::RT_Iteration) times[run.benchmark_name()] = run.GetAdjustedCPUTime();  // µs (the unit set below)
     ConsoleReporter::ReportRuns(runs);
   }
-  std::map<std::string, double> times;  // ns
+  std::map<std::string, double> times;  // CPU µs: on a shared machine CPU time is steadier than wall time
 };
 
 }  // namespace
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::cout << "\nRatio = OpenCV's fastest method at the same n / ours (higher is better for us)\n";
+  std::cout << "\nRatio = CPU time of OpenCV's fastest method at the same n / ours (higher is better for us)\n";
   for (int n : {10, 100, 1000}) {
     double fastest = 1e300;
     std::string fastestName;
@@ -126,11 +126,11 @@ int main(int argc, char** argv) {
       }
     if (fastestName.empty()) continue;
     std::cout << "n = " << n << ": OpenCV fastest " << fastestName << " " << std::fixed << std::setprecision(1)
-              << fastest / 1000.0 << " us\n";
+              << fastest << " us CPU\n";
     for (const auto& [name, t] : reporter.times)
       if (name.rfind("BM_Ours/", 0) == 0 && name.substr(name.rfind('/') + 1) == std::to_string(n))
         std::cout << "  " << std::left << std::setw(44) << name << std::right << std::setw(12) << std::setprecision(1)
-                  << t / 1000.0 << " us   ratio " << std::setprecision(1) << fastest / t << "x\n";
+                  << t << " us   ratio " << std::setprecision(1) << fastest / t << "x\n";
   }
   benchmark::Shutdown();
   return 0;
