@@ -5,11 +5,31 @@ namespace hew::cli {
 // Registrars are defined in their command's file. Keep one line per command.
 void registerSolveCommand(CLI::App& app, CommandContext& context);
 void registerStudyHandEyeCommand(CLI::App& app, CommandContext& context);
+void registerStudyRobotWorldCommand(CLI::App& app, CommandContext& context);
+void registerPoseCommand(CLI::App& app, CommandContext& context);
+void registerStudyPoseCommand(CLI::App& app, CommandContext& context);
+void registerIntrinsicsCommand(CLI::App& app, CommandContext& context);
+void registerTargetPoseCommand(CLI::App& app, CommandContext& context);
+void registerImportCommand(CLI::App& app, CommandContext& context);
+void registerDetectCommand(CLI::App& app, CommandContext& context);
+void registerCalibrateCommand(CLI::App& app, CommandContext& context);
+void registerExportCommand(CLI::App& app, CommandContext& context);
+void registerSimulateCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
+      &registerImportCommand,
+      &registerDetectCommand,
+      &registerCalibrateCommand,
+      &registerIntrinsicsCommand,
+      &registerTargetPoseCommand,
+      &registerExportCommand,
+      &registerSimulateCommand,
       &registerSolveCommand,
       &registerStudyHandEyeCommand,
+      &registerStudyRobotWorldCommand,
+      &registerPoseCommand,
+      &registerStudyPoseCommand,
   };
   return registrars;
 }

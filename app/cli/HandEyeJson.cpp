@@ -33,6 +33,126 @@ nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t) {
           {"rpy_deg", {{"roll_x", rpy.roll * kDeg}, {"pitch_y", rpy.pitch * kDeg}, {"yaw_z", rpy.yaw * kDeg}}}};
 }
 
+namespace {
+
+nlohmann::json spreadToJson(const handeye::SpreadResiduals& s, const char* of) {
+  return {{"of", of},
+          {"rotation_deg_mean", finite(s.rotationDegMean)},
+          {"rotation_deg_rms", finite(s.rotationDegRms)},
+          {"rotation_deg_max", finite(s.rotationDegMax)},
+          {"translation_m_mean", finite(s.translationMMean)},
+          {"translation_m_rms", finite(s.translationMRms)},
+          {"translation_m_max", finite(s.translationMMax)},
+          {"per_sample_rotation_deg", s.rotationDeg},
+          {"per_sample_translation_m", s.translationM}};
+}
+
+nlohmann::json uncertaintyToJson(const handeye::Uncertainty& u, const char* of) {
+  nlohmann::json j = {{"available", u.available}, {"note", u.note}, {"of", of}};
+  if (!u.available) return j;
+  j["rotation_deg_1sigma"] = finite(u.rotationDeg);
+  j["translation_m_1sigma"] = finite(u.translationM);
+  nlohmann::json cov = nlohmann::json::array();
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) cov.push_back(finite(u.covariance(a, b)));
+  j["covariance_rad_m_row_major"] = cov;
+  j["per_axis_rotation_deg_1sigma"] = {std::sqrt(u.covariance(0, 0)) * kDeg, std::sqrt(u.covariance(1, 1)) * kDeg,
+                                       std::sqrt(u.covariance(2, 2)) * kDeg};
+  j["per_axis_translation_m_1sigma"] = {std::sqrt(u.covariance(3, 3)), std::sqrt(u.covariance(4, 4)),
+                                        std::sqrt(u.covariance(5, 5))};
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, const handeye::RobotWorldOptions& options) {
+  using namespace handeye;
+  const bool inHand = report.setup == Setup::EyeInHand;
+  HandEyeReport shell;
+  shell.setup = report.setup;
+  shell.diagnostics = report.diagnostics;
+  shell.sampleIds = report.sampleIds;
+  nlohmann::json j = handEyeReportToJson(shell, options.handEye);
+  j["problem"] = "robot-world";
+  j["frames"] = inHand ? nlohmann::json{{"X", "camera_from_gripper"}, {"Z", "target_from_base"},
+                                        {"reported", {"gripper_from_camera", "base_from_target"}}}
+                       : nlohmann::json{{"X", "camera_from_base"}, {"Z", "target_from_gripper"},
+                                        {"reported", {"base_from_camera", "gripper_from_target"}}};
+  j["results"] = nlohmann::json::array();
+  for (const auto& r : report.results) {
+    nlohmann::json e = {{"method", robotWorldMethodName(r.method)}, {"ok", r.ok}, {"time_us", finite(r.timeUs)}};
+    if (!r.ok) {
+      e["error"] = r.error;
+      j["results"].push_back(e);
+      continue;
+    }
+    const geometry::Rigid3& he = inHand ? r.gripperFromCamera : r.baseFromCamera;
+    const geometry::Rigid3& w = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    const char* heName = inHand ? "gripper_from_camera" : "base_from_camera";
+    const char* wName = inHand ? "base_from_target" : "gripper_from_target";
+    e["transforms"] = {{heName, rigidToJson(he)}, {wName, rigidToJson(w)},
+                       {inHand ? "camera_from_gripper" : "camera_from_base", rigidToJson(r.x)},
+                       {inHand ? "target_from_base" : "target_from_gripper", rigidToJson(r.z)}};
+    e["details"] = {{heName, rigidDetailsToJson(he)}, {wName, rigidDetailsToJson(w)}};
+    e["residuals"] = spreadToJson(r.spread, inHand ? "base_from_target" : "base_from_camera");
+    e["residuals_axzb"] = {{"rotation_deg_mean", finite(r.axzb.rotationDegMean)},
+                           {"rotation_deg_max", finite(r.axzb.rotationDegMax)},
+                           {"translation_m_mean", finite(r.axzb.translationMMean)},
+                           {"translation_m_max", finite(r.axzb.translationMMax)},
+                           {"per_sample_rotation_deg", r.axzb.rotationDeg},
+                           {"per_sample_translation_m", r.axzb.translationM}};
+    e["uncertainty"] = uncertaintyToJson(r.uncertaintyHandEye, heName);
+    e["uncertainty_world"] = uncertaintyToJson(r.uncertaintyWorld, wName);
+    e["iterations"] = r.iterations;
+    e["notes"] = r.notes;
+    j["results"].push_back(e);
+  }
+  j["selected_method"] = report.selected >= 0
+                             ? nlohmann::json(robotWorldMethodName(report.results[static_cast<size_t>(report.selected)].method))
+                             : nlohmann::json(nullptr);
+  return j;
+}
+
+std::string robotWorldReportToText(const handeye::RobotWorldReport& report) {
+  using namespace handeye;
+  const bool inHand = report.setup == Setup::EyeInHand;
+  std::ostringstream s;
+  s << "robot-world AX = ZB, setup " << setupName(report.setup) << ", " << report.sampleIds.size() << " samples\n";
+  s << (inHand ? "X = camera_from_gripper, Z = target_from_base (reported: gripper_from_camera, base_from_target)\n"
+               : "X = camera_from_base, Z = target_from_gripper (reported: base_from_camera, gripper_from_target)\n");
+  s << std::left << std::setw(16) << "method" << std::right << std::setw(11) << "spread°" << std::setw(11) << "spread mm"
+    << std::setw(11) << "AX-ZB°" << std::setw(11) << "AX-ZB mm" << std::setw(10) << "1σ° X" << std::setw(10) << "1σ mm X"
+    << std::setw(10) << "time µs" << "\n";
+  for (size_t i = 0; i < report.results.size(); ++i) {
+    const auto& r = report.results[i];
+    s << std::left << std::setw(16) << (std::string(robotWorldMethodName(r.method)) + (static_cast<int>(i) == report.selected ? " *" : ""));
+    if (!r.ok) {
+      s << "failed: " << r.error << "\n";
+      continue;
+    }
+    s << std::right << std::fixed << std::setprecision(4) << std::setw(11) << r.spread.rotationDegMean << std::setw(11)
+      << std::setprecision(3) << r.spread.translationMMean * 1e3 << std::setw(11) << std::setprecision(4)
+      << r.axzb.rotationDegMean << std::setw(11) << std::setprecision(3) << r.axzb.translationMMean * 1e3;
+    if (r.uncertaintyHandEye.available)
+      s << std::setw(10) << std::setprecision(4) << r.uncertaintyHandEye.rotationDeg << std::setw(10) << std::setprecision(3)
+        << r.uncertaintyHandEye.translationM * 1e3;
+    else
+      s << std::setw(10) << "-" << std::setw(10) << "-";
+    s << std::setw(10) << std::setprecision(0) << r.timeUs << "\n";
+  }
+  if (report.selected >= 0) {
+    const auto& r = report.results[static_cast<size_t>(report.selected)];
+    const geometry::Rigid3& he = inHand ? r.gripperFromCamera : r.baseFromCamera;
+    const geometry::Rigid3& w = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << ": t = [" << he.translation().transpose()
+      << "] m, q_xyzw = [" << he.quaternionXyzw().transpose() << "]\n";
+    s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = [" << w.translation().transpose() << "] m, q_xyzw = ["
+      << w.quaternionXyzw().transpose() << "]\n";
+  }
+  for (const auto& w : report.diagnostics.warnings) s << "warning: " << w << "\n";
+  return s.str();
+}
+
 nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const handeye::HandEyeOptions& options) {
   using namespace handeye;
   nlohmann::json j;

@@ -3,6 +3,7 @@
 // carries its unit in its name, every transform is named by its frames.
 
 #include "handeye/HandEye.h"
+#include "handeye/RobotWorld.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,10 @@ nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t);
 
 // {"setup", "motion_set", "results": [...], "selected_method", "diagnostics": {...}}
 nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const handeye::HandEyeOptions& options);
+
+// The same structure for AX = ZB (`residuals_axzb` beside the spread `residuals`).
+nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, const handeye::RobotWorldOptions& options);
+std::string robotWorldReportToText(const handeye::RobotWorldReport& report);
 
 // A short table for the terminal.
 std::string handEyeReportToText(const handeye::HandEyeReport& report);

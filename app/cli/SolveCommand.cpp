@@ -4,7 +4,9 @@
 #include "cli/HandEyeJson.h"
 #include "handeye/HandEye.h"
 #include "handeye/ProjectionHandEye.h"
+#include "handeye/RobotWorld.h"
 #include "session/PoseCsv.h"
+#include "session/RobotPoseFormat.h"
 
 #include <fstream>
 #include <iostream>
@@ -17,7 +19,8 @@ namespace {
 
 struct SolveArgs {
   std::string robotPoses, cameraPoses, projectionMatrices, imagePoints, json;
-  std::string setup = "eye-in-hand", method = "all", motions = "auto";
+  std::string setup = "eye-in-hand", method = "all", motions = "auto", problem = "hand-eye";
+  std::string robotDirection, units, rotation, preset;
 };
 
 // Rows id,u,v (pixels) after a header.
@@ -54,7 +57,7 @@ int runSolve(const SolveArgs& a) {
     std::cerr << "error: --motions must be auto, first, consecutive or all-pairs, not '" << a.motions << "'\n";
     return 2;
   }
-  if (a.method != "all") {
+  if (a.method != "all" && a.problem == "hand-eye") {
     Method m;
     if (!parseMethod(a.method, &m)) {
       std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all, not '"
@@ -67,7 +70,34 @@ int runSolve(const SolveArgs& a) {
     std::cerr << "error: give exactly one of --camera-poses (camera_from_target) and --projection-matrices\n";
     return 2;
   }
-  auto robot = session::readPoseCsv(a.robotPoses, "robot poses (base_from_gripper)");
+  // Robot pose conventions: a preset, then explicit flags on top of it.
+  session::RobotPoseFormat format;
+  if (!a.preset.empty()) {
+    auto p = session::RobotPoseFormat::preset(a.preset);
+    if (!p) {
+      std::cerr << "error: " << p.status().message() << "\n";
+      return 2;
+    }
+    format = *p;
+  }
+  if (!a.robotDirection.empty() && !session::RobotPoseFormat::parseDirection(a.robotDirection, &format.direction)) {
+    std::cerr << "error: --robot-direction must be base_from_gripper or gripper_from_base\n";
+    return 2;
+  }
+  if (!a.units.empty() && !session::RobotPoseFormat::parseUnits(a.units, &format.units)) {
+    std::cerr << "error: --units must be m or mm\n";
+    return 2;
+  }
+  if (!a.rotation.empty() && !session::RobotPoseFormat::parseRotation(a.rotation, &format.rotation)) {
+    std::cerr << "error: --rotation must be quaternion-xyzw, quaternion-wxyz, rotvec, euler-xyz-deg, euler-zyx-deg, "
+                 "euler-intrinsic-xyz-deg, matrix-row-major, matrix4-row-major or matrix4-column-major\n";
+    return 2;
+  }
+  if (a.problem != "hand-eye" && a.problem != "robot-world") {
+    std::cerr << "error: --problem must be hand-eye or robot-world\n";
+    return 2;
+  }
+  auto robot = session::readRobotPoses(a.robotPoses, format);
   if (!robot) {
     std::cerr << "error: " << robot.status().message() << "\n";
     return 2;
@@ -98,8 +128,40 @@ int runSolve(const SolveArgs& a) {
     }
     for (const auto& c : *camera)
       if (!robotIndex.count(c.id)) unmatched.push_back(c.id);
+    if (a.problem == "robot-world") {
+      RobotWorldOptions rw;
+      rw.setup = options.setup;
+      rw.handEye = options;
+      if (a.method != "all") {
+        RobotWorldMethod m;
+        if (!parseRobotWorldMethod(a.method, &m)) {
+          std::cerr << "error: with --problem robot-world, --method must be zhuang-linear, nonlinear or all\n";
+          return 2;
+        }
+        rw.methods = {m};
+      }
+      auto rwReport = solveRobotWorld(samples, rw);
+      if (!rwReport) {
+        std::cerr << "error: " << rwReport.status().message() << "\n";
+        return rwReport.status().code() == StatusCode::Degenerate ? 1 : 2;
+      }
+      std::cout << robotWorldReportToText(*rwReport);
+      if (!a.json.empty()) {
+        std::string why;
+        if (!writeJsonFile(a.json, robotWorldReportToJson(*rwReport, rw), &why)) {
+          std::cerr << "error: " << why << "\n";
+          return 2;
+        }
+        std::cout << "wrote " << a.json << "\n";
+      }
+      return rwReport->selected >= 0 ? 0 : 1;
+    }
     report = solveHandEye(samples, options);
   } else {
+    if (a.problem == "robot-world") {
+      std::cerr << "error: --problem robot-world needs --camera-poses\n";
+      return 2;
+    }
     auto projections = session::readProjectionCsv(a.projectionMatrices);
     if (!projections) {
       std::cerr << "error: " << projections.status().message() << "\n";
@@ -200,13 +262,21 @@ void registerSolveCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--projection-matrices", args->projectionMatrices, "CSV id,m11..m34 (replaces --camera-poses)");
   cmd->add_option("--setup", args->setup, "eye-in-hand (camera on the flange) or eye-to-hand (camera fixed)")
       ->capture_default_str();
-  cmd->add_option("--method", args->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all")
+  cmd->add_option("--method", args->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (robot-world: zhuang-linear, nonlinear, all)")
       ->capture_default_str();
   cmd->add_option("--motions", args->motions,
                   "auto (all pairs up to 20 samples, consecutive beyond), first, consecutive, all-pairs")
       ->capture_default_str();
   cmd->add_option("--image-points", args->imagePoints,
                   "with --projection-matrices: CSV id,u,v of points of the first image; their lines of sight in the gripper frame go into the JSON");
+  cmd->add_option("--problem", args->problem, "hand-eye (AX = XB) or robot-world (AX = ZB: hand-eye and base-to-target at once)")
+      ->capture_default_str();
+  cmd->add_option("--preset", args->preset, "robot pose convention preset: ur, kuka, fanuc, abb, franka (README)");
+  cmd->add_option("--robot-direction", args->robotDirection, "base_from_gripper (default) or gripper_from_base");
+  cmd->add_option("--units", args->units, "robot translation unit: m (default) or mm");
+  cmd->add_option("--rotation", args->rotation,
+                  "robot rotation format: quaternion-xyzw (default), quaternion-wxyz, rotvec, euler-xyz-deg (extrinsic), "
+                  "euler-zyx-deg (intrinsic), euler-intrinsic-xyz-deg, matrix-row-major, matrix4-row-major, matrix4-column-major");
   cmd->add_option("--json", args->json, "write the result JSON here");
   cmd->callback([args, &context] { context.exitCode = runSolve(*args); });
 }

@@ -46,6 +46,8 @@ RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, doub
     pr.p.push_back(m.gripper2FromGripper1.translation());
     pr.pPrime.push_back(m.camera2FromCamera1.translation());
     pr.angle.push_back(std::max(aa.angle, bb.angle));
+    pr.angleK.push_back(aa.angle);
+    pr.angleV.push_back(bb.angle);
     pr.useAxis.push_back(std::min(aa.angle, bb.angle) >= minAxisAngleRad);
   }
   return pr;
@@ -81,10 +83,17 @@ namespace {
 
 MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigid3& x) {
   MotionResiduals out;
+  out.rotationDeg.reserve(motions.size());
+  out.translationM.reserve(motions.size());
   for (const Motion& m : motions) {
-    const Rigid3 e = (m.camera2FromCamera1 * x).inverse() * (x * m.gripper2FromGripper1);
-    out.rotationDeg.push_back(geometry::rotationAngle(e.rotation()) * kDeg);
-    out.translationM.push_back(e.translation().norm());
+    // (A X)⁻¹(X B): its angle is that between R_A R_X and R_X R_B, its translation's norm
+    // that of the difference of the two translations.
+    const Eigen::Matrix3d ax = m.camera2FromCamera1.rotation() * x.rotation();
+    const Eigen::Matrix3d xb = x.rotation() * m.gripper2FromGripper1.rotation();
+    const Eigen::Vector3d tax = m.camera2FromCamera1.rotation() * x.translation() + m.camera2FromCamera1.translation();
+    const Eigen::Vector3d txb = x.rotation() * m.gripper2FromGripper1.translation() + x.translation();
+    out.rotationDeg.push_back(geometry::angleBetween(ax, xb) * kDeg);
+    out.translationM.push_back((tax - txb).norm());
     out.rotationDegMean += out.rotationDeg.back();
     out.translationMMean += out.translationM.back();
   }
@@ -100,10 +109,11 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
   d.sampleCount = samples.size();
   d.motionCount = motions.size();
   std::vector<double> angles;
+  angles.reserve(pr.size());
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   int axisCount = 0;
   for (size_t i = 0; i < pr.size(); ++i) {
-    angles.push_back(geometry::rotationAngle(motions[i].gripper2FromGripper1.rotation()) * kDeg);
+    angles.push_back(pr.angleV[i] * kDeg);
     if (pr.useAxis[i]) {
       scatter += pr.v[i] * pr.v[i].transpose();
       ++axisCount;
@@ -129,11 +139,12 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
 
   // Screw invariants (eq. 2.22–2.23) with the oriented axes.
   std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
+  d.invariants.reserve(pr.size());
   for (size_t i = 0; i < pr.size(); ++i) {
     MotionInvariants inv;
     inv.from = motions[i].from;
     inv.to = motions[i].to;
-    inv.angleCameraDeg = geometry::rotationAngle(motions[i].camera2FromCamera1.rotation()) * kDeg;
+    inv.angleCameraDeg = pr.angleK[i] * kDeg;
     inv.angleGripperDeg = angles[i];
     inv.pitchCameraM = pr.pPrime[i].dot(pr.vPrime[i]);
     inv.pitchGripperM = pr.p[i].dot(pr.v[i]);
@@ -305,12 +316,19 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
   const auto pairs = motionPairs(samples.size(), set);
   std::vector<Motion> motions;
   motions.reserve(pairs.size());
+  std::vector<Rigid3> targetFromCamera, gripperFromBase;
+  targetFromCamera.reserve(samples.size());
+  gripperFromBase.reserve(samples.size());
+  for (const auto& s : samples) {
+    targetFromCamera.push_back(s.cameraFromTarget.inverse());
+    gripperFromBase.push_back(s.baseFromGripper.inverse());
+  }
   for (const auto& [i, j] : pairs) {
     Motion m;
     m.from = i;
     m.to = j;
-    m.camera2FromCamera1 = samples[j].cameraFromTarget * samples[i].cameraFromTarget.inverse();  // eq. 2.2
-    m.gripper2FromGripper1 = samples[j].baseFromGripper.inverse() * samples[i].baseFromGripper;  // eq. 2.3
+    m.camera2FromCamera1 = samples[j].cameraFromTarget * targetFromCamera[i];  // A = A2 A1⁻¹, eq. 2.2
+    m.gripper2FromGripper1 = gripperFromBase[j] * samples[i].baseFromGripper;  // B = B2⁻¹ B1, eq. 2.3
     motions.push_back(m);
   }
   RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRad);
@@ -325,14 +343,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     for (size_t i = 0; i < pr.size(); ++i) {
       const bool ambiguousAndUnresolved = pr.angle[i] >= M_PI - nearPi &&
                                           std::abs(pr.p[i].dot(pr.v[i])) <= std::max(1e-4, 0.05 * pr.p[i].norm());
-      if (ambiguousAndUnresolved) continue;
-      reliable.v.push_back(pr.v[i]);
-      reliable.vPrime.push_back(pr.vPrime[i]);
-      reliable.k.push_back(pr.k[i]);
-      reliable.p.push_back(pr.p[i]);
-      reliable.pPrime.push_back(pr.pPrime[i]);
-      reliable.angle.push_back(pr.angle[i]);
-      reliable.useAxis.push_back(pr.useAxis[i]);
+      if (!ambiguousAndUnresolved) reliable.appendFrom(pr, i);
     }
     auto first = solveRotationQuaternion(reliable);
     if (first) {

@@ -288,13 +288,7 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
       for (size_t m = 0; m < pr.size(); ++m) {
         const auto& [a, b] = (*options.motionSamples)[m];
         if (a == drop || b == drop) continue;
-        sub.v.push_back(pr.v[m]);
-        sub.vPrime.push_back(pr.vPrime[m]);
-        sub.k.push_back(pr.k[m]);
-        sub.p.push_back(pr.p[m]);
-        sub.pPrime.push_back(pr.pPrime[m]);
-        sub.angle.push_back(pr.angle[m]);
-        sub.useAxis.push_back(pr.useAxis[m]);
+        sub.appendFrom(pr, m);
       }
       if (sub.size() < 2) continue;
       NonlinearOptions subOptions;

@@ -317,7 +317,7 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
   // AX = XB on the same samples: diagnostics, degeneracy, and the first estimate.
   HandEyeOptions he = o.handEye;
   he.setup = o.setup;
-  he.methods = {Method::Nonlinear};
+  he.methods = {Method::Quaternion};  // enough to fix signs and pre-rotations
   he.computeUncertainty = false;
   auto handEye = solveHandEye(samples, he);
   if (!handEye) return handEye.status();
@@ -360,7 +360,8 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
       // Start from the linear solution or the AX = XB one, whichever fits better (the thesis
       // starts from AX = XB when camera rotations reach π, where the linear method fails).
       Rigid3 xs = x0, zs = z0;
-      auto lin = solveZhuangLinear(a, b, x0, z0);
+      if (!linear && linear.status().code() == StatusCode::Internal) linear = solveZhuangLinear(a, b, x0, z0);
+      const auto& lin = linear;
       double w1, w2;
       weightsFrom(a, b, x0, z0, &w1, &w2);
       if (lin && axzbCost(a, b, lin->x, lin->z, w1, w2) < axzbCost(a, b, x0, z0, w1, w2)) {

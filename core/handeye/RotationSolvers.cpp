@@ -19,7 +19,21 @@ void RotationTranslationProblem::reserve(size_t n) {
   p.reserve(n);
   pPrime.reserve(n);
   angle.reserve(n);
+  angleK.reserve(n);
+  angleV.reserve(n);
   useAxis.reserve(n);
+}
+
+void RotationTranslationProblem::appendFrom(const RotationTranslationProblem& o, size_t i) {
+  v.push_back(o.v[i]);
+  vPrime.push_back(o.vPrime[i]);
+  k.push_back(o.k[i]);
+  p.push_back(o.p[i]);
+  pPrime.push_back(o.pPrime[i]);
+  angle.push_back(o.angle[i]);
+  if (i < o.angleK.size()) angleK.push_back(o.angleK[i]);
+  if (i < o.angleV.size()) angleV.push_back(o.angleV[i]);
+  useAxis.push_back(o.useAxis[i]);
 }
 
 namespace {

@@ -14,12 +14,15 @@ struct RotationTranslationProblem {
   std::vector<Eigen::Vector3d> v, vPrime;   // unit rotation axes, oriented consistently
   std::vector<Eigen::Matrix3d> k;           // K_i
   std::vector<Eigen::Vector3d> p, pPrime;   // translations
-  std::vector<double> angle;                // rotation angle of motion i (of the K side), rad
+  std::vector<double> angle;                // max of the two motions' rotation angles, rad
+  std::vector<double> angleK, angleV;       // rotation angle of the K (camera) and v (gripper) motion, rad
   // Whether the axis of motion i carries information (angle well above 0); axes of
   // motions below the minimum angle are not used for the rotation.
   std::vector<bool> useAxis;
 
   size_t size() const { return k.size(); }
+  // Appends motion i of `other` (angleK/angleV only when `other` has them).
+  void appendFrom(const RotationTranslationProblem& other, size_t i);
   void reserve(size_t n);
 };
 

@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
-"""Writes the sample eye-in-hand pose files: 12 robot poses (base_from_gripper) and the
-camera's view of a fixed chessboard (camera_from_target) for a camera mounted on the flange
-with a known gripper_from_camera, with realistic noise (robot 0.1 mm / 0.01 deg, camera pose
-0.5 mm / 0.05 deg). Pure Python, fixed seed; the truth is in truth.json."""
+"""Writes the sample pose files of projects/sample-eye-in-hand and projects/sample-eye-to-hand:
+12 robot poses (base_from_gripper) and the camera's view of the chessboard (camera_from_target),
+with realistic noise (robot 0.1 mm / 0.01 deg, camera pose 0.5 mm / 0.05 deg). Eye-in-hand: the
+camera rides on the flange (known gripper_from_camera), the board is fixed. Eye-to-hand: the
+camera is fixed in the cell (known base_from_camera), the board rides on the flange (known
+gripper_from_target). Pure Python, fixed seed; the truth is in each folder's truth.json.
+Run from projects/: python3 sample-eye-in-hand/generate.py"""
 import json, math, random
 
 random.seed(2026)
@@ -32,25 +35,46 @@ def noisy(x, rot_deg, trans_m):
     q = qmul(qaxis(axis, math.radians(random.gauss(0, rot_deg))), x.q)
     return T(q, tuple(a + random.gauss(0, trans_m) for a in x.t))
 
+def write(folder, rows_r, rows_c, truth):
+    with open(folder + "/robot_poses.csv", "w") as f: f.write("id,tx,ty,tz,qx,qy,qz,qw\n" + "\n".join(rows_r) + "\n")
+    with open(folder + "/camera_poses.csv", "w") as f: f.write("id,tx,ty,tz,qx,qy,qz,qw\n" + "\n".join(rows_c) + "\n")
+    out = {}
+    for name, x in truth.items():
+        w, qx, qy, qz = x.q
+        out[name] = {"translation_m": x.t, "quaternion_xyzw": [qx, qy, qz, w]}
+    out["noise"] = {"robot": "0.1 mm, 0.01 deg (1 sigma)", "camera": "0.5 mm, 0.05 deg (1 sigma)"}
+    with open(folder + "/truth.json", "w") as f: json.dump(out, f, indent=2)
+
+def row(i, x):
+    w, qx, qy, qz = x.q
+    return "pose%02d,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f" % (i + 1, *x.t, qx, qy, qz, w)
+
+def camera_view():
+    # camera 0.35-0.55 m from the board, tilted 15-35 degrees about varied axes
+    axis = (random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-0.3, 0.3))
+    tilt = qaxis(axis, math.radians(random.uniform(15, 35)))
+    spin = qaxis((0, 0, 1), math.radians(random.uniform(-60, 60)))
+    return T(qmul(tilt, qmul(spin, qaxis((1, 0, 0), math.pi))),
+             (random.uniform(-0.05, 0.05), random.uniform(-0.05, 0.05), random.uniform(0.35, 0.55)))
+
+# Eye-in-hand.
 gripper_from_camera = T(qaxis((0.1, -0.05, 1.0), math.radians(90.0)), (0.055, -0.032, 0.041))
 base_from_target = T(qaxis((0.0, 0.0, 1.0), math.radians(180.0)), (0.55, 0.10, 0.02))
 rows_r, rows_c = [], []
 for i in range(12):
-    # camera 0.35-0.55 m above the board, tilted up to 35 degrees about varied axes
-    axis = (random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-0.3, 0.3))
-    tilt = qaxis(axis, math.radians(random.uniform(15, 35)))
-    spin = qaxis((0, 0, 1), math.radians(random.uniform(-60, 60)))
-    camera_from_target = T(qmul(tilt, qmul(spin, qaxis((1, 0, 0), math.pi))),
-                           (random.uniform(-0.05, 0.05), random.uniform(-0.05, 0.05), random.uniform(0.35, 0.55)))
+    camera_from_target = camera_view()
     base_from_gripper = base_from_target * camera_from_target.inv() * gripper_from_camera.inv()
-    r = noisy(base_from_gripper, 0.01, 0.0001)
-    c = noisy(camera_from_target, 0.05, 0.0005)
-    for rows, x in ((rows_r, r), (rows_c, c)):
-        w, qx, qy, qz = x.q
-        rows.append("pose%02d,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f" % (i + 1, *x.t, qx, qy, qz, w))
-with open("robot_poses.csv", "w") as f: f.write("id,tx,ty,tz,qx,qy,qz,qw\n" + "\n".join(rows_r) + "\n")
-with open("camera_poses.csv", "w") as f: f.write("id,tx,ty,tz,qx,qy,qz,qw\n" + "\n".join(rows_c) + "\n")
-w, x, y, z = gripper_from_camera.q
-with open("truth.json", "w") as f:
-    json.dump({"gripper_from_camera": {"translation_m": gripper_from_camera.t, "quaternion_xyzw": [x, y, z, w]},
-               "noise": {"robot": "0.1 mm, 0.01 deg (1 sigma)", "camera": "0.5 mm, 0.05 deg (1 sigma)"}}, f, indent=2)
+    rows_r.append(row(i, noisy(base_from_gripper, 0.01, 0.0001)))
+    rows_c.append(row(i, noisy(camera_from_target, 0.05, 0.0005)))
+write("sample-eye-in-hand", rows_r, rows_c, {"gripper_from_camera": gripper_from_camera, "base_from_target": base_from_target})
+
+# Eye-to-hand: base_from_gripper = base_from_camera * camera_from_target * target_from_gripper.
+base_from_camera = T(qmul(qaxis((0, 0, 1), math.radians(-90.0)), qaxis((1, 0, 0), math.radians(-150.0))), (0.60, 0.55, 0.70))
+gripper_from_target = T(qaxis((0.0, 1.0, 0.0), math.radians(180.0)), (0.0, 0.02, 0.085))
+rows_r, rows_c = [], []
+for i in range(12):
+    camera_from_target = camera_view()
+    base_from_gripper = base_from_camera * camera_from_target * gripper_from_target.inv()
+    rows_r.append(row(i, noisy(base_from_gripper, 0.01, 0.0001)))
+    rows_c.append(row(i, noisy(camera_from_target, 0.05, 0.0005)))
+write("sample-eye-to-hand", rows_r, rows_c, {"base_from_camera": base_from_camera, "gripper_from_target": gripper_from_target})

@@ -72,7 +72,7 @@ TEST(SolveCommand, SampleSessionJsonContract) {
   EXPECT_EQ(j["diagnostics"]["sample_count"], 12);
 }
 
-TEST(SolveCommand, EyeToHandAndMethodSelection) {
+TEST(SolveCommand, MethodAndMotionSetSelection) {
   const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
                      "camera_poses.csv --method quaternion --motions consecutive --setup eye-in-hand");
   EXPECT_EQ(r.exitCode, 0) << r.output;
@@ -165,4 +165,90 @@ TEST(StudyCommand, QuickRunWritesTheCsv) {
   int rows = 0;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, (4 * 12 + 8) * 3 + (12 + 3) * 8);
+}
+
+TEST(SolveCommand, RobotWorldNamesBothFrames) {
+  const fs::path json = tempDir() / "rw.json";
+  const auto r = run("solve --problem robot-world --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+                     "camera_poses.csv --json " + json.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("target_from_base"), std::string::npos);
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["problem"], "robot-world");
+  ASSERT_EQ(j["results"].size(), 2u);
+  for (const auto& res : j["results"]) {
+    ASSERT_TRUE(res["ok"].get<bool>()) << res.dump();
+    EXPECT_EQ(res["transforms"]["gripper_from_camera"].size(), 16u);
+    EXPECT_EQ(res["transforms"]["base_from_target"].size(), 16u);
+    EXPECT_LT(res["residuals_axzb"]["translation_m_mean"].get<double>(), 0.002);
+  }
+  EXPECT_TRUE(j["results"][1]["uncertainty_world"]["available"].get<bool>());
+}
+
+TEST(SolveCommand, KukaPresetReadsMillimetresAndAbc) {
+  // The sample's robot poses rewritten as KUKA X Y Z (mm) A B C (deg, intrinsic Z-Y'-X'').
+  const fs::path d = tempDir();
+  std::ifstream in(kSample + "robot_poses.csv");
+  std::string line;
+  std::getline(in, line);
+  std::ofstream out(d / "kuka.csv");
+  out << "id,x,y,z,a,b,c\n" << std::setprecision(15);
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string id, f;
+    std::getline(s, id, ',');
+    double v[7];
+    for (double& x : v) {
+      std::getline(s, f, ',');
+      x = std::stod(f);
+    }
+    const Eigen::Matrix3d r = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized().toRotationMatrix();
+    const Eigen::Vector3d zyx = r.eulerAngles(2, 1, 0) * 180.0 / M_PI;  // R = Rz(A) Ry(B) Rx(C)
+    out << id << ',' << 1000 * v[0] << ',' << 1000 * v[1] << ',' << 1000 * v[2] << ',' << zyx(0) << ',' << zyx(1) << ',' << zyx(2) << "\n";
+  }
+  out.close();
+  const fs::path j1 = d / "q.json", j2 = d / "k.json";
+  ASSERT_EQ(run("solve --method quaternion --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+                "camera_poses.csv --json " + j1.string()).exitCode, 0);
+  const auto r = run("solve --method quaternion --preset kuka --robot-poses " + (d / "kuka.csv").string() + " --camera-poses " +
+                     kSample + "camera_poses.csv --json " + j2.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream a(j1), b(j2);
+  const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+  for (size_t k = 0; k < 16; ++k)
+    EXPECT_NEAR(ja["results"][0]["transforms"]["gripper_from_camera"][k].get<double>(),
+                jb["results"][0]["transforms"]["gripper_from_camera"][k].get<double>(), 1e-9);
+  EXPECT_EQ(run("solve --preset motoman --robot-poses " + (d / "kuka.csv").string() + " --camera-poses " + kSample + "camera_poses.csv").exitCode, 2);
+}
+
+TEST(StudyCommand, RobotWorldQuickRun) {
+  const fs::path d = tempDir() / "rwstudy";
+  const auto r = run("study robot-world --trials 2 --out " + d.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(d / "robot-world-study.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, (24 + 12) * 4);
+}
+
+TEST(SolveCommand, EyeToHandSampleAgainstItsTruth) {
+  const std::string dir = std::string(HEW_SOURCE_DIR) + "/projects/sample-eye-to-hand/";
+  const fs::path json = tempDir() / "e2h.json";
+  const auto r = run("solve --setup eye-to-hand --robot-poses " + dir + "robot_poses.csv --camera-poses " + dir +
+                     "camera_poses.csv --json " + json.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(json), t(dir + "truth.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto truth = nlohmann::json::parse(t);
+  EXPECT_EQ(j["results"][0]["residuals"]["of"], "base_from_camera");
+  for (const auto& res : j["results"]) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(res["transforms"]["base_from_camera"][static_cast<size_t>(4 * k + 3)].get<double>(),
+                  truth["base_from_camera"]["translation_m"][static_cast<size_t>(k)].get<double>(), 2e-3);
+      EXPECT_NEAR(res["transforms"]["gripper_from_target"][static_cast<size_t>(4 * k + 3)].get<double>(),
+                  truth["gripper_from_target"]["translation_m"][static_cast<size_t>(k)].get<double>(), 2e-3);
+    }
+  }
 }

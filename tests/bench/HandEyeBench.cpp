@@ -5,6 +5,7 @@
 //   ./build/tests/bench/HandEyeBench
 #include "geometry/Rotation.h"
 #include "handeye/HandEye.h"
+#include "handeye/RobotWorld.h"
 
 #include <benchmark/benchmark.h>
 #include <opencv2/calib3d.hpp>
@@ -74,12 +75,46 @@ void BM_Ours(benchmark::State& state, handeye::Method method, handeye::MotionSet
   }
 }
 
+// The nonlinear method with its uncertainty (the jackknife re-solves once per sample).
+void BM_OursWithUncertainty(benchmark::State& state, handeye::Method method) {
+  const auto samples = makeSamples(static_cast<int>(state.range(0)));
+  handeye::HandEyeOptions o;
+  o.methods = {method};
+  for (auto _ : state) {
+    auto r = handeye::solveHandEye(samples, o);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
 void BM_OpenCV(benchmark::State& state, cv::HandEyeCalibrationMethod method) {
   const auto d = toCv(makeSamples(static_cast<int>(state.range(0))));
   cv::Mat r, t;
   for (auto _ : state) {
     cv::calibrateHandEye(d.rG, d.tG, d.rC, d.tC, r, t, method);
     benchmark::DoNotOptimize(r.data);
+  }
+}
+
+void BM_RW_Ours(benchmark::State& state, handeye::RobotWorldMethod method) {
+  const auto samples = makeSamples(static_cast<int>(state.range(0)));
+  handeye::RobotWorldOptions o;
+  o.methods = {method};
+  o.computeUncertainty = false;
+  for (auto _ : state) {
+    auto r = handeye::solveRobotWorld(samples, o);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+void BM_RW_OpenCV(benchmark::State& state, cv::RobotWorldHandEyeCalibrationMethod method) {
+  // OpenCV's inputs: camera_from_world (= camera_from_target) and gripper_from_base.
+  auto samples = makeSamples(static_cast<int>(state.range(0)));
+  for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
+  const auto d = toCv(samples);
+  cv::Mat rz, tz, rx, tx;
+  for (auto _ : state) {
+    cv::calibrateRobotWorldHandEye(d.rC, d.tC, d.rG, d.tG, rz, tz, rx, tx, method);
+    benchmark::DoNotOptimize(rz.data);
   }
 }
 
@@ -101,6 +136,7 @@ OURS(tsai_default, TsaiLenz, Auto);
 OURS(quaternion_default, Quaternion, Auto);
 OURS(nonlinear_default, Nonlinear, Auto);
 OURS(nonlinear_reduced_default, NonlinearReduced, Auto);
+BENCHMARK_CAPTURE(BM_OursWithUncertainty, nonlinear_with_jackknife, handeye::Method::Nonlinear)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
 BENCHMARK_CAPTURE(BM_Ours, tsai_allpairs, handeye::Method::TsaiLenz, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
 BENCHMARK_CAPTURE(BM_Ours, quaternion_allpairs, handeye::Method::Quaternion, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
 BENCHMARK_CAPTURE(BM_Ours, nonlinear_allpairs, handeye::Method::Nonlinear, handeye::MotionSet::AllPairs)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
@@ -111,27 +147,43 @@ BENCHMARK_CAPTURE(BM_OpenCV, opencv_horaud, cv::CALIB_HAND_EYE_HORAUD)->Unit(ben
 BENCHMARK_CAPTURE(BM_OpenCV, opencv_andreff, cv::CALIB_HAND_EYE_ANDREFF)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
 BENCHMARK_CAPTURE(BM_OpenCV, opencv_daniilidis, cv::CALIB_HAND_EYE_DANIILIDIS)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100);
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::cout << "\nRatio = CPU time of OpenCV's fastest method at the same n / ours (higher is better for us)\n";
+BENCHMARK_CAPTURE(BM_RW_Ours, zhuang_linear, handeye::RobotWorldMethod::Linear)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK_CAPTURE(BM_RW_Ours, nonlinear, handeye::RobotWorldMethod::Nonlinear)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK_CAPTURE(BM_RW_OpenCV, opencv_shah, cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK_CAPTURE(BM_RW_OpenCV, opencv_li, cv::CALIB_ROBOT_WORLD_HAND_EYE_LI)->Unit(benchmark::kMicrosecond)->Arg(10)->Arg(100)->Arg(1000);
+
+// Prints each of ours against the fastest peer of the same group at the same n.
+void printRatios(const std::map<std::string, double>& times, const std::string& oursPrefix, const std::string& peerPrefix) {
   for (int n : {10, 100, 1000}) {
+    const std::string suffix = "/" + std::to_string(n);
+    auto endsWithN = [&](const std::string& name) {
+      return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
     double fastest = 1e300;
     std::string fastestName;
-    for (const auto& [name, t] : reporter.times)
-      if (name.rfind("BM_OpenCV/", 0) == 0 && name.size() > 3 && name.substr(name.rfind('/') + 1) == std::to_string(n) && t < fastest) {
+    for (const auto& [name, t] : times)
+      if (name.rfind(peerPrefix, 0) == 0 && endsWithN(name) && t < fastest) {
         fastest = t;
         fastestName = name;
       }
     if (fastestName.empty()) continue;
-    std::cout << "n = " << n << ": OpenCV fastest " << fastestName << " " << std::fixed << std::setprecision(1)
-              << fastest << " us CPU\n";
-    for (const auto& [name, t] : reporter.times)
-      if (name.rfind("BM_Ours/", 0) == 0 && name.substr(name.rfind('/') + 1) == std::to_string(n))
-        std::cout << "  " << std::left << std::setw(44) << name << std::right << std::setw(12) << std::setprecision(1)
-                  << t << " us   ratio " << std::setprecision(1) << fastest / t << "x\n";
+    std::cout << "n = " << n << ": fastest peer " << fastestName << " " << std::fixed << std::setprecision(1) << fastest
+              << " us CPU\n";
+    for (const auto& [name, t] : times)
+      if (name.rfind(oursPrefix, 0) == 0 && endsWithN(name))
+        std::cout << "  " << std::left << std::setw(44) << name << std::right << std::setw(12) << std::setprecision(1) << t
+                  << " us   ratio " << std::setprecision(1) << fastest / t << "x\n";
   }
+}
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::cout << "\nAX = XB. Ratio = CPU time of OpenCV's fastest calibrateHandEye method at the same n / ours\n";
+  printRatios(reporter.times, "BM_Ours/", "BM_OpenCV/");
+  std::cout << "\nAX = ZB. Ratio = CPU time of OpenCV's fastest calibrateRobotWorldHandEye method / ours\n";
+  printRatios(reporter.times, "BM_RW_Ours/", "BM_RW_OpenCV/");
   benchmark::Shutdown();
   return 0;
 }
