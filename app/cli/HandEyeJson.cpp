@@ -186,37 +186,12 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const h
     }
     e["transforms"] = transforms;
     e["details"] = details;
-    const auto& s = r.spread;
-    e["residuals"] = {{"of", report.setup == Setup::EyeInHand ? "base_from_target" : "base_from_camera"},
-                      {"rotation_deg_mean", finite(s.rotationDegMean)},
-                      {"rotation_deg_rms", finite(s.rotationDegRms)},
-                      {"rotation_deg_max", finite(s.rotationDegMax)},
-                      {"translation_m_mean", finite(s.translationMMean)},
-                      {"translation_m_rms", finite(s.translationMRms)},
-                      {"translation_m_max", finite(s.translationMMax)},
-                      {"per_sample_rotation_deg", s.rotationDeg},
-                      {"per_sample_translation_m", s.translationM}};
+    e["residuals"] = spreadToJson(r.spread, report.setup == Setup::EyeInHand ? "base_from_target" : "base_from_camera");
     e["residuals_motion"] = {{"rotation_deg_mean", finite(r.motionResiduals.rotationDegMean)},
                              {"translation_m_mean", finite(r.motionResiduals.translationMMean)},
                              {"per_motion_rotation_deg", r.motionResiduals.rotationDeg},
                              {"per_motion_translation_m", r.motionResiduals.translationM}};
-    nlohmann::json u = {{"available", r.uncertainty.available}, {"note", r.uncertainty.note},
-                        {"of", report.setup == Setup::EyeInHand ? "gripper_from_camera" : "base_from_camera"}};
-    if (r.uncertainty.available) {
-      u["rotation_deg_1sigma"] = finite(r.uncertainty.rotationDeg);
-      u["translation_m_1sigma"] = finite(r.uncertainty.translationM);
-      nlohmann::json cov = nlohmann::json::array();
-      for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b) cov.push_back(finite(r.uncertainty.covariance(a, b)));
-      u["covariance_rad_m_row_major"] = cov;
-      u["per_axis_rotation_deg_1sigma"] = {std::sqrt(r.uncertainty.covariance(0, 0)) * kDeg,
-                                           std::sqrt(r.uncertainty.covariance(1, 1)) * kDeg,
-                                           std::sqrt(r.uncertainty.covariance(2, 2)) * kDeg};
-      u["per_axis_translation_m_1sigma"] = {std::sqrt(r.uncertainty.covariance(3, 3)),
-                                            std::sqrt(r.uncertainty.covariance(4, 4)),
-                                            std::sqrt(r.uncertainty.covariance(5, 5))};
-    }
-    e["uncertainty"] = u;
+    e["uncertainty"] = uncertaintyToJson(r.uncertainty, report.setup == Setup::EyeInHand ? "gripper_from_camera" : "base_from_camera");
     e["iterations"] = r.iterations;
     e["time_us"] = finite(r.timeUs);
     j["results"].push_back(e);

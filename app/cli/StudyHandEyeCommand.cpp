@@ -1,6 +1,7 @@
 // `handeye-workbench study handeye`: the stability study of thesis section 2.8, and a
 // variant on absolute poses that OpenCV's calibrateHandEye takes too (identical data).
 #include "cli/Command.h"
+#include "cli/StudyNoise.h"
 #include "geometry/Rotation.h"
 #include "handeye/HandEye.h"
 #include "handeye/NonlinearSolver.h"
@@ -24,6 +25,9 @@ namespace hew::cli {
 namespace {
 
 using geometry::Rigid3;
+using study::haarRotation;
+using study::Noise;
+using study::randomDirection;
 constexpr double kPi = 3.14159265358979323846;
 
 struct StudyArgs {
@@ -33,23 +37,7 @@ struct StudyArgs {
   int poses = 10;
 };
 
-// Uniform in [−D/2, D/2] or Gaussian with 2σ = D (section 2.8's "ratio").
-struct Noise {
-  bool gaussian = false;
-  double level = 0.0;
-  double draw(std::mt19937& rng) const {
-    if (gaussian) return std::normal_distribution<double>(0.0, 0.5 * level)(rng);
-    return std::uniform_real_distribution<double>(-0.5 * level, 0.5 * level)(rng);
-  }
-  Eigen::Vector3d vec(std::mt19937& rng) const { return {draw(rng), draw(rng), draw(rng)}; }
-};
 
-Eigen::Matrix3d haarRotation(std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  Eigen::Vector4d q(g(rng), g(rng), g(rng), g(rng));
-  q.normalize();
-  return Eigen::Quaterniond(q(0), q(1), q(2), q(3)).toRotationMatrix();
-}
 
 // X = cameraFromGripper with ‖t‖ = 157 mm (section 2.8).
 Rigid3 randomX(std::mt19937& rng, bool halfTurn) {

@@ -2,6 +2,7 @@
 // linear (Zhuang) and nonlinear AX = ZB methods, with OpenCV's calibrateRobotWorldHandEye
 // (Shah, Li) on identical data.
 #include "cli/Command.h"
+#include "cli/StudyNoise.h"
 #include "geometry/Rotation.h"
 #include "handeye/RobotWorld.h"
 #include "session/PoseCsv.h"
@@ -21,6 +22,9 @@ namespace hew::cli {
 namespace {
 
 using geometry::Rigid3;
+using study::haarRotation;
+using study::Noise;
+using study::randomDirection;
 constexpr double kPi = 3.14159265358979323846;
 
 struct Args {
@@ -29,28 +33,8 @@ struct Args {
   unsigned seed = 2010;
 };
 
-struct Noise {
-  bool gaussian = false;
-  double level = 0.0;
-  double draw(std::mt19937& rng) const {
-    if (level == 0.0) return 0.0;
-    if (gaussian) return std::normal_distribution<double>(0.0, 0.5 * level)(rng);
-    return std::uniform_real_distribution<double>(-0.5 * level, 0.5 * level)(rng);
-  }
-  Eigen::Vector3d vec(std::mt19937& rng) const { return {draw(rng), draw(rng), draw(rng)}; }
-};
 
-Eigen::Matrix3d haar(std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  Eigen::Vector4d q(g(rng), g(rng), g(rng), g(rng));
-  q.normalize();
-  return Eigen::Quaterniond(q(0), q(1), q(2), q(3)).toRotationMatrix();
-}
 
-Eigen::Vector3d randomDirection(std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-}
 
 // Section 2.8's perturbation applied to a pose: its rotation axis moved (angle kept) and its
 // translation moved by `nominal` times the noise.
@@ -71,11 +55,11 @@ void run(std::mt19937& rng, const std::string& noiseName, const std::string& per
   const std::vector<std::string> names = {"zhuang-linear", "nonlinear", "opencv-shah", "opencv-li"};
   for (int trial = 0; trial < trials; ++trial) {
     // ‖t_X‖ = 229 mm, ‖t_Z‖ = 768 mm as in the thesis.
-    const Rigid3 x(haar(rng), 0.229 * randomDirection(rng));  // cameraFromGripper
-    const Rigid3 z(haar(rng), 0.768 * randomDirection(rng));  // targetFromBase
+    const Rigid3 x(haarRotation(rng), 0.229 * randomDirection(rng));  // cameraFromGripper
+    const Rigid3 z(haarRotation(rng), 0.768 * randomDirection(rng));  // targetFromBase
     std::vector<Rigid3> b, a;
     for (int i = 0; i < n; ++i) {
-      const Rigid3 bi(haar(rng), Eigen::Vector3d(0.3, 0.0, 0.4) + 0.2 * randomDirection(rng));  // baseFromGripper
+      const Rigid3 bi(haarRotation(rng), Eigen::Vector3d(0.3, 0.0, 0.4) + 0.2 * randomDirection(rng));  // baseFromGripper
       b.push_back(bi);
       a.push_back(z * bi * x.inverse());  // A X = Z B
     }

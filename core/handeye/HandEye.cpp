@@ -262,6 +262,27 @@ bool HandEyeOptions::check(std::string* why) const {
   return true;
 }
 
+int selectLowestSpread(const std::vector<const SpreadResiduals*>& spreads) {
+  double bestR = 1e300, bestT = 1e300;
+  for (const auto* s : spreads)
+    if (s) {
+      bestR = std::min(bestR, s->rotationDegMean);
+      bestT = std::min(bestT, s->translationMMean);
+    }
+  int selected = -1;
+  double bestScore = 1e300;
+  for (size_t i = 0; i < spreads.size(); ++i) {
+    if (!spreads[i]) continue;
+    const double score = spreads[i]->rotationDegMean / std::max(bestR, 1e-12) +
+                         spreads[i]->translationMMean / std::max(bestT, 1e-15);
+    if (score < bestScore - 1e-9) {
+      bestScore = score;
+      selected = static_cast<int>(i);
+    }
+  }
+  return selected;
+}
+
 MotionSet resolveMotionSet(size_t n, MotionSet set) {
   if (set != MotionSet::Auto) return set;
   return n <= 20 ? MotionSet::AllPairs : MotionSet::Consecutive;
@@ -457,25 +478,9 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     report.results.push_back(r);
   }
 
-  // Recommend the result with the lowest spread: rotation and translation spreads, each
-  // relative to the best among the results, added.
-  double bestR = 1e300, bestT = 1e300;
-  for (const auto& r : report.results)
-    if (r.ok) {
-      bestR = std::min(bestR, r.spread.rotationDegMean);
-      bestT = std::min(bestT, r.spread.translationMMean);
-    }
-  double bestScore = 1e300;
-  for (size_t i = 0; i < report.results.size(); ++i) {
-    const auto& r = report.results[i];
-    if (!r.ok) continue;
-    const double score = r.spread.rotationDegMean / std::max(bestR, 1e-12) +
-                         r.spread.translationMMean / std::max(bestT, 1e-15);
-    if (score < bestScore - 1e-9) {
-      bestScore = score;
-      report.selected = static_cast<int>(i);
-    }
-  }
+  std::vector<const SpreadResiduals*> spreads;
+  for (const auto& r : report.results) spreads.push_back(r.ok ? &r.spread : nullptr);
+  report.selected = selectLowestSpread(spreads);
   return report;
 }
 

@@ -50,6 +50,11 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
 // mean (chordal mean rotation, arithmetic mean translation), which is returned in `mean`.
 SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* mean);
 
+// The recommended result: the lowest spread among the results that succeeded, rotation and
+// translation spreads each relative to the best of them, added. `spreads[i]` is null for a
+// failed result. Returns -1 when none succeeded.
+int selectLowestSpread(const std::vector<const SpreadResiduals*>& spreads);
+
 // The motions of a motion set (indices into samples). Auto resolves by sample count.
 std::vector<std::pair<size_t, size_t>> motionPairs(size_t sampleCount, MotionSet set);
 MotionSet resolveMotionSet(size_t sampleCount, MotionSet set);

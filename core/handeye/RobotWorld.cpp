@@ -407,22 +407,9 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
     r.spread = spreadResiduals(perSample, &mean);
     report.results.push_back(r);
   }
-  double bestR = 1e300, bestT = 1e300;
-  for (const auto& r : report.results)
-    if (r.ok) {
-      bestR = std::min(bestR, r.spread.rotationDegMean);
-      bestT = std::min(bestT, r.spread.translationMMean);
-    }
-  double bestScore = 1e300;
-  for (size_t i = 0; i < report.results.size(); ++i) {
-    const auto& r = report.results[i];
-    if (!r.ok) continue;
-    const double score = r.spread.rotationDegMean / std::max(bestR, 1e-12) + r.spread.translationMMean / std::max(bestT, 1e-15);
-    if (score < bestScore - 1e-9) {
-      bestScore = score;
-      report.selected = static_cast<int>(i);
-    }
-  }
+  std::vector<const SpreadResiduals*> spreads;
+  for (const auto& r : report.results) spreads.push_back(r.ok ? &r.spread : nullptr);
+  report.selected = selectLowestSpread(spreads);
   return report;
 }
 
