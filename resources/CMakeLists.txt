@@ -1,0 +1,7 @@
+# Icon, desktop entry and the sample sessions of projects/ (installed so that the first
+# command of the README works from an installed package too).
+include(GNUInstallDirs)
+install(FILES handeye-workbench.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES handeye-workbench.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/projects/ DESTINATION ${CMAKE_INSTALL_DATADIR}/handeye-workbench/projects
+        PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)

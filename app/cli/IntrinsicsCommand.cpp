@@ -1,0 +1,183 @@
+// `handeye-workbench intrinsics DIR_OR_SESSION --target ... [--json OUT]`: OpenCV
+// calibrateCamera on the images of a folder or of a session, per-image RMS and outliers.
+#include "camera/IntrinsicCalibration.h"
+#include "camera/IntrinsicsIo.h"
+#include "cli/Command.h"
+#include "cli/HandEyeJson.h"
+#include "cli/TargetArgs.h"
+#include "session/SessionImport.h"
+#include "session/SessionJson.h"
+#include "targets/TargetDetector.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace hew::cli {
+
+namespace {
+
+struct IntrinsicsArgs {
+  std::string input, json, saveOpenCv, saveRos, model = "plumb-bob";
+  TargetArgs target;
+  bool fixAspect = false, zeroTangent = false, fixK3 = false, fixPrincipalPoint = false, writeSession = false;
+  int subpix = 0, threads = 0;
+};
+
+int runIntrinsics(const IntrinsicsArgs& a) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> paths;
+  std::optional<targets::TargetSpec> spec;
+  std::optional<session::Session> sess;
+  std::error_code ec;
+  if (fs::is_directory(a.input, ec)) {
+    for (const auto& e : fs::directory_iterator(a.input, ec)) {
+      std::string ext = e.path().extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".pgm" || ext == ".tif")
+        paths.push_back(e.path().string());
+    }
+    std::sort(paths.begin(), paths.end());
+    if (paths.empty()) {
+      std::cerr << "error: no images (png, jpg, bmp, pgm, tif) in " << a.input << "\n";
+      return 2;
+    }
+  } else if (fs::is_regular_file(a.input, ec)) {
+    auto s = session::loadSession(a.input);
+    if (!s) {
+      std::cerr << "error: " << s.status().message() << "\n";
+      return 2;
+    }
+    sess = std::move(*s);
+    for (const auto& x : sess->samples)
+      if (!x.image.empty() && x.state != session::SampleState::Excluded)
+        paths.push_back(session::resolveImage(x.image, a.input));
+    spec = sess->target;
+  } else {
+    std::cerr << "error: " << a.input << " is neither a folder of images nor a session file\n";
+    return 2;
+  }
+  if (a.target.given()) {
+    auto t = a.target.spec();
+    if (!t) {
+      std::cerr << "error: " << t.status().message() << "\n";
+      return 2;
+    }
+    spec = *t;
+  }
+  if (!spec) {
+    std::cerr << "error: give the target (--target chessboard --cols 9 --rows 6 --square 0.025)\n";
+    return 2;
+  }
+  camera::IntrinsicCalibrationOptions o;
+  auto model = camera::distortionModelFromName(a.model);
+  if (!model) {
+    std::cerr << "error: --model must be none, plumb-bob, rational or fisheye\n";
+    return 2;
+  }
+  o.model = *model;
+  o.fixAspectRatio = a.fixAspect;
+  o.zeroTangential = a.zeroTangent;
+  o.fixK3 = a.fixK3;
+  o.fixPrincipalPoint = a.fixPrincipalPoint;
+  targets::DetectOptions d;
+  d.subPixHalfWindow = a.subpix;
+  NullProgress progress;
+  auto dets = targets::detectBatch(paths, *spec, d, progress, StopToken(), a.threads);
+  if (!dets) {
+    std::cerr << "error: " << dets.status().message() << "\n";
+    return 2;
+  }
+  std::map<std::pair<int, int>, int> sizes;
+  for (size_t i = 0; i < dets->size(); ++i) {
+    const auto& x = (*dets)[i];
+    if (!x.found) std::cerr << "warning: " << paths[i] << ": " << x.reason << "\n";
+    else ++sizes[{x.imageWidth, x.imageHeight}];
+  }
+  if (sizes.empty()) {
+    std::cerr << "error: the target was found in none of the " << paths.size() << " images (check --cols/--rows/--target)\n";
+    return 1;
+  }
+  if (sizes.size() > 1) std::cerr << "warning: images of different sizes; using the most common size\n";
+  auto best = std::max_element(sizes.begin(), sizes.end(), [](auto& x, auto& y) { return x.second < y.second; })->first;
+  auto r = camera::calibrateIntrinsics(*dets, best.first, best.second, o);
+  if (!r) {
+    std::cerr << "error: " << r.status().message() << "\n";
+    return r.status().code() == StatusCode::Degenerate ? 1 : 2;
+  }
+  const auto& c = r->intrinsics;
+  nlohmann::json j = session::intrinsicsToJson(c);
+  j["rms_px"] = r->rmsPx;
+  j["target"] = session::targetToJson(*spec);
+  const char* names[] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
+  if (c.model == camera::DistortionModel::Fisheye) {
+    for (size_t k = 0; k < c.distortion.size(); ++k) j["k" + std::to_string(k + 1)] = c.distortion[k];
+  } else {
+    for (size_t k = 0; k < c.distortion.size(); ++k) j[names[k]] = c.distortion[k];
+  }
+  j["fix_aspect_ratio"] = a.fixAspect;
+  nlohmann::json images = nlohmann::json::array();
+  std::cout << "intrinsics from " << r->views.size() << " of " << paths.size() << " images: " << c.describe()
+            << "\nRMS reprojection " << r->rmsPx << " px\n";
+  for (size_t k = 0; k < r->views.size(); ++k) {
+    images.push_back({{"image", paths[r->views[k]]}, {"rms_px", r->viewRmsPx[k]}, {"outlier", static_cast<bool>(r->viewOutlier[k])}});
+    if (r->viewOutlier[k])
+      std::cout << "  outlier: " << paths[r->views[k]] << " at " << r->viewRmsPx[k] << " px (remove it or check its corners)\n";
+  }
+  j["images"] = images;
+  j["images_used"] = r->views.size();
+  j["images_total"] = paths.size();
+  if (!a.json.empty()) {
+    std::string why;
+    if (!writeJsonFile(a.json, j, &why)) {
+      std::cerr << "error: " << why << "\n";
+      return 2;
+    }
+    std::cout << "wrote " << a.json << "\n";
+  }
+  if (!a.saveOpenCv.empty()) {
+    if (Status s = camera::saveIntrinsicsOpenCv(a.saveOpenCv, c); !s) {
+      std::cerr << "error: " << s.message() << "\n";
+      return 2;
+    }
+  }
+  if (!a.saveRos.empty()) {
+    if (Status s = camera::saveRosCameraInfo(a.saveRos, c); !s) {
+      std::cerr << "error: " << s.message() << "\n";
+      return 2;
+    }
+  }
+  if (sess && a.writeSession) {
+    sess->camera = session::CameraInfo{c, "calibrated", r->rmsPx};
+    if (Status s = session::saveSession(a.input, *sess); !s) {
+      std::cerr << "error: " << s.message() << "\n";
+      return 2;
+    }
+    std::cout << "intrinsics written to " << a.input << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerIntrinsicsCommand(CLI::App& app, CommandContext& context) {
+  auto a = std::make_shared<IntrinsicsArgs>();
+  CLI::App* cmd = app.add_subcommand("intrinsics", "Calibrate the camera intrinsics from the images of a folder or a session");
+  cmd->add_option("input", a->input, "folder of images, or a session file")->required();
+  addTargetOptions(cmd, a->target, false);
+  cmd->add_option("--model", a->model, "distortion model: none, plumb-bob (k1 k2 p1 p2 k3), rational, fisheye")
+      ->capture_default_str();
+  cmd->add_flag("--fix-aspect", a->fixAspect, "keep fx / fy = 1");
+  cmd->add_flag("--zero-tangent", a->zeroTangent, "p1 = p2 = 0");
+  cmd->add_flag("--fix-k3", a->fixK3, "k3 = 0 (plumb-bob with k1 k2 p1 p2)");
+  cmd->add_flag("--fix-principal-point", a->fixPrincipalPoint, "principal point at the image centre");
+  cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: a third of the corner spacing; "
+                                                "OpenCV's calibration sample uses 11)");
+  cmd->add_option("--threads", a->threads, "detection threads (0: all cores)");
+  cmd->add_option("--json", a->json, "write fx, fy, cx, cy, the distortion and rms_px here");
+  cmd->add_option("--save-opencv", a->saveOpenCv, "also write an OpenCV FileStorage YAML/XML");
+  cmd->add_option("--save-ros", a->saveRos, "also write a ROS camera_info YAML");
+  cmd->add_flag("--write-session", a->writeSession, "store the intrinsics in the session (input is a session)");
+  cmd->callback([a, &context] { context.exitCode = runIntrinsics(*a); });
+}
+
+}  // namespace hew::cli

@@ -1,0 +1,48 @@
+#pragma once
+// Guided calibration: setup → target → intrinsics → collect samples → solve → verify →
+// export. While collecting it shows what the data constrains (axis coverage, angles, the
+// smallest singular value of the stacked axes, the predicted uncertainty of X) and
+// suggests the next pose (NextPoseAdvisor) within limits the user sets; while verifying it
+// lists the samples to re-take with the reason core/ gives.
+
+#include "gui/NextPoseAdvisor.h"
+#include "gui/WorkbenchDocument.h"
+
+#include <QWidget>
+
+class QLabel;
+class QListWidget;
+class QDoubleSpinBox;
+
+namespace hew::gui {
+
+class AxisCoverageWidget;
+
+class GuidedPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit GuidedPanel(QWidget* parent = nullptr);
+  void setFrom(const WorkbenchDocument& doc, const widgets::SceneSnapshot& snapshot);
+  QString suggestionText() const;
+  int currentStep() const { return currentStep_; }
+
+ signals:
+  void retakeSampleActivated(int sampleIndex);
+  void limitsChanged();
+
+ private:
+  AdvisorLimits limits() const;
+  QListWidget* steps_;
+  AxisCoverageWidget* coverage_;
+  QLabel* metrics_;
+  QLabel* suggestion_;
+  QListWidget* retake_;
+  QDoubleSpinBox* maxTilt_;
+  QDoubleSpinBox* maxMove_;
+  QDoubleSpinBox* maxHeight_;
+  QDoubleSpinBox* maxRadius_;
+  std::vector<int> retakeIndex_;
+  int currentStep_ = 0;
+};
+
+}  // namespace hew::gui

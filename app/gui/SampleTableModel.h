@@ -1,0 +1,35 @@
+#pragma once
+// The sample list: include checkbox, id, state (icon + words), residuals, reason.
+// Read-only view of a snapshot; toggling the checkbox asks for an undoable command.
+
+#include "widgets/SceneSnapshot.h"
+
+#include <QAbstractTableModel>
+#include <QIcon>
+
+#include <vector>
+
+namespace hew::gui {
+
+class SampleTableModel : public QAbstractTableModel {
+  Q_OBJECT
+ public:
+  enum Column { Include, Id, State, RotationResidual, TranslationResidual, Reason, ColumnCount };
+  explicit SampleTableModel(QObject* parent = nullptr);
+  void setSnapshot(const widgets::SceneSnapshot& snapshot);
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+  QVariant headerData(int section, Qt::Orientation o, int role) const override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  static QIcon stateIcon(widgets::SampleState s);
+
+ signals:
+  void includeToggled(int row, bool include);
+
+ private:
+  std::vector<widgets::SampleView> rows_;
+};
+
+}  // namespace hew::gui

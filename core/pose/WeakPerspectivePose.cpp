@@ -1,0 +1,15 @@
+#include "pose/WeakPerspectivePose.h"
+
+#include "pose/detail/PointPoseCommon.h"
+
+namespace hew::pose {
+
+Expected<PoseResult> estimateWeakPerspectivePose(const std::vector<Eigen::Vector3d>& pointsInObject,
+                                                 const std::vector<Eigen::Vector2d>& pixels,
+                                                 const PinholeIntrinsics& intrinsics,
+                                                 const PoseOptions& options) {
+  return detail::linearPointPose(detail::Projection::WeakPerspective, pointsInObject, pixels,
+                                 intrinsics, options, "weak-perspective");
+}
+
+}  // namespace hew::pose

@@ -1,0 +1,72 @@
+#pragma once
+// The session: everything a calibration needs, saved as one versioned JSON file
+// (README "Session file"). Samples keep their ids and places for ever: a failed detection
+// changes a sample's state, never the pairing of images and robot poses.
+
+#include "camera/CameraIntrinsics.h"
+#include "geometry/Rigid3.h"
+#include "handeye/HandEyeTypes.h"
+#include "targets/TargetDetection.h"
+#include "targets/TargetSpec.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hew::session {
+
+inline constexpr int kSessionSchemaVersion = 1;
+
+enum class SampleState {
+  Pending,   // not detected yet
+  Detected,  // usable: detection and camera_from_target available
+  Rejected,  // the pipeline could not use it (reason says why)
+  Excluded   // the user left it out (reason says why)
+};
+const char* sampleStateName(SampleState s);  // "pending", "detected", "rejected", "excluded"
+std::optional<SampleState> sampleStateFromName(const std::string& name);
+
+// The pose of the target estimated for one sample (or given by an importer).
+struct SamplePose {
+  geometry::Rigid3 cameraFromTarget;
+  std::string source = "estimated";  // "estimated" (PnP on the detection) or "given" (imported)
+  std::string method;                // estimated: "opencv" or the core/pose method that gave the pose
+  std::string fallback;              // why the chosen pose method was not used ("" when it was)
+  double reprojectionRmsPx = 0.0;
+  bool ambiguous = false;
+  double secondSolutionRmsPx = 0.0;           // the other IPPE solution (planar targets)
+  std::vector<Eigen::Vector2d> residualsPx;   // per detected point, projected − detected
+};
+
+struct Sample {
+  std::string id;                  // stable, unique in the session
+  std::string image;               // relative to the session file's folder ("" when none)
+  geometry::Rigid3 baseFromGripper;
+  SampleState state = SampleState::Pending;
+  std::string reason;              // for rejected / excluded
+  std::optional<targets::TargetDetection> detection;
+  std::optional<SamplePose> pose;
+};
+
+struct CameraInfo {
+  camera::CameraIntrinsics intrinsics;
+  std::string source;  // "file:<path>", "calibrated", "given", "ground-truth"
+  double calibrationRmsPx = 0.0;  // when calibrated
+};
+
+struct Session {
+  int schemaVersion = kSessionSchemaVersion;
+  handeye::Setup setup = handeye::Setup::EyeInHand;
+  std::optional<targets::TargetSpec> target;
+  std::optional<CameraInfo> camera;
+  std::vector<Sample> samples;
+  nlohmann::json result;  // the last calibration result (the `calibrate --json` structure)
+  nlohmann::json notes;   // free user data kept as is (sim: the ground-truth file name)
+
+  const Sample* find(const std::string& id) const;
+  size_t count(SampleState s) const;
+};
+
+}  // namespace hew::session

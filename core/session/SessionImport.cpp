@@ -1,0 +1,197 @@
+#include "session/SessionImport.h"
+
+#include "camera/IntrinsicsIo.h"
+#include "geometry/Rotation.h"
+#include "session/PoseCsv.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <map>
+#include <regex>
+
+namespace hew::session {
+
+namespace fs = std::filesystem;
+
+std::string relativeToSession(const std::string& file, const std::string& sessionPath) {
+  const fs::path base = fs::absolute(fs::path(sessionPath)).parent_path();
+  std::error_code ec;
+  fs::path rel = fs::relative(fs::absolute(file), base, ec);
+  if (ec || rel.empty()) rel = fs::absolute(file);
+  return rel.generic_string();
+}
+
+std::string resolveImage(const std::string& image, const std::string& sessionPath) {
+  const fs::path p(image);
+  if (p.is_absolute()) return p.string();
+  return (fs::absolute(fs::path(sessionPath)).parent_path() / p).lexically_normal().string();
+}
+
+namespace {
+
+std::vector<double> yamlNumbers(const YAML::Node& n) {
+  std::vector<double> out;
+  if (n.IsScalar()) {
+    out.push_back(n.as<double>());
+  } else if (n.IsSequence()) {
+    for (const auto& c : n) {
+      auto v = yamlNumbers(c);
+      out.insert(out.end(), v.begin(), v.end());
+    }
+  }
+  return out;
+}
+
+Expected<geometry::Rigid3> matrixFromNumbers(const std::vector<double>& v, const std::string& what) {
+  if (v.size() != 16) return Status::invalidInput(what + ": expected a 4x4 matrix (16 numbers), got " + std::to_string(v.size()));
+  Eigen::Matrix4d m;
+  for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = v[k];
+  std::string why;
+  if (!geometry::isValidRigid(m, 1e-4, &why)) return Status::invalidInput(what + ": " + why);
+  geometry::Rigid3 t = geometry::Rigid3::fromMatrix(m);
+  t.rotation() = geometry::projectToRotation(t.rotation());
+  return t;
+}
+
+}  // namespace
+
+Expected<Session> importVispFolder(const std::string& dir, const std::string& sessionPath, handeye::Setup setup,
+                                   const targets::TargetSpec& target) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Status::ioError("ViSP folder not found: " + dir);
+  std::string why;
+  if (!target.check(&why)) return Status::invalidInput("target: " + why);
+  const std::regex poseRe(R"(^(.*)pose_rPe_(\d+)\.yaml$)"), imageRe(R"(^(.*)image[-_](\d+)\.(png|jpg|jpeg|bmp|pgm)$)",
+                                                                   std::regex::icase);
+  std::map<int, fs::path> poses, images;
+  std::vector<fs::path> xmls;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    std::smatch m;
+    if (std::regex_match(name, m, poseRe)) poses[std::stoi(m[2])] = e.path();
+    else if (std::regex_match(name, m, imageRe)) images[std::stoi(m[2])] = e.path();
+    else if (e.path().extension() == ".xml") xmls.push_back(e.path());
+  }
+  if (poses.empty()) return Status::invalidInput("no ViSP pose files (*pose_rPe_N.yaml) in " + dir);
+  Session s;
+  s.setup = setup;
+  s.target = target;
+  std::sort(xmls.begin(), xmls.end());
+  for (const auto& x : xmls) {
+    auto c = camera::loadIntrinsics(x.string(), camera::IntrinsicsFormat::VispXml);
+    if (c) {
+      s.camera = CameraInfo{*c, "file:" + relativeToSession(x.string(), sessionPath), 0.0};
+      break;
+    }
+  }
+  for (const auto& [n, path] : poses) {
+    Sample x;
+    x.id = std::to_string(n);
+    try {
+      YAML::Node y = YAML::LoadFile(path.string());
+      const auto v = yamlNumbers(y["data"]);
+      if (v.size() != 6)
+        return Status::invalidInput(path.string() + ": expected data with 6 numbers [tx ty tz θux θuy θuz], got " +
+                                    std::to_string(v.size()));
+      for (double d : v)
+        if (!std::isfinite(d)) return Status::invalidInput(path.string() + ": non-finite number");
+      // rPe: robot base from end-effector, translation in metres and θu in radians.
+      x.baseFromGripper = geometry::Rigid3(geometry::rotationFromRotationVector({v[3], v[4], v[5]}), {v[0], v[1], v[2]});
+    } catch (const YAML::Exception& e) {
+      return Status::invalidInput("cannot read ViSP pose file " + path.string() + ": " + e.what());
+    }
+    auto img = images.find(n);
+    if (img != images.end()) {
+      x.image = relativeToSession(img->second.string(), sessionPath);
+    } else {
+      x.state = SampleState::Rejected;
+      x.reason = "no image for pose " + std::to_string(n);
+    }
+    s.samples.push_back(std::move(x));
+  }
+  return s;
+}
+
+Expected<Session> importCsv(const CsvImport& in, const std::string& sessionPath) {
+  auto robot = readPoseCsv(in.robotPoses, "robot poses (base_from_gripper)");
+  if (!robot) return robot.status();
+  std::map<std::string, geometry::Rigid3> cameraById;
+  if (!in.cameraPoses.empty()) {
+    auto cam = readPoseCsv(in.cameraPoses, "camera poses (camera_from_target)");
+    if (!cam) return cam.status();
+    for (const auto& c : *cam) cameraById[c.id] = c.pose;
+  }
+  if (in.target) {
+    std::string why;
+    if (!in.target->check(&why)) return Status::invalidInput("target: " + why);
+  }
+  Session s;
+  s.setup = in.setup;
+  s.target = in.target;
+  for (const auto& r : *robot) {
+    Sample x;
+    x.id = r.id;
+    x.baseFromGripper = r.pose;
+    if (!in.imagesDir.empty()) {
+      for (const char* ext : {".png", ".jpg", ".jpeg", ".bmp", ".PNG", ".JPG"}) {
+        const fs::path p = fs::path(in.imagesDir) / (r.id + ext);
+        std::error_code ec;
+        if (fs::exists(p, ec)) {
+          x.image = relativeToSession(p.string(), sessionPath);
+          break;
+        }
+      }
+    }
+    auto c = cameraById.find(r.id);
+    if (c != cameraById.end()) {
+      SamplePose p;
+      p.cameraFromTarget = c->second;
+      p.source = "given";
+      x.pose = p;
+      x.state = SampleState::Detected;
+    } else if (!in.cameraPoses.empty() && x.image.empty()) {
+      x.state = SampleState::Rejected;
+      x.reason = "no camera pose with this id in " + in.cameraPoses;
+    }
+    s.samples.push_back(std::move(x));
+  }
+  return s;
+}
+
+Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup setup) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return Status::ioError("MoveIt samples file not found: " + path);
+  Session s;
+  s.setup = setup;
+  try {
+    YAML::Node y = YAML::LoadFile(path);  // JSON is YAML
+    if (y.IsMap() && y["samples"]) y = y["samples"];
+    if (!y.IsSequence()) return Status::invalidInput(path + ": expected a list of pose samples");
+    int k = 0;
+    for (const auto& e : y) {
+      ++k;
+      if (!e["effector_wrt_world"] || !e["object_wrt_sensor"])
+        return Status::invalidInput(path + ": sample " + std::to_string(k) + " lacks effector_wrt_world or object_wrt_sensor");
+      auto b = matrixFromNumbers(yamlNumbers(e["effector_wrt_world"]), "sample " + std::to_string(k) + " effector_wrt_world");
+      if (!b) return Status::invalidInput(path + ": " + b.status().message());
+      auto c = matrixFromNumbers(yamlNumbers(e["object_wrt_sensor"]), "sample " + std::to_string(k) + " object_wrt_sensor");
+      if (!c) return Status::invalidInput(path + ": " + c.status().message());
+      Sample x;
+      x.id = std::to_string(k);
+      x.baseFromGripper = *b;
+      SamplePose p;
+      p.cameraFromTarget = *c;
+      p.source = "given";
+      x.pose = p;
+      x.state = SampleState::Detected;
+      s.samples.push_back(std::move(x));
+    }
+  } catch (const YAML::Exception& e) {
+    return Status::invalidInput("cannot read MoveIt samples " + path + ": " + e.what());
+  }
+  if (s.samples.empty()) return Status::invalidInput(path + ": no samples");
+  return s;
+}
+
+}  // namespace hew::session

@@ -1,0 +1,38 @@
+#pragma once
+// Importers: each builds a Session whose image paths are relative to `sessionPath`'s folder.
+//   ViSP data folder   <prefix>pose_rPe_<N>.yaml (6-vector t, θu of base_from_gripper),
+//                      <prefix>image-<N>.png|jpg, and a ViSP camera XML (optional)
+//   CSV pose files     the `solve` command's id,tx,ty,tz,qx,qy,qz,qw files: robot poses
+//                      (base_from_gripper, required), camera poses (camera_from_target,
+//                      optional), images <images-dir>/<id>.<ext> (optional)
+//   MoveIt Calibration pose samples (JSON or YAML): a list of {"effector_wrt_world": 16,
+//                      "object_wrt_sensor": 16} (row-major 4×4, base_from_gripper and
+//                      camera_from_target)
+
+#include "base/Status.h"
+#include "session/Session.h"
+
+#include <string>
+
+namespace hew::session {
+
+Expected<Session> importVispFolder(const std::string& dir, const std::string& sessionPath, handeye::Setup setup,
+                                   const targets::TargetSpec& target);
+
+struct CsvImport {
+  std::string robotPoses;   // required
+  std::string cameraPoses;  // optional
+  std::string imagesDir;    // optional: images named <id>.png / .jpg / .jpeg / .bmp
+  handeye::Setup setup = handeye::Setup::EyeInHand;
+  std::optional<targets::TargetSpec> target;
+};
+Expected<Session> importCsv(const CsvImport& in, const std::string& sessionPath);
+
+Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup setup);
+
+// Path of `file` relative to the folder of `sessionPath` (generic form, '/' separators).
+std::string relativeToSession(const std::string& file, const std::string& sessionPath);
+// Absolute path of a sample's image.
+std::string resolveImage(const std::string& image, const std::string& sessionPath);
+
+}  // namespace hew::session

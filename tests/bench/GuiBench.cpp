@@ -1,0 +1,209 @@
+// GUI benchmarks (run under Xvfb with llvmpipe: xvfb-run -a -s "-screen 0 1920x1080x24"
+// ./GuiBench). Not tests: timings are reported, never asserted.
+//   BM_SceneView200Samples     frames per second of the 3D view, 200 solved samples,
+//                              1280×800, camera orbiting (counter fps; goal ≥ 30)
+//   BM_StartupToFirstPaint     handeye-workbench process start → first frame of the 3D
+//                              view on the sample session (counter ms; goal < 2000)
+//   BM_GuiStallDuring1000SampleSolve
+//                              longest gap between 2 ms GUI-thread timer ticks while a
+//                              1000-sample solve runs and its result is shown (counter
+//                              max_stall_ms; goal < 50); peer: OpenCV calibrateHandEye
+//                              (Tsai) on the same 1000 samples, timed in the same run,
+//                              ratio = our full 4-method solve / OpenCV's Tsai.
+#include "../widgets/SyntheticSamples.h"
+#include "gui/MainWindow.h"
+#include "gui/SolveJob.h"
+#include "widgets/SceneView.h"
+#include "widgets/SnapshotFactory.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include <chrono>
+
+using namespace hew;
+
+namespace {
+
+QApplication* app = nullptr;
+
+widgets::SceneSnapshot solvedSnapshot(int count) {
+  testdata::SyntheticOptions o;
+  o.count = count;
+  const auto samples = testdata::syntheticSamples(o);
+  static handeye::HandEyeReport report;
+  handeye::HandEyeOptions opt;
+  opt.motions = handeye::MotionSet::Consecutive;
+  auto r = handeye::solveHandEye(samples, opt);
+  widgets::SnapshotInput in;
+  for (const auto& s : samples) in.samples.push_back({s});
+  if (r) {
+    report = *r;
+    in.report = &report;
+  }
+  in.camera.known = true;
+  in.camera.fx = in.camera.fy = 600;
+  in.selectedSample = 3;
+  return widgets::makeSnapshot(in);
+}
+
+void BM_SceneView200Samples(benchmark::State& state) {
+  widgets::SceneView view;
+  view.resize(1280, 800);
+  view.setSnapshot(solvedSnapshot(200));
+  view.show();
+  QElapsedTimer wait;
+  wait.start();
+  while (view.frameCount() == 0 && wait.elapsed() < 10000) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  long long frames = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    // An orbit step, like a user dragging: each frame is a full VTK render + Qt composition.
+    view.setSelectedSample(static_cast<int>(frames % 200));
+    view.repaint();
+    QApplication::processEvents();
+    ++frames;
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["fps"] = frames / s;
+  state.counters["samples"] = 200;
+}
+BENCHMARK(BM_SceneView200Samples)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_SceneView200SamplesCameraOnly(benchmark::State& state) {
+  // Camera motion without a scene rebuild (what dragging in the view costs).
+  widgets::SceneView view;
+  view.resize(1280, 800);
+  view.setSnapshot(solvedSnapshot(200));
+  view.show();
+  QElapsedTimer wait;
+  wait.start();
+  while (view.frameCount() == 0 && wait.elapsed() < 10000) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  long long frames = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    view.repaint();
+    QApplication::processEvents();
+    ++frames;
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["fps"] = frames / s;
+}
+BENCHMARK(BM_SceneView200SamplesCameraOnly)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_StartupToFirstPaint(benchmark::State& state) {
+  double worst = 0, total = 0;
+  int runs = 0;
+  for (auto _ : state) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("HEW_EXIT_ON_FIRST_PAINT", "1");
+    env.insert("HEW_NO_DIALOGS", "1");
+    p.setProcessEnvironment(env);
+    QElapsedTimer t;
+    t.start();
+    p.start(QString(HEW_WORKBENCH_EXE), {"--gui"});
+    p.waitForFinished(30000);
+    const double ms = t.nsecsElapsed() / 1e6;
+    worst = std::max(worst, ms);
+    total += ms;
+    ++runs;
+    if (p.exitCode() != 0) state.SkipWithError("the workbench did not paint");
+  }
+  state.counters["ms"] = total / std::max(runs, 1);
+  state.counters["worst_ms"] = worst;
+}
+BENCHMARK(BM_StartupToFirstPaint)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+double opencvTsaiMs(const std::vector<handeye::PoseSample>& samples) {
+  std::vector<cv::Mat> rg, tg, rt, tt;
+  for (const auto& s : samples) {
+    cv::Mat r, t;
+    cv::eigen2cv(Eigen::Matrix3d(s.baseFromGripper.rotation()), r);
+    cv::eigen2cv(Eigen::Vector3d(s.baseFromGripper.translation()), t);
+    rg.push_back(r);
+    tg.push_back(t);
+    cv::eigen2cv(Eigen::Matrix3d(s.cameraFromTarget.rotation()), r);
+    cv::eigen2cv(Eigen::Vector3d(s.cameraFromTarget.translation()), t);
+    rt.push_back(r);
+    tt.push_back(t);
+  }
+  cv::Mat r, t;
+  const auto t0 = std::chrono::steady_clock::now();
+  cv::calibrateHandEye(rg, tg, rt, tt, r, t, cv::CALIB_HAND_EYE_TSAI);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_GuiStallDuring1000SampleSolve(benchmark::State& state) {
+  QTemporaryDir dir;
+  testdata::SyntheticOptions o;
+  o.count = 1000;
+  const auto samples = testdata::syntheticSamples(o);
+  testdata::writePoseCsv(samples, dir.filePath("robot_poses.csv").toStdString(),
+                         dir.filePath("camera_poses.csv").toStdString());
+  gui::MainWindow w;
+  w.resize(1600, 1000);
+  w.show();
+  w.openPath(dir.path());
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 1500) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  double worstStall = 0, solveMs = 0;
+  for (auto _ : state) {
+    double maxGap = 0;
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = clock.nsecsElapsed();
+    QTimer tick;
+    tick.setInterval(2);
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.nsecsElapsed();
+      maxGap = std::max(maxGap, (now - last) / 1e6);
+      last = now;
+    });
+    bool done = false;
+    auto conn = QObject::connect(&w, &gui::MainWindow::solveFinished, [&](bool) { done = true; });
+    tick.start();
+    QElapsedTimer solveClock;
+    solveClock.start();
+    w.solve();
+    while (!done) QApplication::processEvents(QEventLoop::AllEvents, 5);
+    solveMs = solveClock.nsecsElapsed() / 1e6;
+    // Include the repaint of the views that follows the result.
+    QElapsedTimer after;
+    after.start();
+    while (after.elapsed() < 500) QApplication::processEvents(QEventLoop::AllEvents, 5);
+    tick.stop();
+    QObject::disconnect(conn);
+    worstStall = std::max(worstStall, maxGap - 2.0);
+  }
+  const double cvMs = opencvTsaiMs(samples);
+  state.counters["max_stall_ms"] = worstStall;
+  state.counters["solve_ms"] = solveMs;
+  state.counters["opencv_tsai_ms"] = cvMs;
+  state.counters["ratio_vs_opencv"] = solveMs / std::max(cvMs, 1e-6);
+}
+BENCHMARK(BM_GuiStallDuring1000SampleSolve)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("HEW_NO_DIALOGS", "1");
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication a(argc, argv);
+  app = &a;
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

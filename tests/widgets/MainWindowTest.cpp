@@ -1,0 +1,271 @@
+// Widget tests (label gui): a real MainWindow under Xvfb (`xvfb-run -a`, see CMakeLists).
+// Open the sample session, solve through the GUI, undo/redo, save and reload, cancel a
+// running solve, linked selection, drag-free CSV import. HEW_NO_DIALOGS=1 keeps modal
+// dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
+#include "SyntheticSamples.h"
+#include "gui/DocumentCommands.h"
+#include "gui/MainWindow.h"
+#include "gui/SolverPanel.h"
+#include "widgets/SceneView.h"
+
+#include <QAbstractItemModel>
+#include <QApplication>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+
+using namespace hew;
+
+namespace {
+const QString kSample = QStringLiteral(HEW_SOURCE_DIR "/projects/sample-eye-in-hand");
+
+void screenshot(QWidget* w, const QString& name) {
+  const QString dir = qEnvironmentVariable("HEW_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  QTest::qWait(200);
+  w->grab().save(dir + "/" + name + ".png");
+}
+
+QString writeSyntheticSession(const QTemporaryDir& dir, int count, std::vector<int> corrupted = {4, 11}) {
+  testdata::SyntheticOptions o;
+  o.count = count;
+  o.corrupted = std::move(corrupted);
+  const auto samples = testdata::syntheticSamples(o);
+  testdata::writePoseCsv(samples, dir.filePath("robot_poses.csv").toStdString(),
+                         dir.filePath("camera_poses.csv").toStdString());
+  return dir.path();
+}
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    qputenv("HEW_NO_DIALOGS", "1");
+    QStandardPaths::setTestModeEnabled(true);
+  }
+
+  void opensTheSampleSession() {
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(kSample));
+    QCOMPARE(w.document()->samples().size(), size_t(12));
+    auto* table = w.findChild<QTableView*>("sampleTable");
+    QVERIFY(table);
+    QCOMPARE(table->model()->rowCount(), 12);
+    QCOMPARE(w.snapshot().samples.size(), size_t(12));
+    QVERIFY(!w.document()->isModified());
+    QSignalSpy painted(w.sceneView(), &widgets::VtkGLWidget::firstFrameDrawn);
+    QTRY_VERIFY(w.sceneView()->frameCount() > 0);
+  }
+
+  void solvesThroughTheGuiWithoutBlocking() {
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(kSample));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    auto* solve = w.findChild<QPushButton*>("solveButton");
+    QVERIFY(solve);
+    QTest::mouseClick(solve, Qt::LeftButton);
+    // The click returned before the solve ended (the worker runs it): the panel shows running.
+    QVERIFY(!solve->isEnabled() || finished.count() == 1);
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(finished.at(0).at(0).toBool(), true);
+    QVERIFY(w.document()->report().has_value());
+    const auto& r = *w.document()->report();
+    QVERIFY(r.selected >= 0);
+    // Against the sample session's ground truth (projects/sample-eye-in-hand/truth.json).
+    QFile f(kSample + "/truth.json");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const auto truth = QJsonDocument::fromJson(f.readAll()).object()["gripper_from_camera"].toObject();
+    const auto t = truth["translation_m"].toArray();
+    const Eigen::Vector3d trueT(t[0].toDouble(), t[1].toDouble(), t[2].toDouble());
+    const auto& x = r.results[static_cast<size_t>(r.selected)].gripperFromCamera;
+    QVERIFY2((x.translation() - trueT).norm() < 0.005, "gripper_from_camera translation within 5 mm of the truth");
+    auto* text = w.findChild<QTextBrowser*>("resultText");
+    QVERIFY(text->toPlainText().contains("gripper_from_camera"));
+    QVERIFY(text->toPlainText().contains("quaternion"));
+    QVERIFY(w.document()->isModified());  // a solve is an undoable edit
+    w.selectSample(3);
+    screenshot(&w, "main-sample-session");
+    if (auto* plots = w.findChild<QWidget*>("dock_plots")) plots->hide();
+    screenshot(&w, "main-sample-session-no-plots");
+    screenshot(w.sceneView(), "scene-view-only");
+  }
+
+  void flagsCorruptedSamplesAndLinksSelection() {
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(writeSyntheticSession(dir, 15)));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(30000));
+    QVERIFY(finished.at(0).at(0).toBool());
+    const auto& snap = w.snapshot();
+    QCOMPARE(snap.samples[4].state == widgets::SampleState::Good, false);
+    QCOMPARE(snap.samples[11].state == widgets::SampleState::Good, false);
+    QCOMPARE(snap.samples[0].state, widgets::SampleState::Good);
+    QVERIFY(!snap.samples[4].reason.empty());
+    // Linked selection: the list drives the 3D view and the image; the 3D view drives the list.
+    auto* table = w.findChild<QTableView*>("sampleTable");
+    table->setCurrentIndex(table->model()->index(4, 1));
+    QCOMPARE(w.selectedSample(), 4);
+    QCOMPARE(w.sceneView()->snapshot().selectedSample, 4);
+    emit w.sceneView()->samplePicked(11);
+    QCOMPARE(table->currentIndex().row(), 11);
+    QCOMPARE(w.selectedSample(), 11);
+    screenshot(&w, "main-corrupted-selected");
+  }
+
+  void undoRedoOfExcludeAndSettings() {
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(w.openPath(kSample));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(30000));
+    auto* doc = w.document();
+    QVERIFY(doc->report().has_value());
+    auto* table = w.findChild<QTableView*>("sampleTable");
+    // Untick "use" of sample 2 through the model, like a click on the checkbox.
+    QVERIFY(table->model()->setData(table->model()->index(2, 0), Qt::Unchecked, Qt::CheckStateRole));
+    QVERIFY(doc->samples()[2].excluded);
+    QVERIFY(!doc->report().has_value());  // the result no longer matches the data
+    doc->undoStack()->undo();
+    QVERIFY(!doc->samples()[2].excluded);
+    QVERIFY(doc->report().has_value());   // the result comes back with the data
+    doc->undoStack()->redo();
+    QVERIFY(doc->samples()[2].excluded);
+    QTRY_COMPARE(table->model()->data(table->model()->index(2, 0), Qt::CheckStateRole).toInt(), int(Qt::Unchecked));
+    doc->undoStack()->undo();
+    // Settings: a threshold change is undoable and keeps the result.
+    auto s = doc->settings();
+    s.maxRotationResidualDeg = 0.01;
+    doc->undoStack()->push(new gui::SetSettingsCommand(doc, s, "Change thresholds"));
+    QCOMPARE(doc->settings().maxRotationResidualDeg, 0.01);
+    QVERIFY(doc->report().has_value());
+    doc->undoStack()->undo();
+    QCOMPARE(doc->settings().maxRotationResidualDeg, 0.5);
+    // Undo past the solve: no result.
+    doc->undoStack()->undo();
+    QVERIFY(!doc->report().has_value());
+    QVERIFY(!doc->isModified());
+  }
+
+  void savesAtomicallyAndReloads() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("session.hew.json");
+    {
+      gui::MainWindow w;
+      w.show();
+      QVERIFY(w.openPath(kSample));
+      auto* doc = w.document();
+      doc->undoStack()->push(new gui::SetExcludedCommand(doc, {1, 5}, true, "blurred image"));
+      auto s = doc->settings();
+      s.maxTranslationResidualMm = 3.5;
+      doc->undoStack()->push(new gui::SetSettingsCommand(doc, s, "Change thresholds"));
+      QVERIFY(doc->isModified());
+      QVERIFY(w.saveTo(path));
+      QVERIFY(!doc->isModified());
+      QVERIFY(!w.windowTitle().isEmpty());
+    }
+    QVERIFY(QFile::exists(path));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 1);  // no temporary left behind
+    gui::MainWindow w2;
+    w2.show();
+    QVERIFY(w2.openPath(path));
+    const auto& samples = w2.document()->samples();
+    QCOMPARE(samples.size(), size_t(12));
+    QVERIFY(samples[1].excluded && samples[5].excluded && !samples[0].excluded);
+    QCOMPARE(QString::fromStdString(samples[1].reason), QString("blurred image"));
+    QCOMPARE(w2.document()->settings().maxTranslationResidualMm, 3.5);
+    QVERIFY(!w2.document()->isModified());
+    // Autosave and recovery: an unsaved edit survives through the autosave file.
+    w2.document()->undoStack()->push(new gui::SetExcludedCommand(w2.document(), {7}, true, "late edit"));
+    QVERIFY(w2.writeAutosave());
+    gui::MainWindow w3;
+    QVERIFY(w3.openPath(path));
+    QVERIFY(!w3.document()->samples()[7].excluded);
+    QVERIFY(w3.recoverAutosave());
+    QVERIFY(w3.document()->samples()[7].excluded);
+    QFile::remove(w3.autosavePath());
+  }
+
+  void rejectsACorruptDocumentAndKeepsTheSession() {
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("bad.hew.json");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{\"format\": \"handeye-workbench-document\", \"version\": 1, \"samples\": [{\"id\": \"a\", "
+            "\"base_from_gripper\": [1,2,3]}]}");
+    f.close();
+    gui::MainWindow w;
+    QVERIFY(w.openPath(kSample));
+    QVERIFY(!w.openPath(bad));
+    QCOMPARE(w.document()->samples().size(), size_t(12));  // the open session is untouched
+    QVERIFY(w.lastMessage().contains("base_from_gripper"));
+  }
+
+  void cancelsARunningSolveAndLeavesTheSessionAsItWas() {
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(w.openPath(writeSyntheticSession(dir, 400, {})));
+    auto s = w.document()->settings();
+    s.motions = handeye::MotionSet::AllPairs;  // 79 800 motions: long enough to cancel
+    w.document()->undoStack()->push(new gui::SetSettingsCommand(w.document(), s, "Change motion set"));
+    const int undoCount = w.document()->undoStack()->count();
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(w.solveJob()->isRunning());
+    QTest::qWait(20);
+    w.cancelSolve();
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.at(0).at(0).toBool(), false);
+    QVERIFY(!w.document()->report().has_value());
+    QCOMPARE(w.document()->undoStack()->count(), undoCount);
+    QVERIFY(w.lastMessage().contains("cancelled"));
+  }
+
+  void reportsDegenerateDataWithTheCoreMessage() {
+    // Every motion about the same axis: the rotation of X is not determined (thesis 2.5).
+    QTemporaryDir dir;
+    std::vector<handeye::PoseSample> samples;
+    const auto x = testdata::trueGripperFromCamera();
+    const auto baseFromTarget = testdata::trueBaseFromTarget();
+    for (int i = 0; i < 6; ++i) {
+      handeye::PoseSample s;
+      s.id = "p" + std::to_string(i);
+      s.baseFromGripper = geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3 * i),
+                                           Eigen::Vector3d(0.5, 0.1 * i, 0.4));
+      s.cameraFromTarget = (s.baseFromGripper * x).inverse() * baseFromTarget;
+      samples.push_back(s);
+    }
+    testdata::writePoseCsv(samples, dir.filePath("robot_poses.csv").toStdString(),
+                           dir.filePath("camera_poses.csv").toStdString());
+    gui::MainWindow w;
+    QVERIFY(w.openPath(dir.path()));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(finished.at(0).at(0).toBool(), false);
+    QVERIFY(!w.document()->report().has_value());
+    QVERIFY2(w.lastMessage().contains("axis") || w.lastMessage().contains("axes"), qPrintable(w.lastMessage()));
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "MainWindowTest.moc"

@@ -1,0 +1,169 @@
+// Image tests (label render): the 3D scene and the plots rendered offscreen through the EGL
+// path at a fixed size, compared with baseline PNGs in tests/widgets/baselines.
+//
+// Tolerance: a pixel differs when any channel differs by more than 24/255; the test fails
+// when more than 1.0 % of the pixels differ. That absorbs llvmpipe/FreeType rounding between
+// Mesa versions and CPU feature sets, while a missing or moved frame, board, label or plot
+// line changes far more pixels (a missing sample marker alone is ~0.3 %, a missing legend
+// ~4 %). On failure the produced image is written next to the baseline as
+// <name>.actual.png, with <name>.diff.png marking the differing pixels in red.
+// Regenerate baselines: HEW_UPDATE_BASELINES=1 ./RenderTest
+#include "SyntheticSamples.h"
+#include "handeye/HandEye.h"
+#include "widgets/OffscreenRenderer.h"
+#include "widgets/SnapshotFactory.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QImage>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+namespace {
+
+using namespace hew;
+
+const QString kBaselines = QStringLiteral(HEW_SOURCE_DIR "/tests/widgets/baselines/");
+
+widgets::SceneSnapshot solvedSnapshot(int count, handeye::HandEyeReport* keep) {
+  testdata::SyntheticOptions so;
+  so.count = count;
+  const auto samples = testdata::syntheticSamples(so);
+  handeye::HandEyeOptions opt;
+  auto report = handeye::solveHandEye(samples, opt);
+  EXPECT_TRUE(report.hasValue()) << report.status().toString();
+  if (report.hasValue()) *keep = *report;
+  widgets::SnapshotInput in;
+  in.title = "synthetic eye-in-hand, 15 samples";
+  for (const auto& s : samples) in.samples.push_back({s});
+  in.report = report.hasValue() ? keep : nullptr;
+  in.camera.known = true;
+  in.camera.fx = in.camera.fy = 600;
+  in.camera.cx = 320;
+  in.camera.cy = 240;
+  in.target.cols = 9;
+  in.target.rows = 6;
+  in.target.squareM = 0.025;
+  in.selectedSample = 2;
+  return widgets::makeSnapshot(in);
+}
+
+struct Comparison {
+  double differingFraction = 1.0;
+  QImage diff;
+};
+
+Comparison compareImages(const QImage& a0, const QImage& b0) {
+  Comparison c;
+  if (a0.size() != b0.size()) return c;
+  const QImage a = a0.convertToFormat(QImage::Format_RGB888), b = b0.convertToFormat(QImage::Format_RGB888);
+  c.diff = a.copy();
+  long long differing = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    const uchar* pa = a.constScanLine(y);
+    const uchar* pb = b.constScanLine(y);
+    uchar* pd = c.diff.scanLine(y);
+    for (int x = 0; x < a.width(); ++x) {
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(pa[3 * x + k] - pb[3 * x + k]));
+      if (d > 24) {
+        ++differing;
+        pd[3 * x] = 255;
+        pd[3 * x + 1] = 0;
+        pd[3 * x + 2] = 0;
+      }
+    }
+  }
+  c.differingFraction = static_cast<double>(differing) / (static_cast<double>(a.width()) * a.height());
+  return c;
+}
+
+void checkAgainstBaseline(const QImage& produced, const QString& name) {
+  ASSERT_FALSE(produced.isNull());
+  const QString baseline = kBaselines + name + ".png";
+  if (std::getenv("HEW_UPDATE_BASELINES") != nullptr) {
+    ASSERT_TRUE(produced.save(baseline));
+    return;
+  }
+  QImage expected(baseline);
+  ASSERT_FALSE(expected.isNull()) << "missing baseline " << baseline.toStdString()
+                                  << " (run with HEW_UPDATE_BASELINES=1 to create it)";
+  const Comparison c = compareImages(produced, expected);
+  if (c.differingFraction > 0.01) {
+    produced.save(kBaselines + name + ".actual.png");
+    if (!c.diff.isNull()) c.diff.save(kBaselines + name + ".diff.png");
+  }
+  EXPECT_LE(c.differingFraction, 0.01) << name.toStdString() << ": " << 100.0 * c.differingFraction
+                                       << " % of the pixels differ; produced image written to "
+                                       << (kBaselines + name + ".actual.png").toStdString();
+}
+
+class RenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    widgets::quietVtkOutput();
+    std::string why;
+    renderer_ = widgets::OffscreenRenderer::create(&why).release();
+    ASSERT_NE(renderer_, nullptr) << why;
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+  }
+  static widgets::OffscreenRenderer* renderer_;
+};
+widgets::OffscreenRenderer* RenderTest::renderer_ = nullptr;
+
+TEST_F(RenderTest, SceneMatchesBaseline) {
+  ASSERT_NE(renderer_, nullptr);
+  handeye::HandEyeReport report;
+  const auto snap = solvedSnapshot(15, &report);
+  auto image = renderer_->renderScene(snap, 800, 600);
+  ASSERT_TRUE(image.hasValue()) << image.status().toString();
+  checkAgainstBaseline(*image, "scene_800x600");
+}
+
+TEST_F(RenderTest, ResidualPlotMatchesBaseline) {
+  ASSERT_NE(renderer_, nullptr);
+  handeye::HandEyeReport report;
+  const auto snap = solvedSnapshot(15, &report);
+  auto image = renderer_->renderPlot(widgets::PlotKind::SampleResiduals, snap, 800, 600);
+  ASSERT_TRUE(image.hasValue()) << image.status().toString();
+  checkAgainstBaseline(*image, "residuals_800x600");
+}
+
+TEST_F(RenderTest, ImageComparisonDetectsAMissingSample) {
+  // The tolerance must not hide a real change: dropping the flagged samples from the scene
+  // has to exceed it.
+  ASSERT_NE(renderer_, nullptr);
+  handeye::HandEyeReport report;
+  auto snap = solvedSnapshot(15, &report);
+  auto full = renderer_->renderScene(snap, 800, 600);
+  snap.samples.resize(8);
+  snap.motions.clear();
+  auto fewer = renderer_->renderScene(snap, 800, 600);
+  ASSERT_TRUE(full.hasValue() && fewer.hasValue());
+  EXPECT_GT(compareImages(*full, *fewer).differingFraction, 0.01);
+}
+
+TEST_F(RenderTest, RenderingIsDeterministic) {
+  ASSERT_NE(renderer_, nullptr);
+  handeye::HandEyeReport report;
+  const auto snap = solvedSnapshot(15, &report);
+  auto a = renderer_->renderPlot(widgets::PlotKind::InvariantMismatch, snap, 640, 480);
+  auto b = renderer_->renderPlot(widgets::PlotKind::InvariantMismatch, snap, 640, 480);
+  ASSERT_TRUE(a.hasValue() && b.hasValue());
+  EXPECT_EQ(compareImages(*a, *b).differingFraction, 0.0);
+}
+
+TEST_F(RenderTest, RejectsAbsurdSizes) {
+  ASSERT_NE(renderer_, nullptr);
+  handeye::HandEyeReport report;
+  const auto snap = solvedSnapshot(15, &report);
+  EXPECT_FALSE(renderer_->renderScene(snap, 0, 600).hasValue());
+  EXPECT_FALSE(renderer_->renderPlot(widgets::PlotKind::SolverComparison, snap, 100000, 10).hasValue());
+}
+
+}  // namespace

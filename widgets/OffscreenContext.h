@@ -1,0 +1,36 @@
+#pragma once
+// A software OpenGL context with no window system: EGL on Mesa's surfaceless platform
+// (EGL_PLATFORM_SURFACELESS_MESA, llvmpipe), no pbuffer, drawing into a framebuffer object.
+// The headless report renders its 3D scene and plots through it with DISPLAY unset.
+// (OSMesa does not work with Debian's GLX-built VTK, and recent Mesa removed it.)
+
+#include <QImage>
+
+#include <memory>
+#include <string>
+
+namespace hew::widgets {
+
+class OffscreenContext {
+ public:
+  // nullptr with `why` filled when EGL or the surfaceless platform is unavailable.
+  static std::unique_ptr<OffscreenContext> create(std::string* why);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  bool makeCurrent();
+  // Makes the context current and binds a colour+depth FBO of this size (re-created when
+  // the size changes). Returns the GL name of the FBO.
+  unsigned int bindFramebuffer(int width, int height);
+  // Reads the bound FBO (top row first).
+  QImage readFramebuffer() const;
+  std::string rendererName() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+ private:
+  OffscreenContext();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hew::widgets

@@ -1,0 +1,295 @@
+#include "widgets/detail/PlotBuilder.h"
+
+#include "widgets/Palette.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartMatrix.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotBar.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkVector.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace hew::widgets {
+
+const char* plotKindName(PlotKind k) {
+  switch (k) {
+    case PlotKind::SampleResiduals: return "residuals";
+    case PlotKind::Reprojection: return "reprojection";
+    case PlotKind::InvariantMismatch: return "invariants";
+    case PlotKind::SolverComparison: return "solvers";
+  }
+  return "plot";
+}
+
+}  // namespace hew::widgets
+
+namespace hew::widgets::detail {
+
+namespace {
+
+vtkSmartPointer<vtkTable> xyTable(const std::vector<double>& x, const std::vector<double>& y) {
+  auto t = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> cx, cy;
+  cx->SetName("x");
+  cy->SetName("y");
+  for (size_t i = 0; i < x.size() && i < y.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
+    cx->InsertNextValue(x[i]);
+    cy->InsertNextValue(y[i]);
+  }
+  t->AddColumn(cx);
+  t->AddColumn(cy);
+  return t;
+}
+
+void styleChart(vtkChartXY* chart, const std::string& title, const std::string& xTitle, const std::string& yTitle) {
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(15);
+  chart->GetTitleProperties()->SetBold(true);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+    chart->GetAxis(a)->GetTitleProperties()->SetFontSize(12);
+    chart->GetAxis(a)->GetLabelProperties()->SetFontSize(11);
+  }
+  chart->GetAxis(vtkAxis::LEFT)->SetMinimum(0.0);
+  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::AUTO);
+}
+
+vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y, const Rgb& c,
+                 float width, const std::string& name) {
+  auto t = xyTable(x, y);
+  if (t->GetNumberOfRows() == 0) return nullptr;
+  vtkPlot* p = chart->AddPlot(vtkChart::LINE);
+  p->SetInputData(t, 0, 1);
+  p->SetColor(static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
+              static_cast<unsigned char>(c.b * 255), 255);
+  p->SetWidth(width);
+  p->SetLabel(name);
+  if (auto* line = vtkPlotLine::SafeDownCast(p)) line->SetMarkerStyle(vtkPlotPoints::NONE);
+  return p;
+}
+
+vtkPlot* addPoints(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y, const Rgb& c,
+                   float size, const std::string& name) {
+  auto t = xyTable(x, y);
+  if (t->GetNumberOfRows() == 0) return nullptr;
+  vtkPlot* p = chart->AddPlot(vtkChart::POINTS);
+  p->SetInputData(t, 0, 1);
+  p->SetColor(static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
+              static_cast<unsigned char>(c.b * 255), 255);
+  p->SetLabel(name);
+  if (auto* pts = vtkPlotPoints::SafeDownCast(p)) {
+    pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    pts->SetMarkerSize(size);
+  }
+  return p;
+}
+
+vtkPlot* addBars(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y, const Rgb& c,
+                 const std::string& name) {
+  auto t = xyTable(x, y);
+  if (t->GetNumberOfRows() == 0) return nullptr;
+  vtkPlot* p = chart->AddPlot(vtkChart::BAR);
+  p->SetInputData(t, 0, 1);
+  p->SetColor(static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
+              static_cast<unsigned char>(c.b * 255), 255);
+  p->SetLabel(name);
+  return p;
+}
+
+void thresholdLine(vtkChartXY* chart, double x0, double x1, double y, const std::string& name) {
+  if (!(y > 0) || !std::isfinite(y)) return;
+  addLine(chart, {x0, x1}, {y, y}, {0.86, 0.12, 0.14}, 2.0f, name);
+}
+
+void selectionLine(vtkChartXY* chart, double x, double yMax) {
+  addLine(chart, {x, x}, {0.0, yMax}, {0.10, 0.45, 1.0}, 2.0f, "selected");
+}
+
+double maxOf(const std::vector<double>& v, double floor) {
+  double m = floor;
+  for (double x : v)
+    if (std::isfinite(x)) m = std::max(m, x);
+  return m;
+}
+
+// Per-sample residuals: each method as a thin line; the selected method's samples as dots
+// coloured by state, so the over-threshold and inconsistent ones stand out in red/orange.
+void sampleResidualChart(vtkChartXY* chart, const SceneSnapshot& s, bool rotation) {
+  const size_t n = s.samples.size();
+  styleChart(chart, rotation ? "Rotation residual per sample (spread of the constant transform)"
+                             : "Translation residual per sample",
+             "sample index", rotation ? "rotation (deg)" : "translation (mm)");
+  double yMax = rotation ? s.maxRotationResidualDeg : s.maxTranslationResidualMm;
+  std::vector<double> x(n);
+  for (size_t i = 0; i < n; ++i) x[i] = static_cast<double>(i);
+  for (size_t m = 0; m < s.methods.size(); ++m) {
+    const MethodView& mv = s.methods[m];
+    if (!mv.ok) continue;
+    const auto& y = rotation ? mv.rotationResidualDeg : mv.translationResidualMm;
+    yMax = std::max(yMax, maxOf(y, 0.0));
+    addLine(chart, x, y, methodColor(m), 1.5f, mv.name);
+  }
+  const SampleState states[] = {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
+                                SampleState::Excluded};
+  for (SampleState st : states) {
+    std::vector<double> xs, ys;
+    for (size_t i = 0; i < n; ++i) {
+      if (s.samples[i].state != st) continue;
+      const double v = rotation ? s.samples[i].rotationResidualDeg : s.samples[i].translationResidualMm;
+      if (!std::isfinite(v)) continue;
+      xs.push_back(static_cast<double>(i));
+      ys.push_back(v);
+    }
+    addPoints(chart, xs, ys, stateColor(st), st == SampleState::Good ? 7.0f : 11.0f, sampleStateName(st));
+  }
+  thresholdLine(chart, -0.5, std::max<double>(0.5, static_cast<double>(n) - 0.5),
+                rotation ? s.maxRotationResidualDeg : s.maxTranslationResidualMm, "threshold");
+  if (s.selectedSample >= 0) selectionLine(chart, s.selectedSample, yMax * 1.05);
+  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, yMax * 1.1);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetRange(-0.5, std::max<double>(0.5, static_cast<double>(n) - 0.5));
+}
+
+void invariantChart(vtkChartXY* chart, const SceneSnapshot& s, bool angle) {
+  styleChart(chart, angle ? "Screw angle mismatch |theta_A - theta_B| per motion (eq. 2.22)"
+                          : "Screw pitch mismatch |d_A - d_B| per motion (eq. 2.23)",
+             "motion index", angle ? "angle mismatch (deg)" : "pitch mismatch (mm)");
+  std::vector<double> x, y, xBad, yBad;
+  for (size_t i = 0; i < s.motions.size(); ++i) {
+    const double v = angle ? s.motions[i].angleMismatchDeg : s.motions[i].pitchMismatchMm;
+    x.push_back(static_cast<double>(i));
+    y.push_back(v);
+    if (s.motions[i].inconsistent) {
+      xBad.push_back(static_cast<double>(i));
+      yBad.push_back(v);
+    }
+  }
+  addBars(chart, x, y, {0.45, 0.55, 0.70}, "motions");
+  addPoints(chart, xBad, yBad, stateColor(SampleState::Inconsistent), 10.0f, "inconsistent");
+  const double tol = angle ? s.maxAngleMismatchDeg : s.maxPitchMismatchMm;
+  thresholdLine(chart, -0.5, std::max<double>(0.5, static_cast<double>(x.size()) - 0.5), tol, "tolerance");
+  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(tol, maxOf(y, 0.0)) * 1.15);
+}
+
+void solverChart(vtkChartXY* chart, const SceneSnapshot& s, int which) {
+  static const char* titles[] = {"Rotation residual RMS per method", "Translation residual RMS per method",
+                                 "Solve time per method"};
+  static const char* units[] = {"rotation RMS (deg)", "translation RMS (mm)", "time (ms)"};
+  styleChart(chart, titles[which], "", units[which]);
+  vtkNew<vtkDoubleArray> ticks;
+  vtkNew<vtkStringArray> names;
+  double yMax = 0;
+  for (size_t m = 0; m < s.methods.size(); ++m) {
+    const MethodView& mv = s.methods[m];
+    ticks->InsertNextValue(static_cast<double>(m));
+    names->InsertNextValue(mv.name + (static_cast<int>(m) == s.selectedMethod ? " *" : "") + (mv.ok ? "" : " (failed)"));
+    if (!mv.ok) continue;
+    const double v = which == 0 ? mv.rotationRmsDeg : which == 1 ? mv.translationRmsMm : mv.timeUs / 1000.0;
+    yMax = std::max(yMax, v);
+    addBars(chart, {static_cast<double>(m)}, {v}, methodColor(m), mv.name);
+  }
+  chart->GetAxis(vtkAxis::BOTTOM)->SetCustomTickPositions(ticks, names);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetRange(-0.6, std::max<double>(0.6, static_cast<double>(s.methods.size()) - 0.4));
+  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(yMax * 1.15, 1e-6));
+  chart->SetShowLegend(false);
+}
+
+void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const SceneSnapshot& s) {
+  styleChart(perImage, "Reprojection error per image (RMS)", "sample index", "RMS (px)");
+  styleChart(histogram, "Reprojection error over all corners", "error (px)", "corners");
+  std::vector<double> errors;
+  std::vector<double> xs, rms;
+  std::vector<double> xBad, rmsBad;
+  for (size_t i = 0; i < s.samples.size(); ++i) {
+    const auto& smp = s.samples[i];
+    const size_t n = std::min(smp.detectedCorners.size(), smp.reprojectedCorners.size());
+    if (n == 0) continue;
+    double sum = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double e = (smp.detectedCorners[k] - smp.reprojectedCorners[k]).norm();
+      errors.push_back(e);
+      sum += e * e;
+    }
+    xs.push_back(static_cast<double>(i));
+    rms.push_back(std::sqrt(sum / static_cast<double>(n)));
+    if (smp.state != SampleState::Good) {
+      xBad.push_back(static_cast<double>(i));
+      rmsBad.push_back(rms.back());
+    }
+  }
+  if (errors.empty()) {
+    perImage->SetTitle("Reprojection error per image: this session has no image detections");
+    return;
+  }
+  addBars(perImage, xs, rms, {0.45, 0.55, 0.70}, "RMS");
+  addPoints(perImage, xBad, rmsBad, stateColor(SampleState::OverThreshold), 10.0f, "flagged samples");
+  const double top = maxOf(errors, 1e-6);
+  const int bins = 30;
+  std::vector<double> hx(bins), hy(bins, 0.0);
+  for (int b = 0; b < bins; ++b) hx[static_cast<size_t>(b)] = (b + 0.5) * top / bins;
+  for (double e : errors) hy[static_cast<size_t>(std::min(bins - 1, static_cast<int>(e / top * bins)))] += 1.0;
+  addBars(histogram, hx, hy, {0.30, 0.60, 0.45}, "corners");
+  histogram->SetShowLegend(false);
+}
+
+}  // namespace
+
+void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s) {
+  scene->ClearItems();
+  vtkNew<vtkChartMatrix> matrix;
+  scene->AddItem(matrix);
+  matrix->SetGutter(vtkVector2f(70.0f, 60.0f));
+  auto chartAt = [&](int col, int row) { return vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row))); };
+  switch (kind) {
+    case PlotKind::SampleResiduals: {
+      matrix->SetSize(vtkVector2i(1, 2));
+      sampleResidualChart(chartAt(0, 1), s, true);   // row 1 is the top one
+      sampleResidualChart(chartAt(0, 0), s, false);
+      chartAt(0, 1)->SetShowLegend(true);
+      chartAt(0, 0)->SetShowLegend(false);
+      break;
+    }
+    case PlotKind::InvariantMismatch: {
+      matrix->SetSize(vtkVector2i(1, 2));
+      invariantChart(chartAt(0, 1), s, true);
+      invariantChart(chartAt(0, 0), s, false);
+      chartAt(0, 1)->SetShowLegend(true);
+      break;
+    }
+    case PlotKind::SolverComparison: {
+      matrix->SetSize(vtkVector2i(3, 1));
+      for (int k = 0; k < 3; ++k) solverChart(chartAt(k, 0), s, k);
+      break;
+    }
+    case PlotKind::Reprojection: {
+      matrix->SetSize(vtkVector2i(2, 1));
+      reprojectionCharts(chartAt(0, 0), chartAt(1, 0), s);
+      break;
+    }
+  }
+}
+
+}  // namespace hew::widgets::detail
