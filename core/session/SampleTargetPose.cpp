@@ -17,7 +17,8 @@ namespace {
 // every distortion model of CameraIntrinsics is removed by its own undistortion, and the
 // pose of the normalised points is unchanged (eq. 4.3–4.4).
 Expected<camera::TargetPoseResult> thesisPose(const targets::TargetDetection& d, const camera::CameraIntrinsics& k,
-                                              const camera::TargetPoseOptions& o, pose::PoseMethod m) {
+                                              const camera::TargetPoseOptions& o, pose::PoseMethod m,
+                                              const pose::PoseOptions& po) {
   std::vector<cv::Point2d> px;
   px.reserve(d.size());
   for (const auto& p : d.imagePoints) px.emplace_back(p.x(), p.y());
@@ -30,7 +31,7 @@ Expected<camera::TargetPoseResult> thesisPose(const targets::TargetDetection& d,
   pk.fy = k.fy;
   pk.cx = k.cx;
   pk.cy = k.cy;
-  auto r = pose::estimatePose(m, d.objectPoints, ideal, pk);
+  auto r = pose::estimatePose(m, d.objectPoints, ideal, pk, po);
   if (!r) return r.status();
   if (!r->converged) return Status::degenerate(std::string(pose::poseMethodName(m)) + " did not converge");
   camera::TargetPoseResult out;
@@ -56,12 +57,13 @@ Expected<camera::TargetPoseResult> thesisPose(const targets::TargetDetection& d,
 Expected<SampleTargetPose> estimateSampleTargetPose(const targets::TargetDetection& detection,
                                                     const camera::CameraIntrinsics& intrinsics,
                                                     const camera::TargetPoseOptions& options,
-                                                    const std::string& method) {
+                                                    const std::string& method,
+                                                    const pose::PoseOptions& thesisOptions) {
   SampleTargetPose out;
   if (method != "opencv") {
     const auto m = pose::poseMethodFromName(method);
     if (!m) return Status::invalidInput("unknown pose method '" + method + "'");
-    auto r = thesisPose(detection, intrinsics, options, *m);
+    auto r = thesisPose(detection, intrinsics, options, *m, thesisOptions);
     if (r) {
       out.pose = std::move(*r);
       out.method = method;

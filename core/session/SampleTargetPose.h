@@ -8,6 +8,7 @@
 #include "base/Status.h"
 #include "camera/CameraIntrinsics.h"
 #include "camera/TargetPose.h"
+#include "pose/PoseTypes.h"
 #include "targets/TargetDetection.h"
 
 #include <string>
@@ -27,6 +28,7 @@ struct SampleTargetPose {
 Expected<SampleTargetPose> estimateSampleTargetPose(const targets::TargetDetection& detection,
                                                     const camera::CameraIntrinsics& intrinsics,
                                                     const camera::TargetPoseOptions& options,
-                                                    const std::string& method);
+                                                    const std::string& method,
+                                                    const pose::PoseOptions& thesisOptions = {});
 
 }  // namespace hew::session
