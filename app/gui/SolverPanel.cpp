@@ -34,7 +34,7 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   motions_->addItems({tr("auto"), tr("first (eq. 2.9)"), tr("consecutive"), tr("all pairs")});
   form->addRow(tr("Motions"), motions_);
   auto* methodsBox = new QHBoxLayout;
-  const char* labels[4] = {"Tsai–Lenz (2.40)", "quaternion (2.41)", "nonlinear (2.43)", "reduced (2.44)"};
+  const char* labels[4] = {"Tsai–Lenz (2.40)", "quaternion (2.41)", "nonlinear (2.43)", "nonlinear, exact reduced (2.43)"};
   for (int i = 0; i < 4; ++i) {
     methods_[i] = new QCheckBox(tr(labels[i]));
     methods_[i]->setObjectName(QString("method_%1").arg(handeye::methodName(kMethods[i])));
