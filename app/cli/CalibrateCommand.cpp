@@ -171,14 +171,7 @@ int runCalibrate(const CalibrateArgs& a) {
       return 2;
     }
   }
-  if (!a.json.empty()) {
-    std::string why;
-    if (!writeJsonFile(a.json, j, &why)) {
-      std::cerr << "error: " << why << "\n";
-      return 2;
-    }
-    std::cout << "wrote " << a.json << "\n";
-  }
+  if (!writeJsonOutput(a.json, j)) return 2;
   return report->selected >= 0 ? 0 : 1;
 }
 

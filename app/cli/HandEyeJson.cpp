@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 namespace hew::cli {
@@ -271,6 +272,17 @@ bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string
   const Status st = session::writeFileAtomically(path, j.dump(2) + "\n");
   if (!st.isOk() && why) *why = st.message();
   return st.isOk();
+}
+
+bool writeJsonOutput(const std::string& path, const nlohmann::json& j) {
+  if (path.empty()) return true;
+  std::string why;
+  if (!writeJsonFile(path, j, &why)) {
+    std::cerr << "error: " << why << "\n";
+    return false;
+  }
+  std::cout << "wrote " << path << "\n";
+  return true;
 }
 
 }  // namespace hew::cli

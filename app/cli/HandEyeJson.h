@@ -27,4 +27,8 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report);
 // Writes JSON atomically; false with a message on failure.
 bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string* why);
 
+// The --json OUT of every command: nothing when `path` is empty; otherwise writes atomically
+// and prints "wrote PATH", or prints the error on stderr and returns false (exit code 2).
+bool writeJsonOutput(const std::string& path, const nlohmann::json& j);
+
 }  // namespace hew::cli

@@ -126,14 +126,7 @@ int runIntrinsics(const IntrinsicsArgs& a) {
   j["images"] = images;
   j["images_used"] = r->views.size();
   j["images_total"] = paths.size();
-  if (!a.json.empty()) {
-    std::string why;
-    if (!writeJsonFile(a.json, j, &why)) {
-      std::cerr << "error: " << why << "\n";
-      return 2;
-    }
-    std::cout << "wrote " << a.json << "\n";
-  }
+  if (!writeJsonOutput(a.json, j)) return 2;
   if (!a.saveOpenCv.empty()) {
     if (Status s = camera::saveIntrinsicsOpenCv(a.saveOpenCv, c); !s) {
       std::cerr << "error: " << s.message() << "\n";

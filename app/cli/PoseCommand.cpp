@@ -269,12 +269,7 @@ int runPose(const PoseArgs& a) {
                        {"cy", intrinsics->cy},
                        {"distortion", intrinsics->distortion}};
     j["results"] = results;
-    std::string why;
-    if (!writeJsonFile(a.json, j, &why)) {
-      std::cerr << "error: " << why << "\n";
-      return 2;
-    }
-    std::cout << "wrote " << a.json << "\n";
+    if (!writeJsonOutput(a.json, j)) return 2;
   }
   if (ok > 0) return 0;
   return invalid == static_cast<int>(methods.size()) ? 2 : 1;

@@ -146,14 +146,7 @@ int runSolve(const SolveArgs& a) {
         return rwReport.status().code() == StatusCode::Degenerate ? 1 : 2;
       }
       std::cout << robotWorldReportToText(*rwReport);
-      if (!a.json.empty()) {
-        std::string why;
-        if (!writeJsonFile(a.json, robotWorldReportToJson(*rwReport, rw), &why)) {
-          std::cerr << "error: " << why << "\n";
-          return 2;
-        }
-        std::cout << "wrote " << a.json << "\n";
-      }
+      if (!writeJsonOutput(a.json, robotWorldReportToJson(*rwReport, rw))) return 2;
       return rwReport->selected >= 0 ? 0 : 1;
     }
     report = solveHandEye(samples, options);
@@ -241,14 +234,7 @@ int runSolve(const SolveArgs& a) {
     j["problem"] = "hand-eye";
   }
   std::cout << handEyeReportToText(*report);
-  if (!a.json.empty()) {
-    std::string why;
-    if (!writeJsonFile(a.json, j, &why)) {
-      std::cerr << "error: " << why << "\n";
-      return 2;
-    }
-    std::cout << "wrote " << a.json << "\n";
-  }
+  if (!writeJsonOutput(a.json, j)) return 2;
   return report->selected >= 0 ? 0 : 1;
 }
 

@@ -8,6 +8,8 @@
 
 namespace hew::cli::study {
 
+inline constexpr double kPi = 3.14159265358979323846;
+
 struct Noise {
   bool gaussian = false;
   double level = 0.0;  // D

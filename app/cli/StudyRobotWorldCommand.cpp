@@ -25,7 +25,7 @@ using geometry::Rigid3;
 using study::haarRotation;
 using study::Noise;
 using study::randomDirection;
-constexpr double kPi = 3.14159265358979323846;
+using study::kPi;
 
 struct Args {
   std::string out = "study-robot-world";

@@ -86,14 +86,7 @@ int runTargetPose(const TargetPoseArgs& a) {
   std::cout << found.detector << ": " << found.size() << " points, " << chosen->method << " pose, reprojection RMS " << pose->rmsPx << " px"
             << (pose->ambiguous ? " (AMBIGUOUS: two poses fit almost equally)" : "") << "\ncamera_from_target t = ["
             << t.transpose() << "] m\n";
-  if (!a.json.empty()) {
-    std::string why;
-    if (!writeJsonFile(a.json, j, &why)) {
-      std::cerr << "error: " << why << "\n";
-      return 2;
-    }
-    std::cout << "wrote " << a.json << "\n";
-  }
+  if (!writeJsonOutput(a.json, j)) return 2;
   return 0;
 }
 

@@ -362,8 +362,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     report.diagnostics.nearPiMotions = true;
     RotationTranslationProblem reliable;
     for (size_t i = 0; i < pr.size(); ++i) {
-      const bool ambiguousAndUnresolved = pr.angle[i] >= M_PI - nearPi &&
-                                          std::abs(pr.p[i].dot(pr.v[i])) <= std::max(1e-4, 0.05 * pr.p[i].norm());
+      const bool ambiguousAndUnresolved = pr.angle[i] >= M_PI - nearPi && !screwConventionDecides(pr, i);
       if (!ambiguousAndUnresolved) reliable.appendFrom(pr, i);
     }
     auto first = solveRotationQuaternion(reliable);

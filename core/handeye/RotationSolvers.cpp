@@ -136,6 +136,13 @@ Expected<Eigen::Vector3d> solveTranslationLinear(const RotationTranslationProble
   return t;
 }
 
+bool screwConventionDecides(const RotationTranslationProblem& problem, size_t i) {
+  const double dB = problem.p[i].dot(problem.v[i]), dA = problem.pPrime[i].dot(problem.vPrime[i]);
+  const double scale = std::max(problem.p[i].norm(), problem.pPrime[i].norm());
+  const double threshold = std::max(1e-4, 0.05 * scale);
+  return std::abs(dA) > threshold && std::abs(dB) > threshold;
+}
+
 AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
                                        const Eigen::Matrix3d* firstEstimate, double nearPiRad) {
   AxisOrientationReport report;
@@ -153,9 +160,7 @@ AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
     }
     // Screw convention: orient both axes along their translation (d_A = d_B, eq. 2.23).
     const double dB = problem.p[i].dot(v), dA = problem.pPrime[i].dot(vp);
-    const double scale = std::max(problem.p[i].norm(), problem.pPrime[i].norm());
-    const double threshold = std::max(1e-4, 0.05 * scale);
-    if (std::abs(dA) > threshold && std::abs(dB) > threshold) {
+    if (screwConventionDecides(problem, i)) {
       if (dB < 0.0) v = -v;
       if (dA < 0.0) vp = -vp;
       if ((dA < 0.0) != (dB < 0.0)) ++report.flipped;

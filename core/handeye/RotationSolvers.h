@@ -25,6 +25,10 @@ Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProbl
 Expected<Eigen::Vector3d> solveTranslationLinear(const RotationTranslationProblem& problem,
                                                  const Eigen::Matrix3d& rotation);
 
+// Whether the screw convention decides the axis signs of motion i: both translations along
+// the axes (d_A = d_B, eq. 2.23) well above zero.
+bool screwConventionDecides(const RotationTranslationProblem& problem, size_t i);
+
 // Orients near-π axes (see AxisOrientationReport). `firstEstimate` is optional.
 AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
                                        const Eigen::Matrix3d* firstEstimate,
