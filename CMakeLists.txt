@@ -36,7 +36,7 @@ find_package(apriltag QUIET)
 
 if(HEW_BUILD_GUI)
   # Order matters on Debian 12: Qt6 before VTK, and MPI's C bindings before VTK.
-  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
   find_package(MPI COMPONENTS C)
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonColor FiltersSources FiltersCore RenderingCore

@@ -2,7 +2,7 @@
 # the EGL offscreen renderer of the headless report. VTK is linked PRIVATE: no VTK type
 # appears in a public header here (the detail/ headers are private to this library).
 # VTK::GUISupportQt is deliberately NOT used: Debian builds it against Qt5 and it crashes
-# when mixed with Qt6; VtkGLWidget embeds vtkGenericOpenGLRenderWindow itself.
+# when mixed with Qt6; VtkView renders vtkGenericOpenGLRenderWindow on its own EGL context.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 set(CMAKE_AUTOMOC ON)
@@ -15,7 +15,7 @@ target_include_directories(hew_widgets PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SO
 target_compile_options(hew_widgets PRIVATE -Wall -Wextra)
 set_target_properties(hew_widgets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(hew_widgets
-  PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets hew_geometry hew_base
+  PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets hew_geometry hew_base
   PRIVATE ${VTK_LIBRARIES} OpenGL::EGL OpenGL::OpenGL OpenGL::GLX ${CMAKE_DL_LIBS})
 if(TARGET hew_handeye)
   target_link_libraries(hew_widgets PUBLIC hew_handeye)

@@ -20,11 +20,14 @@ class OffscreenContext {
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
   bool makeCurrent();
+  bool isCurrent() const;
   // Makes the context current and binds a colour+depth FBO of this size (re-created when
   // the size changes). Returns the GL name of the FBO.
   unsigned int bindFramebuffer(int width, int height);
   // Reads the bound FBO (top row first).
   QImage readFramebuffer() const;
+  // The same into `image` (Format_RGB32, reused when the size matches): the views' fast path.
+  void readFramebufferInto(QImage* image) const;
   std::string rendererName() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:

@@ -15,7 +15,7 @@ struct PlotView::Impl {
 };
 
 PlotView::PlotView(PlotKind kind, QWidget* parent)
-    : VtkGLWidget(parent), impl_(std::make_unique<Impl>()), kind_(kind) {
+    : VtkView(parent), impl_(std::make_unique<Impl>()), kind_(kind) {
   setObjectName(QString("plot_") + plotKindName(kind));
   vtk().renderer->SetBackground(1, 1, 1);
   impl_->actor->GetScene()->SetRenderer(vtk().renderer);
@@ -29,14 +29,14 @@ PlotView::~PlotView() = default;
 void PlotView::setSnapshot(const SceneSnapshot& snapshot) {
   snapshot_ = snapshot;
   dirty_ = true;
-  update();
+  requestRender();
 }
 
 void PlotView::setSelectedSample(int index) {
   if (snapshot_.selectedSample == index) return;
   snapshot_.selectedSample = index;
   dirty_ = true;
-  update();
+  requestRender();
 }
 
 void PlotView::beforeRender() {

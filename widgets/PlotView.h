@@ -3,13 +3,13 @@
 
 #include "widgets/PlotKind.h"
 #include "widgets/SceneSnapshot.h"
-#include "widgets/VtkGLWidget.h"
+#include "widgets/VtkView.h"
 
 #include <memory>
 
 namespace hew::widgets {
 
-class PlotView : public VtkGLWidget {
+class PlotView : public VtkView {
   Q_OBJECT
  public:
   explicit PlotView(PlotKind kind, QWidget* parent = nullptr);

@@ -5,7 +5,7 @@
 
 namespace hew::widgets {
 
-SceneView::SceneView(QWidget* parent) : VtkGLWidget(parent), props_(std::make_unique<detail::SceneProps>()) {
+SceneView::SceneView(QWidget* parent) : VtkView(parent), props_(std::make_unique<detail::SceneProps>()) {
   setObjectName("sceneView");
 }
 
@@ -15,20 +15,20 @@ void SceneView::setSnapshot(const SceneSnapshot& snapshot) {
   if (snapshot.samples.size() != snapshot_.samples.size()) reframe_ = true;
   snapshot_ = snapshot;
   dirty_ = true;
-  update();
+  requestRender();
 }
 
 void SceneView::setSelectedSample(int index) {
   if (snapshot_.selectedSample == index) return;
   snapshot_.selectedSample = index;
   dirty_ = true;
-  update();
+  requestRender();
 }
 
 void SceneView::resetCamera() {
   reframe_ = true;
   dirty_ = true;
-  update();
+  requestRender();
 }
 
 void SceneView::beforeRender() {

@@ -4,7 +4,7 @@
 // on a sample marker selects that sample.
 
 #include "widgets/SceneSnapshot.h"
-#include "widgets/VtkGLWidget.h"
+#include "widgets/VtkView.h"
 
 #include <memory>
 
@@ -14,7 +14,7 @@ namespace detail {
 struct SceneProps;
 }
 
-class SceneView : public VtkGLWidget {
+class SceneView : public VtkView {
   Q_OBJECT
  public:
   explicit SceneView(QWidget* parent = nullptr);

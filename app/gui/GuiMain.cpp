@@ -16,7 +16,6 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QSurfaceFormat>
 #include <QTimer>
 
 #include <cstdlib>
@@ -62,7 +61,6 @@ int runGui(int argc, char** argv, const QString& session) {
   QApplication::setOrganizationName("HandEyeWorkbench");
   QApplication::setApplicationName("handeye-workbench");
   QApplication::setApplicationVersion("0.1.0");
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   widgets::quietVtkOutput();
   QApplication app(argc, argv);
   QApplication::setWindowIcon(QIcon(":/hew/handeye-workbench.svg"));

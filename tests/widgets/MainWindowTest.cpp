@@ -15,6 +15,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableView>
@@ -32,6 +33,9 @@ void screenshot(QWidget* w, const QString& name) {
   if (dir.isEmpty()) return;
   QTest::qWait(200);
   w->grab().save(dir + "/" + name + ".png");
+  // What the X server shows (QWidget::grab re-renders the GL widgets; this does not).
+  if (QScreen* screen = w->screen())
+    screen->grabWindow(w->window()->winId()).save(dir + "/" + name + "-screen.png");
 }
 
 QString writeSyntheticSession(const QTemporaryDir& dir, int count, std::vector<int> corrupted = {4, 11}) {
@@ -64,7 +68,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(table->model()->rowCount(), 12);
     QCOMPARE(w.snapshot().samples.size(), size_t(12));
     QVERIFY(!w.document()->isModified());
-    QSignalSpy painted(w.sceneView(), &widgets::VtkGLWidget::firstFrameDrawn);
+    QSignalSpy painted(w.sceneView(), &widgets::VtkView::firstFrameDrawn);
     QTRY_VERIFY(w.sceneView()->frameCount() > 0);
   }
 

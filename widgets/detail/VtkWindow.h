@@ -1,5 +1,5 @@
 #pragma once
-// Private to hew_widgets: the VTK objects behind a VtkGLWidget.
+// Private to hew_widgets: the VTK objects behind a VtkView.
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkNew.h>
