@@ -124,21 +124,26 @@ QImage OffscreenContext::readFramebuffer() const {
 void OffscreenContext::readFramebufferInto(QImage* image) const {
   const Impl& d = *impl_;
   if (d.fbo == 0) return;
-  if (image->width() != d.width || image->height() != d.height || image->format() != QImage::Format_RGB32)
-    *image = QImage(d.width, d.height, QImage::Format_RGB32);
-  thread_local std::vector<unsigned char> pixels;
-  pixels.resize(static_cast<size_t>(d.width) * d.height * 4);
   glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
+  readPixelsInto(image, d.width, d.height);
+}
+
+void OffscreenContext::readPixelsInto(QImage* image, int width, int height) const {
+  if (width <= 0 || height <= 0) return;
+  if (image->width() != width || image->height() != height || image->format() != QImage::Format_RGB32)
+    *image = QImage(width, height, QImage::Format_RGB32);
+  thread_local std::vector<unsigned char> pixels;
+  pixels.resize(static_cast<size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   // BGRA bytes are Qt's RGB32 (0xffRRGGBB) on little-endian machines; alpha is forced opaque.
-  glReadPixels(0, 0, d.width, d.height, GL_BGRA, GL_UNSIGNED_BYTE, pixels.data());
-  const size_t row = static_cast<size_t>(d.width) * 4;
-  for (int y = 0; y < d.height; ++y) {  // GL's first row is the bottom one
-    auto* dst = reinterpret_cast<uint32_t*>(image->scanLine(d.height - 1 - y));
+  glReadPixels(0, 0, width, height, GL_BGRA, GL_UNSIGNED_BYTE, pixels.data());
+  const size_t row = static_cast<size_t>(width) * 4;
+  for (int y = 0; y < height; ++y) {  // GL's first row is the bottom one
+    auto* dst = reinterpret_cast<uint32_t*>(image->scanLine(height - 1 - y));
     const auto* src = reinterpret_cast<const uint32_t*>(pixels.data() + static_cast<size_t>(y) * row);
-    for (int x = 0; x < d.width; ++x) dst[x] = src[x] | 0xff000000u;
+    for (int x = 0; x < width; ++x) dst[x] = src[x] | 0xff000000u;
   }
 }
 

@@ -13,6 +13,8 @@ struct Rgb {
 };
 
 Rgb stateColor(SampleState s);
+// The highlight of the selected sample, in every view.
+inline constexpr Rgb kSelectedColour{0.10, 0.45, 1.0};
 // Colour of the i-th method in plots (cycles).
 Rgb methodColor(size_t i);
 // Agreement of two screw invariants, 0 = equal, 1 = at the tolerance, ≥ 2 = far beyond:

@@ -7,42 +7,62 @@
 #include <vtkContextInteractorStyle.h>
 #include <vtkContextScene.h>
 
+#include <atomic>
+
 namespace hew::widgets {
 
-struct PlotView::Impl {
-  vtkNew<vtkContextActor> actor;
-  vtkNew<vtkContextInteractorStyle> style;
+// The render thread's side of a plot (only touched by jobs).
+struct PlotView::Work {
+  vtkSmartPointer<vtkContextActor> actor;
+  vtkSmartPointer<vtkContextInteractorStyle> style;
+  SceneSnapshot snapshot;
+  std::atomic<long long> latest{0};
 };
 
-PlotView::PlotView(PlotKind kind, QWidget* parent)
-    : VtkView(parent), impl_(std::make_unique<Impl>()), kind_(kind) {
+PlotView::PlotView(PlotKind kind, QWidget* parent) : VtkView(parent), work_(std::make_shared<Work>()), kind_(kind) {
   setObjectName(QString("plot_") + plotKindName(kind));
-  vtk().renderer->SetBackground(1, 1, 1);
-  impl_->actor->GetScene()->SetRenderer(vtk().renderer);
-  vtk().renderer->AddActor(impl_->actor);
-  impl_->style->SetScene(impl_->actor->GetScene());
-  vtk().interactor->SetInteractorStyle(impl_->style);
+  auto work = work_;
+  post([work](detail::VtkWindow& w) {
+    work->actor = vtkSmartPointer<vtkContextActor>::New();
+    work->style = vtkSmartPointer<vtkContextInteractorStyle>::New();
+    w.renderer->SetBackground(1, 1, 1);
+    work->actor->GetScene()->SetRenderer(w.renderer);
+    w.renderer->AddActor(work->actor);
+    work->style->SetScene(work->actor->GetScene());
+    w.interactor->SetInteractorStyle(work->style);
+  }, false);
 }
 
 PlotView::~PlotView() = default;
 
 void PlotView::setSnapshot(const SceneSnapshot& snapshot) {
-  snapshot_ = snapshot;
-  dirty_ = true;
-  requestRender();
+  setSnapshot(std::make_shared<const SceneSnapshot>(snapshot));
+}
+
+void PlotView::setSnapshot(std::shared_ptr<const SceneSnapshot> snapshot) {
+  if (!snapshot) return;
+  selected_ = snapshot->selectedSample;
+  auto work = work_;
+  const long long generation = ++generation_;
+  work->latest = generation;
+  auto copy = std::move(snapshot);
+  const PlotKind kind = kind_;
+  post([work, copy, generation, kind](detail::VtkWindow&) {
+    if (work->latest.load() != generation) return;  // a newer snapshot is queued
+    work->snapshot = *copy;
+    detail::buildPlot(work->actor->GetScene(), kind, work->snapshot);
+  });
 }
 
 void PlotView::setSelectedSample(int index) {
-  if (snapshot_.selectedSample == index) return;
-  snapshot_.selectedSample = index;
-  dirty_ = true;
-  requestRender();
-}
-
-void PlotView::beforeRender() {
-  if (!dirty_) return;
-  detail::buildPlot(impl_->actor->GetScene(), kind_, snapshot_);
-  dirty_ = false;
+  if (selected_ == index) return;
+  selected_ = index;
+  auto work = work_;
+  const PlotKind kind = kind_;
+  post([work, index, kind](detail::VtkWindow&) {
+    work->snapshot.selectedSample = index;
+    detail::buildPlot(work->actor->GetScene(), kind, work->snapshot);
+  });
 }
 
 }  // namespace hew::widgets

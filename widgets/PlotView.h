@@ -15,18 +15,16 @@ class PlotView : public VtkView {
   explicit PlotView(PlotKind kind, QWidget* parent = nullptr);
   ~PlotView() override;
   void setSnapshot(const SceneSnapshot& snapshot);
+  void setSnapshot(std::shared_ptr<const SceneSnapshot> snapshot);  // shared, no copy
   void setSelectedSample(int index);
   PlotKind kind() const { return kind_; }
 
- protected:
-  void beforeRender() override;
-
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  struct Work;
+  std::shared_ptr<Work> work_;  // the render thread's side
   PlotKind kind_;
-  SceneSnapshot snapshot_;
-  bool dirty_ = true;
+  int selected_ = -1;
+  long long generation_ = 0;
 };
 
 }  // namespace hew::widgets

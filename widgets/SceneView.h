@@ -10,10 +10,6 @@
 
 namespace hew::widgets {
 
-namespace detail {
-struct SceneProps;
-}
-
 class SceneView : public VtkView {
   Q_OBJECT
  public:
@@ -23,22 +19,25 @@ class SceneView : public VtkView {
   // Takes a copy; the scene is rebuilt on the next paint. The camera is re-framed when the
   // number of samples changes (a new session), kept otherwise.
   void setSnapshot(const SceneSnapshot& snapshot);
+  // Shares an immutable snapshot (no copy on the GUI thread).
+  void setSnapshot(std::shared_ptr<const SceneSnapshot> snapshot);
   void setSelectedSample(int index);
-  const SceneSnapshot& snapshot() const { return snapshot_; }
+  const SceneSnapshot& snapshot() const { return *snapshot_; }
+  int selectedSample() const { return selected_; }
   void resetCamera();
+  // Turns the camera about the view's vertical axis (degrees) and renders.
+  void orbitCamera(double azimuthDeg);
 
  signals:
   void samplePicked(int index);
 
- protected:
-  void clicked(int x, int y) override;
-  void beforeRender() override;
-
  private:
-  SceneSnapshot snapshot_;
-  std::unique_ptr<detail::SceneProps> props_;
-  bool dirty_ = true;
-  bool reframe_ = true;
+  struct Work;
+  std::shared_ptr<const SceneSnapshot> snapshot_ = std::make_shared<const SceneSnapshot>();
+  int selected_ = -1;
+  std::shared_ptr<Work> work_;         // the render thread's
+  long long generation_ = 0;
+  bool firstSnapshot_ = true;
 };
 
 }  // namespace hew::widgets

@@ -3,224 +3,355 @@
 #include "widgets/OffscreenContext.h"
 #include "widgets/detail/VtkWindow.h"
 
+#include <QCoreApplication>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPointer>
+#include <QThread>
 #include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
+#include <mutex>
 
 namespace hew::widgets {
 
-VtkView::VtkView(QWidget* parent) : QWidget(parent), window_(std::make_unique<detail::VtkWindow>()) {
-  setFocusPolicy(Qt::StrongFocus);
-  setMouseTracking(false);
-  setMinimumSize(160, 120);
-  // We paint every pixel from the rendered frame: no background erase, no flicker.
-  setAttribute(Qt::WA_OpaquePaintEvent);
-  auto& w = *window_->window;
+namespace detail {
+
+// The render thread's side of one view. Created, used and destroyed on the render thread
+// only (the GUI thread holds the shared_ptr but never dereferences it).
+struct ViewCore {
+  std::unique_ptr<VtkWindow> vtk;
+  std::unique_ptr<OffscreenContext> context;
+  std::string error;
+  bool initialised = false;
+  bool dead = false;             // the widget is gone: ignore late jobs
+  bool renderQueued = false;     // a render is already queued behind the pending jobs
+  int width = 1, height = 1;     // pixels
+  double dpr = 1.0;
+  QPointer<VtkView> owner;       // only used to address queued calls (never dereferenced here)
+  std::function<void(VtkWindow&, int, int)> onClick;
+};
+
+namespace {
+
+// One worker thread for every view, stopped when the application object goes away.
+class RenderThread {
+ public:
+  static QObject* worker() {
+    static RenderThread* self = [] {
+      auto* t = new RenderThread();
+      qAddPostRoutine([] { RenderThread::shutdown(); });
+      return t;
+    }();
+    return self->worker_;
+  }
+  static void shutdown() {
+    RenderThread* t = instance();
+    if (t == nullptr) return;
+    t->thread_.quit();
+    t->thread_.wait();
+  }
+
+ private:
+  RenderThread() {
+    thread_.setObjectName("hew-vtk-render");
+    worker_ = new QObject();
+    worker_->moveToThread(&thread_);
+    QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    thread_.start();
+    // Nice the render thread (Linux: per thread) before it creates any context: Mesa's
+    // llvmpipe threads inherit it, so on a 2-core machine the GUI thread wins the CPU and
+    // stays responsive while a big scene renders.
+    QMetaObject::invokeMethod(worker_, [] { setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10); },
+                              Qt::QueuedConnection);
+    instanceRef() = this;
+  }
+  static RenderThread*& instanceRef() {
+    static RenderThread* p = nullptr;
+    return p;
+  }
+  static RenderThread* instance() { return instanceRef(); }
+  QThread thread_;
+  QObject* worker_ = nullptr;
+};
+
+void ensureInitialised(ViewCore& core) {
+  if (core.vtk) return;
+  core.vtk = std::make_unique<VtkWindow>();
+  auto& w = *core.vtk->window;
   w.SetOwnContext(false);
-  w.SetFrameBlitModeToBlitToCurrent();  // into the FBO bound by OffscreenContext
-  w.SetMultiSamples(0);                 // llvmpipe pays for multisampling
+  w.SetFrameBlitModeToNoBlit();  // the frame is read from VTK's display framebuffer
+  w.SetMultiSamples(0);          // llvmpipe pays for multisampling
   w.SetIsDirect(true);
   w.SetSupportsOpenGL(true);
   w.SetReadyForRendering(false);
-  w.AddRenderer(window_->renderer);
-  window_->interactor->SetRenderWindow(&w);
-  window_->interactor->EnableRenderOff();  // frames go through requestRender()/paintEvent
+  w.AddRenderer(core.vtk->renderer);
+  core.vtk->interactor->SetRenderWindow(&w);
+  core.vtk->interactor->EnableRenderOff();  // frames are rendered by renderFrame()
   vtkNew<vtkInteractorStyleTrackballCamera> style;
-  window_->interactor->SetInteractorStyle(style);
-
+  core.vtk->interactor->SetInteractorStyle(style);
   auto onEvent = [](vtkObject*, unsigned long eventId, void* clientData, void* callData) {
-    auto* self = static_cast<VtkView*>(clientData);
-    switch (eventId) {
-      case vtkCommand::WindowMakeCurrentEvent:
-        if (self->context_) self->context_->makeCurrent();
-        break;
-      case vtkCommand::WindowIsCurrentEvent:
-        *static_cast<bool*>(callData) = self->context_ != nullptr && self->context_->isCurrent();
-        break;
-      case vtkCommand::RenderEvent:  // the interactor (camera moves) asks for a frame
-        self->requestRender();
-        break;
-      default:
-        break;
+    auto* c = static_cast<ViewCore*>(clientData);
+    if (eventId == vtkCommand::WindowMakeCurrentEvent) {
+      if (c->context) c->context->makeCurrent();
+    } else if (eventId == vtkCommand::WindowIsCurrentEvent) {
+      *static_cast<bool*>(callData) = c->context != nullptr && c->context->isCurrent();
     }
   };
   vtkNew<vtkCallbackCommand> cb;
   cb->SetCallback(onEvent);
-  cb->SetClientData(this);
+  cb->SetClientData(&core);
   w.AddObserver(vtkCommand::WindowMakeCurrentEvent, cb);
   w.AddObserver(vtkCommand::WindowIsCurrentEvent, cb);
-  window_->interactor->AddObserver(vtkCommand::RenderEvent, cb);
 }
 
-VtkView::~VtkView() {
-  // Release VTK's GL objects while our context still exists.
-  if (context_ && initialised_) {
-    context_->makeCurrent();
-    window_->window->Finalize();
+// Renders one frame of `core` (render thread). Returns a null image and fills `error` when
+// no software context can be had.
+QImage renderFrame(ViewCore& core, std::string* error) {
+  ensureInitialised(core);
+  if (!core.context) {
+    if (!core.error.empty()) {
+      *error = core.error;
+      return {};
+    }
+    core.context = OffscreenContext::create(&core.error);
+    if (!core.context) {
+      if (core.error.empty()) core.error = "no software OpenGL context";
+      *error = core.error;
+      return {};
+    }
   }
-}
-
-bool VtkView::ensureContext() {
-  if (context_) return true;
-  if (!error_.empty()) return false;
-  context_ = OffscreenContext::create(&error_);
-  if (!context_) {
-    if (error_.empty()) error_ = "no software OpenGL context";
-    return false;
-  }
-  return true;
-}
-
-void VtkView::requestRender() {
-  needsRender_ = true;
-  update();
-}
-
-void VtkView::render() {
-  if (!ensureContext()) return;
-  const qreal dpr = devicePixelRatioF();
-  const int pw = std::max(1L, std::lround(width() * dpr)), ph = std::max(1L, std::lround(height() * dpr));
-  auto& w = *window_->window;
-  context_->bindFramebuffer(pw, ph);
-  if (!initialised_) {
+  auto& w = *core.vtk->window;
+  const int pw = std::max(1, core.width), ph = std::max(1, core.height);
+  core.context->bindFramebuffer(pw, ph);
+  if (!core.initialised) {
     w.SetSize(pw, ph);
     w.SetMapped(1);
     w.SetIsCurrent(true);
     w.OpenGLInitContext();
-    window_->interactor->Initialize();
-    initialised_ = true;
+    core.vtk->interactor->Initialize();
+    core.initialised = true;
   }
   w.SetSize(pw, ph);
-  window_->interactor->SetSize(pw, ph);
-  beforeRender();
-  vtkOpenGLState* state = w.GetState();
-  state->Reset();  // our FBO binding and viewport were set behind VTK's cache
+  core.vtk->interactor->SetSize(pw, ph);
+  w.GetState()->Reset();  // our FBO binding and viewport were set behind VTK's cache
   w.SetReadyForRendering(true);
   w.Render();
   w.SetReadyForRendering(false);
-  context_->readFramebufferInto(&frame_);
-  frame_.setDevicePixelRatio(dpr);
-  needsRender_ = false;
-  if (++frames_ == 1) emit firstFrameDrawn();
+  QImage image;
+  if (vtkOpenGLFramebufferObject* display = w.GetDisplayFramebuffer()) {
+    display->Bind(GL_READ_FRAMEBUFFER);
+    display->ActivateReadBuffer(0);
+    core.context->readPixelsInto(&image, pw, ph);
+    image.setDevicePixelRatio(core.dpr);
+  }
+  return image;
+}
+
+void finalise(ViewCore& core) {
+  if (core.vtk && core.context && core.initialised) {
+    core.context->makeCurrent();
+    core.vtk->window->Finalize();
+  }
+  core.vtk.reset();
+  core.context.reset();
+  core.dead = true;
+}
+
+}  // namespace
+}  // namespace detail
+
+VtkView::VtkView(QWidget* parent) : QWidget(parent), core_(std::make_shared<detail::ViewCore>()) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(false);
+  setMinimumSize(160, 120);
+  setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel comes from the frame: no erase
+  core_->owner = this;
+  postSize();
+}
+
+VtkView::~VtkView() {
+  // Release the VTK objects and the context on the render thread, and wait: after this no
+  // job of this view runs and none addresses this widget.
+  auto core = core_;
+  QMetaObject::invokeMethod(
+      detail::RenderThread::worker(), [core] { detail::finalise(*core); }, Qt::BlockingQueuedConnection);
+}
+
+void VtkView::post(Job job, bool render) {
+  auto core = core_;
+  QObject* worker = detail::RenderThread::worker();
+  QMetaObject::invokeMethod(worker, [core, job = std::move(job)] {
+    if (core->dead) return;
+    detail::ensureInitialised(*core);
+    if (job) job(*core->vtk);
+  }, Qt::QueuedConnection);
+  if (!render) return;
+  if (!isVisible()) {  // hidden tabs and docks render when shown (showEvent)
+    staleFrame_ = true;
+    return;
+  }
+  // One render behind all the jobs queued so far (a drag posts many moves, one frame each
+  // burst).
+  QMetaObject::invokeMethod(worker, [core, worker] {
+    if (core->dead || core->renderQueued) return;
+    core->renderQueued = true;
+    QMetaObject::invokeMethod(worker, [core] {
+      core->renderQueued = false;
+      if (core->dead) return;
+      std::string error;
+      const QImage image = detail::renderFrame(*core, &error);
+      const QString message = QString::fromStdString(error);
+      if (VtkView* owner = core->owner.data())  // addressed only; runs on the GUI thread
+        QMetaObject::invokeMethod(owner, [owner, image, message] { owner->receiveFrame(image, message); },
+                                  Qt::QueuedConnection);
+    }, Qt::QueuedConnection);
+  }, Qt::QueuedConnection);
+}
+
+void VtkView::setClickHandler(ClickHandler handler) {
+  auto core = core_;
+  post([core, handler = std::move(handler)](detail::VtkWindow&) { core->onClick = handler; }, false);
 }
 
 void VtkView::renderNow() {
-  render();
+  auto core = core_;
+  QImage image;
+  std::string error;
+  QMetaObject::invokeMethod(
+      detail::RenderThread::worker(),
+      [core, &image, &error] {
+        if (core->dead) return;
+        image = detail::renderFrame(*core, &error);
+      },
+      Qt::BlockingQueuedConnection);
+  receiveFrame(image, QString::fromStdString(error));
+  repaint();
+}
+
+void VtkView::receiveFrame(const QImage& image, const QString& error) {
+  error_ = error;
+  if (!image.isNull()) {
+    frame_ = image;
+    if (++frames_ == 1) emit firstFrameDrawn();
+  }
   update();
 }
 
+void VtkView::postSize() {
+  const double dpr = devicePixelRatioF();
+  const int w = std::max(1L, std::lround(width() * dpr)), h = std::max(1L, std::lround(height() * dpr));
+  auto core = core_;
+  post([core, w, h, dpr](detail::VtkWindow&) {
+    core->width = w;
+    core->height = h;
+    core->dpr = dpr;
+  });
+}
+
 void VtkView::paintEvent(QPaintEvent*) {
-  const qreal dpr = devicePixelRatioF();
-  if (needsRender_ || frame_.isNull() || frame_.width() != std::lround(width() * dpr) ||
-      frame_.height() != std::lround(height() * dpr))
-    render();
   QPainter p(this);
   if (frame_.isNull()) {
-    p.fillRect(rect(), palette().window());
+    p.fillRect(rect(), QColor(238, 240, 242));
+    p.setPen(QColor(60, 60, 60));
     p.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignCenter | Qt::TextWordWrap,
-               QString::fromStdString("The 3D view cannot draw: " + error_));
+               error_.isEmpty() ? tr("Rendering…") : tr("This view cannot draw: %1").arg(error_));
     return;
   }
-  p.drawImage(QPointF(0, 0), frame_);
+  // While a resize is being rendered, the last frame is stretched to the new size.
+  const QSizeF logical = frame_.deviceIndependentSize();
+  if (std::abs(logical.width() - width()) < 1 && std::abs(logical.height() - height()) < 1)
+    p.drawImage(QPointF(0, 0), frame_);
+  else
+    p.drawImage(QRectF(0, 0, width(), height()), frame_);
 }
 
 void VtkView::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
-  needsRender_ = true;
+  postSize();
 }
 
-void VtkView::setEventPosition(const QPointF& p, Qt::KeyboardModifiers m) {
-  const qreal dpr = devicePixelRatioF();
-  window_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * dpr), static_cast<int>(p.y() * dpr),
-                                                (m & Qt::ControlModifier) ? 1 : 0, (m & Qt::ShiftModifier) ? 1 : 0);
-  window_->interactor->SetAltKey((m & Qt::AltModifier) ? 1 : 0);
+void VtkView::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  staleFrame_ = false;
+  postSize();
+}
+
+void VtkView::postMouse(unsigned long vtkEvent, const QPointF& pos, Qt::KeyboardModifiers m) {
+  const double dpr = devicePixelRatioF();
+  const int x = static_cast<int>(pos.x() * dpr), y = static_cast<int>(pos.y() * dpr);
+  const int ctrl = (m & Qt::ControlModifier) ? 1 : 0, shift = (m & Qt::ShiftModifier) ? 1 : 0;
+  const int alt = (m & Qt::AltModifier) ? 1 : 0;
+  post([x, y, ctrl, shift, alt, vtkEvent](detail::VtkWindow& w) {
+    w.interactor->SetEventInformationFlipY(x, y, ctrl, shift);
+    w.interactor->SetAltKey(alt);
+    w.interactor->InvokeEvent(vtkEvent);
+  });
 }
 
 void VtkView::mousePressEvent(QMouseEvent* e) {
-  if (!initialised_) return;
   pressPos_ = e->position().toPoint();
-  setEventPosition(e->position(), e->modifiers());
-  auto& i = *window_->interactor;
   switch (e->button()) {
-    case Qt::LeftButton: i.InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: i.InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: i.InvokeEvent(vtkCommand::RightButtonPressEvent); break;
+    case Qt::LeftButton: postMouse(vtkCommand::LeftButtonPressEvent, e->position(), e->modifiers()); break;
+    case Qt::MiddleButton: postMouse(vtkCommand::MiddleButtonPressEvent, e->position(), e->modifiers()); break;
+    case Qt::RightButton: postMouse(vtkCommand::RightButtonPressEvent, e->position(), e->modifiers()); break;
     default: break;
   }
-  requestRender();
 }
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
-  if (!initialised_) return;
-  setEventPosition(e->position(), e->modifiers());
-  auto& i = *window_->interactor;
   switch (e->button()) {
-    case Qt::LeftButton: i.InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: i.InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: i.InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
+    case Qt::LeftButton: postMouse(vtkCommand::LeftButtonReleaseEvent, e->position(), e->modifiers()); break;
+    case Qt::MiddleButton: postMouse(vtkCommand::MiddleButtonReleaseEvent, e->position(), e->modifiers()); break;
+    case Qt::RightButton: postMouse(vtkCommand::RightButtonReleaseEvent, e->position(), e->modifiers()); break;
     default: break;
   }
   if (e->button() == Qt::LeftButton && (e->position().toPoint() - pressPos_).manhattanLength() <= 3) {
-    const int* pos = i.GetEventPosition();
-    // Picking reads VTK's buffers: make our context current first.
-    if (context_) context_->makeCurrent();
-    clicked(pos[0], pos[1]);
+    const double dpr = devicePixelRatioF();
+    const int x = static_cast<int>(e->position().x() * dpr);
+    const int y = static_cast<int>((height() - e->position().y()) * dpr);  // VTK's y goes up
+    auto core = core_;
+    post([core, x, y](detail::VtkWindow& w) {
+      if (core->onClick) core->onClick(w, x, y);
+    }, false);
   }
-  requestRender();
 }
 
-void VtkView::mouseMoveEvent(QMouseEvent* e) {
-  if (!initialised_) return;
-  setEventPosition(e->position(), e->modifiers());
-  window_->interactor->InvokeEvent(vtkCommand::MouseMoveEvent);
-  requestRender();
-}
+void VtkView::mouseMoveEvent(QMouseEvent* e) { postMouse(vtkCommand::MouseMoveEvent, e->position(), e->modifiers()); }
 
 void VtkView::wheelEvent(QWheelEvent* e) {
-  if (!initialised_) return;
-  setEventPosition(e->position(), e->modifiers());
   const int delta = e->angleDelta().y();
-  if (delta > 0) window_->interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent);
-  else if (delta < 0) window_->interactor->InvokeEvent(vtkCommand::MouseWheelBackwardEvent);
+  if (delta > 0) postMouse(vtkCommand::MouseWheelForwardEvent, e->position(), e->modifiers());
+  else if (delta < 0) postMouse(vtkCommand::MouseWheelBackwardEvent, e->position(), e->modifiers());
   e->accept();
-  requestRender();
 }
 
 void VtkView::keyPressEvent(QKeyEvent* e) {
-  if (!initialised_) return QWidget::keyPressEvent(e);
   const QByteArray text = e->text().toLatin1();
   const char key = text.isEmpty() ? 0 : text.at(0);
-  auto& i = *window_->interactor;
-  i.SetKeyEventInformation((e->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                           (e->modifiers() & Qt::ShiftModifier) ? 1 : 0, key, e->isAutoRepeat() ? 1 : 0,
-                           text.isEmpty() ? nullptr : text.constData());
-  // 'q'/'e' would end VTK's event loop, which the generic interactor does not own; ignore them.
-  if (key == 'q' || key == 'e' || key == 'Q' || key == 'E') return;
-  i.InvokeEvent(vtkCommand::KeyPressEvent);
-  if (key != 0) i.InvokeEvent(vtkCommand::CharEvent);
-  requestRender();
-}
-
-void VtkView::keyReleaseEvent(QKeyEvent* e) {
-  if (initialised_) window_->interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
-  QWidget::keyReleaseEvent(e);
-}
-
-void VtkView::enterEvent(QEnterEvent* e) {
-  if (initialised_) window_->interactor->InvokeEvent(vtkCommand::EnterEvent);
-  QWidget::enterEvent(e);
-}
-
-void VtkView::leaveEvent(QEvent* e) {
-  if (initialised_) window_->interactor->InvokeEvent(vtkCommand::LeaveEvent);
-  QWidget::leaveEvent(e);
+  // 'q'/'e' would end VTK's event loop, which the generic interactor does not own.
+  if (key == 0 || key == 'q' || key == 'e' || key == 'Q' || key == 'E') return QWidget::keyPressEvent(e);
+  const int ctrl = (e->modifiers() & Qt::ControlModifier) ? 1 : 0, shift = (e->modifiers() & Qt::ShiftModifier) ? 1 : 0;
+  post([key, ctrl, shift](detail::VtkWindow& w) {
+    const char s[2] = {key, 0};
+    w.interactor->SetKeyEventInformation(ctrl, shift, key, 0, s);
+    w.interactor->InvokeEvent(vtkCommand::KeyPressEvent);
+    w.interactor->InvokeEvent(vtkCommand::CharEvent);
+  });
 }
 
 }  // namespace hew::widgets

@@ -1,20 +1,25 @@
 #pragma once
-// A Qt widget showing a VTK render window drawn in software with no window-system GL: VTK
-// renders through a vtkGenericOpenGLRenderWindow into a framebuffer object of this view's
+// A Qt widget showing a VTK render window drawn in software on a worker thread, so that the
+// GUI thread never waits for VTK (building a 1000-sample scene or rendering it at 1280×800
+// under llvmpipe takes tens of milliseconds).
+//
+// Every VTK object of a view lives on one shared render thread (VtkRenderThread): jobs the
+// widget posts there (new snapshot, camera moves, mouse events, picking) run in order; after
+// them the view renders through a vtkGenericOpenGLRenderWindow into the framebuffer of its
 // own EGL context on Mesa's surfaceless platform (OffscreenContext, llvmpipe), the pixels
-// are read back into a QImage and painted with QPainter. It is the same path the headless
-// report and the image tests use, so the GUI shows exactly what they write.
+// come back to the GUI thread as a QImage, and paintEvent draws the latest one. It is the
+// path the headless report and the image tests use, so the GUI shows what they write.
+// One thread for all views: VTK's text rendering keeps process-wide caches.
 //
 // Why not a QOpenGLWidget (VTK's GUISupportQt is Qt5-only on Debian, so the first version
 // hosted the render window in a Qt6 QOpenGLWidget): with two such widgets in one window
 // under Xvfb + llvmpipe the 3D view came out black on screen and streaked in grabs (seen
-// 2026-12-15); a widget that owns its context and hands Qt an image has no shared GL state.
-// Interaction: Qt's mouse, wheel and key events feed a vtkGenericRenderWindowInteractor.
-// Subclasses build their scene through detail/VtkWindow.h (VTK types stay out of here).
+// 2026-12-15), and its renders ran on the GUI thread.
 
 #include <QImage>
 #include <QWidget>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -22,8 +27,8 @@ namespace hew::widgets {
 
 namespace detail {
 struct VtkWindow;
+struct ViewCore;
 }
-class OffscreenContext;
 
 class VtkView : public QWidget {
   Q_OBJECT
@@ -31,49 +36,47 @@ class VtkView : public QWidget {
   explicit VtkView(QWidget* parent = nullptr);
   ~VtkView() override;
 
-  // Frames rendered since construction (benchmarks, tests).
+  // Frames received from the render thread since construction (benchmarks, tests).
   long long frameCount() const { return frames_; }
-  // Render once now, synchronously (benchmarks and tests); the widget repaints from it.
+  // Renders now and waits for the frame (benchmarks and tests only; never from a view).
   void renderNow();
-  // The last rendered frame (what the widget shows).
+  // The last frame received (what the widget shows).
   const QImage& frame() const { return frame_; }
-  // Empty when rendering works; otherwise why the view cannot draw (shown in the widget).
-  const std::string& renderError() const { return error_; }
-
-  detail::VtkWindow& vtk() { return *window_; }
+  // Empty while rendering works; otherwise why the view cannot draw (shown in the widget).
+  const QString& renderError() const { return error_; }
 
  signals:
   void firstFrameDrawn();
 
  protected:
+  // Runs `job` on the render thread with this view's VTK objects (in posting order), then
+  // renders a frame when `render` is set. Jobs must capture by value; never `this`'s
+  // GUI-side members.
+  using Job = std::function<void(detail::VtkWindow&)>;
+  void post(Job job, bool render = true);
+  // Called on the render thread for a click (press and release within a few pixels), in
+  // VTK display coordinates. Like a job, it must capture only shared state and QPointers.
+  using ClickHandler = std::function<void(detail::VtkWindow&, int x, int y)>;
+  void setClickHandler(ClickHandler handler);
+
   void paintEvent(QPaintEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
-  void keyReleaseEvent(QKeyEvent* e) override;
-  void enterEvent(QEnterEvent* e) override;
-  void leaveEvent(QEvent* e) override;
-  // A click (press and release within a few pixels): x, y in VTK display coordinates.
-  virtual void clicked(int /*x*/, int /*y*/) {}
-  // Called before VTK renders (update actors from a new snapshot there).
-  virtual void beforeRender() {}
-  // Asks for a new VTK frame at the next paint.
-  void requestRender();
 
  private:
-  bool ensureContext();
-  void render();
-  void setEventPosition(const QPointF& p, Qt::KeyboardModifiers m);
-  std::unique_ptr<detail::VtkWindow> window_;
-  std::unique_ptr<OffscreenContext> context_;
+  void postSize();
+  void postMouse(unsigned long vtkEvent, const QPointF& p, Qt::KeyboardModifiers m);
+  void receiveFrame(const QImage& image, const QString& error);
+  std::shared_ptr<detail::ViewCore> core_;
   QImage frame_;
-  std::string error_;
-  bool needsRender_ = true;
-  bool initialised_ = false;
+  QString error_;
   long long frames_ = 0;
+  bool staleFrame_ = false;  // a render was skipped while hidden
   QPoint pressPos_;
 };
 

@@ -74,7 +74,22 @@ AdvisorLimits GuidedPanel::limits() const {
 
 QString GuidedPanel::suggestionText() const { return suggestion_->text(); }
 
-void GuidedPanel::setFrom(const WorkbenchDocument& doc, const widgets::SceneSnapshot& snap) {
+void GuidedPanel::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  if (stale_ && pendingDoc_ != nullptr) setFrom(*pendingDoc_, pendingSnapshot_);
+}
+
+void GuidedPanel::setFrom(const WorkbenchDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> shared) {
+  if (!shared) return;
+  const widgets::SceneSnapshot& snap = *shared;
+  // The advisor searches hundreds of candidate moves: only while the panel is on screen.
+  pendingDoc_ = &doc;
+  if (!isVisible()) {
+    pendingSnapshot_ = std::move(shared);
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   AdvisorInput in;
   for (const auto& s : doc.samples())
     if (!s.excluded && !s.rejected) in.samples.push_back(s.pose);

@@ -22,7 +22,7 @@ class GuidedPanel : public QWidget {
   Q_OBJECT
  public:
   explicit GuidedPanel(QWidget* parent = nullptr);
-  void setFrom(const WorkbenchDocument& doc, const widgets::SceneSnapshot& snapshot);
+  void setFrom(const WorkbenchDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> snapshot);
   QString suggestionText() const;
   int currentStep() const { return currentStep_; }
 
@@ -30,7 +30,13 @@ class GuidedPanel : public QWidget {
   void retakeSampleActivated(int sampleIndex);
   void limitsChanged();
 
+ protected:
+  void showEvent(QShowEvent* e) override;
+
  private:
+  const WorkbenchDocument* pendingDoc_ = nullptr;  // the window's document (outlives the panel)
+  std::shared_ptr<const widgets::SceneSnapshot> pendingSnapshot_;
+  bool stale_ = false;
   AdvisorLimits limits() const;
   QListWidget* steps_;
   AxisCoverageWidget* coverage_;

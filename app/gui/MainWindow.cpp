@@ -249,10 +249,10 @@ void MainWindow::buildMenus() {
   edit->addAction(tr("I&nclude Selected Samples"), QKeySequence(tr("Shift+X")), this, [this] { excludeSelected(false); });
   edit->addAction(tr("&Remove Selected Samples"), QKeySequence::Delete, this, &MainWindow::removeSelected);
   edit->addAction(tr("Select &Next Sample"), QKeySequence(tr("J")), this, [this] {
-    if (!snapshot_.samples.empty()) selectSample((selected_ + 1) % static_cast<int>(snapshot_.samples.size()));
+    if (!snapshot_->samples.empty()) selectSample((selected_ + 1) % static_cast<int>(snapshot_->samples.size()));
   });
   edit->addAction(tr("Select &Previous Sample"), QKeySequence(tr("K")), this, [this] {
-    const int n = static_cast<int>(snapshot_.samples.size());
+    const int n = static_cast<int>(snapshot_->samples.size());
     if (n > 0) selectSample((selected_ - 1 + n) % n);
   });
 
@@ -285,31 +285,37 @@ void MainWindow::buildMenus() {
 void MainWindow::scheduleRefresh() {
   // Coalesce: several document signals from one command give one refresh, after the
   // command returns (no view re-reads a half-applied edit).
-  if (refreshPending_) return;
-  refreshPending_ = true;
-  QTimer::singleShot(0, this, &MainWindow::refresh);
+  if (refreshTimer_ == nullptr) {
+    refreshTimer_ = new QTimer(this);
+    refreshTimer_->setSingleShot(true);
+    refreshTimer_->setInterval(0);
+    connect(refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
+  }
+  if (!refreshTimer_->isActive()) refreshTimer_->start();
 }
 
 void MainWindow::refresh() {
-  refreshPending_ = false;
+  if (refreshTimer_ != nullptr) refreshTimer_->stop();  // this refresh serves a pending one
   if (selected_ >= static_cast<int>(doc_.samples().size())) selected_ = -1;
-  snapshot_ = doc_.snapshot(selected_);
+  std::shared_ptr<widgets::SceneSnapshot> next = std::move(precomputed_);
+  if (!next) next = std::make_shared<widgets::SceneSnapshot>(doc_.snapshot(selected_));
+  next->selectedSample = selected_;
+  snapshot_ = std::move(next);
   model_->setSnapshot(snapshot_);
   scene_->setSnapshot(snapshot_);
   for (auto* p : plots_) p->setSnapshot(snapshot_);
   solver_->setFrom(doc_);
   result_->setFrom(doc_);
   guided_->setFrom(doc_, snapshot_);
-  const widgets::SampleView* s = selected_ >= 0 ? &snapshot_.samples[static_cast<size_t>(selected_)] : nullptr;
-  image_->setSample(s, snapshot_.camera, 1.0);
+  const widgets::SampleView* s = selected_ >= 0 ? &snapshot_->samples[static_cast<size_t>(selected_)] : nullptr;
+  image_->setSample(s, snapshot_->camera, 1.0);
   updateTitle();
   emit refreshed();
 }
 
 void MainWindow::selectSample(int index) {
-  if (index < -1 || index >= static_cast<int>(snapshot_.samples.size())) return;
+  if (index < -1 || index >= static_cast<int>(snapshot_->samples.size())) return;
   selected_ = index;
-  snapshot_.selectedSample = index;
   // Linked selection: list, 3D view, plots, image (the guard stops the list echoing back).
   selecting_ = true;
   if (index >= 0) {
@@ -320,9 +326,9 @@ void MainWindow::selectSample(int index) {
   selecting_ = false;
   scene_->setSelectedSample(index);
   for (auto* p : plots_) p->setSelectedSample(index);
-  image_->setSample(index >= 0 ? &snapshot_.samples[static_cast<size_t>(index)] : nullptr, snapshot_.camera, 1.0);
+  image_->setSample(index >= 0 ? &snapshot_->samples[static_cast<size_t>(index)] : nullptr, snapshot_->camera, 1.0);
   if (index >= 0) {
-    const auto& s = snapshot_.samples[static_cast<size_t>(index)];
+    const auto& s = snapshot_->samples[static_cast<size_t>(index)];
     setMessage(QString("%1: %2%3").arg(QString::fromStdString(s.id), widgets::sampleStateName(s.state),
                                        s.reason.empty() ? QString() : " — " + QString::fromStdString(s.reason)));
   }
@@ -467,7 +473,8 @@ void MainWindow::solve() {
     setMessage(tr("At least 3 used samples are needed to solve (have %1)").arg(used.size()), true);
     return;
   }
-  job_.start(used, doc_.settings().toOptions());
+  solveStartIndex_ = doc_.undoStack()->index();
+  job_.start(used, doc_.settings().toOptions(), doc_.snapshotInput(selected_));
   solver_->setRunning(true);
   progress_->setValue(0);
   progress_->show();
@@ -499,10 +506,13 @@ void MainWindow::onSolveFinished(const SolveOutcome& o) {
     emit solveFinished(false);
     return;
   }
+  // What the document with this result shows, built in the worker — unless the document
+  // was edited while the solve ran.
+  if (doc_.undoStack()->index() == solveStartIndex_) precomputed_ = o.snapshot;
   doc_.undoStack()->push(new SetResultCommand(&doc_, o.report));
   size_t flagged = 0;
   refresh();
-  for (const auto& s : snapshot_.samples)
+  for (const auto& s : snapshot_->samples)
     flagged += s.state == widgets::SampleState::OverThreshold || s.state == widgets::SampleState::Inconsistent;
   setMessage(flagged == 0 ? tr("Solved: every used sample is within the thresholds")
                           : tr("Solved: %1 sample(s) flagged — see the red and orange entries").arg(flagged),

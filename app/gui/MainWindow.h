@@ -53,7 +53,7 @@ class MainWindow : public QMainWindow {
   bool writeAutosave();
   bool recoverAutosave();
   widgets::SceneView* sceneView() { return scene_; }
-  const widgets::SceneSnapshot& snapshot() const { return snapshot_; }
+  const widgets::SceneSnapshot& snapshot() const { return *snapshot_; }
   QString lastMessage() const { return lastMessage_; }
 
  signals:
@@ -85,9 +85,12 @@ class MainWindow : public QMainWindow {
 
   WorkbenchDocument doc_;
   SolveJob job_;
-  widgets::SceneSnapshot snapshot_;
+  // What every view draws; immutable and shared with them (selection is selected_).
+  std::shared_ptr<const widgets::SceneSnapshot> snapshot_ = std::make_shared<const widgets::SceneSnapshot>();
   int selected_ = -1;
-  bool refreshPending_ = false;
+  QTimer* refreshTimer_ = nullptr;
+  std::shared_ptr<widgets::SceneSnapshot> precomputed_;  // built by the solve worker
+  int solveStartIndex_ = -1;                           // undo index when the solve started
   bool selecting_ = false;
   QString lastMessage_;
 

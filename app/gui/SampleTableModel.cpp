@@ -48,25 +48,26 @@ QIcon SampleTableModel::stateIcon(widgets::SampleState s) {
   return icon;
 }
 
-void SampleTableModel::setSnapshot(const widgets::SceneSnapshot& snapshot) {
-  if (snapshot.samples.size() != rows_.size()) {
+void SampleTableModel::setSnapshot(std::shared_ptr<const widgets::SceneSnapshot> snapshot) {
+  if (!snapshot) snapshot = std::make_shared<const widgets::SceneSnapshot>();
+  if (snapshot->samples.size() != rows().size()) {
     beginResetModel();
-    rows_ = snapshot.samples;
+    snapshot_ = std::move(snapshot);
     endResetModel();
     return;
   }
-  rows_ = snapshot.samples;
-  if (!rows_.empty()) emit dataChanged(index(0, 0), index(static_cast<int>(rows_.size()) - 1, ColumnCount - 1));
+  snapshot_ = std::move(snapshot);
+  if (!rows().empty()) emit dataChanged(index(0, 0), index(static_cast<int>(rows().size()) - 1, ColumnCount - 1));
 }
 
 int SampleTableModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+  return parent.isValid() ? 0 : static_cast<int>(rows().size());
 }
 int SampleTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
 QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
-  if (!index.isValid() || index.row() >= static_cast<int>(rows_.size())) return {};
-  const auto& s = rows_[static_cast<size_t>(index.row())];
+  if (!index.isValid() || index.row() >= static_cast<int>(rows().size())) return {};
+  const auto& s = rows()[static_cast<size_t>(index.row())];
   const bool used = s.state != widgets::SampleState::Excluded && s.state != widgets::SampleState::Rejected;
   switch (index.column()) {
     case Include:
@@ -117,8 +118,8 @@ QVariant SampleTableModel::headerData(int section, Qt::Orientation o, int role) 
 
 Qt::ItemFlags SampleTableModel::flags(const QModelIndex& index) const {
   Qt::ItemFlags f = QAbstractTableModel::flags(index);
-  if (index.column() == Include && index.row() < static_cast<int>(rows_.size()) &&
-      rows_[static_cast<size_t>(index.row())].state != widgets::SampleState::Rejected)
+  if (index.column() == Include && index.row() < static_cast<int>(rows().size()) &&
+      rows()[static_cast<size_t>(index.row())].state != widgets::SampleState::Rejected)
     f |= Qt::ItemIsUserCheckable;
   return f;
 }

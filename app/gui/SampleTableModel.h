@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 // The sample list: include checkbox, id, state (icon + words), residuals, reason.
 // Read-only view of a snapshot; toggling the checkbox asks for an undoable command.
 
@@ -16,7 +17,7 @@ class SampleTableModel : public QAbstractTableModel {
  public:
   enum Column { Include, Id, State, RotationResidual, TranslationResidual, Reason, ColumnCount };
   explicit SampleTableModel(QObject* parent = nullptr);
-  void setSnapshot(const widgets::SceneSnapshot& snapshot);
+  void setSnapshot(std::shared_ptr<const widgets::SceneSnapshot> snapshot);
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
@@ -29,7 +30,8 @@ class SampleTableModel : public QAbstractTableModel {
   void includeToggled(int row, bool include);
 
  private:
-  std::vector<widgets::SampleView> rows_;
+  std::shared_ptr<const widgets::SceneSnapshot> snapshot_ = std::make_shared<const widgets::SceneSnapshot>();
+  const std::vector<widgets::SampleView>& rows() const { return snapshot_->samples; }
 };
 
 }  // namespace hew::gui

@@ -90,9 +90,11 @@ SolveJob::~SolveJob() {
 
 bool SolveJob::isRunning() const { return watcher_.isRunning(); }
 
-bool SolveJob::start(std::vector<handeye::PoseSample> samples, handeye::HandEyeOptions options) {
+bool SolveJob::start(std::vector<handeye::PoseSample> samples, handeye::HandEyeOptions options,
+                     std::optional<widgets::SnapshotInput> view) {
   if (isRunning()) return false;
-  auto future = QtConcurrent::run([samples = std::move(samples), options = std::move(options)](QPromise<SolveOutcome>& promise) {
+  auto future = QtConcurrent::run([samples = std::move(samples), options = std::move(options),
+                                   view = std::move(view)](QPromise<SolveOutcome>& promise) mutable {
     promise.setProgressRange(0, 100);
     SolveOutcome o = solveMethods(
         samples, options,
@@ -101,6 +103,10 @@ bool SolveJob::start(std::vector<handeye::PoseSample> samples, handeye::HandEyeO
         },
         [&] { return promise.isCanceled(); });
     if (o.cancelled || promise.isCanceled()) return;  // no result: the watcher reports cancelled
+    if (view && o.ok) {
+      view->report = &o.report;
+      o.snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(*view));
+    }
     promise.addResult(std::move(o));
   });
   watcher_.setFuture(future);

@@ -11,6 +11,7 @@
 #include <QObject>
 
 #include <memory>
+#include <optional>
 
 namespace hew::gui {
 
@@ -20,6 +21,9 @@ struct SolveOutcome {
   bool degenerate = false;
   QString error;
   handeye::HandEyeReport report;
+  // What the views draw for this result, built in the worker (start() with a snapshot input).
+  // Shared, not copied, on its way to the GUI thread (which alone touches it from then on).
+  std::shared_ptr<widgets::SceneSnapshot> snapshot;
 };
 
 class SolveJob : public QObject {
@@ -29,7 +33,10 @@ class SolveJob : public QObject {
   ~SolveJob() override;
   bool isRunning() const;
   // Starts a solve of `samples` (those used) with `options`; ignored if one is running.
-  bool start(std::vector<handeye::PoseSample> samples, handeye::HandEyeOptions options);
+  // With `view`, the worker also builds the snapshot of the document with this result
+  // (view.report is replaced by the new report), so the GUI thread only hands it on.
+  bool start(std::vector<handeye::PoseSample> samples, handeye::HandEyeOptions options,
+             std::optional<widgets::SnapshotInput> view = std::nullopt);
   void cancel();
   // Blocks until the worker is done (shutdown and tests only, never from a view).
   void waitForFinished();

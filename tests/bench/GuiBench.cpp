@@ -68,9 +68,11 @@ void BM_SceneView200Samples(benchmark::State& state) {
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     // An orbit step, like a user dragging: each frame is a full VTK render + Qt composition.
+    // Change → frame on screen: the render thread renders it, the GUI thread paints it.
+    const long long before = view.frameCount();
     view.setSelectedSample(static_cast<int>(frames % 200));
+    while (view.frameCount() == before) QApplication::processEvents(QEventLoop::WaitForMoreEvents);
     view.repaint();
-    QApplication::processEvents();
     ++frames;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -91,8 +93,10 @@ void BM_SceneView200SamplesCameraOnly(benchmark::State& state) {
   long long frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
+    const long long before = view.frameCount();
+    view.orbitCamera(2.0);  // what a drag does: move the camera, render, show
+    while (view.frameCount() == before) QApplication::processEvents(QEventLoop::WaitForMoreEvents);
     view.repaint();
-    QApplication::processEvents();
     ++frames;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -199,7 +203,6 @@ BENCHMARK(BM_GuiStallDuring1000SampleSolve)->Unit(benchmark::kMillisecond)->Iter
 int main(int argc, char** argv) {
   qputenv("HEW_NO_DIALOGS", "1");
   QStandardPaths::setTestModeEnabled(true);
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication a(argc, argv);
   app = &a;
   benchmark::Initialize(&argc, argv);

@@ -127,7 +127,7 @@ class MainWindowTest : public QObject {
     auto* table = w.findChild<QTableView*>("sampleTable");
     table->setCurrentIndex(table->model()->index(4, 1));
     QCOMPARE(w.selectedSample(), 4);
-    QCOMPARE(w.sceneView()->snapshot().selectedSample, 4);
+    QCOMPARE(w.sceneView()->selectedSample(), 4);
     emit w.sceneView()->samplePicked(11);
     QCOMPARE(table->currentIndex().row(), 11);
     QCOMPARE(w.selectedSample(), 11);

@@ -131,13 +131,31 @@ double maxOf(const std::vector<double>& v, double floor) {
   return m;
 }
 
+// Ticks at whole sample indices labelled with the sample ids (at most ~16 labels; a stride
+// of 1, 2, 5, 10, ... beyond), so that a point reads as "s12", never as "11.5".
+void sampleTicks(vtkChartXY* chart, const SceneSnapshot& s) {
+  const size_t n = s.samples.size();
+  size_t stride = 1;
+  for (size_t k : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000}) {
+    stride = k;
+    if (n / k <= 16) break;
+  }
+  vtkNew<vtkDoubleArray> ticks;
+  vtkNew<vtkStringArray> names;
+  for (size_t i = 0; i < n; i += stride) {
+    ticks->InsertNextValue(static_cast<double>(i));
+    names->InsertNextValue(s.samples[i].id);
+  }
+  chart->GetAxis(vtkAxis::BOTTOM)->SetCustomTickPositions(ticks, names);
+}
+
 // Per-sample residuals: each method as a thin line; the selected method's samples as dots
 // coloured by state, so the over-threshold and inconsistent ones stand out in red/orange.
 void sampleResidualChart(vtkChartXY* chart, const SceneSnapshot& s, bool rotation) {
   const size_t n = s.samples.size();
   styleChart(chart, rotation ? "Rotation residual per sample (spread of the constant transform)"
                              : "Translation residual per sample",
-             "sample index", rotation ? "rotation (deg)" : "translation (mm)");
+             "sample", rotation ? "rotation (deg)" : "translation (mm)");
   double yMax = rotation ? s.maxRotationResidualDeg : s.maxTranslationResidualMm;
   std::vector<double> x(n);
   for (size_t i = 0; i < n; ++i) x[i] = static_cast<double>(i);
@@ -168,6 +186,7 @@ void sampleResidualChart(vtkChartXY* chart, const SceneSnapshot& s, bool rotatio
   chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, yMax * 1.1);
   chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
   chart->GetAxis(vtkAxis::BOTTOM)->SetRange(-0.5, std::max<double>(0.5, static_cast<double>(n) - 0.5));
+  sampleTicks(chart, s);
 }
 
 void invariantChart(vtkChartXY* chart, const SceneSnapshot& s, bool angle) {
@@ -218,7 +237,8 @@ void solverChart(vtkChartXY* chart, const SceneSnapshot& s, int which) {
 }
 
 void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const SceneSnapshot& s) {
-  styleChart(perImage, "Reprojection error per image (RMS)", "sample index", "RMS (px)");
+  styleChart(perImage, "Reprojection error per image (RMS)", "sample", "RMS (px)");
+  sampleTicks(perImage, s);
   styleChart(histogram, "Reprojection error over all corners", "error (px)", "corners");
   std::vector<double> errors;
   std::vector<double> xs, rms;

@@ -3,14 +3,14 @@
 #include "widgets/Palette.h"
 
 #include <vtkActor.h>
-#include <vtkAppendPolyData.h>
-#include <vtkBillboardTextActor3D.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkPointData.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCellPicker.h>
+#include <vtkCoordinate.h>
 #include <vtkIntArray.h>
-#include <vtkLegendBoxActor.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -81,19 +81,28 @@ class LineBatch {
   }();
 };
 
-vtkSmartPointer<vtkBillboardTextActor3D> label(const Vector3d& at, const std::string& text, const Rgb& c, int size) {
-  auto t = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+// A label anchored at a 3D point and drawn in the 2D overlay (always on top, fixed size).
+// Everything in the scene is opaque: translucent props make VTK 9.1 run its
+// order-independent translucency passes (full-screen float buffers), which llvmpipe pays
+// for on every frame.
+vtkSmartPointer<vtkTextActor> label(const Vector3d& at, const std::string& text, const Rgb& c, int size) {
+  auto t = vtkSmartPointer<vtkTextActor>::New();
   t->SetInput(text.c_str());
-  t->SetPosition(at.x(), at.y(), at.z());
+  t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  t->GetPositionCoordinate()->SetValue(at.x(), at.y(), at.z());
   t->GetTextProperty()->SetFontSize(size);
   t->GetTextProperty()->SetColor(c.r, c.g, c.b);
   t->GetTextProperty()->SetBold(true);
   t->GetTextProperty()->SetShadow(false);
   t->GetTextProperty()->SetBackgroundColor(1, 1, 1);
   t->GetTextProperty()->SetBackgroundOpacity(0.6);
+  t->GetTextProperty()->SetJustificationToCentered();
   t->PickableOff();
   return t;
 }
+
+// A colour mixed towards the background: reads as "faint" without translucency.
+Rgb faint(const Rgb& c) { return {0.45 * c.r + 0.55 * 0.90, 0.45 * c.g + 0.55 * 0.92, 0.45 * c.b + 0.55 * 0.93}; }
 
 Vector3d camToBase(const Rigid3& baseFromCamera, const Vector3d& pointInCamera) { return baseFromCamera * pointInCamera; }
 
@@ -147,7 +156,7 @@ vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const Target
   m->SetScalarModeToUseCellData();
   auto a = vtkSmartPointer<vtkActor>::New();
   a->SetMapper(m);
-  a->GetProperty()->SetOpacity(opacity);
+  (void)opacity;  // opaque (see label())
   a->GetProperty()->LightingOff();
   a->PickableOff();
   return a;
@@ -250,45 +259,50 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   // Sample markers: one sphere per sample at the gripper origin, coloured by state; the
   // cell array "sample" lets a click find which sample it hit.
   {
-    vtkNew<vtkAppendPolyData> append;
+    // One glyph mapper draws every marker (instanced spheres): a thousand samples cost one
+    // point set, not a thousand sphere sources.
     const double radius = 0.035 * extent;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkUnsignedCharArray> colors;
+    colors->SetName("colors");
+    colors->SetNumberOfComponents(3);
+    vtkNew<vtkFloatArray> scales;
+    scales->SetName("scale");
+    out->samplePositions.clear();
     for (size_t i = 0; i < snap.samples.size(); ++i) {
       const SampleView& s = snap.samples[i];
-      const bool emphasised = static_cast<int>(i) == snap.selectedSample;
-      vtkNew<vtkSphereSource> sphere;
-      sphere->SetCenter(s.baseFromGripper.translation().data());
-      const bool bad = s.state != SampleState::Good;
-      sphere->SetRadius(radius * (emphasised ? 1.6 : bad ? 1.4 : 1.0));
-      sphere->SetThetaResolution(10);
-      sphere->SetPhiResolution(8);
-      sphere->Update();
-      vtkNew<vtkPolyData> pd;
-      pd->DeepCopy(sphere->GetOutput());
-      const vtkIdType n = pd->GetNumberOfCells();
-      vtkNew<vtkIntArray> index;
-      index->SetName("sample");
-      vtkNew<vtkUnsignedCharArray> colors;
-      colors->SetName("colors");
-      colors->SetNumberOfComponents(3);
-      const Rgb c = emphasised ? Rgb{0.10, 0.45, 1.0} : stateColor(s.state);
+      const Vector3d p = s.baseFromGripper.translation();
+      points->InsertNextPoint(p.data());
+      out->samplePositions.push_back(p);
+      const Rgb c = stateColor(s.state);
       const unsigned char rgb[3] = {static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
                                     static_cast<unsigned char>(c.b * 255)};
-      for (vtkIdType k = 0; k < n; ++k) {
-        index->InsertNextValue(static_cast<int>(i));
-        colors->InsertNextTypedTuple(rgb);
-      }
-      pd->GetCellData()->AddArray(index);
-      pd->GetCellData()->SetScalars(colors);
-      append->AddInputData(pd);
+      colors->InsertNextTypedTuple(rgb);
+      scales->InsertNextValue(static_cast<float>(radius * (s.state != SampleState::Good ? 1.4 : 1.0)));
     }
+    out->markerRadius = radius;
     if (!snap.samples.empty()) {
-      append->Update();
-      vtkNew<vtkPolyDataMapper> m;
-      m->SetInputConnection(append->GetOutputPort());
-      m->SetScalarModeToUseCellData();
+      vtkNew<vtkPolyData> pd;
+      pd->SetPoints(points);
+      pd->GetPointData()->AddArray(colors);
+      pd->GetPointData()->AddArray(scales);
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetRadius(1.0);
+      sphere->SetThetaResolution(12);
+      sphere->SetPhiResolution(8);
+      vtkNew<vtkGlyph3DMapper> m;
+      m->SetInputData(pd);
+      m->SetSourceConnection(sphere->GetOutputPort());
+      m->SetScaleArray("scale");
+      m->SetScaleModeToScaleByMagnitude();
+      m->SetScalarModeToUsePointFieldData();
+      m->SelectColorArray("colors");
+      m->SetColorModeToDirectScalars();
+      m->ScalarVisibilityOn();
       auto a = vtkSmartPointer<vtkActor>::New();
       a->SetMapper(m);
       a->GetProperty()->SetAmbient(0.3);
+      a->PickableOff();  // picking projects samplePositions (pickSample)
       out->sampleMarkers = a;
       add(a);
     }
@@ -308,18 +322,6 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     cam.axes(*snap.baseFromCamera, 1.5 * axisLength);
     add(cam.actor(3.0));
     add(label(snap.baseFromCamera->translation(), "camera (base_from_camera)", {0.1, 0.2, 0.6}, 14));
-    if (snap.gripperFromTarget && !snap.samples.empty()) {
-      const int k = snap.selectedSample >= 0 ? snap.selectedSample : 0;
-      add(targetBoard(snap.samples[static_cast<size_t>(k)].baseFromGripper * *snap.gripperFromTarget, snap.target, 0.85));
-    }
-  }
-  if (snap.selectedSample >= 0 && snap.selectedSample < static_cast<int>(snap.samples.size())) {
-    const SampleView& s = snap.samples[static_cast<size_t>(snap.selectedSample)];
-    if (snap.eyeInHand && snap.gripperFromCamera) {
-      LineBatch x;
-      x.axes(s.baseFromGripper * *snap.gripperFromCamera, 2.0 * axisLength);
-      add(x.actor(4.0));
-    }
   }
 
   // Screw axes of the motions (thesis section 1.4, eq. 2.22–2.25): the robot's (tube) and
@@ -339,19 +341,13 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       // Nearly pure translations have no meaningful axis line.
       if (m.angleRobotDeg < 1.0) continue;
       const bool bad = ratio > 1.0;
-      screwSegment(bad ? badRobot : agreeRobot, m.robotScrewInBase, near, 0.18 * extent, c);
-      if (m.visionScrewInBase) screwSegment(bad ? badVision : agreeVision, *m.visionScrewInBase, near, 0.18 * extent, c);
+      const Rgb shown = bad ? c : faint(c);
+      screwSegment(bad ? badRobot : agreeRobot, m.robotScrewInBase, near, 0.18 * extent, shown);
+      if (m.visionScrewInBase)
+        screwSegment(bad ? badVision : agreeVision, *m.visionScrewInBase, near, 0.18 * extent, shown);
     }
-    if (!agreeRobot.empty()) {
-      auto a = agreeRobot.actor(2.0);
-      a->GetProperty()->SetOpacity(0.45);
-      add(a);
-    }
-    if (!agreeVision.empty()) {
-      auto a = agreeVision.actor(1.0);
-      a->GetProperty()->SetOpacity(0.45);
-      add(a);
-    }
+    if (!agreeRobot.empty()) add(agreeRobot.actor(2.0));
+    if (!agreeVision.empty()) add(agreeVision.actor(1.0));
     if (!badRobot.empty()) add(tubes(badRobot, 0.006 * extent));
     if (!badVision.empty()) add(badVision.actor(2.5));
   }
@@ -359,56 +355,47 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   // Labels: sample ids of the selected and of every sample that is not good.
   for (size_t i = 0; i < snap.samples.size(); ++i) {
     const SampleView& s = snap.samples[i];
-    const bool selected = static_cast<int>(i) == snap.selectedSample;
-    if (!selected && s.state == SampleState::Good) continue;
-    if (!selected && snap.samples.size() > 60 && s.state == SampleState::Excluded) continue;
-    std::string text = s.id;
-    if (s.state != SampleState::Good) text += " (" + std::string(sampleStateName(s.state)) + ")";
-    add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent), text,
-              selected ? Rgb{0.05, 0.30, 0.85} : stateColor(s.state), selected ? 15 : 13));
+    if (s.state == SampleState::Good) continue;
+    if (snap.samples.size() > 60 && s.state == SampleState::Excluded) continue;
+    const std::string text = s.id + " (" + std::string(sampleStateName(s.state)) + ")";
+    add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent), text, stateColor(s.state), 13));
   }
 
   // Legend and title.
   {
-    auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
-    const SampleState states[] = {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
-                                  SampleState::Excluded, SampleState::Rejected};
-    legend->SetNumberOfEntries(8);
-    vtkNew<vtkSphereSource> sym;
-    sym->Update();
-    int e = 0;
-    for (SampleState st : states) {
-      const Rgb c = stateColor(st);
-      double rgb[3] = {c.r, c.g, c.b};
-      legend->SetEntry(e++, sym->GetOutput(), (std::string("sample: ") + sampleStateName(st)).c_str(), rgb);
+    // One line per entry at a fixed font size from the top-left corner, in the entry's own
+    // colour: readable at any view size (a legend box scales its text down with the view).
+    struct Entry {
+      std::string text;
+      Rgb colour;
+    };
+    std::vector<Entry> entries;
+    for (SampleState st : {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
+                           SampleState::Excluded, SampleState::Rejected})
+      entries.push_back({std::string("sample ") + sampleStateName(st), stateColor(st)});
+    entries.push_back({"selected sample", kSelectedColour});
+    entries.push_back({"\u2014 screw axes agree", agreementColor(0.0)});
+    entries.push_back({"\u2014 at tolerance", agreementColor(1.0)});
+    entries.push_back({"\u2014 2x tolerance or more", agreementColor(2.0)});
+    for (size_t k = 0; k < entries.size(); ++k) {
+      auto line = vtkSmartPointer<vtkTextActor>::New();
+      line->SetInput(entries[k].text.c_str());
+      auto* tp = line->GetTextProperty();
+      tp->SetFontSize(13);
+      tp->BoldOn();
+      tp->SetColor(entries[k].colour.r * 0.85, entries[k].colour.g * 0.85, entries[k].colour.b * 0.85);
+      tp->SetBackgroundColor(1, 1, 1);
+      tp->SetBackgroundOpacity(0.75);
+      tp->SetVerticalJustificationToTop();
+      vtkNew<vtkCoordinate> corner;
+      corner->SetCoordinateSystemToNormalizedViewport();
+      corner->SetValue(0.0, 1.0);
+      line->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+      line->GetPositionCoordinate()->SetReferenceCoordinate(corner);
+      line->GetPositionCoordinate()->SetValue(8, -8.0 - 18.0 * static_cast<double>(k));
+      line->PickableOff();
+      add(line);
     }
-    vtkNew<vtkPolyData> lineSym;
-    {
-      vtkNew<vtkPoints> p;
-      p->InsertNextPoint(0, 0, 0);
-      p->InsertNextPoint(1, 0, 0);
-      vtkNew<vtkCellArray> l;
-      const vtkIdType ids[2] = {0, 1};
-      l->InsertNextCell(2, ids);
-      lineSym->SetPoints(p);
-      lineSym->SetLines(l);
-    }
-    const Rgb g = agreementColor(0.0), y = agreementColor(1.0), r = agreementColor(2.0);
-    double cg[3] = {g.r, g.g, g.b}, cy[3] = {y.r, y.g, y.b}, cr[3] = {r.r, r.g, r.b};
-    legend->SetEntry(e++, lineSym, "screw axes agree", cg);
-    legend->SetEntry(e++, lineSym, "at tolerance", cy);
-    legend->SetEntry(e++, lineSym, "2x tolerance or more", cr);
-    legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    legend->GetPositionCoordinate()->SetValue(0.76, 0.02);
-    legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
-    legend->GetPosition2Coordinate()->SetValue(0.20, 0.26);
-    legend->UseBackgroundOn();
-    legend->SetBackgroundColor(1, 1, 1);
-    legend->SetBackgroundOpacity(0.85);
-    legend->GetEntryTextProperty()->SetColor(0.1, 0.1, 0.1);
-    legend->GetEntryTextProperty()->SetFontSize(12);
-    legend->PickableOff();
-    add(legend);
 
     auto title = vtkSmartPointer<vtkTextActor>::New();
     std::ostringstream text;
@@ -429,6 +416,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     add(title);
   }
 
+  buildSelection(renderer, snap, out);
+
   if (resetCamera) {
     vtkCamera* cam = renderer->GetActiveCamera();
     cam->SetFocalPoint(centre.x(), centre.y(), centre.z());
@@ -444,21 +433,72 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   }
 }
 
+void buildSelection(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out) {
+  for (auto& p : out->selectionProps) renderer->RemoveViewProp(p);
+  out->selectionProps.clear();
+  if (snap.selectedSample < 0 || snap.selectedSample >= static_cast<int>(snap.samples.size())) return;
+  auto add = [&](vtkSmartPointer<vtkProp> p) {
+    renderer->AddViewProp(p);
+    out->selectionProps.push_back(p);
+  };
+  const double extent = out->sceneSize, axisLength = 0.08 * extent;
+  const SampleView& s = snap.samples[static_cast<size_t>(snap.selectedSample)];
+  // A larger blue sphere around the selected sample's marker (not pickable: clicks reach
+  // the markers), its id and state, and the calibrated camera frame at this sample.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(s.baseFromGripper.translation().data());
+  sphere->SetRadius(0.035 * extent * 1.7);
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputConnection(sphere->GetOutputPort());
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(m);
+  a->GetProperty()->SetColor(kSelectedColour.r, kSelectedColour.g, kSelectedColour.b);
+  a->GetProperty()->SetRepresentationToWireframe();  // a cage: the state colour stays visible
+  a->GetProperty()->SetLineWidth(1.5);
+  a->GetProperty()->LightingOff();
+  a->PickableOff();
+  add(a);
+  std::string text = s.id;
+  if (s.state != SampleState::Good) text += " (" + std::string(sampleStateName(s.state)) + ")";
+  add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.17 * extent), text, {0.05, 0.30, 0.85}, 15));
+  if (snap.eyeInHand && snap.gripperFromCamera) {
+    LineBatch x;
+    x.axes(s.baseFromGripper * *snap.gripperFromCamera, 2.0 * axisLength);
+    add(x.actor(4.0));
+  } else if (!snap.eyeInHand && snap.baseFromCamera && snap.gripperFromTarget) {
+    add(targetBoard(s.baseFromGripper * *snap.gripperFromTarget, snap.target, 0.85));
+  }
+}
+
 int pickSample(vtkRenderer* renderer, const SceneProps& props, int x, int y) {
-  if (!props.sampleMarkers) return -1;
-  vtkNew<vtkCellPicker> picker;
-  picker->SetTolerance(0.005);
-  picker->PickFromListOn();
-  picker->AddPickList(props.sampleMarkers);
-  if (picker->Pick(x, y, 0, renderer) == 0) return -1;
-  const vtkIdType cell = picker->GetCellId();
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(props.sampleMarkers->GetMapper());
-  if (mapper == nullptr || cell < 0) return -1;
-  auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-  if (pd == nullptr) pd = mapper->GetInput();
-  auto* index = pd ? vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("sample")) : nullptr;
-  if (index == nullptr || cell >= index->GetNumberOfTuples()) return -1;
-  return index->GetValue(cell);
+  // The marker whose projected centre is nearest to the click, within its projected radius
+  // (at least 6 pixels); among overlapping markers, the one nearest to the camera.
+  int best = -1;
+  double bestDepth = 2.0;
+  for (size_t i = 0; i < props.samplePositions.size(); ++i) {
+    const Vector3d& p = props.samplePositions[i];
+    renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+    renderer->WorldToDisplay();
+    double centre[3];
+    renderer->GetDisplayPoint(centre);
+    if (centre[2] < 0.0 || centre[2] > 1.0) continue;  // behind the camera or clipped
+    // Projected radius: the display distance to a point one marker radius away, sideways.
+    double* up = renderer->GetActiveCamera()->GetViewUp();
+    const Vector3d edge = p + props.markerRadius * 1.4 * Vector3d(up[0], up[1], up[2]).normalized();
+    renderer->SetWorldPoint(edge.x(), edge.y(), edge.z(), 1.0);
+    renderer->WorldToDisplay();
+    double rim[3];
+    renderer->GetDisplayPoint(rim);
+    const double r = std::max(6.0, std::hypot(rim[0] - centre[0], rim[1] - centre[1]));
+    if (std::hypot(centre[0] - x, centre[1] - y) > r) continue;
+    if (centre[2] < bestDepth) {
+      bestDepth = centre[2];
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
 }
 
 }  // namespace hew::widgets::detail
