@@ -1,6 +1,7 @@
 #include "gui/MainWindow.h"
 
 #include "cli/HandEyeJson.h"
+#include "gui/CoreSession.h"
 #include "gui/DocumentCommands.h"
 #include "gui/GuidedPanel.h"
 #include "gui/HeadlessReport.h"
@@ -36,6 +37,9 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrent>
+
+#include "session/SessionJson.h"
 
 #include <sstream>
 
@@ -68,7 +72,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
-  connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancelSolve);
+  connect(cancel_, &QPushButton::clicked, this, [this] {
+    if (prepareStop_) prepareStop_->requestStop();
+    cancelSolve();
+  });
 
   connect(&doc_, &WorkbenchDocument::changed, this, &MainWindow::scheduleRefresh);
   connect(&doc_, &WorkbenchDocument::modifiedChanged, this, &MainWindow::updateTitle);
@@ -352,6 +359,8 @@ bool MainWindow::openPath(const QString& path) {
     job_.cancel();
     job_.waitForFinished();
   }
+  QString sessionFile;
+  if (isCoreSessionPath(path, &sessionFile)) return openCoreSession(sessionFile);
   if (Status st = doc_.load(path); !st) {
     setMessage(tr("Cannot open %1: %2").arg(path, QString::fromStdString(st.message())), true);
     if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open"), QString::fromStdString(st.message()));
@@ -369,6 +378,88 @@ bool MainWindow::openPath(const QString& path) {
   }
   refresh();
   scene_->resetCamera();
+  return true;
+}
+
+bool MainWindow::openCoreSession(const QString& sessionFile) {
+  auto loaded = session::loadSession(sessionFile.toStdString());
+  if (!loaded) {
+    setMessage(tr("Cannot open %1: %2").arg(sessionFile, QString::fromStdString(loaded.status().message())), true);
+    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open"), QString::fromStdString(loaded.status().message()));
+    emit sessionOpened(false);
+    return false;
+  }
+  auto finish = [this, sessionFile](session::Session s, const QString& summary) {
+    doc_.loadCoreSession(std::move(s), sessionFile);
+    selected_ = -1;
+    addRecent(sessionFile);
+    setMessage(tr("Opened %1 (%2 samples)%3").arg(sessionFile).arg(doc_.samples().size()).arg(
+        summary.isEmpty() ? QString() : " — " + summary.section('\n', 0, 0)));
+    refresh();
+    scene_->resetCamera();
+    emit sessionOpened(true);
+  };
+  if (!needsPreparation(*loaded)) {
+    finish(std::move(*loaded), {});
+    return true;
+  }
+  // Detection, intrinsics and poses take seconds: a worker, with progress and cancel; the
+  // current document stays until the prepared session replaces it.
+  if (prepareWatcher_ && prepareWatcher_->isRunning()) return false;
+  struct Outcome {
+    Status status;
+    session::Session session;
+    QString summary;
+  };
+  auto stop = std::make_shared<StopSource>();
+  prepareStop_ = stop;
+  const std::string file = sessionFile.toStdString();
+  auto future = QtConcurrent::run([file, stop, s = std::move(*loaded)](QPromise<std::shared_ptr<Outcome>>& promise) mutable {
+    struct Sink : ProgressSink {
+      QPromise<std::shared_ptr<Outcome>>* p;
+      void report(double f, const std::string& m) override {
+        p->setProgressValueAndText(static_cast<int>(f * 100), QString::fromStdString(m));
+      }
+    } sink;
+    sink.p = &promise;
+    promise.setProgressRange(0, 100);
+    auto out = std::make_shared<Outcome>();
+    std::string summary;
+    out->status = prepareCoreSession(s, file, sink, stop->token(), &summary);
+    out->session = std::move(s);
+    out->summary = QString::fromStdString(summary);
+    promise.addResult(out);
+  });
+  prepareWatcher_ = std::make_unique<QFutureWatcher<std::shared_ptr<Outcome>>>();
+  auto* watcher = static_cast<QFutureWatcher<std::shared_ptr<Outcome>>*>(prepareWatcher_.get());
+  connect(watcher, &QFutureWatcherBase::progressValueChanged, progress_, &QProgressBar::setValue);
+  connect(watcher, &QFutureWatcherBase::progressTextChanged, this, [this](const QString& t) { setMessage(t); });
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, finish, sessionFile] {
+    progress_->hide();
+    cancel_->hide();
+    prepareStop_.reset();
+    if (watcher->future().resultCount() == 0) {
+      emit sessionOpened(false);
+      return;
+    }
+    auto out = watcher->future().result();
+    if (!out->status) {
+      const QString why = QString::fromStdString(out->status.message());
+      setMessage(out->status.code() == StatusCode::Cancelled ? tr("Opening cancelled: the current session is unchanged")
+                                                              : tr("Cannot prepare %1: %2").arg(sessionFile, why),
+                 out->status.code() != StatusCode::Cancelled);
+      if (out->status.code() != StatusCode::Cancelled && dialogsEnabled())
+        QMessageBox::warning(this, tr("Cannot open"), why);
+      emit sessionOpened(false);
+      return;
+    }
+    finish(std::move(out->session), out->summary);
+  });
+  watcher->setFuture(future);
+  progress_->setValue(0);
+  progress_->show();
+  cancel_->show();
+  setMessage(tr("Detecting the target in %1…").arg(sessionFile));
   return true;
 }
 

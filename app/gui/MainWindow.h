@@ -5,9 +5,11 @@
 // worker (SolveJob) with progress and cancel; undo/redo; atomic save, autosave and
 // recovery, recent files, drag and drop. Selection is linked across every view.
 
+#include "base/Progress.h"
 #include "gui/SolveJob.h"
 #include "gui/WorkbenchDocument.h"
 
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -58,6 +60,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void solveFinished(bool ok);
+  // A core session finished opening (after its detection worker, when it needed one).
+  void sessionOpened(bool ok);
   void refreshed();
 
  protected:
@@ -66,6 +70,7 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
+  bool openCoreSession(const QString& sessionFile);
   void buildMenus();
   void buildDocks();
   void scheduleRefresh();
@@ -91,6 +96,8 @@ class MainWindow : public QMainWindow {
   QTimer* refreshTimer_ = nullptr;
   std::shared_ptr<widgets::SceneSnapshot> precomputed_;  // built by the solve worker
   int solveStartIndex_ = -1;                           // undo index when the solve started
+  std::unique_ptr<QFutureWatcherBase> prepareWatcher_;  // detection of an opened core session
+  std::shared_ptr<hew::StopSource> prepareStop_;
   bool selecting_ = false;
   QString lastMessage_;
 

@@ -1,6 +1,9 @@
 #include "gui/WorkbenchDocument.h"
 
 #include "cli/HandEyeJson.h"
+#include "gui/CoreSession.h"
+#include "gui/DocumentCommands.h"
+#include "session/SessionJson.h"
 #include "session/PoseCsv.h"
 
 #include <QDir>
@@ -78,6 +81,7 @@ void WorkbenchDocument::clear() {
   title_.clear();
   filePath_.clear();
   displayedMethod_ = -1;
+  core_.reset();
   undo_.clear();
   emit fileChanged(filePath_);
   emit changed();
@@ -114,6 +118,14 @@ Status WorkbenchDocument::load(const QString& path) {
   QFileInfo info(path);
   if (!info.exists()) return Status::ioError("no such file or folder: " + path.toStdString());
   std::vector<widgets::SampleInput> samples;
+  QString sessionFile;
+  if (isCoreSessionPath(path, &sessionFile)) {
+    NullProgress progress;
+    std::string summary;
+    auto prepared = prepareCoreSession(sessionFile.toStdString(), progress, StopToken(), &summary);
+    if (!prepared) return prepared.status();
+    return loadCoreSession(std::move(*prepared), sessionFile);
+  }
   if (info.isDir()) {
     QDir dir(path);
     const QString robot = dir.filePath("robot_poses.csv"), camera = dir.filePath("camera_poses.csv");
@@ -272,7 +284,89 @@ Status WorkbenchDocument::fromJson(const QByteArray& data, const QString& baseDi
   return Status::ok();
 }
 
+Status WorkbenchDocument::loadCoreSession(session::Session s, const QString& sessionFile) {
+  const QFileInfo info(sessionFile);
+  CoreSessionView v = viewOfCoreSession(s, info.absolutePath());
+  clear();
+  samples_ = std::move(v.samples);
+  settings_.setup = v.setup;
+  if (v.camera.known) camera_ = v.camera;
+  target_ = v.target;
+  // The workbench's own settings ride in the session's free notes.
+  if (s.notes.is_object() && s.notes.contains("workbench")) {
+    const auto& w = s.notes["workbench"];
+    settings_.maxRotationResidualDeg = w.value("max_rotation_residual_deg", settings_.maxRotationResidualDeg);
+    settings_.maxTranslationResidualMm = w.value("max_translation_residual_mm", settings_.maxTranslationResidualMm);
+    handeye::MotionSet ms;
+    if (handeye::parseMotionSet(w.value("motion_set", std::string("auto")), &ms)) settings_.motions = ms;
+  }
+  title_ = info.dir().dirName();
+  filePath_ = info.absoluteFilePath();
+  core_ = std::move(s);
+  undo_.clear();
+  undo_.setClean();
+  emit fileChanged(filePath_);
+  emit changed();
+  return Status::ok();
+}
+
+session::Session WorkbenchDocument::coreSessionToSave() const {
+  session::Session out = core_ ? *core_ : session::Session{};
+  out.setup = settings_.setup;
+  std::map<std::string, const widgets::SampleInput*> byId;
+  for (const auto& s : samples_) byId[s.pose.id] = &s;
+  std::vector<session::Sample> kept;
+  for (auto smp : out.samples) {
+    auto it = byId.find(smp.id);
+    if (it == byId.end()) continue;  // removed in the workbench
+    const widgets::SampleInput& d = *it->second;
+    if (d.excluded) {
+      smp.state = session::SampleState::Excluded;
+      smp.reason = d.reason.empty() ? "excluded in the workbench" : d.reason;
+    } else if (smp.state == session::SampleState::Excluded) {
+      smp.state = smp.pose ? session::SampleState::Detected : session::SampleState::Pending;
+      smp.reason.clear();
+    }
+    kept.push_back(std::move(smp));
+  }
+  out.samples = std::move(kept);
+  if (!out.notes.is_object()) out.notes = json::object();
+  out.notes["workbench"] = {{"max_rotation_residual_deg", settings_.maxRotationResidualDeg},
+                            {"max_translation_residual_mm", settings_.maxTranslationResidualMm},
+                            {"motion_set", handeye::motionSetName(settings_.motions)}};
+  if (report_) out.result = cli::handEyeReportToJson(*report_, settings_.toOptions());
+  return out;
+}
+
+void WorkbenchDocument::adoptRecordedSample(session::Session s, const std::string& sampleId) {
+  const QString dir = QFileInfo(filePath_).absolutePath();
+  CoreSessionView v = viewOfCoreSession(s, dir);
+  if (v.camera.known) camera_ = v.camera;
+  if (!v.target.points.empty()) target_ = v.target;
+  std::vector<widgets::SampleInput> next = samples_;
+  for (auto& in : v.samples)
+    if (in.pose.id == sampleId) next.push_back(in);
+  // Keep the recorded sample in the core session even if the add is undone: the file on
+  // disk already holds it; saving writes the document's view (an undone add is removed).
+  if (core_) {
+    for (const auto& smp : s.samples)
+      if (smp.id == sampleId) core_->samples.push_back(smp);
+    if (s.camera) core_->camera = s.camera;
+  } else {
+    core_ = std::move(s);
+  }
+  undo_.push(new SetSamplesCommand(this, std::move(next), tr("Take sample %1").arg(QString::fromStdString(sampleId))));
+}
+
 Status WorkbenchDocument::save(const QString& path) {
+  if (core_ && !path.endsWith(".hew.json", Qt::CaseInsensitive)) {
+    // A core session is written back as one (atomically, by core/session).
+    if (Status st = session::saveSession(path.toStdString(), coreSessionToSave()); !st) return st;
+    filePath_ = QFileInfo(path).absoluteFilePath();
+    undo_.setClean();
+    emit fileChanged(filePath_);
+    return Status::ok();
+  }
   QSaveFile f(path);
   if (!f.open(QIODevice::WriteOnly)) return Status::ioError("cannot write " + path.toStdString() + ": " + f.errorString().toStdString());
   f.write(toJson());

@@ -9,6 +9,7 @@
 // README "Workbench document"), written atomically with QSaveFile.
 
 #include "base/Status.h"
+#include "session/Session.h"
 #include "handeye/HandEye.h"
 #include "widgets/SceneSnapshot.h"
 #include "widgets/SnapshotFactory.h"
@@ -57,8 +58,19 @@ class WorkbenchDocument : public QObject {
   widgets::SceneSnapshot snapshot(int selectedSample) const;
   widgets::SnapshotInput snapshotInput(int selectedSample) const;  // (report pointer into this)
 
-  // Replaces everything (a new session); clears the undo stack.
+  // Replaces everything (a new session); clears the undo stack. A core session
+  // (session.json, see CoreSession.h) is prepared here synchronously when it needs
+  // detection (the headless report); the GUI prepares it in a worker and calls
+  // loadCoreSession().
   Status load(const QString& path);
+  Status loadCoreSession(session::Session s, const QString& sessionFile);
+  // The core session behind the document, when it was opened from one (saving writes it).
+  const std::optional<session::Session>& coreSession() const { return core_; }
+  // The core session as saving would write it: the document's exclusions, removals,
+  // settings and last result applied.
+  session::Session coreSessionToSave() const;
+  // Adopts `s` (the session with one more recorded and prepared sample) as an undoable edit.
+  void adoptRecordedSample(session::Session s, const std::string& sampleId);
   Status importCsv(const QString& robotCsv, const QString& cameraCsv, std::vector<widgets::SampleInput>* out) const;
   Status save(const QString& path);  // atomic (QSaveFile); marks clean
   QByteArray toJson() const;
@@ -85,6 +97,7 @@ class WorkbenchDocument : public QObject {
   QString title_, filePath_;
   int displayedMethod_ = -1;
   QUndoStack undo_;
+  std::optional<session::Session> core_;
 };
 
 // Nominal intrinsics for sessions without any (frusta and the image view need a camera):

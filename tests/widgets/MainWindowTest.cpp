@@ -10,7 +10,9 @@
 
 #include <QAbstractItemModel>
 #include <QApplication>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -132,6 +134,62 @@ class MainWindowTest : public QObject {
     QCOMPARE(table->currentIndex().row(), 11);
     QCOMPARE(w.selectedSample(), 11);
     screenshot(&w, "main-corrupted-selected");
+  }
+
+  void opensACoreSessionWithImagesInAWorker() {
+    // projects/synthetic-eye-in-hand: session.json with 10 pending images and the truth.
+    QTemporaryDir dir;
+    const QString src = QStringLiteral(HEW_SOURCE_DIR "/projects/synthetic-eye-in-hand");
+    QDir().mkpath(dir.filePath("images"));
+    for (const QString& f : QDir(src + "/images").entryList(QDir::Files))
+      QVERIFY(QFile::copy(src + "/images/" + f, dir.filePath("images/" + f)));
+    QVERIFY(QFile::copy(src + "/session.json", dir.filePath("session.json")));
+    gui::MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy opened(&w, &gui::MainWindow::sessionOpened);
+    QVERIFY(w.openPath(dir.path()));
+    // Detection runs in a worker: the call returned before the samples arrived.
+    QVERIFY(opened.count() == 1 || w.document()->samples().empty());
+    QVERIFY(opened.count() == 1 || opened.wait(60000));
+    QCOMPARE(opened.at(0).at(0).toBool(), true);
+    const auto& samples = w.document()->samples();
+    QCOMPARE(samples.size(), size_t(10));
+    size_t withCorners = 0;
+    for (const auto& s : samples) {
+      withCorners += !s.detectedCorners.empty() && !s.rejected;
+      QVERIFY(QFileInfo::exists(QString::fromStdString(s.imagePath)));
+    }
+    QVERIFY2(withCorners >= 8, "the chessboard is found in most synthetic images");
+    QVERIFY(w.document()->camera().known);
+    QVERIFY(std::abs(w.document()->camera().fx - 465.0) < 1.0);  // the session's intrinsics
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(30000));
+    QVERIFY(finished.at(0).at(0).toBool());
+    const auto& r = *w.document()->report();
+    const auto& x = r.results[static_cast<size_t>(r.selected)].gripperFromCamera;
+    QFile truthFile(src + "/ground_truth.json");
+    QVERIFY(truthFile.open(QIODevice::ReadOnly));
+    const QJsonArray t = QJsonDocument::fromJson(truthFile.readAll()).object()["gripper_from_camera"].toArray();
+    QCOMPARE(t.size(), 16);
+    const Eigen::Vector3d trueT(t[3].toDouble(), t[7].toDouble(), t[11].toDouble());
+    QVERIFY2((x.translation() - trueT).norm() < 0.003, "X within 3 mm of the hidden truth");
+    w.selectSample(2);
+    screenshot(&w, "core-session-solved");
+    // Exclude a sample and save: the core session is written back (atomically) and reloads.
+    w.document()->undoStack()->push(new gui::SetExcludedCommand(w.document(), {1}, true, "blurred"));
+    const Status saved = w.document()->save(dir.filePath("session.json"));
+    QVERIFY2(saved.isOk(), saved.message().c_str());
+    gui::MainWindow again;
+    QSignalSpy reopened(&again, &gui::MainWindow::sessionOpened);
+    QVERIFY(again.openPath(dir.filePath("session.json")));
+    QVERIFY(reopened.count() == 1 || reopened.wait(30000));
+    QCOMPARE(again.document()->samples().size(), size_t(10));
+    QVERIFY(again.document()->samples()[1].excluded);
+    QCOMPARE(again.document()->samples()[1].reason, std::string("blurred"));
+    QVERIFY(!again.document()->samples()[0].detectedCorners.empty());  // detections were saved
   }
 
   void undoRedoOfExcludeAndSettings() {
