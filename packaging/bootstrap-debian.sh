@@ -10,6 +10,10 @@ packages=(
   # core
   libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libapriltag-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
+  # core/acquisition: GenICam cameras through Aravis (libaravis-dev's aravis-0.8.pc needs
+  # libusb-1.0.pc, which Debian 12 does not pull in), arv-tool-0.8, the fake GigE Vision
+  # camera, and python3 for the reference robot server and its loopback tests
+  libaravis-dev libusb-1.0-0-dev aravis-tools aravis-tools-cli python3
   # widgets / app (Qt6 first, then VTK; VTK's CMake config wants MPI's C bindings)
   qt6-base-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libopenmpi-dev
   libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0

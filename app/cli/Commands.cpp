@@ -15,6 +15,7 @@ void registerDetectCommand(CLI::App& app, CommandContext& context);
 void registerCalibrateCommand(CLI::App& app, CommandContext& context);
 void registerExportCommand(CLI::App& app, CommandContext& context);
 void registerSimulateCommand(CLI::App& app, CommandContext& context);
+void registerAcquireCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
@@ -25,6 +26,7 @@ const std::vector<Registrar>& commandRegistrars() {
       &registerTargetPoseCommand,
       &registerExportCommand,
       &registerSimulateCommand,
+      &registerAcquireCommand,
       &registerSolveCommand,
       &registerStudyHandEyeCommand,
       &registerStudyRobotWorldCommand,

@@ -5,6 +5,7 @@
 #include "gui/DocumentCommands.h"
 #include "gui/GuidedPanel.h"
 #include "gui/HeadlessReport.h"
+#include "gui/LivePanel.h"
 #include "gui/ResultPanel.h"
 #include "gui/SampleTableModel.h"
 #include "gui/SolverPanel.h"
@@ -69,6 +70,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   cancel_->setObjectName("statusCancel");
   cancel_->hide();
   status_ = new QLabel;
+  status_->setObjectName("statusText");
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
@@ -194,6 +196,21 @@ void MainWindow::buildDocks() {
   connect(guided_, &GuidedPanel::retakeSampleActivated, this, &MainWindow::selectSample);
   connect(guided_, &GuidedPanel::limitsChanged, this, &MainWindow::scheduleRefresh);
 
+  live_ = new LivePanel(&doc_);
+  auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea);
+  connect(live_, &LivePanel::statusMessage, this, [this](const QString& t, bool error) { setMessage(t, error); });
+  connect(live_, &LivePanel::sessionCreated, this, [this](const QString& file) { addRecent(file); });
+  connect(live_, &LivePanel::sampleRecorded, this, [this] {
+    selectSample(static_cast<int>(doc_.samples().size()) - 1);
+  });
+  auto* takeShortcut = new QAction(tr("Take Sample"), this);
+  takeShortcut->setShortcut(QKeySequence(Qt::Key_F9));
+  takeShortcut->setShortcutContext(Qt::ApplicationShortcut);
+  connect(takeShortcut, &QAction::triggered, live_, &LivePanel::takeSample);
+  addAction(takeShortcut);
+  tabifyDockWidget(imageDock, liveDock);
+  imageDock->raise();
+
   tabifyDockWidget(solverDock, resultDock);
   solverDock->raise();
   tabifyDockWidget(samplesDock, guidedDock);
@@ -314,6 +331,7 @@ void MainWindow::refresh() {
   solver_->setFrom(doc_);
   result_->setFrom(doc_);
   guided_->setFrom(doc_, snapshot_);
+  if (live_->isVisible()) live_->documentChanged();
   const widgets::SampleView* s = selected_ >= 0 ? &snapshot_->samples[static_cast<size_t>(selected_)] : nullptr;
   image_->setSample(s, snapshot_->camera, 1.0);
   updateTitle();

@@ -34,6 +34,7 @@ class SampleTableModel;
 class SolverPanel;
 class ResultPanel;
 class GuidedPanel;
+class LivePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -55,6 +56,7 @@ class MainWindow : public QMainWindow {
   bool writeAutosave();
   bool recoverAutosave();
   widgets::SceneView* sceneView() { return scene_; }
+  LivePanel* livePanel() { return live_; }
   const widgets::SceneSnapshot& snapshot() const { return *snapshot_; }
   QString lastMessage() const { return lastMessage_; }
 
@@ -108,6 +110,7 @@ class MainWindow : public QMainWindow {
   QTableView* table_ = nullptr;
   SampleTableModel* model_ = nullptr;
   SolverPanel* solver_ = nullptr;
+  LivePanel* live_ = nullptr;
   ResultPanel* result_ = nullptr;
   GuidedPanel* guided_ = nullptr;
   QDoubleSpinBox* magnification_ = nullptr;

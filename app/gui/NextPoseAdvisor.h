@@ -1,35 +1,20 @@
 #pragma once
-// What the collected samples already constrain, and which pose to take next (guided mode).
-// Qt-free. Works in the camera's frame so that it needs no solution yet: the rotation
-// axes of the camera motions A and of the gripper motions B differ by the fixed rotation of
-// X (thesis eq. 2.22, k_A = R_X k_B), so their coverage and the singular values of the
-// stacked axes are the same.
-//
-// The suggested move is an orbit of the camera about an axis through the board centre
-// (the board stays in view), chosen among many candidate axes and angles as the one that
-// most raises the smallest singular value of the stacked unit axes — the quantity the
-// rotation error of X scales with (1/σ_min) — subject to: the whole board inside the
-// image with a margin, the viewing tilt under a limit, the distance inside the range where
-// the board is neither too small nor too large for the intrinsics, and (once X is known)
-// the gripper position inside the reachable box the user sets.
+// The guided mode's next-pose advisor for the GUI: a thin adapter over the Qt-free
+// algorithm in core/acquisition/NextPoseAdvisor.h (which documents the method), taking the
+// widgets' snapshot types.
 
+#include "acquisition/NextPoseAdvisor.h"
 #include "handeye/HandEyeTypes.h"
 #include "widgets/SceneSnapshot.h"
 
 #include <optional>
-#include <string>
 #include <vector>
 
 namespace hew::gui {
 
-struct AdvisorLimits {
-  double maxTiltDeg = 50.0;          // angle between the optical axis and the board normal
-  double maxMoveDeg = 40.0;          // largest rotation per move the user accepts
-  double imageMarginFraction = 0.05; // board corners this far inside the image border
-  // Reachable gripper positions (base frame), used once gripperFromCamera is known.
-  double minRadiusM = 0.15, maxRadiusM = 0.90;  // distance from the base z axis
-  double minHeightM = 0.0, maxHeightM = 1.2;    // z
-};
+using AdvisorLimits = acquisition::AdvisorLimits;
+using PoseSuggestion = acquisition::PoseSuggestion;
+using CoverageReport = acquisition::CoverageReport;
 
 struct AdvisorInput {
   std::vector<handeye::PoseSample> samples;  // used samples, in order
@@ -40,24 +25,8 @@ struct AdvisorInput {
   AdvisorLimits limits;
 };
 
-struct PoseSuggestion {
-  bool found = false;
-  std::string message;                   // what to do, or why nothing fits
-  Eigen::Vector3d axisInCamera = Eigen::Vector3d::UnitX();
-  double angleDeg = 0.0;
-  double predictedSigmaMin = 0.0;        // smallest singular value after the move
-  double predictedRotationSigmaDeg = 0.0;
-  double tiltDeg = 0.0, distanceM = 0.0;
-  std::optional<geometry::Rigid3> baseFromGripper;  // where to send the robot (needs X)
-};
-
-struct CoverageReport {
-  std::vector<Eigen::Vector3d> axes;     // unit rotation axes of consecutive camera motions
-  std::vector<double> anglesDeg;
-  Eigen::Vector3d singularValues = Eigen::Vector3d::Zero();  // of the stacked axes / sqrt(n)
-  double minDistanceM = 0, maxDistanceM = 0;  // usable camera-to-board distances
-  PoseSuggestion next;
-};
+// The core input of a GUI input (pinhole intrinsics, the target's points or its chessboard).
+acquisition::AdvisorInput toCoreAdvisorInput(const AdvisorInput& input);
 
 CoverageReport adviseNextPose(const AdvisorInput& input);
 

@@ -4,12 +4,20 @@
 // dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
 #include "SyntheticSamples.h"
 #include "gui/DocumentCommands.h"
+#include "acquisition/SimulatedCell.h"
+#include "geometry/Rotation.h"
+#include "gui/LiveAcquisition.h"
+#include "gui/LivePanel.h"
 #include "gui/MainWindow.h"
 #include "gui/SolverPanel.h"
 #include "widgets/SceneView.h"
 
 #include <QAbstractItemModel>
 #include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QLineEdit>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -190,6 +198,81 @@ class MainWindowTest : public QObject {
     QVERIFY(again.document()->samples()[1].excluded);
     QCOMPARE(again.document()->samples()[1].reason, std::string("blurred"));
     QVERIFY(!again.document()->samples()[0].detectedCorners.empty());  // detections were saved
+  }
+
+  void liveAcquisitionInTheSimulatedCell() {
+    // Connect the simulated cell, see the target, take samples at the guided suggestions
+    // (sending the virtual arm there), and solve: X near the cell's hidden truth.
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* liveDock = w.findChild<QDockWidget*>("dock_live");
+    QVERIFY(liveDock);
+    liveDock->raise();
+    gui::LivePanel* live = w.livePanel();
+    live->findChild<QComboBox*>("liveCamera")->setCurrentText("sim");
+    live->findChild<QComboBox*>("liveRobot")->setCurrentText("sim");
+    live->findChild<QLineEdit*>("liveSessionDir")->setText(dir.filePath("live"));
+    QSignalSpy connected(live->acquisition(), &gui::LiveAcquisition::connected);
+    QTest::mouseClick(live->findChild<QPushButton*>("liveConnect"), Qt::LeftButton);
+    QVERIFY(connected.count() == 1 || connected.wait(30000));
+    QVERIFY2(connected.at(0).at(0).toBool(), qPrintable(connected.at(0).at(1).toString()));
+    QTRY_VERIFY_WITH_TIMEOUT(live->framesShown() >= 3 && live->lastFrameHadTarget(), 30000);
+    screenshot(&w, "live-simulated-cell");
+    QSignalSpy recorded(live, &gui::LivePanel::sampleRecorded);
+    QObject::connect(live, &gui::LivePanel::statusMessage, [](const QString& t, bool error) {
+      if (error) qWarning("live: %s", qPrintable(t));
+    });
+    // The technician's loop: take a sample, send the (simulated) arm to the suggestion, take
+    // the next one when the overlay shows the board. The suggestions assume a nominal mount
+    // for the first views, then a quick Tsai–Lenz estimate. A view the detector misses is
+    // kept, rejected with its reason, and the next one is taken.
+    const size_t wanted = 8;
+    size_t usable = 0, taken = 0, moved = 0;
+    while (usable < wanted && taken < wanted + 4) {
+      live->takeSample();
+      QVERIFY(recorded.wait(30000));
+      ++taken;
+      QCOMPARE(w.document()->samples().size(), taken);
+      if (!w.document()->samples().back().rejected) ++usable;
+      else qInfo("sample %zu rejected: %s", taken, w.document()->samples().back().reason.c_str());
+      if (usable == wanted) break;
+      QVERIFY2(live->suggestion().has_value(), qPrintable("the guided mode suggests a next pose: " +
+                                                         live->findChild<QLabel*>("liveNext")->text()));
+      QVERIFY(live->findChild<QLabel*>("liveNext")->text().contains("Distance to go"));
+      QSignalSpy note(live->acquisition(), &gui::LiveAcquisition::message);
+      live->moveSimulatedRobotToSuggestion();
+      QVERIFY(note.wait(10000));
+      qInfo("move: %s", qPrintable(note.at(0).at(0).toString()));
+      moved += note.at(0).at(0).toString().contains("moved");
+      const long long before = live->framesShown();
+      QTRY_VERIFY_WITH_TIMEOUT(live->framesShown() >= before + 2, 10000);  // frames of the new view
+    }
+    QCOMPARE(usable, wanted);
+    QVERIFY2(moved + 2 >= wanted, "the arm reached (at least part of the way to) nearly every suggestion");
+    const size_t count = taken;
+    QVERIFY(QFileInfo::exists(dir.filePath("live/session.json")));
+    QVERIFY(w.document()->coreSession().has_value());
+    QCOMPARE(w.document()->coreSession()->samples.size(), size_t(count));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(30000));
+    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(w.findChild<QLabel*>("statusText") ? w.findChild<QLabel*>("statusText")->text() : QString()));
+    const auto& r = *w.document()->report();
+    const auto& x = r.results[static_cast<size_t>(r.selected)].gripperFromCamera;
+    const auto truth = acquisition::defaultSimulatedCell(handeye::Setup::EyeInHand).handEye;
+    const double rotDeg = geometry::angleBetween(x.rotation(), truth.rotation()) * 180.0 / M_PI;
+    const double transMm = (x.translation() - truth.translation()).norm() * 1000.0;
+    qInfo("live simulated cell, %zu samples taken, %zu usable: X error %.3f deg / %.2f mm", taken, usable, rotDeg,
+          transMm);
+    // 8 views, moves of 30° at most, corners σ 0.3 px (measured: 0.21° / 1.4 mm). The headless
+    // `acquire --auto-poses` (15 views, larger moves) is the 0.1° / 1 mm test; this one checks
+    // the chain GUI → recorder → detection → solve (a frame paired with the wrong pose costs
+    // degrees).
+    QVERIFY2(rotDeg < 0.5 && transMm < 5.0, "X within 0.5 deg / 5 mm of the hidden truth");
+    screenshot(&w, "live-solved");
   }
 
   void undoRedoOfExcludeAndSettings() {

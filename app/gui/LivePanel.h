@@ -1,0 +1,96 @@
+#pragma once
+// The live view (issue 7): connect a camera and a robot (or the simulated cell), see the
+// stream with the target detection overlaid at frame rate, the robot's pose and status,
+// camera settings, "Take sample" (F9), and the guided mode's next pose against the live
+// pose (distance to go in degrees and millimetres). Only the simulated arm can be sent to
+// the suggestion; a real robot is moved by the technician.
+
+#include "gui/LiveAcquisition.h"
+#include "gui/NextPoseAdvisor.h"
+#include "gui/WorkbenchDocument.h"
+
+#include <QWidget>
+
+#include <optional>
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QDoubleSpinBox;
+
+namespace hew::gui {
+
+class LiveImageView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LiveImageView(QWidget* parent = nullptr);
+  void setFrame(const LiveFrame& f);
+  const LiveFrame& frame() const { return frame_; }
+  QSize sizeHint() const override { return {480, 360}; }
+
+ protected:
+  void paintEvent(QPaintEvent* e) override;
+
+ private:
+  LiveFrame frame_;
+};
+
+class LivePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LivePanel(WorkbenchDocument* doc, QWidget* parent = nullptr);
+  ~LivePanel() override;
+  // The document changed (a sample was added, a solve finished): recompute the suggestion.
+  void documentChanged();
+  LiveAcquisition* acquisition() { return &live_; }
+  long long framesShown() const { return frames_; }
+  bool lastFrameHadTarget() const { return lastFound_; }
+  const std::optional<PoseSuggestion>& suggestion() const { return suggestion_; }
+
+ public slots:
+  void connectOrDisconnect();
+  void takeSample();
+  void moveSimulatedRobotToSuggestion();
+
+ signals:
+  void statusMessage(const QString& text, bool error);
+  // A session file was created for live samples (the window opens it).
+  void sessionCreated(const QString& sessionFile);
+  void sampleRecorded(const QString& id);
+
+ protected:
+  void showEvent(QShowEvent* e) override;
+
+ private:
+  void onConnected(bool ok, const QString& message, const LiveSourceInfo& info);
+  void onPose(const LivePose& p);
+  void updateDistance();
+  QString ensureSessionFile(QString* why);
+  WorkbenchDocument* doc_;
+  LiveAcquisition live_;
+  LiveImageView* view_;
+  QComboBox* camera_;
+  QComboBox* robot_;
+  QLineEdit* sessionDir_;
+  QPushButton* connect_;
+  QPushButton* reconnect_;
+  QPushButton* take_;
+  QPushButton* move_;
+  QLineEdit* manualPose_;
+  QPushButton* setPose_;
+  QDoubleSpinBox* exposure_;
+  QDoubleSpinBox* gain_;
+  QLabel* status_;
+  QLabel* poseLabel_;
+  QLabel* nextLabel_;
+  LiveSourceInfo info_;
+  std::optional<LivePose> pose_;
+  std::optional<PoseSuggestion> suggestion_;
+  bool nominalMount_ = false;  // the suggestion assumes a nominal camera mount (not solved yet)
+  bool taking_ = false;
+  bool lastFound_ = false;
+  long long frames_ = 0;
+};
+
+}  // namespace hew::gui

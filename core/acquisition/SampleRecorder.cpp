@@ -1,0 +1,114 @@
+#include "acquisition/SampleRecorder.h"
+
+#include "geometry/Rotation.h"
+#include "session/PoseCsv.h"
+#include "session/SessionJson.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace hew::acquisition {
+
+namespace fs = std::filesystem;
+
+bool RecorderOptions::check(std::string* why) const {
+  if (!(maxMotionDeg >= 0 && maxMotionMm >= 0 && std::isfinite(maxMotionDeg) &&
+        std::isfinite(maxMotionMm))) {
+    if (why) *why = "motion tolerances must be >= 0";
+    return false;
+  }
+  if (!(frameTimeoutS > 0 && frameTimeoutS < 600)) {
+    if (why) *why = "frame timeout must be in (0, 600) s";
+    return false;
+  }
+  return true;
+}
+
+std::string nextSampleId(const session::Session& s) {
+  long largest = 0;
+  for (const auto& x : s.samples) {
+    char* end = nullptr;
+    const long v = std::strtol(x.id.c_str(), &end, 10);
+    if (!x.id.empty() && end && *end == 0 && v > largest) largest = v;
+  }
+  for (long k = largest + 1;; ++k) {
+    char id[32];
+    std::snprintf(id, sizeof id, "%03ld", k);
+    if (!s.find(id)) return id;
+  }
+}
+
+Expected<RecordedSample> takeSample(session::Session& s, const std::string& sessionPath,
+                                    CameraSource& camera, RobotPoseSource& robot,
+                                    const RecorderOptions& o) {
+  std::string why;
+  if (!o.check(&why)) return Status::invalidInput(why);
+  auto first = robot.currentPose();
+  if (!first) return Status(first.status().code(), "sample not taken: " + first.status().message());
+  auto frame = camera.grabAfter(first->stampS, o.frameTimeoutS);
+  if (!frame) return Status(frame.status().code(), "sample not taken: " + frame.status().message());
+  auto second = robot.currentPose();
+  if (!second)
+    return Status(second.status().code(), "sample not taken: " + second.status().message());
+  RecordedSample r;
+  r.poseStampS = first->stampS;
+  r.frameStampS = frame->stampS;
+  r.frameIndex = frame->index;
+  r.motionDeg = geometry::angleBetween(first->baseFromGripper.rotation(),
+                                       second->baseFromGripper.rotation()) *
+                180.0 / M_PI;
+  r.motionMm =
+      (first->baseFromGripper.translation() - second->baseFromGripper.translation()).norm() * 1e3;
+  if (r.motionDeg > o.maxMotionDeg || r.motionMm > o.maxMotionMm) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "sample not taken: the robot moved by %.3f deg / %.2f mm while the frame was "
+                  "taken (tolerance %.3f deg / %.2f mm): "
+                  "wait until it stands still and take the sample again",
+                  r.motionDeg, r.motionMm, o.maxMotionDeg, o.maxMotionMm);
+    return Status::degenerate(b);
+  }
+  if (frame->image.empty() || frame->image.depth() != CV_8U)
+    return Status::ioError("sample not taken: the camera gave an empty frame");
+
+  // Image first (temporary file + rename), then the session; undo the image if the session fails.
+  const fs::path dir = fs::absolute(fs::path(sessionPath)).parent_path();
+  session::Sample x;
+  x.id = nextSampleId(s);
+  x.image = "images/" + x.id + ".png";
+  x.baseFromGripper = first->baseFromGripper;
+  x.state = session::SampleState::Pending;
+  std::error_code ec;
+  fs::create_directories(dir / "images", ec);
+  if (ec)
+    return Status::ioError("sample not taken: cannot create " + (dir / "images").string() + ": " +
+                           ec.message());
+  std::vector<uchar> png;
+  try {
+    if (!cv::imencode(".png", frame->image, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+      return Status::ioError("sample not taken: PNG encoding failed");
+  } catch (const cv::Exception& e) {
+    return Status::ioError(std::string("sample not taken: PNG encoding failed: ") + e.what());
+  }
+  const fs::path imagePath = dir / x.image;
+  if (Status st =
+          session::writeFileAtomically(imagePath.string(), std::string(png.begin(), png.end()));
+      !st)
+    return Status(st.code(), "sample not taken: " + st.message());
+  session::Session next = s;
+  next.samples.push_back(x);
+  if (Status st = session::saveSession(sessionPath, next); !st) {
+    fs::remove(imagePath, ec);
+    return Status(st.code(), "sample not taken: " + st.message());
+  }
+  s = std::move(next);
+  r.sample = x;
+  r.imagePath = imagePath.string();
+  r.image = frame->image;
+  return r;
+}
+
+}  // namespace hew::acquisition
