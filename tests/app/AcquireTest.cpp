@@ -5,6 +5,7 @@
 #ifndef HEW_PYTHON3
 #define HEW_PYTHON3 "/usr/bin/python3"
 #endif
+#include "CliTestSupport.h"
 #include "../core/acquisition/RobotServerProcess.h"
 #include "geometry/Rotation.h"
 #include "session/SessionJson.h"
@@ -27,27 +28,11 @@ namespace {
 
 const std::string kExe = HEW_CLI_EXE;
 
-int run(const std::string& args, const std::string& log = "/dev/null") {
-  const int rc = std::system((kExe + " " + args + " >" + log + " 2>&1").c_str());
-  return WEXITSTATUS(rc);
-}
+fs::path tempDir(const std::string& name) { return hew::testcli::tempDir("acquire", name); }
 
-fs::path tempDir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("hew_app_acquire_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-json readJson(const fs::path& p) {
-  std::ifstream f(p);
-  return json::parse(f);
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream f(p);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
+using hew::testcli::readJson;
+using hew::testcli::readText;
+using hew::testcli::run;
 
 geometry::Rigid3 from16(const json& j) { return *session::rigidFromJson16(j, "t"); }
 

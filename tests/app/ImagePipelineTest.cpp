@@ -1,6 +1,7 @@
 // End-to-end from the command line: import → calibrate on the real ViSP Franka set against
 // ViSP's reference, intrinsics on chessboard-13, target-pose on one image, exports, and the
 // error paths (corrupt files, missing images) that must leave the session intact.
+#include "CliTestSupport.h"
 #include "geometry/Rotation.h"
 #include "session/SessionExport.h"
 #include "session/SessionJson.h"
@@ -17,30 +18,13 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kExe = HEW_CLI_EXE;
 const std::string kData = HEW_DATASETS_DIR;
 
-int run(const std::string& args, const std::string& log = "/dev/null") {
-  const int rc = std::system((kExe + " " + args + " >" + log + " 2>&1").c_str());
-  return WEXITSTATUS(rc);
-}
+fs::path tempDir(const std::string& name) { return hew::testcli::tempDir("image", name); }
 
-fs::path tempDir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("hew_app_image_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-json readJson(const fs::path& p) {
-  std::ifstream f(p);
-  return json::parse(f);
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream f(p);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
+using hew::testcli::readJson;
+using hew::testcli::readText;
+using hew::testcli::run;
 
 hew::geometry::Rigid3 fromTu(const json& j) {
   const auto t = j["t_m"].get<std::vector<double>>();

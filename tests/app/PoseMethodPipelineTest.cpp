@@ -1,5 +1,6 @@
 // calibrate --pose-method: the thesis pose methods of core/pose (chapter 4) in the image
 // pipeline, on the real ViSP Franka set, against the OpenCV solvePnP path.
+#include "CliTestSupport.h"
 #include "geometry/Rotation.h"
 #include "session/SessionJson.h"
 
@@ -16,23 +17,11 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kExe = HEW_CLI_EXE;
 const std::string kData = HEW_DATASETS_DIR;
 
-int run(const std::string& args, const std::string& log = "/dev/null") {
-  const int rc = std::system((kExe + " " + args + " >" + log + " 2>&1").c_str());
-  return WEXITSTATUS(rc);
-}
-
-json readJson(const fs::path& p) {
-  std::ifstream f(p);
-  return json::parse(f);
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream f(p);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
+using hew::testcli::readJson;
+using hew::testcli::readText;
+using hew::testcli::run;
 
 hew::geometry::Rigid3 from16(const json& j) { return *hew::session::rigidFromJson16(j, "t"); }
 
