@@ -76,7 +76,7 @@ class RenderThread {
     // Nice the render thread (Linux: per thread) before it creates any context: Mesa's
     // llvmpipe threads inherit it, so on a 2-core machine the GUI thread wins the CPU and
     // stays responsive while a big scene renders.
-    QMetaObject::invokeMethod(worker_, [] { setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10); },
+    QMetaObject::invokeMethod(worker_, [] { setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 5); },
                               Qt::QueuedConnection);
     instanceRef() = this;
   }

@@ -6,6 +6,7 @@
 #include "gui/DocumentCommands.h"
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
+#include "gui/GuidedPanel.h"
 #include "gui/LiveAcquisition.h"
 #include "gui/LivePanel.h"
 #include "gui/MainWindow.h"
@@ -18,6 +19,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -273,6 +275,36 @@ class MainWindowTest : public QObject {
     // degrees).
     QVERIFY2(rotDeg < 0.5 && transMm < 5.0, "X within 0.5 deg / 5 mm of the hidden truth");
     screenshot(&w, "live-solved");
+  }
+
+  void guidedModeSuggestsAPoseAndListsRetakes() {
+    // The guided panel (a tab behind Samples) computes when shown: the next pose with its
+    // robot target once solved, and the samples to re-take with core/'s reason.
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(writeSyntheticSession(dir, 15)));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(30000));
+    auto* panel = w.findChild<gui::GuidedPanel*>("guidedPanel");
+    QVERIFY(panel);
+    w.findChild<QDockWidget*>("dock_guided")->raise();
+    QTRY_VERIFY(panel->isVisible());
+    QTRY_VERIFY(!panel->suggestionText().isEmpty());
+    QVERIFY2(panel->suggestionText().contains("Next pose") || panel->suggestionText().contains("No move"),
+             qPrintable(panel->suggestionText()));
+    QVERIFY2(panel->suggestionText().contains("base_from_gripper") || panel->suggestionText().contains("No move"),
+             "once solved, the suggestion names the robot pose to go to");
+    auto* retake = w.findChild<QListWidget*>("retakeList");
+    QVERIFY(retake);
+    QCOMPARE(retake->count(), 2);  // the two corrupted samples, s05 and s12
+    QVERIFY(retake->item(0)->text().startsWith("s05: "));
+    QVERIFY(retake->item(1)->text().startsWith("s12: "));
+    QTRY_VERIFY_WITH_TIMEOUT(w.sceneView()->frameCount() > 0, 20000);
+    screenshot(&w, "guided-mode");
   }
 
   void undoRedoOfExcludeAndSettings() {
