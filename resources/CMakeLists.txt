@@ -5,7 +5,6 @@ install(FILES handeye-workbench.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/app
 install(FILES handeye-workbench.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/projects/ DESTINATION ${CMAKE_INSTALL_DATADIR}/handeye-workbench/projects
         PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
-install(FILES handeye-workbench.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 # The reference robot-side pose server (README "Robot pose server protocol").
 install(DIRECTORY robot-server DESTINATION ${CMAKE_INSTALL_DATADIR}/handeye-workbench
         PATTERN "__pycache__" EXCLUDE)
