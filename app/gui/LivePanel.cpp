@@ -356,7 +356,10 @@ QString LivePanel::ensureSessionFile(QString* why) {
     *why = QString::fromStdString(st.message());
     return {};
   }
-  doc_->loadCoreSession(s, file);
+  if (Status st = doc_->loadCoreSession(s, file); !st) {
+    *why = QString::fromStdString(st.message());
+    return {};
+  }
   emit sessionCreated(file);
   return file;
 }

@@ -408,7 +408,11 @@ bool MainWindow::openCoreSession(const QString& sessionFile) {
     return false;
   }
   auto finish = [this, sessionFile](session::Session s, const QString& summary) {
-    doc_.loadCoreSession(std::move(s), sessionFile);
+    if (Status st = doc_.loadCoreSession(std::move(s), sessionFile); !st) {
+      setMessage(tr("Cannot open %1: %2").arg(sessionFile, QString::fromStdString(st.message())), true);
+      emit sessionOpened(false);
+      return;
+    }
     selected_ = -1;
     addRecent(sessionFile);
     setMessage(tr("Opened %1 (%2 samples)%3").arg(sessionFile).arg(doc_.samples().size()).arg(
