@@ -15,7 +15,7 @@ packages=(
   # camera, and python3 for the reference robot server and its loopback tests
   libaravis-dev libusb-1.0-0-dev aravis-tools aravis-tools-cli python3
   # widgets / app (Qt6 first, then VTK; VTK's CMake config wants MPI's C bindings)
-  qt6-base-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libopenmpi-dev
+  qt6-base-dev libqt6opengl6-dev qt6-svg-dev libvtk9-dev libopenmpi-dev
   libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
