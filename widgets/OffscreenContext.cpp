@@ -7,7 +7,6 @@
 #include <GL/glext.h>
 
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace hew::widgets {
@@ -106,27 +105,14 @@ unsigned int OffscreenContext::bindFramebuffer(int width, int height) {
 
 QImage OffscreenContext::readFramebuffer() const {
   const Impl& d = *impl_;
-  QImage image(d.width, d.height, QImage::Format_RGBA8888);
-  if (d.fbo == 0) return image;
+  QImage image;
+  if (d.fbo == 0) return QImage(d.width, d.height, QImage::Format_RGB888);
   glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glFinish();
-  std::vector<unsigned char> pixels(static_cast<size_t>(d.width) * d.height * 4);
-  glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  for (int y = 0; y < d.height; ++y)  // GL's first row is the bottom one
-    std::memcpy(image.scanLine(d.height - 1 - y), pixels.data() + static_cast<size_t>(y) * d.width * 4,
-                static_cast<size_t>(d.width) * 4);
-  // Opaque: the report's PNGs should not inherit the framebuffer's alpha.
+  readPixelsInto(&image, d.width, d.height);
+  // Opaque RGB: the report's PNGs should not inherit the framebuffer's alpha.
   return image.convertToFormat(QImage::Format_RGB888);
-}
-
-void OffscreenContext::readFramebufferInto(QImage* image) const {
-  const Impl& d = *impl_;
-  if (d.fbo == 0) return;
-  glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  readPixelsInto(image, d.width, d.height);
 }
 
 void OffscreenContext::readPixelsInto(QImage* image, int width, int height) const {

@@ -26,9 +26,8 @@ class OffscreenContext {
   unsigned int bindFramebuffer(int width, int height);
   // Reads the bound FBO (top row first).
   QImage readFramebuffer() const;
-  // The same into `image` (Format_RGB32, reused when the size matches): the views' fast path.
-  void readFramebufferInto(QImage* image) const;
-  // Reads width × height pixels of the currently bound read framebuffer into `image` (RGB32).
+  // Reads width × height pixels of the currently bound read framebuffer into `image`
+  // (Format_RGB32, top row first; reused when the size matches): the views' path.
   void readPixelsInto(QImage* image, int width, int height) const;
   std::string rendererName() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 

@@ -201,10 +201,7 @@ void VtkView::post(Job job, bool render) {
     if (job) job(*core->vtk);
   }, Qt::QueuedConnection);
   if (!render) return;
-  if (!isVisible()) {  // hidden tabs and docks render when shown (showEvent)
-    staleFrame_ = true;
-    return;
-  }
+  if (!isVisible()) return;  // hidden tabs and docks render when shown (showEvent → postSize)
   // One render behind all the jobs queued so far (a drag posts many moves, one frame each
   // burst).
   QMetaObject::invokeMethod(worker, [core, worker] {
@@ -287,7 +284,6 @@ void VtkView::resizeEvent(QResizeEvent* e) {
 
 void VtkView::showEvent(QShowEvent* e) {
   QWidget::showEvent(e);
-  staleFrame_ = false;
   postSize();
 }
 

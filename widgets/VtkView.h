@@ -76,7 +76,6 @@ class VtkView : public QWidget {
   QImage frame_;
   QString error_;
   long long frames_ = 0;
-  bool staleFrame_ = false;  // a render was skipped while hidden
   QPoint pressPos_;
 };
 

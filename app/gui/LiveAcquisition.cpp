@@ -119,6 +119,24 @@ class LiveWorker : public QObject {
   void lost(const QString& why);
 };
 
+namespace {
+// From the acquisition thread: runs `f(acquisition)` on the GUI thread, unless the object
+// is gone by then.
+template <class F>
+void onGuiThread(const QPointer<LiveAcquisition>& self, F f) {
+  if (!self) return;
+  QMetaObject::invokeMethod(self.data(), [self, f = std::move(f)] {
+    if (self) f(self.data());
+  }, Qt::QueuedConnection);
+}
+// The status bar's line for an action that may fail: `done` or the reason.
+void reportOutcome(const QPointer<LiveAcquisition>& self, const Status& st, const QString& done) {
+  const QString text = st ? done : QString::fromStdString(st.message());
+  const bool error = !st;
+  onGuiThread(self, [text, error](LiveAcquisition* a) { emit a->message(text, error); });
+}
+}  // namespace
+
 LiveAcquisition::LiveAcquisition(QObject* parent) : QObject(parent) {
   qRegisterMetaType<LiveFrame>();
   qRegisterMetaType<LivePose>();
@@ -129,6 +147,12 @@ LiveAcquisition::LiveAcquisition(QObject* parent) : QObject(parent) {
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   connect(worker_, &LiveWorker::frameReady, this, &LiveAcquisition::frame);
   connect(worker_, &LiveWorker::poseReady, this, &LiveAcquisition::pose);
+  // First receiver of connected(): the state isConnected()/isSimulated() report.
+  connect(this, &LiveAcquisition::connected, this, [this](bool ok, const QString&, const LiveSourceInfo& info) {
+    if (!ok) return;
+    connected_ = true;
+    simulated_ = info.simulated;
+  });
   connect(worker_, &LiveWorker::lost, this, [this](const QString& why) {
     emit disconnected(why);
   });
@@ -151,9 +175,7 @@ void LiveAcquisition::connectSources(const QString& cameraUri, const QString& ro
     w->stop();
     LiveSourceInfo info;
     auto fail = [&](const std::string& why) {
-      if (self) QMetaObject::invokeMethod(self, [self, why, info] {
-        if (self) emit self->connected(false, QString::fromStdString(why), info);
-      }, Qt::QueuedConnection);
+      onGuiThread(self, [why, info](LiveAcquisition* a) { emit a->connected(false, QString::fromStdString(why), info); });
     };
     std::optional<targets::TargetSpec> spec = target;
     if (cam == "sim" || rob == "sim") {
@@ -187,12 +209,7 @@ void LiveAcquisition::connectSources(const QString& cameraUri, const QString& ro
     w->fps = 0;
     w->lastStamp = 0;
     w->start();
-    if (self) QMetaObject::invokeMethod(self, [self, info] {
-      if (!self) return;
-      self->connected_ = true;
-      self->simulated_ = info.simulated;
-      emit self->connected(true, QString(), info);
-    }, Qt::QueuedConnection);
+    onGuiThread(self, [info](LiveAcquisition* a) { emit a->connected(true, QString(), info); });
   }, Qt::QueuedConnection);
 }
 
@@ -216,9 +233,7 @@ void LiveAcquisition::reconnect() {
       if (Status st = w->rob()->reconnect(); !st) why = st.message();
     }
     if (why.empty() && w->cam()) w->start();
-    if (self) QMetaObject::invokeMethod(self, [self, why] {
-      if (self) emit self->message(why.empty() ? tr("reconnected") : QString::fromStdString("reconnect failed: " + why), !why.empty());
-    }, Qt::QueuedConnection);
+    reportOutcome(self, why.empty() ? Status::ok() : Status::ioError("reconnect failed: " + why), tr("reconnected"));
   }, Qt::QueuedConnection);
 }
 
@@ -228,9 +243,7 @@ void LiveAcquisition::configureCamera(const acquisition::CameraSettings& setting
   QMetaObject::invokeMethod(w, [w, settings, self] {
     if (!w->cam()) return;
     const Status st = w->cam()->configure(settings);
-    if (self) QMetaObject::invokeMethod(self, [self, st] {
-      if (self) emit self->message(st ? tr("camera settings applied") : QString::fromStdString(st.message()), !st);
-    }, Qt::QueuedConnection);
+    reportOutcome(self, st, tr("camera settings applied"));
   }, Qt::QueuedConnection);
 }
 
@@ -242,9 +255,7 @@ void LiveAcquisition::setManualPose(const QString& text) {
     auto* manual = dynamic_cast<acquisition::ManualRobot*>(w->rob());
     Status st = manual ? manual->setPoseText(t) : Status::invalidInput("the robot source is not manual entry");
     if (st) w->pollPose();
-    if (self) QMetaObject::invokeMethod(self, [self, st] {
-      if (self) emit self->message(st ? tr("robot pose set") : QString::fromStdString(st.message()), !st);
-    }, Qt::QueuedConnection);
+    reportOutcome(self, st, tr("robot pose set"));
   }, Qt::QueuedConnection);
 }
 
@@ -253,10 +264,7 @@ void LiveAcquisition::moveSimulatedRobot(const geometry::Rigid3& baseFromGripper
   QPointer<LiveAcquisition> self(this);
   QMetaObject::invokeMethod(w, [w, baseFromGripper, self] {
     if (!w->cell) {
-      const Status st = Status::invalidInput("only the simulated robot can be sent; move a real robot yourself");
-      if (self) QMetaObject::invokeMethod(self, [self, st] {
-        if (self) emit self->message(QString::fromStdString(st.message()), true);
-      }, Qt::QueuedConnection);
+      reportOutcome(self, Status::invalidInput("only the simulated robot can be sent; move a real robot yourself"), {});
       return;
     }
     // Where the arm would lose the board (the suggestion assumed a nominal mount), back off
@@ -274,9 +282,7 @@ void LiveAcquisition::moveSimulatedRobot(const geometry::Rigid3& baseFromGripper
     }
     if (st) w->pollPose();
     const QString note = done < 1.0 && st ? QString(" (%1 % of the way: the full move would lose the board)").arg(done * 100, 0, 'f', 0) : QString();
-    if (self) QMetaObject::invokeMethod(self, [self, st, note] {
-      if (self) emit self->message(st ? tr("simulated robot moved") + note : QString::fromStdString(st.message()), !st);
-    }, Qt::QueuedConnection);
+    reportOutcome(self, st, tr("simulated robot moved") + note);
   }, Qt::QueuedConnection);
 }
 
@@ -288,9 +294,7 @@ void LiveAcquisition::takeSample(const session::Session& s, const QString& sessi
   QMetaObject::invokeMethod(w, [w, copy, file, self] {
     session::Session& s = *copy;
     auto refuse = [&](const std::string& why) {
-      if (self) QMetaObject::invokeMethod(self, [self, why] {
-        if (self) emit self->sampleRefused(QString::fromStdString(why));
-      }, Qt::QueuedConnection);
+      onGuiThread(self, [why](LiveAcquisition* a) { emit a->sampleRefused(QString::fromStdString(why)); });
     };
     if (!w->cam() || !w->rob()) return refuse("not connected: connect a camera and a robot first");
     w->busy = true;
@@ -312,9 +316,7 @@ void LiveAcquisition::takeSample(const session::Session& s, const QString& sessi
     QString text = QString("motion during the grab %1 deg / %2 mm").arg(rec->motionDeg, 0, 'f', 3).arg(rec->motionMm, 0, 'f', 3);
     if (const session::Sample* smp = shared->find(rec->sample.id); smp && smp->state != session::SampleState::Detected)
       text += "; " + QString::fromStdString(smp->reason);
-    if (self) QMetaObject::invokeMethod(self, [self, shared, id, text] {
-      if (self) emit self->sampleTaken(shared, id, text);
-    }, Qt::QueuedConnection);
+    onGuiThread(self, [shared, id, text](LiveAcquisition* a) { emit a->sampleTaken(shared, id, text); });
   }, Qt::QueuedConnection);
 }
 

@@ -56,7 +56,11 @@ widgets::SceneSnapshot solvedSnapshot(int count) {
   return widgets::makeSnapshot(in);
 }
 
-void BM_SceneView200Samples(benchmark::State& state) {
+// Frames per second of a shown 3D view with 200 solved samples at 1280×800: each iteration
+// makes one change, waits for the render thread's frame and paints it (change → frame on
+// screen).
+template <class Change>
+void sceneViewFps(benchmark::State& state, Change change) {
   widgets::SceneView view;
   view.resize(1280, 800);
   view.setSnapshot(solvedSnapshot(200));
@@ -67,10 +71,8 @@ void BM_SceneView200Samples(benchmark::State& state) {
   long long frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    // An orbit step, like a user dragging: each frame is a full VTK render + Qt composition.
-    // Change → frame on screen: the render thread renders it, the GUI thread paints it.
     const long long before = view.frameCount();
-    view.setSelectedSample(static_cast<int>(frames % 200));
+    change(view, frames);
     while (view.frameCount() == before) QApplication::processEvents(QEventLoop::WaitForMoreEvents);
     view.repaint();
     ++frames;
@@ -79,28 +81,16 @@ void BM_SceneView200Samples(benchmark::State& state) {
   state.counters["fps"] = frames / s;
   state.counters["samples"] = 200;
 }
+
+void BM_SceneView200Samples(benchmark::State& state) {
+  // A selection change every frame (the highlight is rebuilt).
+  sceneViewFps(state, [](widgets::SceneView& v, long long frame) { v.setSelectedSample(static_cast<int>(frame % 200)); });
+}
 BENCHMARK(BM_SceneView200Samples)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 void BM_SceneView200SamplesCameraOnly(benchmark::State& state) {
   // Camera motion without a scene rebuild (what dragging in the view costs).
-  widgets::SceneView view;
-  view.resize(1280, 800);
-  view.setSnapshot(solvedSnapshot(200));
-  view.show();
-  QElapsedTimer wait;
-  wait.start();
-  while (view.frameCount() == 0 && wait.elapsed() < 10000) QApplication::processEvents(QEventLoop::AllEvents, 50);
-  long long frames = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    const long long before = view.frameCount();
-    view.orbitCamera(2.0);  // what a drag does: move the camera, render, show
-    while (view.frameCount() == before) QApplication::processEvents(QEventLoop::WaitForMoreEvents);
-    view.repaint();
-    ++frames;
-  }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  state.counters["fps"] = frames / s;
+  sceneViewFps(state, [](widgets::SceneView& v, long long) { v.orbitCamera(2.0); });
 }
 BENCHMARK(BM_SceneView200SamplesCameraOnly)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
