@@ -14,12 +14,29 @@ endif()
 option(HEW_BUILD_GUI "Build the Qt6/VTK workbench (widgets/ and the GUI of app/)" ON)
 option(HEW_BUILD_TESTS "Build the tests" ON)
 option(HEW_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
-option(HEW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# HEW_SANITIZE: OFF; ON or address (AddressSanitizer + UBSan); thread (ThreadSanitizer).
+set(HEW_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON/address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE HEW_SANITIZE PROPERTY STRINGS OFF ON address thread)
+
+# ccache, when installed, for every compiler unless the user chose a launcher
+# (-DCMAKE_CXX_COMPILER_LAUNCHER=..., or the environment variable of that name); -DHEW_CCACHE=OFF
+# turns it off.
+find_program(HEW_CCACHE ccache)
+if(HEW_CCACHE)
+  foreach(lang C CXX)
+    if(NOT CMAKE_${lang}_COMPILER_LAUNCHER)
+      set(CMAKE_${lang}_COMPILER_LAUNCHER ${HEW_CCACHE})
+    endif()
+  endforeach()
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HewHelpers)
 
-if(HEW_SANITIZE)
+if(HEW_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(HEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

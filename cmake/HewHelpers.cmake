@@ -21,8 +21,32 @@ function(hew_add_gtest name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  # The threaded tests (label threads, run under ThreadSanitizer by the debug-tsan preset):
+  # acquisition_test, any core/jobs test (jobs*_test), and any test given LABELS ... threads.
+  if(name MATCHES "^(acquisition|jobs.*)_test$" AND NOT "threads" IN_LIST ARG_LABELS)
+    list(APPEND ARG_LABELS threads)
+  endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  # `unit_tests` builds every test labelled unit (the debug-asan preset and .ci/run use it).
+  if("unit" IN_LIST ARG_LABELS)
+    if(NOT TARGET unit_tests)
+      add_custom_target(unit_tests)
+    endif()
+    add_dependencies(unit_tests ${name})
+  endif()
+  if("threads" IN_LIST ARG_LABELS)
+    hew_threaded_test_target(${name})
+  endif()
+endfunction()
+
+# hew_threaded_test_target(TARGET): adds TARGET to `threaded_tests`, the build target of the
+# debug-tsan preset (the test itself must carry the label threads).
+function(hew_threaded_test_target name)
+  if(NOT TARGET threaded_tests)
+    add_custom_target(threaded_tests)
+  endif()
+  add_dependencies(threaded_tests ${name})
 endfunction()

@@ -19,4 +19,6 @@ if(HEW_XVFB_RUN)
 else()
   add_test(NAME MainWindowTest COMMAND MainWindowTest)
 endif()
-set_tests_properties(MainWindowTest PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "HEW_NO_DIALOGS=1")
+# threads: its solve/acquisition workers also run under ThreadSanitizer (debug-tsan preset).
+set_tests_properties(MainWindowTest PROPERTIES LABELS "gui;threads" TIMEOUT 300 ENVIRONMENT "HEW_NO_DIALOGS=1")
+hew_threaded_test_target(MainWindowTest)
