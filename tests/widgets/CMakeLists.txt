@@ -19,6 +19,7 @@ if(HEW_XVFB_RUN)
 else()
   add_test(NAME MainWindowTest COMMAND MainWindowTest)
 endif()
-# threads: its solve/acquisition workers also run under ThreadSanitizer (debug-tsan preset).
-set_tests_properties(MainWindowTest PROPERTIES LABELS "gui;threads" TIMEOUT 300 ENVIRONMENT "HEW_NO_DIALOGS=1")
-hew_threaded_test_target(MainWindowTest)
+# Not under ThreadSanitizer (label threads): Debian's Qt is not built with it, and a queued
+# call between our threads synchronises inside Qt where TSan cannot see it, so it reports
+# each hand-off as a race in our own code (docs/dev/TESTING.md).
+set_tests_properties(MainWindowTest PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "HEW_NO_DIALOGS=1")
