@@ -20,7 +20,14 @@
 namespace hew::acquisition {
 
 namespace {
-constexpr size_t kMaxLine = 64 * 1024;
+constexpr size_t kMaxLine = size_t{64} * 1024;
+
+// The message of an errno value through strerror_r (GNU: returns the text), not strerror,
+// whose buffer other threads may overwrite: TcpRobot runs on the acquisition thread.
+std::string errnoText(int e) {
+  char buffer[256];
+  return ::strerror_r(e, buffer, sizeof buffer);
+}
 
 std::string seconds(double s) {
   char b[32];
@@ -106,7 +113,7 @@ Status TcpRobot::openSocket() {
   for (addrinfo* a = res; a; a = a->ai_next) {
     const int fd = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
     if (fd < 0) {
-      err = std::strerror(errno);
+      err = errnoText(errno);
       continue;
     }
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
@@ -127,7 +134,7 @@ Status TcpRobot::openSocket() {
       errno = so;
     }
     if (rc < 0) {
-      err = std::strerror(errno);
+      err = errnoText(errno);
       ::close(fd);
       continue;
     }
@@ -185,7 +192,7 @@ Expected<std::string> TcpRobot::readLine(double deadlineS) {
     }
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) continue;
     return Status::ioError(n == 0 ? "the server closed the connection"
-                                  : std::string("receive failed: ") + std::strerror(errno));
+                                  : std::string("receive failed: ") + errnoText(errno));
   }
 }
 
@@ -210,7 +217,7 @@ Expected<RobotPose> TcpRobot::currentPose() {
       ::poll(&p, 1, 10);
       continue;
     }
-    const std::string why = std::string("send failed: ") + std::strerror(errno);
+    const std::string why = std::string("send failed: ") + errnoText(errno);
     closeSocket(why);
     return Status::ioError("robot server " + uri() + " is disconnected (" + why +
                            "): reconnect when it runs again");

@@ -73,7 +73,7 @@ TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout
     d.reason = std::string("OpenCV chessboard detector failed: ") + e.what();
     return d;
   }
-  if (!found || corners.size() != static_cast<size_t>(spec.rows * spec.cols)) {
+  if (!found || corners.size() != static_cast<size_t>(spec.rows) * static_cast<size_t>(spec.cols)) {
     d.reason = "no " + std::to_string(spec.cols) + " x " + std::to_string(spec.rows) +
                " chessboard found (the whole board must be visible; check --cols/--rows count inner corners)";
     return d;

@@ -35,8 +35,7 @@ Expected<PoseResult> pointResult(const PointIterationResult& it,
   switch (it.state) {
     case State::Degenerate:
       return Status::degenerate(it.message);
-    case State::Diverged:
-      return Status::notConverged(it.message);
+    case State::Diverged:  // reported as not converged, like running out of iterations
     case State::NotConverged:
       return Status::notConverged(it.message);
     case State::Converged:
