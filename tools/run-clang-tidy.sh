@@ -7,6 +7,8 @@
 #               nothing has to be compiled first.
 #   FILE_REGEX  restricts the files (a regex on the absolute path), e.g. 'core/pose/'.
 # HEW_TIDY_JOBS sets the parallel jobs (default 2). Exit status: non-zero on any error.
+# HEW_TIDY_CLAIM_DIR=DIR shares the files between several runs started at once (as .ci/run
+# does, one per lane): a run checks a file only if it is the first to create its mark in DIR.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$root/build/default}" && pwd)
@@ -51,7 +53,16 @@ done
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 set +e
-if [ -n "$runner" ]; then
+if [ -n "${HEW_TIDY_CLAIM_DIR:-}" ]; then
+  mkdir -p "$HEW_TIDY_CLAIM_DIR"
+  # shellcheck disable=SC2016
+  printf '%s\0' "${files[@]}" | xargs -0 -n 1 -P "$jobs" bash -c '
+    mark=$0/$(printf %s "$3" | md5sum | cut -c1-32)
+    mkdir "$mark" 2> /dev/null || exit 0
+    echo "run-clang-tidy: checking $3"
+    exec "$1" --quiet -p "$2" --extra-arg=-Wno-unknown-warning-option \
+      --extra-arg=-Wno-ignored-optimization-argument "$3"' "$HEW_TIDY_CLAIM_DIR" "$tidy" "$build" > "$log" 2>&1
+elif [ -n "$runner" ]; then
   # Each file's name as an anchored regex (run-clang-tidy matches its arguments as regexes).
   mapfile -t regexes < <(printf '%s\n' "${files[@]}" | sed -e 's/[][\.*^$+?(){}|]/\\&/g' -e 's/^/^/' -e 's/$/$/')
   "$runner" -quiet -j "$jobs" -p "$build" -clang-tidy-binary "$tidy" "${extra[@]}" "${regexes[@]}" > "$log" 2>&1
@@ -61,8 +72,10 @@ fi
 rc=$?
 set -e
 # run-clang-tidy colours its output and echoes each command: keep only the diagnostics.
-sed -e 's/\x1b\[[0-9;]*m//g' "$log" | grep -vE "^$tidy |^[0-9]+ warnings? generated\.$|^Suppressed [0-9]+ warnings|^Use -header-filter=|^[0-9]+ warnings? treated as errors?$|^Error while processing " || true
+sed -e 's/\x1b\[[0-9;]*m//g' "$log" | grep -vE "^$tidy |^run-clang-tidy: checking |^[0-9]+ warnings? generated\.$|^Suppressed [0-9]+ warnings|^Use -header-filter=|^[0-9]+ warnings? treated as errors?$|^Error while processing " || true
 errors=$(sed -e 's/\x1b\[[0-9;]*m//g' "$log" | grep -cE ': error: .*\[[a-z-]+(,-warnings-as-errors)?\]$' || true)
 warnings=$(sed -e 's/\x1b\[[0-9;]*m//g' "$log" | grep -cE ': warning: .*\[[a-z-]+.*\]$' || true)
-echo "run-clang-tidy: ${#files[@]} files, $errors errors, $warnings warnings (duplicates from shared headers included), exit $rc"
+checked=${#files[@]}
+if [ -n "${HEW_TIDY_CLAIM_DIR:-}" ]; then checked=$(grep -c '^run-clang-tidy: checking ' "$log" || true); fi
+echo "run-clang-tidy: $checked of ${#files[@]} files checked here, $errors errors, $warnings warnings (duplicates from shared headers included), exit $rc"
 exit "$rc"

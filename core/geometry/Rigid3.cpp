@@ -15,7 +15,7 @@ Rigid3 Rigid3::fromMatrix(const Eigen::Matrix4d& m) {
 Rigid3 Rigid3::fromRowMajor(const std::array<double, 16>& v) {
   Eigen::Matrix4d m;
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = v[static_cast<size_t>(4 * r + c)];
+    for (int c = 0; c < 4; ++c) m(r, c) = v[static_cast<size_t>(r) * 4 + static_cast<size_t>(c)];
   return fromMatrix(m);
 }
 
@@ -35,7 +35,7 @@ std::array<double, 16> Rigid3::toRowMajor() const {
   const Eigen::Matrix4d m = matrix();
   std::array<double, 16> out{};
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out[static_cast<size_t>(4 * r + c)] = m(r, c);
+    for (int c = 0; c < 4; ++c) out[static_cast<size_t>(r) * 4 + static_cast<size_t>(c)] = m(r, c);
   return out;
 }
 
