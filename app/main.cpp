@@ -1,29 +1,36 @@
-// handeye-workbench: the headless command-line front end (and, when built with the GUI,
-// the workbench window). Every subcommand is registered from app/cli/.
+// handeye-workbench: one CLI table for every front end. The Qt-free subcommands are
+// registered from app/cli/; a build with the GUI adds `gui`, the figures of `report`, and the
+// short forms (no arguments, `--gui`, `SESSION`, `--headless`), see app/gui/GuiMain.h.
 #include "cli/Command.h"
 
-#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #ifdef HEW_HAVE_GUI
-namespace hew::gui {
-// Returns -1 when argv does not ask for the GUI or headless report (then the CLI runs).
-int runGuiOrHeadless(int argc, char** argv);
-}  // namespace hew::gui
+#include "cli/ReportFigures.h"
+#include "gui/GuiMain.h"
+#include "gui/ReportFigures.h"
 #endif
 
 int main(int argc, char** argv) {
-#ifdef HEW_HAVE_GUI
-  if (const int code = hew::gui::runGuiOrHeadless(argc, argv); code >= 0) return code;
-#endif
   CLI::App app{"HandEye Workbench: hand-eye and robot-world calibration", "handeye-workbench"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("handeye-workbench 0.1.0"));
   hew::cli::CommandContext context;
   for (const auto registrar : hew::cli::commandRegistrars()) registrar(app, context);
+#ifdef HEW_HAVE_GUI
+  hew::gui::registerGuiCommand(app, context);
+  hew::cli::setFigureRenderer(&hew::gui::writeReportFigures);
+  std::vector<std::string> args = hew::gui::guiArguments(argc, argv);
+#else
+  std::vector<std::string> args(argv + 1, argv + argc);
+#endif
   try {
-    app.parse(argc, argv);
+    // CLI11 takes the arguments in reverse order.
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    app.parse(reversed);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

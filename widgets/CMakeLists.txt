@@ -15,10 +15,10 @@ target_include_directories(hew_widgets PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SO
 target_compile_options(hew_widgets PRIVATE -Wall -Wextra)
 set_target_properties(hew_widgets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(hew_widgets
-  PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets hew_geometry hew_base
+  PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent hew_geometry hew_base
   PRIVATE ${VTK_LIBRARIES} OpenGL::EGL OpenGL::OpenGL OpenGL::GLX ${CMAKE_DL_LIBS})
 if(TARGET hew_handeye)
-  target_link_libraries(hew_widgets PUBLIC hew_handeye)
+  target_link_libraries(hew_widgets PUBLIC hew_handeye hew_session hew_camera hew_targets)
 endif()
 # VTK's factory overrides (vtkRenderer -> vtkOpenGLRenderer, ...) must be registered.
 vtk_module_autoinit(TARGETS hew_widgets MODULES ${VTK_LIBRARIES})

@@ -4,6 +4,8 @@
 
 #include <QPainter>
 #include <QPainterPath>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -21,8 +23,27 @@ void ImageView::setSample(const SampleView* sample, const CameraIntrinsics& came
   camera_ = camera;
   const QString path = hasSample_ ? QString::fromStdString(sample_.imagePath) : QString();
   if (path != loadedPath_) {
-    image_ = path.isEmpty() ? QImage() : QImage(path);
     loadedPath_ = path;
+    // Decoding a camera frame costs tens of milliseconds: a worker does it, the newest
+    // request wins; recent images come from a small cache.
+    if (const QImage* cached = cache_.object(path)) {
+      image_ = *cached;
+      loading_ = false;
+    } else {
+      image_ = QImage();
+      loading_ = !path.isEmpty();
+      if (loading_) {
+        QPointer<ImageView> self(this);
+        (void)QtConcurrent::run([path] { return QImage(path); }).then(this, [self, path](const QImage& decoded) {
+          if (!self) return;
+          if (!decoded.isNull()) self->cache_.insert(path, new QImage(decoded), static_cast<int>(decoded.sizeInBytes() >> 20) + 1);
+          if (path != self->loadedPath_) return;  // a newer selection is on display
+          self->image_ = decoded;
+          self->loading_ = false;
+          self->update();
+        });
+      }
+    }
   }
   update();
 }
@@ -49,7 +70,9 @@ void ImageView::paintEvent(QPaintEvent*) {
     p.fillRect(target, QColor(28, 30, 34));
     p.setPen(QColor(150, 150, 150));
     p.drawText(target.adjusted(6, 6, -6, -6), Qt::AlignTop | Qt::AlignLeft,
-               sample_.imagePath.empty() ? tr("no image in this session") : tr("image not found"));
+               sample_.imagePath.empty() ? tr("no image in this session")
+               : loading_                ? tr("loading %1…").arg(QString::fromStdString(sample_.imagePath))
+                                         : tr("image not found: %1").arg(QString::fromStdString(sample_.imagePath)));
   } else {
     p.drawImage(target, image_);
   }

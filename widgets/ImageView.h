@@ -7,6 +7,8 @@
 #include "widgets/SceneSnapshot.h"
 
 #include <QImage>
+#include <QCache>
+#include <QImage>
 #include <QWidget>
 
 namespace hew::widgets {
@@ -29,6 +31,8 @@ class ImageView : public QWidget {
   CameraIntrinsics camera_;
   QImage image_;
   QString loadedPath_;
+  bool loading_ = false;
+  QCache<QString, QImage> cache_{64};  // decoded images, cost in MiB
   double magnification_ = 20.0;
 };
 

@@ -11,6 +11,7 @@ Rgb stateColor(SampleState s) {
     case SampleState::Inconsistent: return {0.86, 0.12, 0.14};
     case SampleState::Excluded: return {0.62, 0.62, 0.62};
     case SampleState::Rejected: return {0.36, 0.30, 0.42};
+    case SampleState::Pending: return {0.45, 0.45, 0.55};
   }
   return {1, 1, 1};
 }
@@ -31,6 +32,7 @@ Rgb agreementColor(double ratio) {
   return {0.95 - u * (0.95 - 0.86), 0.80 - u * (0.80 - 0.12), 0.10 + u * 0.04};
 }
 
+// Display words of the core verdicts (README, tables and labels).
 const char* sampleStateName(SampleState s) {
   switch (s) {
     case SampleState::Good: return "good";
@@ -38,16 +40,9 @@ const char* sampleStateName(SampleState s) {
     case SampleState::Inconsistent: return "inconsistent";
     case SampleState::Excluded: return "excluded";
     case SampleState::Rejected: return "rejected";
+    case SampleState::Pending: return "pending";
   }
   return "?";
-}
-
-std::vector<Eigen::Vector3d> chessboardPoints(int cols, int rows, double squareM) {
-  std::vector<Eigen::Vector3d> p;
-  p.reserve(static_cast<size_t>(std::max(0, cols * rows)));
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) p.emplace_back(c * squareM, r * squareM, 0.0);
-  return p;
 }
 
 }  // namespace hew::widgets

@@ -6,6 +6,8 @@
 
 #include "geometry/Rigid3.h"
 #include "geometry/Screw.h"
+#include "camera/CameraIntrinsics.h"
+#include "session/CalibrationResult.h"
 
 #include <Eigen/Core>
 #include <limits>
@@ -17,14 +19,10 @@ namespace hew::widgets {
 
 using geometry::Rigid3;
 
-enum class SampleState {
-  Good,          // used, consistent, within thresholds
-  OverThreshold, // used, but its residual exceeds a threshold the user set
-  Inconsistent,  // flagged by the screw invariants (thesis eq. 2.22–2.23)
-  Excluded,      // excluded by the user
-  Rejected       // detection failed / no camera pose
-};
-const char* sampleStateName(SampleState s);
+// The one sample vocabulary of core/session (Good, OverThreshold, Inconsistent, Excluded,
+// Rejected, Pending): the views colour what the assessment decided, they decide nothing.
+using SampleState = session::SampleVerdict;
+const char* sampleStateName(SampleState s);  // display words ("over threshold"), Palette.cpp
 
 struct SampleView {
   std::string id;
@@ -47,11 +45,8 @@ struct SampleView {
   bool cornersFromPose = false;
 };
 
-struct CameraIntrinsics {
-  bool known = false;
-  double fx = 800, fy = 800, cx = 320, cy = 240;
-  int width = 640, height = 480;
-};
+// The session's camera model (pinhole + distortion), the one core type.
+using CameraIntrinsics = camera::CameraIntrinsics;
 
 struct TargetLayoutView {
   std::string type = "chessboard";
@@ -93,6 +88,7 @@ struct SceneSnapshot {
   std::string title;
   std::vector<SampleView> samples;
   CameraIntrinsics camera;
+  bool cameraKnown = false;    // false: the session has no intrinsics (a nominal camera is drawn)
   TargetLayoutView target;
   // The calibrated transforms of the selected method, when solved: eye-in-hand fills
   // gripperFromCamera (X⁻¹, thesis eq. 2.1) and baseFromTarget; eye-to-hand fills
@@ -111,8 +107,5 @@ struct SceneSnapshot {
   double maxPitchMismatchMm = 2.0;
 };
 
-// Chessboard inner corners in the target frame: x along cols, y along rows, z = 0 (the
-// OpenCV chessboard convention: origin at the first inner corner).
-std::vector<Eigen::Vector3d> chessboardPoints(int cols, int rows, double squareM);
 
 }  // namespace hew::widgets

@@ -21,12 +21,11 @@ struct SceneView::Work {
 SceneView::SceneView(QWidget* parent) : VtkView(parent), work_(std::make_shared<Work>()) {
   setObjectName("sceneView");
   auto work = work_;
-  QPointer<SceneView> self(this);
-  setClickHandler([work, self](detail::VtkWindow& w, int x, int y) {
+  setClickHandler([work, handle = guiHandle()](detail::VtkWindow& w, int x, int y) {
     const int index = detail::pickSample(w.renderer, work->props, x, y);
     if (index < 0) return;
-    if (SceneView* v = self.data())  // addressed only; the signal is emitted on the GUI thread
-      QMetaObject::invokeMethod(v, [v, index] { emit v->samplePicked(index); }, Qt::QueuedConnection);
+    // The signal is emitted on the GUI thread, if the view still exists then.
+    callOnGui(handle, [index](VtkView& v) { emit static_cast<SceneView&>(v).samplePicked(index); });
   });
 }
 

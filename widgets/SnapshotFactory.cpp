@@ -1,206 +1,212 @@
 #include "widgets/SnapshotFactory.h"
 
-#include "geometry/Rotation.h"
+#include "geometry/Units.h"
+#include "session/Assessment.h"
+#include "session/SessionPipeline.h"
+#include "targets/TargetLayout.h"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
-#include <sstream>
 
 namespace hew::widgets {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
 
-std::string fmt(double v, int precision) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(precision);
-  s << v;
-  return s.str();
+using geometry::kDegPerRad;
+
+std::vector<Eigen::Vector2d> project(const camera::CameraIntrinsics& k, const Rigid3& cameraFromTarget,
+                                     const std::vector<Eigen::Vector3d>& pointsInTarget) {
+  std::vector<Eigen::Vector3d> inCamera;
+  inCamera.reserve(pointsInTarget.size());
+  for (const auto& p : pointsInTarget) {
+    const Eigen::Vector3d q = cameraFromTarget * p;
+    if (q.z() > 1e-6) inCamera.push_back(q);
+  }
+  std::vector<Eigen::Vector2d> out;
+  if (inCamera.empty()) return out;
+  for (const auto& p : k.project(inCamera)) out.emplace_back(p.x, p.y);
+  return out;
 }
+
+TargetLayoutView targetView(const session::Session& s) {
+  targets::TargetSpec spec;  // the default 9×6 / 25 mm chessboard when the session has none
+  if (s.target) spec = *s.target;
+  TargetLayoutView v;
+  v.type = targets::targetTypeName(spec.type);
+  v.cols = spec.cols;
+  v.rows = spec.rows;
+  v.squareM = spec.squareSize;
+  if (auto layout = targets::makeLayout(spec)) v.points = layout->points;
+  return v;
+}
+
+SampleView sampleView(const session::Sample& smp, const session::SampleAssessment& a, const std::string& dir) {
+  SampleView v;
+  v.id = smp.id;
+  v.state = a.verdict;
+  v.reason = a.reason;
+  v.baseFromGripper = smp.baseFromGripper;
+  v.hasCameraPose = smp.pose.has_value();
+  if (smp.pose) v.cameraFromTarget = smp.pose->cameraFromTarget;
+  if (a.rotationResidualDeg) v.rotationResidualDeg = *a.rotationResidualDeg;
+  if (a.translationResidualMm) v.translationResidualMm = *a.translationResidualMm;
+  if (!smp.image.empty()) {
+    const std::filesystem::path p(smp.image);
+    v.imagePath = p.is_absolute() || dir.empty() ? smp.image : (std::filesystem::path(dir) / p).string();
+  }
+  if (smp.detection && smp.detection->found) v.detectedCorners = smp.detection->imagePoints;
+  return v;
+}
+
+MotionView motionView(const SceneSnapshot& snap, size_t i, size_t j, const handeye::MotionInvariants& inv,
+                      const handeye::MethodResult* result) {
+  const SampleView& si = snap.samples[i];
+  const SampleView& sj = snap.samples[j];
+  MotionView m;
+  m.from = i;
+  m.to = j;
+  // Robot-side displacement in the base frame: D B_i = B_j.
+  m.robotScrewInBase = geometry::screwFromRigid(sj.baseFromGripper * si.baseFromGripper.inverse());
+  m.angleCameraDeg = inv.angleCameraDeg;
+  m.angleRobotDeg = inv.angleGripperDeg;
+  m.pitchCameraMm = inv.pitchCameraM * 1000.0;
+  m.pitchRobotMm = inv.pitchGripperM * 1000.0;
+  m.angleMismatchDeg = inv.angleMismatchDeg;
+  m.pitchMismatchMm = inv.pitchMismatchM * 1000.0;
+  m.inconsistent = inv.inconsistent;
+  if (result != nullptr) {
+    // The camera's motion carried into the base frame through the calibrated chain.
+    const Rigid3 visionInBase =
+        snap.eyeInHand
+            ? result->world * sj.cameraFromTarget.inverse() * si.cameraFromTarget * result->world.inverse()
+            : result->handEye * sj.cameraFromTarget * si.cameraFromTarget.inverse() * result->handEye.inverse();
+    m.visionScrewInBase = geometry::screwFromRigid(visionInBase);
+  }
+  return m;
+}
+
+MethodView methodView(const handeye::MethodResult& r, const session::Session& s,
+                      const std::map<std::string, size_t>& reportIndex) {
+  MethodView mv;
+  mv.name = handeye::methodName(r.method);
+  mv.ok = r.ok;
+  mv.error = r.error;
+  mv.timeUs = r.timeUs;
+  mv.rotationRmsDeg = r.spread.rotationDegRms;
+  mv.translationRmsMm = r.spread.translationMRms * 1000.0;
+  if (r.uncertainty.available) {
+    mv.rotationSigmaDeg = r.uncertainty.rotationDeg;
+    mv.translationSigmaMm = r.uncertainty.translationM * 1000.0;
+  }
+  mv.rotationResidualDeg.assign(s.samples.size(), std::numeric_limits<double>::quiet_NaN());
+  mv.translationResidualMm.assign(s.samples.size(), std::numeric_limits<double>::quiet_NaN());
+  for (size_t i = 0; i < s.samples.size(); ++i) {
+    auto it = reportIndex.find(s.samples[i].id);
+    if (it == reportIndex.end() || it->second >= r.spread.rotationDeg.size()) continue;
+    mv.rotationResidualDeg[i] = r.spread.rotationDeg[it->second];
+    mv.translationResidualMm[i] = r.spread.translationM[it->second] * 1000.0;
+  }
+  return mv;
+}
+
 }  // namespace
 
-std::vector<handeye::PoseSample> usedSamples(const std::vector<SampleInput>& samples) {
-  std::vector<handeye::PoseSample> out;
-  for (const auto& s : samples)
-    if (!s.excluded && !s.rejected) out.push_back(s.pose);
-  return out;
+camera::CameraIntrinsics nominalCamera() {
+  camera::CameraIntrinsics k;
+  k.width = 640;
+  k.height = 480;
+  k.fx = k.fy = 600;
+  k.cx = 320;
+  k.cy = 240;
+  return k;
 }
 
 SceneSnapshot makeSnapshot(const SnapshotInput& in) {
   SceneSnapshot snap;
-  snap.eyeInHand = in.setup == handeye::Setup::EyeInHand;
+  if (in.session == nullptr) return snap;
+  const session::Session& s = *in.session;
+  snap.eyeInHand = s.setup == handeye::Setup::EyeInHand;
   snap.title = in.title;
-  snap.camera = in.camera;
-  snap.target = in.target;
-  if (snap.target.points.empty())
-    snap.target.points = chessboardPoints(snap.target.cols, snap.target.rows, snap.target.squareM);
-  snap.maxRotationResidualDeg = in.maxRotationResidualDeg;
-  snap.maxTranslationResidualMm = in.maxTranslationResidualMm;
-  snap.maxAngleMismatchDeg = in.invariantAngleToleranceDeg;
-  snap.maxPitchMismatchMm = in.invariantPitchToleranceMm;
+  snap.cameraKnown = s.camera.has_value();
+  snap.camera = s.camera ? s.camera->intrinsics : nominalCamera();
+  snap.target = targetView(s);
+  snap.maxRotationResidualDeg = s.settings.maxRotationResidualDeg;
+  snap.maxTranslationResidualMm = s.settings.maxTranslationResidualMm;
+  snap.maxAngleMismatchDeg = s.settings.invariantAngleToleranceDeg;
+  snap.maxPitchMismatchMm = s.settings.invariantPitchToleranceMm;
   snap.selectedSample = in.selectedSample;
 
-  const handeye::HandEyeReport* report = in.report;
-  const int selected = report == nullptr ? -1
-                       : (in.method >= 0 && in.method < static_cast<int>(report->results.size())) ? in.method
-                                                                                                   : report->selected;
+  const handeye::HandEyeReport* report = in.result != nullptr && in.result->report ? &*in.result->report : nullptr;
+  // The verdicts: those of the saved assessment for its method, re-assessed by the same core
+  // function when another method is displayed.
+  session::Assessment assessment;
+  const int wanted = report == nullptr ? -1 : (in.method >= 0 ? in.method : report->selected);
+  if (in.result != nullptr && in.result->assessment.method == wanted &&
+      in.result->assessment.samples.size() == s.samples.size())
+    assessment = in.result->assessment;
+  else
+    assessment = session::assessSamples(s, report, s.settings, wanted);
+  snap.selectedMethod = assessment.method;
   const handeye::MethodResult* result =
-      (report != nullptr && selected >= 0 && report->results[static_cast<size_t>(selected)].ok)
-          ? &report->results[static_cast<size_t>(selected)]
+      (report != nullptr && assessment.method >= 0 && report->results[static_cast<size_t>(assessment.method)].ok)
+          ? &report->results[static_cast<size_t>(assessment.method)]
           : nullptr;
-  snap.selectedMethod = selected;
   if (result != nullptr) {
     if (snap.eyeInHand) {
-      snap.gripperFromCamera = result->gripperFromCamera;
-      snap.baseFromTarget = result->baseFromTarget;
+      snap.gripperFromCamera = result->handEye;
+      snap.baseFromTarget = result->world;
     } else {
-      snap.baseFromCamera = result->baseFromCamera;
-      snap.gripperFromTarget = result->gripperFromTarget;
+      snap.baseFromCamera = result->handEye;
+      snap.gripperFromTarget = result->world;
     }
   }
 
-  // Sample index in the report (by id) → position in the session.
-  std::map<std::string, size_t> reportIndex;
-  if (report != nullptr)
-    for (size_t k = 0; k < report->sampleIds.size(); ++k) reportIndex[report->sampleIds[k]] = k;
-  std::map<std::string, bool> flagged;
-  if (report != nullptr)
-    for (const auto& id : report->diagnostics.inconsistentSamples) flagged[id] = true;
-
-  for (const auto& s : in.samples) {
-    SampleView v;
-    v.id = s.pose.id;
-    v.baseFromGripper = s.pose.baseFromGripper;
-    v.cameraFromTarget = s.pose.cameraFromTarget;
-    v.hasCameraPose = !s.rejected;
-    v.imagePath = s.imagePath;
-    v.detectedCorners = s.detectedCorners;
-    if (s.rejected) {
-      v.state = SampleState::Rejected;
-      v.reason = s.reason.empty() ? "no camera pose" : s.reason;
-    } else if (s.excluded) {
-      v.state = SampleState::Excluded;
-      v.reason = s.reason.empty() ? "excluded by the user" : s.reason;
-    }
-    if (result != nullptr) {
-      auto it = reportIndex.find(v.id);
-      if (it != reportIndex.end() && it->second < result->spread.rotationDeg.size()) {
-        v.rotationResidualDeg = result->spread.rotationDeg[it->second];
-        v.translationResidualMm = result->spread.translationM[it->second] * 1000.0;
-      }
-    }
-    if (v.state == SampleState::Good) {
-      std::string why;
-      if (flagged.count(v.id) != 0) {
-        v.state = SampleState::Inconsistent;
-        why = "its motions break the screw invariants (eq. 2.22-2.23): robot and camera disagree";
-      }
-      if (std::isfinite(v.rotationResidualDeg) && v.rotationResidualDeg > in.maxRotationResidualDeg) {
-        if (v.state == SampleState::Good) v.state = SampleState::OverThreshold;
-        why += (why.empty() ? "" : "; ") + std::string("rotation residual ") + fmt(v.rotationResidualDeg, 3) +
-               " deg > " + fmt(in.maxRotationResidualDeg, 3);
-      }
-      if (std::isfinite(v.translationResidualMm) && v.translationResidualMm > in.maxTranslationResidualMm) {
-        if (v.state == SampleState::Good) v.state = SampleState::OverThreshold;
-        why += (why.empty() ? "" : "; ") + std::string("translation residual ") + fmt(v.translationResidualMm, 2) +
-               " mm > " + fmt(in.maxTranslationResidualMm, 2);
-      }
-      v.reason = why;
-    }
-    if (v.detectedCorners.empty() && in.camera.known && v.hasCameraPose) {
-      for (const auto& p : snap.target.points) {
-        const Eigen::Vector3d q = v.cameraFromTarget * p;
-        if (q.z() <= 1e-6) continue;
-        v.detectedCorners.emplace_back(in.camera.fx * q.x() / q.z() + in.camera.cx, in.camera.fy * q.y() / q.z() + in.camera.cy);
-      }
+  std::map<std::string, size_t> sessionIndex, reportIndex;
+  for (size_t i = 0; i < s.samples.size(); ++i) {
+    const session::Sample& smp = s.samples[i];
+    sessionIndex[smp.id] = i;
+    SampleView v = sampleView(smp, assessment.samples[i], in.sessionDir);
+    if (v.detectedCorners.empty() && v.hasCameraPose) {
+      v.detectedCorners = project(snap.camera, v.cameraFromTarget, snap.target.points);
       v.cornersFromPose = !v.detectedCorners.empty();
     }
-    // Reprojected corners through the solved chain need intrinsics and a layout.
-    if (result != nullptr && in.camera.known && v.hasCameraPose) {
-      Rigid3 cameraFromTargetSolved;
-      if (snap.eyeInHand)
-        cameraFromTargetSolved = (v.baseFromGripper * result->gripperFromCamera).inverse() * result->baseFromTarget;
-      else
-        cameraFromTargetSolved = result->baseFromCamera.inverse() * v.baseFromGripper * result->gripperFromTarget;
-      for (const auto& p : snap.target.points) {
-        const Eigen::Vector3d q = cameraFromTargetSolved * p;
-        if (q.z() <= 1e-6) continue;
-        v.reprojectedCorners.emplace_back(in.camera.fx * q.x() / q.z() + in.camera.cx,
-                                          in.camera.fy * q.y() / q.z() + in.camera.cy);
-      }
+    if (result != nullptr && v.hasCameraPose && snap.cameraKnown) {
+      const Rigid3 cameraFromTargetSolved =
+          snap.eyeInHand ? (v.baseFromGripper * result->handEye).inverse() * result->world
+                         : result->handEye.inverse() * v.baseFromGripper * result->world;
+      v.reprojectedCorners = project(snap.camera, cameraFromTargetSolved, snap.target.points);
     }
     snap.samples.push_back(std::move(v));
   }
 
-  // Motions between consecutive used samples, with their screws in the base frame.
-  std::vector<size_t> used;
-  for (size_t i = 0; i < in.samples.size(); ++i)
-    if (!in.samples[i].excluded && !in.samples[i].rejected) used.push_back(i);
-  for (size_t k = 1; k < used.size(); ++k) {
-    const size_t i = used[k - 1], j = used[k];
-    const auto& si = in.samples[i].pose;
-    const auto& sj = in.samples[j].pose;
-    MotionView m;
-    m.from = i;
-    m.to = j;
-    // Robot-side displacement in the base frame: D B_i = B_j.
-    const Rigid3 robotInBase = sj.baseFromGripper * si.baseFromGripper.inverse();
-    m.robotScrewInBase = geometry::screwFromRigid(robotInBase);
-    // The motions A and B of AX = XB (eq. 2.2–2.3); eye-to-hand uses gripperFromBase.
-    const Rigid3 a = sj.cameraFromTarget * si.cameraFromTarget.inverse();
-    const Rigid3 b = snap.eyeInHand ? sj.baseFromGripper.inverse() * si.baseFromGripper
-                                    : sj.baseFromGripper * si.baseFromGripper.inverse();
-    const auto ia = geometry::screwInvariants(a);
-    const auto ib = geometry::screwInvariants(b);
-    m.angleCameraDeg = ia.angle * kDeg;
-    m.angleRobotDeg = ib.angle * kDeg;
-    m.pitchCameraMm = ia.pitch * 1000.0;
-    m.pitchRobotMm = ib.pitch * 1000.0;
-    m.angleMismatchDeg = std::abs(m.angleCameraDeg - m.angleRobotDeg);
-    // Near π the axis sign (and with it the pitch sign) is ambiguous: compare magnitudes.
-    const bool nearPi = ia.angle > M_PI - 10.0 / kDeg || ib.angle > M_PI - 10.0 / kDeg;
-    m.pitchMismatchMm = nearPi ? std::abs(std::abs(m.pitchCameraMm) - std::abs(m.pitchRobotMm))
-                               : std::abs(m.pitchCameraMm - m.pitchRobotMm);
-    m.inconsistent = m.angleMismatchDeg > in.invariantAngleToleranceDeg || m.pitchMismatchMm > in.invariantPitchToleranceMm;
-    if (result != nullptr) {
-      Rigid3 visionInBase;
-      if (snap.eyeInHand)
-        visionInBase = result->baseFromTarget * sj.cameraFromTarget.inverse() * si.cameraFromTarget *
-                       result->baseFromTarget.inverse();
-      else
-        visionInBase = result->baseFromCamera * sj.cameraFromTarget * si.cameraFromTarget.inverse() *
-                       result->baseFromCamera.inverse();
-      m.visionScrewInBase = geometry::screwFromRigid(visionInBase);
-    }
-    snap.motions.push_back(m);
-  }
-
+  // Motions: those the solver used (its diagnostics), or, unsolved, the same motion set.
+  std::vector<std::pair<std::pair<size_t, size_t>, handeye::MotionInvariants>> motions;
   if (report != nullptr) {
-    for (const auto& r : report->results) {
-      MethodView mv;
-      mv.name = handeye::methodName(r.method);
-      mv.ok = r.ok;
-      mv.error = r.error;
-      mv.timeUs = r.timeUs;
-      mv.rotationRmsDeg = r.spread.rotationDegRms;
-      mv.translationRmsMm = r.spread.translationMRms * 1000.0;
-      if (r.uncertainty.available) {
-        mv.rotationSigmaDeg = r.uncertainty.rotationDeg;
-        mv.translationSigmaMm = r.uncertainty.translationM * 1000.0;
-      }
-      mv.rotationResidualDeg.assign(in.samples.size(), std::numeric_limits<double>::quiet_NaN());
-      mv.translationResidualMm.assign(in.samples.size(), std::numeric_limits<double>::quiet_NaN());
-      for (size_t i = 0; i < in.samples.size(); ++i) {
-        auto it = reportIndex.find(in.samples[i].pose.id);
-        if (it == reportIndex.end() || it->second >= r.spread.rotationDeg.size()) continue;
-        mv.rotationResidualDeg[i] = r.spread.rotationDeg[it->second];
-        mv.translationResidualMm[i] = r.spread.translationM[it->second] * 1000.0;
-      }
-      snap.methods.push_back(std::move(mv));
+    for (size_t k = 0; k < report->sampleIds.size(); ++k) reportIndex[report->sampleIds[k]] = k;
+    for (const auto& m : session::motionInvariantsById(*report)) {
+      auto a = sessionIndex.find(m.from), b = sessionIndex.find(m.to);
+      if (a != sessionIndex.end() && b != sessionIndex.end()) motions.push_back({{a->second, b->second}, m.invariants});
     }
+  } else {
+    const auto used = session::poseSamples(s);
+    handeye::HandEyeOptions o = s.settings.handEyeOptions(s.setup);
+    // Before a solve the views show the motions the solve will use, unless that set is too
+    // large to compute on every edit (all pairs of hundreds of samples): consecutive ones then.
+    if (handeye::motionPairs(used.size(), o.motions).size() > 20 * in.maxMotions) o.motions = handeye::MotionSet::Consecutive;
+    if (used.size() >= 2)
+      for (const auto& inv : handeye::motionInvariants(used, o))
+        motions.push_back({{sessionIndex[used[inv.from].id], sessionIndex[used[inv.to].id]}, inv});
   }
+  // The inconsistent motions are drawn first when there are more than the view can hold.
+  std::stable_partition(motions.begin(), motions.end(), [](const auto& m) { return m.second.inconsistent; });
+  if (motions.size() > in.maxMotions) motions.resize(in.maxMotions);
+  std::stable_sort(motions.begin(), motions.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [pair, inv] : motions) snap.motions.push_back(motionView(snap, pair.first, pair.second, inv, result));
+
+  if (report != nullptr)
+    for (const auto& r : report->results) snap.methods.push_back(methodView(r, s, reportIndex));
   return snap;
 }
 

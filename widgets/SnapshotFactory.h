@@ -1,43 +1,32 @@
 #pragma once
-// Builds the SceneSnapshot that the views and the report draw, from the samples of a
-// session and the report of the last solve. Qt-free and VTK-free: the GUI calls it on the
-// GUI thread after a solve, the headless report calls it directly.
+// Builds the SceneSnapshot that the views and the report draw, from a core session and its
+// last calibration result. Qt-free and VTK-free: the GUI's workers call it, the report calls
+// it directly. It decides nothing: sample verdicts come from core/session's assessment, the
+// motions from the solver's own motion set (report diagnostics, or the same motion set
+// without solving for an unsolved session), projections from the session's camera model
+// with its distortion.
 
-#include "handeye/HandEye.h"
+#include "session/CalibrationResult.h"
+#include "session/Session.h"
 #include "widgets/SceneSnapshot.h"
 
 #include <string>
-#include <vector>
 
 namespace hew::widgets {
 
-struct SampleInput {
-  handeye::PoseSample pose;
-  bool excluded = false;     // by the user
-  bool rejected = false;     // no usable camera pose (failed detection)
-  std::string reason;        // the user's or the detector's reason
-  std::string imagePath;
-  std::vector<Eigen::Vector2d> detectedCorners;
-};
-
 struct SnapshotInput {
-  handeye::Setup setup = handeye::Setup::EyeInHand;
+  const session::Session* session = nullptr;        // required
+  std::string sessionDir;                            // resolves relative image paths
   std::string title;
-  std::vector<SampleInput> samples;  // every sample of the session, in session order
-  const handeye::HandEyeReport* report = nullptr;  // solve over the used samples, or null
-  int method = -1;                   // index into report->results; −1 = the recommended one
-  CameraIntrinsics camera;
-  TargetLayoutView target;
-  double maxRotationResidualDeg = 0.5;
-  double maxTranslationResidualMm = 2.0;
-  double invariantAngleToleranceDeg = 1.0;
-  double invariantPitchToleranceMm = 10.0;
+  const session::CalibrationResult* result = nullptr;  // the last calibration, or null
+  int method = -1;          // index into result->report->results shown; −1 = the recommended one
   int selectedSample = -1;
+  size_t maxMotions = 2000; // motions drawn (all when fewer; the inconsistent ones first)
 };
 
 SceneSnapshot makeSnapshot(const SnapshotInput& input);
 
-// The samples a solve uses: neither excluded nor rejected.
-std::vector<handeye::PoseSample> usedSamples(const std::vector<SampleInput>& samples);
+// The camera drawn when a session has no intrinsics: 640×480, f = 600 px (labelled nominal).
+camera::CameraIntrinsics nominalCamera();
 
 }  // namespace hew::widgets

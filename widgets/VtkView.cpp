@@ -10,6 +10,8 @@
 #include <QThread>
 #include <QWheelEvent>
 
+#include <future>
+
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -31,6 +33,10 @@ namespace hew::widgets {
 
 namespace detail {
 
+struct GuiHandle {
+  VtkView* view = nullptr;  // dereferenced on the GUI thread only
+};
+
 // The render thread's side of one view. Created, used and destroyed on the render thread
 // only (the GUI thread holds the shared_ptr but never dereferences it).
 struct ViewCore {
@@ -42,7 +48,7 @@ struct ViewCore {
   bool renderQueued = false;     // a render is already queued behind the pending jobs
   int width = 1, height = 1;     // pixels
   double dpr = 1.0;
-  QPointer<VtkView> owner;       // only used to address queued calls (never dereferenced here)
+  std::weak_ptr<GuiHandle> gui;  // where frames go (locked on the GUI thread only)
   std::function<void(VtkWindow&, int, int)> onClick;
 };
 
@@ -180,16 +186,34 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent), core_(std::make_shared<deta
   setMouseTracking(false);
   setMinimumSize(160, 120);
   setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel comes from the frame: no erase
-  core_->owner = this;
+  gui_ = std::make_shared<detail::GuiHandle>();
+  gui_->view = this;
+  core_->gui = gui_;
   postSize();
 }
 
 VtkView::~VtkView() {
-  // Release the VTK objects and the context on the render thread, and wait: after this no
-  // job of this view runs and none addresses this widget.
+  // The GUI side goes now (late frames find no view); the VTK objects and the context are
+  // released on the render thread after the jobs already queued. Nothing waits.
+  gui_.reset();
   auto core = core_;
+  QMetaObject::invokeMethod(detail::RenderThread::worker(), [core] { detail::finalise(*core); },
+                            Qt::QueuedConnection);
+}
+
+std::weak_ptr<detail::GuiHandle> VtkView::guiHandle() const { return gui_; }
+
+void VtkView::callOnGui(const std::weak_ptr<detail::GuiHandle>& handle, std::function<void(VtkView&)> call) {
   QMetaObject::invokeMethod(
-      detail::RenderThread::worker(), [core] { detail::finalise(*core); }, Qt::BlockingQueuedConnection);
+      qApp,
+      [handle, call = std::move(call)] {
+        if (auto g = handle.lock(); g && g->view != nullptr) call(*g->view);
+      },
+      Qt::QueuedConnection);
+}
+
+void postToRenderThread(std::function<void()> job) {
+  QMetaObject::invokeMethod(detail::RenderThread::worker(), std::move(job), Qt::QueuedConnection);
 }
 
 void VtkView::post(Job job, bool render) {
@@ -213,9 +237,7 @@ void VtkView::post(Job job, bool render) {
       std::string error;
       const QImage image = detail::renderFrame(*core, &error);
       const QString message = QString::fromStdString(error);
-      if (VtkView* owner = core->owner.data())  // addressed only; runs on the GUI thread
-        QMetaObject::invokeMethod(owner, [owner, image, message] { owner->receiveFrame(image, message); },
-                                  Qt::QueuedConnection);
+      VtkView::callOnGui(core->gui, [image, message](VtkView& v) { v.receiveFrame(image, message); });
     }, Qt::QueuedConnection);
   }, Qt::QueuedConnection);
 }
@@ -226,16 +248,21 @@ void VtkView::setClickHandler(ClickHandler handler) {
 }
 
 void VtkView::renderNow() {
+  // Tests and benchmarks only: waits on a future for the frame rendered behind the jobs
+  // already posted.
   auto core = core_;
-  QImage image;
-  std::string error;
+  auto done = std::make_shared<std::promise<std::pair<QImage, std::string>>>();
+  auto frame = done->get_future();
   QMetaObject::invokeMethod(
       detail::RenderThread::worker(),
-      [core, &image, &error] {
-        if (core->dead) return;
-        image = detail::renderFrame(*core, &error);
+      [core, done] {
+        std::string error;
+        QImage image;
+        if (!core->dead) image = detail::renderFrame(*core, &error);
+        done->set_value({image, error});
       },
-      Qt::BlockingQueuedConnection);
+      Qt::QueuedConnection);
+  auto [image, error] = frame.get();
   receiveFrame(image, QString::fromStdString(error));
   repaint();
 }

@@ -28,7 +28,12 @@ namespace hew::widgets {
 namespace detail {
 struct VtkWindow;
 struct ViewCore;
+struct GuiHandle;  // the GUI-thread side of a view, reachable from the render thread by weak_ptr
 }
+
+// Runs `job` on the one render thread (after the jobs already posted), for VTK work that is
+// not a view's, such as the GUI's report figures. `job` must capture by value.
+void postToRenderThread(std::function<void()> job);
 
 class VtkView : public QWidget {
   Q_OBJECT
@@ -58,6 +63,10 @@ class VtkView : public QWidget {
   // VTK display coordinates. Like a job, it must capture only shared state and QPointers.
   using ClickHandler = std::function<void(detail::VtkWindow&, int x, int y)>;
   void setClickHandler(ClickHandler handler);
+  // From the render thread: runs `call` on the GUI thread with this view, unless the view is
+  // gone by then (the handle is weak; it is only dereferenced on the GUI thread).
+  std::weak_ptr<detail::GuiHandle> guiHandle() const;
+  static void callOnGui(const std::weak_ptr<detail::GuiHandle>& handle, std::function<void(VtkView&)> call);
 
   void paintEvent(QPaintEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
@@ -73,6 +82,7 @@ class VtkView : public QWidget {
   void postMouse(unsigned long vtkEvent, const QPointF& p, Qt::KeyboardModifiers m);
   void receiveFrame(const QImage& image, const QString& error);
   std::shared_ptr<detail::ViewCore> core_;
+  std::shared_ptr<detail::GuiHandle> gui_;
   QImage frame_;
   QString error_;
   long long frames_ = 0;

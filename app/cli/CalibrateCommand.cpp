@@ -1,10 +1,14 @@
-// `handeye-workbench calibrate SESSION [--json OUT]`: detect, intrinsics if absent, target
-// poses, every hand-eye solver, diagnostics, the image-space refinement, and the result
-// written back to the session. OUT has the structure of `solve --json` (README).
+// `handeye-workbench calibrate SESSION [--json OUT]`: the calibration job (core/jobs:
+// detect, intrinsics if absent, target poses, every hand-eye solver, the image-space
+// refinement, the assessment and verdict) and the result written back to the session. OUT
+// has the structure of `solve --json` (README) plus samples, refinement and verdict.
+// Exit codes: 0 passed, 1 flagged samples, degenerate data or no result, 2 bad input.
 #include "camera/IntrinsicsIo.h"
 #include "cli/Command.h"
-#include "cli/HandEyeJson.h"
+#include "cli/JsonOutput.h"
 #include "handeye/HandEye.h"
+#include "jobs/Calibration.h"
+#include "session/ResultJson.h"
 #include "session/ReprojectionRefinement.h"
 #include "session/SampleTargetPose.h"
 #include "session/SessionImport.h"
@@ -12,42 +16,20 @@
 #include "session/SessionPipeline.h"
 
 #include <iostream>
+#include <optional>
 
 namespace hew::cli {
 
 namespace {
 
 struct CalibrateArgs {
-  std::string session, json, intrinsics, motions = "auto", method = "all", poseMethod = "opencv";
-  bool redetect = false, refine = true, refineIntrinsics = false, dryRun = false;
+  std::string session, json, intrinsics, poseMethod = "opencv";
+  std::optional<std::string> motions, method;
+  std::optional<double> maxRotationDeg, maxTranslationMm;
+  bool redetect = false, noRefine = false, refineIntrinsics = false, dryRun = false;
   int threads = 0, subpix = 0;
   double maxRms = 2.0;
 };
-
-nlohmann::json refinementToJson(const session::RefinementResult& r, handeye::Setup setup) {
-  nlohmann::json j = {{"ok", true},
-                      {"method", "reprojection (Ceres, all images jointly)"},
-                      {"refined_intrinsics", r.refinedIntrinsics},
-                      {"reprojection_px_rms_before", r.rmsBeforePx},
-                      {"reprojection_px_rms_after", r.rmsAfterPx},
-                      {"iterations", r.iterations},
-                      {"samples", r.sampleCount},
-                      {"points", r.pointCount}};
-  if (setup == handeye::Setup::EyeInHand) {
-    j["transforms"] = {{"gripper_from_camera", rigidToJson(r.handEye)}, {"base_from_target", rigidToJson(r.world)}};
-    j["details"] = {{"gripper_from_camera", rigidDetailsToJson(r.handEye)}, {"base_from_target", rigidDetailsToJson(r.world)}};
-  } else {
-    j["transforms"] = {{"base_from_camera", rigidToJson(r.handEye)}, {"gripper_from_target", rigidToJson(r.world)}};
-    j["details"] = {{"base_from_camera", rigidDetailsToJson(r.handEye)}, {"gripper_from_target", rigidDetailsToJson(r.world)}};
-  }
-  j["residuals"] = {{"of", setup == handeye::Setup::EyeInHand ? "base_from_target" : "base_from_camera"},
-                    {"rotation_deg_mean", r.spread.rotationDegMean},
-                    {"translation_m_mean", r.spread.translationMMean},
-                    {"per_sample_rotation_deg", r.spread.rotationDeg},
-                    {"per_sample_translation_m", r.spread.translationM}};
-  if (r.refinedIntrinsics) j["camera"] = session::intrinsicsToJson(r.intrinsics);
-  return j;
-}
 
 int runCalibrate(const CalibrateArgs& a) {
   auto loaded = session::loadSession(a.session);
@@ -66,113 +48,80 @@ int runCalibrate(const CalibrateArgs& a) {
     for (auto& x : s.samples)
       if (x.pose && x.pose->source != "given") x.pose.reset();
   }
-  handeye::HandEyeOptions options;
-  options.setup = s.setup;
-  if (!handeye::parseMotionSet(a.motions, &options.motions)) {
-    std::cerr << "error: --motions must be auto, first, consecutive or all-pairs\n";
-    return 2;
+  // Flags given on the command line override the session's settings for this run (and are
+  // saved with the result, so the GUI and the report judge the session the same way).
+  session::CalibrationSettings settings = s.settings;
+  if (a.motions) {
+    if (!handeye::parseMotionSet(*a.motions, &settings.motions)) {
+      std::cerr << "error: --motions must be auto, first, consecutive or all-pairs\n";
+      return 2;
+    }
   }
-  if (a.method != "all") {
+  if (a.method && *a.method != "all") {
     handeye::Method m;
-    if (!handeye::parseMethod(a.method, &m)) {
+    if (!handeye::parseMethod(*a.method, &m)) {
       std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all\n";
       return 2;
     }
-    options.methods = {m};
+    settings.methods = {m};
+  } else if (a.method) {
+    settings.methods = session::CalibrationSettings{}.methods;
   }
-  session::PipelineOptions o;
-  o.redetect = a.redetect;
-  o.threads = a.threads;
-  o.detect.subPixHalfWindow = a.subpix;
-  o.maxReprojectionRmsPx = a.maxRms;
-  o.poseMethod = a.poseMethod;
-  if (!session::isTargetPoseMethod(o.poseMethod)) {
+  if (a.noRefine) settings.refine = false;
+  if (a.refineIntrinsics) settings.refineIntrinsics = true;
+  if (a.maxRotationDeg) settings.maxRotationResidualDeg = *a.maxRotationDeg;
+  if (a.maxTranslationMm) settings.maxTranslationResidualMm = *a.maxTranslationMm;
+  jobs::CalibrationOptions o;
+  o.pipeline.redetect = a.redetect;
+  o.pipeline.threads = a.threads;
+  o.pipeline.detect.subPixHalfWindow = a.subpix;
+  o.pipeline.maxReprojectionRmsPx = a.maxRms;
+  o.pipeline.poseMethod = a.poseMethod;
+  o.settings = settings;
+  if (!session::isTargetPoseMethod(o.pipeline.poseMethod)) {
     std::cerr << "error: --pose-method must be opencv, paraperspective, paraperspective-refined, nonlinear or "
                  "weak-perspective\n";
     return 2;
   }
-  session::PipelineReport pr;
-  NullProgress progress;
-  bool needDetect = false;
-  for (const auto& x : s.samples)
-    needDetect = needDetect || (!x.image.empty() && x.state != session::SampleState::Excluded && (!x.detection || a.redetect));
-  if (needDetect) {
-    if (Status st = session::detectSession(s, a.session, o, pr, progress, StopToken()); !st) {
-      std::cerr << "error: " << st.message() << "\n";
-      return 2;
-    }
-  }
-  bool needPoses = false;
-  for (const auto& x : s.samples) needPoses = needPoses || (x.state == session::SampleState::Detected && !x.pose);
-  if (needPoses) {
-    if (Status st = session::ensureIntrinsics(s, o, pr); !st) {
-      std::cerr << "error: " << st.message() << "\n";
-      return st.code() == StatusCode::Degenerate ? 1 : 2;
-    }
-    if (pr.intrinsicsCalibrated)
-      std::cout << "intrinsics calibrated from the session's images: " << s.camera->intrinsics.describe() << ", RMS "
-                << pr.intrinsicsRmsPx << " px\n";
-  }
-  if (Status st = session::estimatePoses(s, o, pr); !st && needPoses) {
-    std::cerr << "error: " << st.message() << "\n";
+  std::string why;
+  if (!o.check(&why)) {
+    std::cerr << "error: " << why << "\n";
     return 2;
   }
-  for (const auto& m : pr.messages) std::cerr << "warning: " << m << "\n";
-  const auto samples = session::poseSamples(s);
-  std::cout << samples.size() << " of " << s.samples.size() << " samples usable\n";
-  auto report = handeye::solveHandEye(samples, options);
-  if (!report) {
-    std::cerr << "error: " << report.status().message() << "\n";
-    (void)session::saveSession(a.session, s);  // keep the detections
-    return report.status().code() == StatusCode::Degenerate ? 1 : 2;
+  NullProgress progress;
+  auto outcome = jobs::runCalibration(s, a.session, o, progress, StopToken());
+  if (!outcome) {
+    std::cerr << "error: " << outcome.status().message() << "\n";
+    return outcome.status().code() == StatusCode::Degenerate ? 1 : 2;
   }
-  nlohmann::json j = handEyeReportToJson(*report, options);
-  j["problem"] = "hand-eye";
+  if (outcome->pipeline.intrinsicsCalibrated)
+    std::cout << "intrinsics calibrated from the session's images: " << s.camera->intrinsics.describe() << ", RMS "
+              << outcome->pipeline.intrinsicsRmsPx << " px\n";
+  for (const auto& m : outcome->pipeline.messages) std::cerr << "warning: " << m << "\n";
+  const session::CalibrationResult& r = outcome->result;
+  std::cout << outcome->usedSamples << " of " << s.samples.size() << " samples usable\n";
+  if (r.report) std::cout << handEyeReportToText(*r.report);
+  if (r.refinement)
+    std::cout << "reprojection refinement over " << r.refinement->sampleCount << " images: RMS "
+              << r.refinement->rmsBeforePx << " -> " << r.refinement->rmsAfterPx << " px\n";
+  else if (!r.refinementError.empty())
+    std::cerr << "warning: reprojection refinement: " << r.refinementError << "\n";
+  for (const auto& f : r.assessment.verdict.flagged) std::cout << "  flagged " << f << "\n";
+  const int code = r.assessment.verdict.exitCode;
+  (code == 0 ? std::cout : std::cerr) << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";
+  nlohmann::json j = session::calibrationResultToJson(r, s);
   j["session"] = a.session;
-  if (s.target) j["target"] = session::targetToJson(*s.target);
-  if (s.camera) {
-    j["camera"] = session::intrinsicsToJson(s.camera->intrinsics);
-    j["camera"]["source"] = s.camera->source;
-  }
-  nlohmann::json per = nlohmann::json::array();
-  for (const auto& x : s.samples) {
-    nlohmann::json e = {{"id", x.id}, {"state", session::sampleStateName(x.state)}};
-    if (!x.reason.empty()) e["reason"] = x.reason;
-    if (x.pose) {
-      e["reprojection_px_rms"] = x.pose->reprojectionRmsPx;
-      e["ambiguous"] = x.pose->ambiguous;
-      if (!x.pose->method.empty()) e["pose_method"] = x.pose->method;
-      if (!x.pose->fallback.empty()) e["pose_fallback"] = x.pose->fallback;
-    }
-    per.push_back(e);
-  }
-  j["samples"] = per;
-  std::cout << handEyeReportToText(*report);
-  if (a.refine && report->selected >= 0 && s.target && s.camera) {
-    session::RefinementOptions ro;
-    ro.refineIntrinsics = a.refineIntrinsics;
-    const auto& best = report->results[static_cast<size_t>(report->selected)];
-    auto ref = session::refineReprojection(s, s.setup == handeye::Setup::EyeInHand ? best.gripperFromCamera : best.baseFromCamera,
-                                           s.setup == handeye::Setup::EyeInHand ? best.baseFromTarget : best.gripperFromTarget,
-                                           ro);
-    if (ref) {
-      j["refinement"] = refinementToJson(*ref, s.setup);
-      std::cout << "reprojection refinement over " << ref->sampleCount << " images: RMS " << ref->rmsBeforePx << " -> "
-                << ref->rmsAfterPx << " px\n";
-    } else {
-      j["refinement"] = {{"ok", false}, {"error", ref.status().message()}};
-      std::cerr << "warning: reprojection refinement: " << ref.status().message() << "\n";
-    }
-  }
-  s.result = j;
-  if (!a.dryRun) {
+  // A run that could not solve leaves the session file as it was (detections included).
+  if (!a.dryRun && r.report && r.report->selected >= 0) {
+    s.settings = settings;
+    s.result = r;
     if (Status st = session::saveSession(a.session, s); !st) {
       std::cerr << "error: " << st.message() << "\n";
       return 2;
     }
   }
   if (!writeJsonOutput(a.json, j)) return 2;
-  return report->selected >= 0 ? 0 : 1;
+  return code;
 }
 
 }  // namespace
@@ -183,10 +132,14 @@ void registerCalibrateCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("session", a->session, "session file")->required();
   cmd->add_option("--json", a->json, "write the result JSON (the structure of solve --json) here");
   cmd->add_option("--intrinsics", a->intrinsics, "use this intrinsics file instead of the session's");
-  cmd->add_option("--motions", a->motions, "auto, first, consecutive, all-pairs")->capture_default_str();
-  cmd->add_option("--method", a->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all")->capture_default_str();
+  cmd->add_option("--motions", a->motions, "auto, first, consecutive, all-pairs (default: the session's settings)");
+  cmd->add_option("--method", a->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (default: the session's)");
+  cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg, "flag samples beyond this rotation residual (default: the session's, 0.5)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm, "flag samples beyond this translation residual (default: the session's, 2)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--redetect", a->redetect, "detect again images that already have a detection");
-  cmd->add_flag("!--no-refine", a->refine, "skip the reprojection refinement over all images");
+  cmd->add_flag("--no-refine", a->noRefine, "skip the reprojection refinement over all images");
   cmd->add_flag("--refine-intrinsics", a->refineIntrinsics, "let the refinement adjust fx, fy, cx, cy and distortion");
   cmd->add_flag("--dry-run", a->dryRun, "do not write the result back to the session");
   cmd->add_option("--pose-method", a->poseMethod,

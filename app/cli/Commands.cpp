@@ -16,12 +16,14 @@ void registerCalibrateCommand(CLI::App& app, CommandContext& context);
 void registerExportCommand(CLI::App& app, CommandContext& context);
 void registerSimulateCommand(CLI::App& app, CommandContext& context);
 void registerAcquireCommand(CLI::App& app, CommandContext& context);
+void registerReportCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
       &registerImportCommand,
       &registerDetectCommand,
       &registerCalibrateCommand,
+      &registerReportCommand,
       &registerIntrinsicsCommand,
       &registerTargetPoseCommand,
       &registerExportCommand,

@@ -2,7 +2,7 @@
 // the calibrated transform of a session (the selected method of its last `calibrate`).
 #include "camera/ProjectionMatrix.h"
 #include "cli/Command.h"
-#include "cli/HandEyeJson.h"
+#include "cli/JsonOutput.h"
 #include "session/PoseCsv.h"
 #include "session/SessionExport.h"
 #include "session/SessionJson.h"
@@ -62,11 +62,11 @@ int runExport(const ExportArgs& a) {
     std::cout << "wrote " << a.output << " and " << robotPath << " (" << robot.size() << " samples)\n";
     return 0;
   }
-  if (s->result.is_null() || !s->result.contains("results")) {
+  if (!s->result || !s->result->report) {
     std::cerr << "error: " << a.session << " has no result yet: run `handeye-workbench calibrate " << a.session << "` first\n";
     return 1;
   }
-  const nlohmann::json& r = s->result;
+  const nlohmann::json r = session::calibrationResultToJson(*s->result, *s);
   if (a.format == "json") {
     std::string why;
     if (!writeJsonFile(a.output, r, &why)) {

@@ -3,7 +3,7 @@
 #include "camera/IntrinsicCalibration.h"
 #include "camera/IntrinsicsIo.h"
 #include "cli/Command.h"
-#include "cli/HandEyeJson.h"
+#include "cli/JsonOutput.h"
 #include "cli/TargetArgs.h"
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"

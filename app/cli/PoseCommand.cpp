@@ -4,7 +4,7 @@
 // (collinear or coplanar-degenerate model, divergence, points behind the camera, image
 // points that do not fit); 2 bad input (files, ids, fewer than 4 points, intrinsics).
 #include "cli/Command.h"
-#include "cli/HandEyeJson.h"
+#include "cli/JsonOutput.h"
 #include "pose/PinholeIntrinsics.h"
 #include "pose/PoseSolver.h"
 

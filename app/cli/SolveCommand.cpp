@@ -1,7 +1,7 @@
 // `handeye-workbench solve`: AX = XB from CSV pose files, or MY = M'YB from projection
 // matrices, with every solver side by side (README "Headless solve").
 #include "cli/Command.h"
-#include "cli/HandEyeJson.h"
+#include "cli/JsonOutput.h"
 #include "handeye/HandEye.h"
 #include "handeye/ProjectionHandEye.h"
 #include "handeye/RobotWorld.h"

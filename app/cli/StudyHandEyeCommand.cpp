@@ -207,12 +207,12 @@ void absoluteProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, 
         continue;
       }
       const auto& r = report->results[m];
-      a.add(r.cameraFromGripper, x);
+      a.add(r.handEye.inverse(), x);
       if (r.uncertainty.available) {
         // Error of gripperFromCamera in the reported tangent space: R = Exp(ω) R̂.
         const Eigen::Vector3d w =
-            geometry::rotationVectorFromRotation(gripperFromCamera.rotation() * r.gripperFromCamera.rotation().transpose());
-        const Eigen::Vector3d dt = gripperFromCamera.translation() - r.gripperFromCamera.translation();
+            geometry::rotationVectorFromRotation(gripperFromCamera.rotation() * r.handEye.rotation().transpose());
+        const Eigen::Vector3d dt = gripperFromCamera.translation() - r.handEye.translation();
         for (int k = 0; k < 6; ++k) {
           const double e = k < 3 ? w(k) : dt(k - 3);
           a.coverageHits += std::abs(e) <= std::sqrt(r.uncertainty.covariance(k, k)) ? 1 : 0;

@@ -88,15 +88,15 @@ void run(std::mt19937& rng, const std::string& noiseName, const std::string& per
         continue;
       }
       const auto& res = report->results[m];
-      r.rotX += geometry::angleBetween(res.x.rotation(), x.rotation()) * 180.0 / kPi;
-      r.trX += (res.x.translation() - x.translation()).norm() / x.translation().norm();
-      r.rotZ += geometry::angleBetween(res.z.rotation(), z.rotation()) * 180.0 / kPi;
-      r.trZ += (res.z.translation() - z.translation()).norm() / z.translation().norm();
+      r.rotX += geometry::angleBetween(res.handEye.inverse().rotation(), x.rotation()) * 180.0 / kPi;
+      r.trX += (res.handEye.inverse().translation() - x.translation()).norm() / x.translation().norm();
+      r.rotZ += geometry::angleBetween(res.world.inverse().rotation(), z.rotation()) * 180.0 / kPi;
+      r.trZ += (res.world.inverse().translation() - z.translation()).norm() / z.translation().norm();
       ++r.n;
       if (res.uncertaintyHandEye.available) {
         const Rigid3 truth = x.inverse();  // gripperFromCamera, as reported
-        const Eigen::Vector3d w = geometry::rotationVectorFromRotation(truth.rotation() * res.gripperFromCamera.rotation().transpose());
-        const Eigen::Vector3d dt = truth.translation() - res.gripperFromCamera.translation();
+        const Eigen::Vector3d w = geometry::rotationVectorFromRotation(truth.rotation() * res.handEye.rotation().transpose());
+        const Eigen::Vector3d dt = truth.translation() - res.handEye.translation();
         for (int k = 0; k < 6; ++k) {
           const double e = k < 3 ? w(k) : dt(k - 3);
           r.covHits += std::abs(e) <= std::sqrt(res.uncertaintyHandEye.covariance(k, k)) ? 1 : 0;

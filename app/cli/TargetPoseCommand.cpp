@@ -3,7 +3,7 @@
 #include "camera/IntrinsicsIo.h"
 #include "camera/TargetPose.h"
 #include "cli/Command.h"
-#include "cli/HandEyeJson.h"
+#include "cli/JsonOutput.h"
 #include "cli/TargetArgs.h"
 #include "session/SampleTargetPose.h"
 #include "targets/TargetDetector.h"

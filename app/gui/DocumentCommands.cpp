@@ -1,72 +1,100 @@
 #include "gui/DocumentCommands.h"
 
+#include "session/Assessment.h"
+#include "session/SessionPipeline.h"
+
 namespace hew::gui {
 
-SetExcludedCommand::SetExcludedCommand(WorkbenchDocument* doc, std::vector<size_t> indices, bool exclude,
+SetExcludedCommand::SetExcludedCommand(SessionDocument* doc, std::vector<size_t> indices, bool exclude,
                                        std::string reason)
     : doc_(doc), indices_(std::move(indices)), exclude_(exclude), reason_(std::move(reason)) {
+  const auto& samples = doc->samples();
   for (size_t i : indices_) {
-    before_.push_back(i < doc->samples().size() && doc->samples()[i].excluded);
-    reasons_.push_back(i < doc->samples().size() ? doc->samples()[i].reason : std::string());
+    before_.push_back(i < samples.size() ? samples[i].state : session::SampleState::Pending);
+    reasons_.push_back(i < samples.size() ? samples[i].reason : std::string());
   }
-  report_ = doc->report();
-  const QString what = indices_.size() == 1 && indices_[0] < doc->samples().size()
-                           ? QString::fromStdString(doc->samples()[indices_[0]].pose.id)
+  result_ = doc->result();
+  const QString what = indices_.size() == 1 && indices_[0] < samples.size()
+                           ? QString::fromStdString(samples[indices_[0]].id)
                            : QString("%1 samples").arg(indices_.size());
   setText((exclude ? QObject::tr("Exclude %1") : QObject::tr("Include %1")).arg(what));
 }
 
 void SetExcludedCommand::redo() {
-  for (size_t i : indices_) doc_->setExcludedInternal(i, exclude_, reason_);
-  doc_->setReportInternal(std::nullopt);
+  for (size_t k = 0; k < indices_.size(); ++k) {
+    const size_t i = indices_[k];
+    if (i >= doc_->samples().size()) continue;
+    if (exclude_) {
+      doc_->setSampleStateInternal(i, session::SampleState::Excluded,
+                                   reason_.empty() ? "excluded in the workbench" : reason_);
+    } else if (before_[k] == session::SampleState::Excluded) {
+      // Back to what the pipeline had made of it: usable with a pose, else to detect again.
+      const bool hasPose = doc_->samples()[i].pose.has_value();
+      doc_->setSampleStateInternal(i, hasPose ? session::SampleState::Detected : session::SampleState::Pending, "");
+    }
+  }
+  doc_->setResultInternal(std::nullopt);
 }
 
 void SetExcludedCommand::undo() {
-  for (size_t k = 0; k < indices_.size(); ++k) {
-    doc_->setExcludedInternal(indices_[k], before_[k], reasons_[k]);
-  }
-  doc_->setReportInternal(report_);
+  for (size_t k = 0; k < indices_.size(); ++k) doc_->setSampleStateInternal(indices_[k], before_[k], reasons_[k]);
+  doc_->setResultInternal(result_);
 }
 
-SetSamplesCommand::SetSamplesCommand(WorkbenchDocument* doc, std::vector<widgets::SampleInput> after,
-                                     const QString& text)
-    : doc_(doc), before_(doc->samples()), after_(std::move(after)), report_(doc->report()) {
+SetSamplesCommand::SetSamplesCommand(SessionDocument* doc, std::vector<session::Sample> after, const QString& text)
+    : doc_(doc), before_(doc->samples()), after_(std::move(after)), result_(doc->result()) {
   setText(text);
 }
 
 void SetSamplesCommand::redo() {
   doc_->setSamplesInternal(after_);
-  doc_->setReportInternal(std::nullopt);
+  doc_->setResultInternal(std::nullopt);
 }
 
 void SetSamplesCommand::undo() {
   doc_->setSamplesInternal(before_);
-  doc_->setReportInternal(report_);
+  doc_->setResultInternal(result_);
 }
 
 namespace {
 // Thresholds only recolour a result; everything else changes what a solve computes.
 bool sameSolve(const SolverSettings& a, const SolverSettings& b) {
-  return a.setup == b.setup && a.motions == b.motions && a.methods == b.methods &&
-         a.invariantAngleToleranceDeg == b.invariantAngleToleranceDeg &&
-         a.invariantPitchToleranceMm == b.invariantPitchToleranceMm;
+  const auto& x = a.calibration;
+  const auto& y = b.calibration;
+  return a.setup == b.setup && x.motions == y.motions && x.methods == y.methods &&
+         x.invariantAngleToleranceDeg == y.invariantAngleToleranceDeg &&
+         x.invariantPitchToleranceMm == y.invariantPitchToleranceMm && x.refine == y.refine &&
+         x.refineIntrinsics == y.refineIntrinsics;
+}
+
+// The same result judged with other thresholds (the assessment and verdict are re-decided
+// by core, so the table, the colours and the verdict follow the new thresholds).
+std::optional<session::CalibrationResult> reassessed(const SessionDocument& doc,
+                                                     std::optional<session::CalibrationResult> r,
+                                                     const SolverSettings& s) {
+  if (!r) return r;
+  session::Session probe = doc.session();
+  probe.settings = s.calibration;
+  r->assessment = session::assessSamples(probe, r->report ? &*r->report : nullptr, s.calibration);
+  session::decideVerdict(*r, session::poseSamples(probe).size());
+  return r;
 }
 }  // namespace
 
-SetSettingsCommand::SetSettingsCommand(WorkbenchDocument* doc, SolverSettings after, const QString& text)
-    : doc_(doc), before_(doc->settings()), after_(std::move(after)), report_(doc->report()),
+SetSettingsCommand::SetSettingsCommand(SessionDocument* doc, SolverSettings after, const QString& text)
+    : doc_(doc), before_(doc->settings()), after_(std::move(after)), result_(doc->result()),
       clearsResult_(!sameSolve(before_, after_)) {
   setText(text);
 }
 
 void SetSettingsCommand::redo() {
   doc_->setSettingsInternal(after_);
-  if (clearsResult_) doc_->setReportInternal(std::nullopt);
+  doc_->setResultInternal(clearsResult_ ? std::nullopt : reassessed(*doc_, result_, after_));
 }
 
 void SetSettingsCommand::undo() {
   doc_->setSettingsInternal(before_);
-  if (clearsResult_) doc_->setReportInternal(report_);
+  doc_->setResultInternal(result_);
 }
 
 bool SetSettingsCommand::mergeWith(const QUndoCommand* other) {
@@ -76,12 +104,12 @@ bool SetSettingsCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
-SetResultCommand::SetResultCommand(WorkbenchDocument* doc, handeye::HandEyeReport report)
-    : doc_(doc), before_(doc->report()), after_(std::move(report)) {
+SetResultCommand::SetResultCommand(SessionDocument* doc, session::CalibrationResult result)
+    : doc_(doc), before_(doc->result()), after_(std::move(result)) {
   setText(QObject::tr("Solve"));
 }
 
-void SetResultCommand::redo() { doc_->setReportInternal(after_); }
-void SetResultCommand::undo() { doc_->setReportInternal(before_); }
+void SetResultCommand::redo() { doc_->setResultInternal(after_); }
+void SetResultCommand::undo() { doc_->setResultInternal(before_); }
 
 }  // namespace hew::gui

@@ -1,12 +1,5 @@
-// hew::gui::runGuiOrHeadless, called first by app/main.cpp:
-//   handeye-workbench                     GUI on the sample session when a display is present,
-//                                         otherwise the headless report of that session
-//   handeye-workbench --gui [SESSION]     the GUI
-//   handeye-workbench SESSION             the GUI on SESSION (a .json document or a CSV folder)
-//   handeye-workbench --headless SESSION [--report DIR] [--max-rotation-residual-deg X]
-//                                         [--max-translation-residual-mm Y]
-// Anything else returns −1 and the CLI subcommands run.
-#include "gui/HeadlessReport.h"
+#include "gui/GuiMain.h"
+
 #include "gui/MainWindow.h"
 #include "widgets/OffscreenRenderer.h"
 #include "widgets/SceneView.h"
@@ -14,13 +7,13 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QTimer>
 
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <memory>
 
 // The .qrc lives in the static library hew_gui: its initialiser must be referenced.
 static void initWorkbenchResources() { Q_INIT_RESOURCE(workbench); }
@@ -39,35 +32,41 @@ bool hasDisplay() {
   return false;
 }
 
-QString findSampleSession(const char* argv0) {
+std::string findSampleSession(const char* argv0) {
   QStringList candidates;
   const QString exeDir = QFileInfo(QString::fromLocal8Bit(argv0)).absolutePath();
   candidates << exeDir + "/../share/handeye-workbench/projects/sample-eye-in-hand"
              << QString(HEW_INSTALLED_PROJECTS_DIR) + "/sample-eye-in-hand"
              << QString(HEW_PROJECTS_DIR) + "/sample-eye-in-hand";
   for (const auto& c : candidates)
-    if (QFileInfo::exists(c + "/robot_poses.csv")) return QDir(c).absolutePath();
+    if (QFileInfo::exists(c + "/robot_poses.csv") || QFileInfo::exists(c + "/session.json"))
+      return QDir(c).absolutePath().toStdString();
   return {};
 }
 
-bool looksLikeSession(const QString& p) {
-  const QFileInfo info(p);
-  if (info.isDir()) return QFileInfo::exists(info.absoluteFilePath() + "/robot_poses.csv");
-  return info.isFile() && p.endsWith(".json", Qt::CaseInsensitive);
+bool looksLikeSession(const char* p) {
+  const QFileInfo info(QString::fromLocal8Bit(p));
+  if (info.isDir())
+    return QFileInfo::exists(info.absoluteFilePath() + "/session.json") ||
+           QFileInfo::exists(info.absoluteFilePath() + "/robot_poses.csv");
+  return info.isFile() && info.suffix().compare("json", Qt::CaseInsensitive) == 0;
 }
 
-int runGui(int argc, char** argv, const QString& session) {
+int runGui(const std::string& argv0, const std::string& session) {
   initWorkbenchResources();
   QApplication::setOrganizationName("HandEyeWorkbench");
   QApplication::setApplicationName("handeye-workbench");
   QApplication::setApplicationVersion("0.1.0");
   widgets::quietVtkOutput();
+  int argc = 1;
+  std::string name = argv0;
+  char* argv[] = {name.data(), nullptr};
   QApplication app(argc, argv);
   QApplication::setWindowIcon(QIcon(":/hew/handeye-workbench.svg"));
   QApplication::setDesktopFileName("handeye-workbench");
   MainWindow window;
   window.show();
-  if (!session.isEmpty()) window.openPath(session);
+  if (!session.empty()) window.openPath(QString::fromStdString(session));
   if (qEnvironmentVariableIsSet("HEW_STARTUP_SOLVE")) QTimer::singleShot(0, &window, &MainWindow::solve);
   // Benchmarks: quit as soon as the 3D view has drawn its first frame.
   QTimer firstPaint;
@@ -77,54 +76,48 @@ int runGui(int argc, char** argv, const QString& session) {
     });
     firstPaint.start(5);
   }
-  return app.exec();
-}
-
-int runHeadlessMain(int argc, char** argv) {
-  HeadlessOptions o;
-  QString error;
-  for (int i = 0; i < argc; ++i)
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::cout << headlessUsage();
-      return 0;
-    }
-  if (!parseHeadlessArguments(argc, argv, &o, &error)) {
-    std::cerr << "error: " << error.toStdString() << "\n" << headlessUsage();
-    return 2;
-  }
-  // QImage's PNG writer needs no platform plugin; a QCoreApplication is enough.
-  int qargc = 1;
-  char name[] = "handeye-workbench";
-  char* qargv[] = {name, nullptr};
-  QCoreApplication app(qargc, qargv);
-  return runHeadless(o, std::cout, std::cerr);
+  return QApplication::exec();
 }
 
 }  // namespace
 
-int runGuiOrHeadless(int argc, char** argv) {
-  if (argc >= 2 && std::strcmp(argv[1], "--headless") == 0) return runHeadlessMain(argc - 2, argv + 2);
-  if (argc >= 2 && std::strcmp(argv[1], "--gui") == 0) {
-    const QString session = argc >= 3 ? QString::fromLocal8Bit(argv[2]) : findSampleSession(argv[0]);
-    return runGui(1, argv, session);
-  }
-  if (argc == 1) {
-    const QString sample = findSampleSession(argv[0]);
-    if (hasDisplay()) return runGui(argc, argv, sample);
-    if (sample.isEmpty()) {
-      std::cerr << "error: no display and no sample session found; run handeye-workbench --headless SESSION\n";
-      return 2;
+void registerGuiCommand(CLI::App& app, cli::CommandContext& context) {
+  struct Args {
+    std::string session;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("gui", "Open the workbench window (on SESSION, or the sample session)");
+  cmd->add_option("session", a->session, "session file, folder with session.json, or folder of pose CSV files");
+  cmd->callback([a, &context, argv0 = std::string("handeye-workbench")] {
+    context.exitCode = runGui(argv0, a->session);
+  });
+}
+
+
+std::vector<std::string> guiArguments(int argc, char** argv) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+  if (args.empty()) {
+    const std::string sample = findSampleSession(argv[0]);
+    if (hasDisplay()) return {"gui", sample};
+    if (sample.empty()) {
+      std::cerr << "error: no display and no sample session found; run handeye-workbench report SESSION\n";
+      return {"report"};  // CLI11 then says what is missing
     }
-    std::cout << "no display: writing the headless report of the sample session to ./handeye-report\n";
-    std::string s = sample.toStdString();
-    char flag[] = "--report";
-    char dir[] = "handeye-report";
-    char* args[] = {s.data(), flag, dir};
-    return runHeadlessMain(3, args);
+    std::cout << "no display: writing the report of the sample session to ./handeye-report\n";
+    return {"report", sample, "--report", "handeye-report"};
   }
-  if (argc == 2 && argv[1][0] != '-' && looksLikeSession(QString::fromLocal8Bit(argv[1])) && hasDisplay())
-    return runGui(1, argv, QString::fromLocal8Bit(argv[1]));
-  return -1;
+  if (args[0] == "--headless") {
+    args[0] = "report";
+    return args;
+  }
+  if (args[0] == "--gui") {
+    args[0] = "gui";
+    if (args.size() == 1) args.push_back(findSampleSession(argv[0]));
+    return args;
+  }
+  if (args.size() == 1 && args[0][0] != '-' && looksLikeSession(argv[1])) return {"gui", args[0]};
+  return args;
 }
 
 }  // namespace hew::gui

@@ -9,6 +9,8 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QVBoxLayout>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace hew::gui {
 
@@ -79,7 +81,7 @@ void GuidedPanel::showEvent(QShowEvent* e) {
   if (stale_ && pendingDoc_ != nullptr) setFrom(*pendingDoc_, pendingSnapshot_);
 }
 
-void GuidedPanel::setFrom(const WorkbenchDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> shared) {
+void GuidedPanel::setFrom(const SessionDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> shared) {
   if (!shared) return;
   const widgets::SceneSnapshot& snap = *shared;
   // The advisor searches hundreds of candidate moves: only while the panel is on screen.
@@ -90,23 +92,6 @@ void GuidedPanel::setFrom(const WorkbenchDocument& doc, std::shared_ptr<const wi
     return;
   }
   stale_ = false;
-  AdvisorInput in;
-  for (const auto& s : doc.samples())
-    if (!s.excluded && !s.rejected) in.samples.push_back(s.pose);
-  in.camera = doc.camera();
-  in.target = doc.target();
-  in.limits = limits();
-  const auto& report = doc.report();
-  const handeye::MethodResult* result = nullptr;
-  if (report && report->selected >= 0) result = &report->results[static_cast<size_t>(report->selected)];
-  if (result && result->ok && doc.settings().setup == handeye::Setup::EyeInHand) {
-    in.gripperFromCamera = result->gripperFromCamera;
-    for (const auto& r : report->results)
-      if (r.ok && r.uncertainty.available) in.currentRotationSigmaDeg = r.uncertainty.rotationDeg;
-  }
-  const CoverageReport cov = adviseNextPose(in);
-  coverage_->setAxes(cov.axes, cov.anglesDeg, cov.next.found, cov.next.axisInCamera);
-
   size_t flagged = 0;
   retake_->clear();
   retakeIndex_.clear();
@@ -119,26 +104,52 @@ void GuidedPanel::setFrom(const WorkbenchDocument& doc, std::shared_ptr<const wi
     retake_->addItem(item);
     retakeIndex_.push_back(static_cast<int>(i));
   }
+  // The advisor searches hundreds of candidate moves: in a worker; the newest request wins.
+  Context c;
+  c.in = advisorInput(doc, snap, limits());
+  c.flagged = flagged;
+  const handeye::HandEyeReport* report = doc.report();
+  c.solved = report != nullptr && report->selected >= 0;
+  c.exported = c.solved && !doc.isModified() && !doc.filePath().isEmpty();
+  c.setup = handeye::setupName(doc.session().setup);
+  c.hasTarget = doc.session().target.has_value();
+  c.target = c.hasTarget ? tr("%1, %2×%3, %4 mm").arg(QString::fromStdString(snap.target.type)).arg(snap.target.cols)
+                               .arg(snap.target.rows).arg(snap.target.squareM * 1000, 0, 'f', 1)
+                         : tr("none set (a 9×6 / 25 mm chessboard is assumed for the drawings)");
+  c.cameraKnown = snap.cameraKnown;
+  c.camera = snap.cameraKnown ? tr("fx %1 px, from %2").arg(snap.camera.fx, 0, 'f', 1)
+                                    .arg(QString::fromStdString(doc.session().camera->source))
+                              : tr("none: open a session with images or load intrinsics");
+  if (report != nullptr && report->diagnostics.degenerate) c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);
+  const int generation = ++generation_;
+  QPointer<GuidedPanel> self(this);
+  (void)QtConcurrent::run([in = c.in] { return acquisition::adviseNextPose(in); })
+      .then(this, [self, generation, c](const CoverageReport& cov) {
+        if (self && generation == self->generation_) self->apply(c, cov);
+      });
+}
+
+void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
+  const AdvisorInput& in = c.in;
+  const size_t flagged = c.flagged;
+  coverage_->setAxes(cov.axes, cov.anglesDeg, cov.next.found, cov.next.axisInCamera);
 
   // Steps and the current one.
   const bool enoughAxes = cov.axes.size() >= 2 && cov.singularValues.minCoeff() > 0.05;
-  const bool solved = report.has_value() && report->selected >= 0;
-  const bool verified = solved && flagged == 0;
-  const bool exported = solved && !doc.isModified() && !doc.filePath().isEmpty();
+  const bool verified = c.solved && flagged == 0;
   struct Step {
     QString name;
     bool done;
     QString detail;
   };
   const Step steps[] = {
-      {tr("Setup"), true, QString(handeye::setupName(doc.settings().setup))},
-      {tr("Target"), true, tr("%1, %2×%3, %4 mm").arg(QString::fromStdString(doc.target().type)).arg(doc.target().cols)
-                               .arg(doc.target().rows).arg(doc.target().squareM * 1000, 0, 'f', 1)},
-      {tr("Intrinsics"), doc.camera().known, tr("fx %1 px (nominal unless imported)").arg(doc.camera().fx, 0, 'f', 0)},
+      {tr("Setup"), true, c.setup},
+      {tr("Target"), c.hasTarget, c.target},
+      {tr("Intrinsics"), c.cameraKnown, c.camera},
       {tr("Collect samples"), enoughAxes, tr("%1 samples, %2 motions with an axis").arg(in.samples.size()).arg(cov.axes.size())},
-      {tr("Solve"), solved, solved ? tr("done") : tr("F5")},
-      {tr("Verify"), verified, solved ? tr("%1 sample(s) to re-take").arg(flagged) : QString()},
-      {tr("Export"), exported, tr("save and export the result")}};
+      {tr("Solve"), c.solved, c.solved ? tr("done") : tr("F5")},
+      {tr("Verify"), verified, c.solved ? tr("%1 sample(s) to re-take").arg(flagged) : QString()},
+      {tr("Export"), c.exported, tr("save and export the result")}};
   steps_->clear();
   currentStep_ = 6;
   for (int i = 0; i < 7; ++i)
@@ -166,8 +177,7 @@ void GuidedPanel::setFrom(const WorkbenchDocument& doc, std::shared_ptr<const wi
            .arg(cov.singularValues(0), 0, 'f', 3).arg(cov.singularValues(1), 0, 'f', 3).arg(cov.singularValues(2), 0, 'f', 3);
   m += tr("Usable board distance for these intrinsics: %1–%2 m. ").arg(cov.minDistanceM, 0, 'f', 2).arg(cov.maxDistanceM, 0, 'f', 2);
   if (in.currentRotationSigmaDeg > 0) m += tr("1σ of X now: %1°.").arg(in.currentRotationSigmaDeg, 0, 'f', 4);
-  if (report && report->diagnostics.degenerate)
-    m += "<br><b style='color:#c00000'>" + QString::fromStdString(report->diagnostics.degenerateReason).toHtmlEscaped() + "</b>";
+  if (!c.degenerateReason.isEmpty()) m += "<br><b style='color:#c00000'>" + c.degenerateReason.toHtmlEscaped() + "</b>";
   metrics_->setText(m);
   suggestion_->setText(QString::fromStdString(cov.next.message));
 }

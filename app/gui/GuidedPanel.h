@@ -6,7 +6,7 @@
 // lists the samples to re-take with the reason core/ gives.
 
 #include "gui/NextPoseAdvisor.h"
-#include "gui/WorkbenchDocument.h"
+#include "gui/SessionDocument.h"
 
 #include <QWidget>
 
@@ -22,7 +22,7 @@ class GuidedPanel : public QWidget {
   Q_OBJECT
  public:
   explicit GuidedPanel(QWidget* parent = nullptr);
-  void setFrom(const WorkbenchDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> snapshot);
+  void setFrom(const SessionDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> snapshot);
   QString suggestionText() const;
   int currentStep() const { return currentStep_; }
 
@@ -34,10 +34,19 @@ class GuidedPanel : public QWidget {
   void showEvent(QShowEvent* e) override;
 
  private:
-  const WorkbenchDocument* pendingDoc_ = nullptr;  // the window's document (outlives the panel)
+  const SessionDocument* pendingDoc_ = nullptr;  // the window's document (outlives the panel)
   std::shared_ptr<const widgets::SceneSnapshot> pendingSnapshot_;
   bool stale_ = false;
   AdvisorLimits limits() const;
+  // What the steps and texts need besides the advisor's answer (taken on the GUI thread).
+  struct Context {
+    AdvisorInput in;
+    size_t flagged = 0;
+    bool solved = false, exported = false, hasTarget = false, cameraKnown = false;
+    QString setup, target, camera, degenerateReason;
+  };
+  void apply(const Context& c, const CoverageReport& cov);
+  int generation_ = 0;
   QListWidget* steps_;
   AxisCoverageWidget* coverage_;
   QLabel* metrics_;

@@ -6,7 +6,7 @@
 #include "acquisition/SampleRecorder.h"
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
-#include "gui/CoreSession.h"
+#include "jobs/Calibration.h"
 #include "session/SessionJson.h"
 #include "targets/TargetDetector.h"
 
@@ -144,7 +144,12 @@ LiveAcquisition::LiveAcquisition(QObject* parent) : QObject(parent) {
   thread_.setObjectName("hew-live");
   worker_ = new LiveWorker();
   worker_->moveToThread(&thread_);
-  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  // The sources are closed on the worker's own thread when its event loop ends (finished is
+  // emitted there), then the worker is deleted: shutdown needs no blocking cross-thread call.
+  QObject::connect(&thread_, &QThread::finished, [w = worker_] {  // direct: runs on the worker's thread
+    w->stop();
+    delete w;
+  });
   connect(worker_, &LiveWorker::frameReady, this, &LiveAcquisition::frame);
   connect(worker_, &LiveWorker::poseReady, this, &LiveAcquisition::pose);
   // First receiver of connected(): the state isConnected()/isSimulated() report.
@@ -160,10 +165,8 @@ LiveAcquisition::LiveAcquisition(QObject* parent) : QObject(parent) {
 }
 
 LiveAcquisition::~LiveAcquisition() {
-  LiveWorker* w = worker_;
-  QMetaObject::invokeMethod(w, [w] { w->stop(); }, Qt::BlockingQueuedConnection);
   thread_.quit();
-  thread_.wait();
+  thread_.wait();  // the worker stops its sources and deletes itself as the thread finishes
 }
 
 void LiveAcquisition::connectSources(const QString& cameraUri, const QString& robotUri,
@@ -306,8 +309,8 @@ void LiveAcquisition::takeSample(const session::Session& s, const QString& sessi
     }
     // Detect and pose the new sample now (the session on disk already holds it, pending).
     NullProgress progress;
-    std::string summary;
-    Status st = prepareCoreSession(s, file, progress, StopToken(), &summary);
+    session::PipelineReport report;
+    Status st = jobs::prepareSession(s, file, session::PipelineOptions{}, report, progress, StopToken());
     if (st) st = session::saveSession(file, s);
     w->busy = false;
     if (!st) return refuse("recorded as " + rec->sample.id + " but not detected: " + st.message());

@@ -1,4 +1,5 @@
 #include "gui/LivePanel.h"
+#include "geometry/Units.h"
 
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
@@ -7,6 +8,8 @@
 #include "session/SessionJson.h"
 
 #include <QComboBox>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -24,7 +27,7 @@
 namespace hew::gui {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
+using geometry::kDegPerRad;
 bool dialogsAllowed() { return !qEnvironmentVariableIsSet("HEW_NO_DIALOGS"); }
 }  // namespace
 
@@ -74,7 +77,7 @@ void LiveImageView::paintEvent(QPaintEvent*) {
              tr("frame %1 · %2 fps").arg(frame_.index).arg(frame_.fps, 0, 'f', 1));
 }
 
-LivePanel::LivePanel(WorkbenchDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setObjectName("livePanel");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -211,7 +214,7 @@ void LivePanel::connectOrDisconnect() {
     return;
   }
   std::optional<targets::TargetSpec> target;
-  if (doc_->coreSession() && doc_->coreSession()->target) target = doc_->coreSession()->target;
+  if (doc_->session().target) target = doc_->session().target;
   status_->setText(tr("Connecting…"));
   connect_->setEnabled(false);
   live_.connectSources(camera_->currentText(), robot_->currentText(), target);
@@ -246,53 +249,27 @@ void LivePanel::onPose(const LivePose& p) {
   const auto rpy = geometry::rollPitchYawFromRotation(p.baseFromGripper.rotation());
   poseLabel_->setText(tr("Robot base_from_gripper: (%1, %2, %3) mm, roll/pitch/yaw (%4, %5, %6)° — %7")
                           .arg(t.x(), 0, 'f', 1).arg(t.y(), 0, 'f', 1).arg(t.z(), 0, 'f', 1)
-                          .arg(rpy.roll * kDeg, 0, 'f', 2).arg(rpy.pitch * kDeg, 0, 'f', 2)
-                          .arg(rpy.yaw * kDeg, 0, 'f', 2).arg(p.status.isEmpty() ? tr("ok") : p.status));
+                          .arg(rpy.roll * kDegPerRad, 0, 'f', 2).arg(rpy.pitch * kDegPerRad, 0, 'f', 2)
+                          .arg(rpy.yaw * kDegPerRad, 0, 'f', 2).arg(p.status.isEmpty() ? tr("ok") : p.status));
   updateDistance();
 }
 
 void LivePanel::documentChanged() {
-  AdvisorInput in;
-  for (const auto& s : doc_->samples())
-    if (!s.excluded && !s.rejected) in.samples.push_back(s.pose);
-  in.camera = doc_->camera();
-  in.target = doc_->target();
-  if (doc_->coreSession() && doc_->coreSession()->target) {
+  const widgets::SceneSnapshot snap = doc_->snapshot(-1);
+  AdvisorInput in = advisorInput(*doc_, snap, AdvisorLimits{});
+  in.gripperFromCamera.reset();
+  if (doc_->session().target) {
     // The whole print must stay in view (a detector needs the outer squares too), not only
     // the inner corners.
-    if (auto layout = targets::makeLayout(*doc_->coreSession()->target)) {
-      if (in.target.points.empty()) in.target.points = layout->points;
-      for (const auto& c : acquisition::detectableCorners(*layout)) in.target.points.emplace_back(c.x(), c.y(), 0.0);
-    }
+    if (auto layout = targets::makeLayout(*doc_->session().target))
+      for (const auto& c : acquisition::detectableCorners(*layout)) in.boardPoints.emplace_back(c.x(), c.y(), 0.0);
   }
-  if (info_.intrinsics && !doc_->coreSession()) {  // the simulated cell's, before a session exists
-    in.camera.known = true;
-    in.camera.fx = info_.intrinsics->fx;
-    in.camera.fy = info_.intrinsics->fy;
-    in.camera.cx = info_.intrinsics->cx;
-    in.camera.cy = info_.intrinsics->cy;
-    in.camera.width = info_.intrinsics->width;
-    in.camera.height = info_.intrinsics->height;
-  }
-  const auto& report = doc_->report();
+  if (info_.intrinsics && !doc_->session().camera) in.camera = *info_.intrinsics;  // the simulated cell's
+  const handeye::HandEyeReport* report = doc_->report();
   nominalMount_ = false;
-  if (report && report->selected >= 0 && doc_->settings().setup == handeye::Setup::EyeInHand) {
+  if (report != nullptr && report->selected >= 0 && doc_->session().setup == handeye::Setup::EyeInHand) {
     const auto& r = report->results[static_cast<size_t>(report->selected)];
-    if (r.ok) in.gripperFromCamera = r.gripperFromCamera;
-  }
-  if (!in.gripperFromCamera && doc_->settings().setup == handeye::Setup::EyeInHand && in.samples.size() >= 3) {
-    // No solve yet: a quick Tsai–Lenz estimate (a millisecond) maps the camera orbit to the
-    // arm better than a nominal mount once three views with distinct axes exist.
-    handeye::HandEyeOptions o = doc_->settings().toOptions();
-    o.methods = {handeye::Method::TsaiLenz};
-    if (auto r = handeye::solveHandEye(in.samples, o); r && r->selected >= 0 && r->results[static_cast<size_t>(r->selected)].ok)
-      in.gripperFromCamera = r->results[static_cast<size_t>(r->selected)].gripperFromCamera;
-  }
-  if (!in.gripperFromCamera && doc_->settings().setup == handeye::Setup::EyeInHand) {
-    // Until a solve: a nominal mount (the camera looking along the flange, 5 cm ahead) turns
-    // the suggested camera orbit into a robot pose; the board stays in view regardless.
-    in.gripperFromCamera = geometry::Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.05));
-    nominalMount_ = true;
+    if (r.ok) in.gripperFromCamera = r.handEye;
   }
   // Moves the board survives even when X is a guess or a first estimate (a bigger move
   // conditions X better, thesis §2.6, but a lost board costs a retake).
@@ -301,11 +278,46 @@ void LivePanel::documentChanged() {
   // Views near fronto-parallel determine the board's tilt poorly; steep ones blur corners.
   in.limits.minTiltDeg = 15.0;
   in.limits.maxTiltDeg = 45.0;
-  suggestion_.reset();
-  const CoverageReport cov = adviseNextPose(in);
-  if (cov.next.found) suggestion_ = cov.next;
-  nextLabel_->setText(cov.next.message.empty() ? QString() : QString::fromStdString(cov.next.message));
-  updateDistance();
+  const bool eyeInHand = doc_->session().setup == handeye::Setup::EyeInHand;
+  const handeye::HandEyeOptions quick = [&] {
+    handeye::HandEyeOptions o = doc_->session().settings.handEyeOptions(doc_->session().setup);
+    o.methods = {handeye::Method::TsaiLenz};
+    o.computeUncertainty = false;
+    return o;
+  }();
+  // The quick estimate and the advisor's search run in a worker; the newest request wins.
+  const int generation = ++adviceGeneration_;
+  QPointer<LivePanel> self(this);
+  struct Advice {
+    CoverageReport cov;
+    bool nominalMount = false;
+  };
+  (void)QtConcurrent::run([in, eyeInHand, quick]() mutable {
+    Advice a;
+    if (!in.gripperFromCamera && eyeInHand && in.samples.size() >= 3) {
+      // No solve yet: a quick Tsai–Lenz estimate (a millisecond) maps the camera orbit to
+      // the arm better than a nominal mount once three views with distinct axes exist.
+      if (auto r = handeye::solveHandEye(in.samples, quick); r && r->selected >= 0)
+        in.gripperFromCamera = r->results[static_cast<size_t>(r->selected)].handEye;
+    }
+    if (!in.gripperFromCamera && eyeInHand) {
+      // Until a solve: a nominal mount (the camera looking along the flange, 5 cm ahead)
+      // turns the suggested camera orbit into a robot pose; the board stays in view regardless.
+      in.gripperFromCamera = geometry::Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.05));
+      a.nominalMount = true;
+    }
+    a.cov = acquisition::adviseNextPose(in);
+    return a;
+  }).then(this, [self, generation](const Advice& a) {
+    if (!self || generation != self->adviceGeneration_) return;
+    self->adviceApplied_ = generation;
+    self->nominalMount_ = a.nominalMount;
+    self->suggestion_.reset();
+    if (a.cov.next.found) self->suggestion_ = a.cov.next;
+    self->nextLabel_->setText(a.cov.next.message.empty() ? QString() : QString::fromStdString(a.cov.next.message));
+    self->updateDistance();
+    emit self->adviceUpdated();
+  });
 }
 
 void LivePanel::updateDistance() {
@@ -313,7 +325,7 @@ void LivePanel::updateDistance() {
   QString text = QString::fromStdString(suggestion_->message);
   if (pose_) {
     const geometry::Rigid3 delta = pose_->baseFromGripper.inverse() * *suggestion_->baseFromGripper;
-    const double deg = geometry::axisAngleFromRotation(delta.rotation()).angle * kDeg;
+    const double deg = geometry::axisAngleFromRotation(delta.rotation()).angle * kDegPerRad;
     const double mm = delta.translation().norm() * 1000.0;
     text = tr("Distance to go: %1° / %2 mm%3\n").arg(deg, 0, 'f', 1).arg(mm, 0, 'f', 1)
                .arg(nominalMount_ ? tr(" (nominal camera mount until the first solve)") : QString()) + text;
@@ -322,7 +334,7 @@ void LivePanel::updateDistance() {
 }
 
 QString LivePanel::ensureSessionFile(QString* why) {
-  if (doc_->coreSession() && !doc_->filePath().isEmpty()) return doc_->filePath();
+  if (!doc_->filePath().isEmpty()) return doc_->filePath();
   QString dir = sessionDir_->text().trimmed();
   if (dir.isEmpty() && dialogsAllowed())
     dir = QFileDialog::getExistingDirectory(this, tr("Folder for the new live session"));
@@ -340,7 +352,7 @@ QString LivePanel::ensureSessionFile(QString* why) {
     return {};
   }
   session::Session s;
-  s.setup = doc_->settings().setup;
+  s.setup = doc_->session().setup;
   if (info_.target) {
     s.target = info_.target;
   } else {
@@ -356,10 +368,7 @@ QString LivePanel::ensureSessionFile(QString* why) {
     *why = QString::fromStdString(st.message());
     return {};
   }
-  if (Status st = doc_->loadCoreSession(s, file); !st) {
-    *why = QString::fromStdString(st.message());
-    return {};
-  }
+  doc_->adopt(s, file);
   emit sessionCreated(file);
   return file;
 }
@@ -375,7 +384,7 @@ void LivePanel::takeSample() {
   taking_ = true;
   take_->setEnabled(false);
   emit statusMessage(tr("Taking a sample…"), false);
-  live_.takeSample(doc_->coreSessionToSave(), file);
+  live_.takeSample(doc_->session(), file);
 }
 
 void LivePanel::moveSimulatedRobotToSuggestion() {

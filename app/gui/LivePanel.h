@@ -7,7 +7,7 @@
 
 #include "gui/LiveAcquisition.h"
 #include "gui/NextPoseAdvisor.h"
-#include "gui/WorkbenchDocument.h"
+#include "gui/SessionDocument.h"
 
 #include <QWidget>
 
@@ -39,7 +39,7 @@ class LiveImageView : public QWidget {
 class LivePanel : public QWidget {
   Q_OBJECT
  public:
-  explicit LivePanel(WorkbenchDocument* doc, QWidget* parent = nullptr);
+  explicit LivePanel(SessionDocument* doc, QWidget* parent = nullptr);
   ~LivePanel() override;
   // The document changed (a sample was added, a solve finished): recompute the suggestion.
   void documentChanged();
@@ -47,6 +47,8 @@ class LivePanel : public QWidget {
   long long framesShown() const { return frames_; }
   bool lastFrameHadTarget() const { return lastFound_; }
   const std::optional<PoseSuggestion>& suggestion() const { return suggestion_; }
+  // True while the newest next-pose request is still being computed.
+  bool advicePending() const { return adviceApplied_ != adviceGeneration_; }
 
  public slots:
   void connectOrDisconnect();
@@ -58,6 +60,8 @@ class LivePanel : public QWidget {
   // A session file was created for live samples (the window opens it).
   void sessionCreated(const QString& sessionFile);
   void sampleRecorded(const QString& id);
+  // A new next-pose suggestion (computed in a worker) is on display.
+  void adviceUpdated();
 
  protected:
   void showEvent(QShowEvent* e) override;
@@ -67,7 +71,7 @@ class LivePanel : public QWidget {
   void onPose(const LivePose& p);
   void updateDistance();
   QString ensureSessionFile(QString* why);
-  WorkbenchDocument* doc_;
+  SessionDocument* doc_;
   LiveAcquisition live_;
   LiveImageView* view_;
   QComboBox* camera_;
@@ -87,7 +91,9 @@ class LivePanel : public QWidget {
   LiveSourceInfo info_;
   std::optional<LivePose> pose_;
   std::optional<PoseSuggestion> suggestion_;
-  bool nominalMount_ = false;  // the suggestion assumes a nominal camera mount (not solved yet)
+  bool nominalMount_ = false;
+  int adviceGeneration_ = 0;    // the newest advice request (older answers are dropped)
+  int adviceApplied_ = 0;       // the request whose answer is on display  // the suggestion assumes a nominal camera mount (not solved yet)
   bool taking_ = false;
   bool lastFound_ = false;
   long long frames_ = 0;

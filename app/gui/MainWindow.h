@@ -1,15 +1,16 @@
 #pragma once
 // The workbench window: the 3D view in the centre; dockable panels for the sample list,
 // the image, the plots, the solver, the result and the guided mode (layout saved in
-// QSettings); File/Edit/View/Calibrate/Help menus with the usual shortcuts; solves in a
-// worker (SolveJob) with progress and cancel; undo/redo; atomic save, autosave and
-// recovery, recent files, drag and drop. Selection is linked across every view.
+// QSettings); File/Edit/View/Calibrate/Help menus with the usual shortcuts; opening,
+// solving and the report run as core jobs (core/jobs) in one JobRunner with progress and
+// cancel; undo/redo; atomic save, autosave and recovery, recent files, drag and drop.
+// Selection is linked across every view. The file lifecycle, solving and import live in
+// MainWindowDocument.cpp.
 
 #include "base/Progress.h"
-#include "gui/SolveJob.h"
-#include "gui/WorkbenchDocument.h"
+#include "gui/JobRunner.h"
+#include "gui/SessionDocument.h"
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -50,11 +51,14 @@ class MainWindow : public QMainWindow {
   void cancelSolve();
   void selectSample(int index);
   int selectedSample() const { return selected_; }
-  WorkbenchDocument* document() { return &doc_; }
-  SolveJob* solveJob() { return &job_; }
+  SessionDocument* document() { return &doc_; }
+  JobRunner* jobRunner() { return &job_; }
   QString autosavePath() const;
   bool writeAutosave();
   bool recoverAutosave();
+  // Writes the report of the current result into `dir` (figures on the render thread);
+  // reportWritten tells when it is done.
+  void writeReport(const QString& dir);
   widgets::SceneView* sceneView() { return scene_; }
   LivePanel* livePanel() { return live_; }
   const widgets::SceneSnapshot& snapshot() const { return *snapshot_; }
@@ -65,6 +69,7 @@ class MainWindow : public QMainWindow {
   // A core session finished opening (after its detection worker, when it needed one).
   void sessionOpened(bool ok);
   void refreshed();
+  void reportWritten(bool ok);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -72,7 +77,9 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
-  bool openCoreSession(const QString& sessionFile);
+  void startPrepare(session::Session s, const QString& sessionFile, const QString& title);
+  void finishOpen(session::Session s, const QString& sessionFile, const QString& title, const QString& recentPath);
+  void onJobFinished(const JobOutput& out);
   void buildMenus();
   void buildDocks();
   void scheduleRefresh();
@@ -88,18 +95,19 @@ class MainWindow : public QMainWindow {
   void exportResult();
   void exportReport();
   void importCsvDialog();
-  void onSolveFinished(const SolveOutcome& o);
+  void importCsv(const QString& robot, const QString& camera);
+  void onSolveFinished(const JobOutput& out);
+  void onPrepareFinished(const JobOutput& out);
+  void appendSamples(session::Session imported, const QString& what);
 
-  WorkbenchDocument doc_;
-  SolveJob job_;
+  SessionDocument doc_;
+  JobRunner job_;
   // What every view draws; immutable and shared with them (selection is selected_).
   std::shared_ptr<const widgets::SceneSnapshot> snapshot_ = std::make_shared<const widgets::SceneSnapshot>();
   int selected_ = -1;
   QTimer* refreshTimer_ = nullptr;
   std::shared_ptr<widgets::SceneSnapshot> precomputed_;  // built by the solve worker
   int solveStartIndex_ = -1;                           // undo index when the solve started
-  std::unique_ptr<QFutureWatcherBase> prepareWatcher_;  // detection of an opened core session
-  std::shared_ptr<hew::StopSource> prepareStop_;
   bool selecting_ = false;
   QString lastMessage_;
 

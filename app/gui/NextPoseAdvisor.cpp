@@ -1,27 +1,26 @@
 #include "gui/NextPoseAdvisor.h"
 
+#include "session/SessionPipeline.h"
+
 namespace hew::gui {
 
-acquisition::AdvisorInput toCoreAdvisorInput(const AdvisorInput& in) {
-  acquisition::AdvisorInput out;
-  out.samples = in.samples;
-  out.camera.width = in.camera.width;
-  out.camera.height = in.camera.height;
-  out.camera.fx = in.camera.fx;
-  out.camera.fy = in.camera.fy;
-  out.camera.cx = in.camera.cx;
-  out.camera.cy = in.camera.cy;
-  out.boardPoints = in.target.points;
-  if (out.boardPoints.empty())
-    out.boardPoints = widgets::chessboardPoints(in.target.cols, in.target.rows, in.target.squareM);
-  out.gripperFromCamera = in.gripperFromCamera;
-  out.currentRotationSigmaDeg = in.currentRotationSigmaDeg;
-  out.limits = in.limits;
-  return out;
-}
-
-CoverageReport adviseNextPose(const AdvisorInput& input) {
-  return acquisition::adviseNextPose(toCoreAdvisorInput(input));
+AdvisorInput advisorInput(const SessionDocument& doc, const widgets::SceneSnapshot& snapshot,
+                          const AdvisorLimits& limits) {
+  AdvisorInput in;
+  in.samples = session::poseSamples(doc.session());
+  in.camera = snapshot.camera;
+  in.boardPoints = snapshot.target.points;
+  in.limits = limits;
+  const handeye::HandEyeReport* report = doc.report();
+  if (report != nullptr && report->selected >= 0 && doc.session().setup == handeye::Setup::EyeInHand) {
+    const auto& best = report->results[static_cast<size_t>(report->selected)];
+    if (best.ok) {
+      in.gripperFromCamera = best.handEye;  // eye-in-hand: gripper_from_camera
+      for (const auto& r : report->results)
+        if (r.ok && r.uncertainty.available) in.currentRotationSigmaDeg = r.uncertainty.rotationDeg;
+    }
+  }
+  return in;
 }
 
 }  // namespace hew::gui

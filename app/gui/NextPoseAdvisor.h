@@ -1,33 +1,21 @@
 #pragma once
-// The guided mode's next-pose advisor for the GUI: a thin adapter over the Qt-free
-// algorithm in core/acquisition/NextPoseAdvisor.h (which documents the method), taking the
-// widgets' snapshot types.
+// The input of the one next-pose advisor (core/acquisition/NextPoseAdvisor.h, which
+// documents the method) for the GUI's panels, taken from the document and its snapshot:
+// the used samples, the session's camera model with its distortion, the target layout's
+// points, and the recommended eye-in-hand result with its 1σ.
 
 #include "acquisition/NextPoseAdvisor.h"
-#include "handeye/HandEyeTypes.h"
+#include "gui/SessionDocument.h"
 #include "widgets/SceneSnapshot.h"
-
-#include <optional>
-#include <vector>
 
 namespace hew::gui {
 
 using AdvisorLimits = acquisition::AdvisorLimits;
 using PoseSuggestion = acquisition::PoseSuggestion;
 using CoverageReport = acquisition::CoverageReport;
+using AdvisorInput = acquisition::AdvisorInput;
 
-struct AdvisorInput {
-  std::vector<handeye::PoseSample> samples;  // used samples, in order
-  widgets::CameraIntrinsics camera;
-  widgets::TargetLayoutView target;
-  std::optional<geometry::Rigid3> gripperFromCamera;  // eye-in-hand solution, if any
-  double currentRotationSigmaDeg = 0.0;               // 1σ of X's rotation now (0 = unknown)
-  AdvisorLimits limits;
-};
-
-// The core input of a GUI input (pinhole intrinsics, the target's points or its chessboard).
-acquisition::AdvisorInput toCoreAdvisorInput(const AdvisorInput& input);
-
-CoverageReport adviseNextPose(const AdvisorInput& input);
+AdvisorInput advisorInput(const SessionDocument& doc, const widgets::SceneSnapshot& snapshot,
+                          const AdvisorLimits& limits);
 
 }  // namespace hew::gui

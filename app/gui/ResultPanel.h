@@ -3,7 +3,7 @@
 // 4×4 matrix, translation, quaternion (x y z w), axis-angle, roll-pitch-yaw (REP-103), each
 // with its 1σ; copy to the clipboard and export.
 
-#include "gui/WorkbenchDocument.h"
+#include "gui/SessionDocument.h"
 
 #include <QWidget>
 
@@ -16,7 +16,7 @@ class ResultPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ResultPanel(QWidget* parent = nullptr);
-  void setFrom(const WorkbenchDocument& doc);
+  void setFrom(const SessionDocument& doc);
   void setMessage(const QString& html);  // an error or a note instead of a result
   QString plainText() const;
   // Text of one transform (also used by the HTML report).

@@ -12,7 +12,7 @@ namespace hew::gui {
 SampleTableModel::SampleTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 QIcon SampleTableModel::stateIcon(widgets::SampleState s) {
-  static QIcon cache[5];
+  static QIcon cache[6];  // one per SampleState
   QIcon& icon = cache[static_cast<int>(s)];
   if (!icon.isNull()) return icon;
   QPixmap pm(16, 16);
@@ -23,7 +23,7 @@ QIcon SampleTableModel::stateIcon(widgets::SampleState s) {
   p.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
   p.setPen(QPen(QColor(40, 40, 40), 1));
   // Shapes differ too, for colour-blind users: disc good, triangle over threshold,
-  // square inconsistent, ring excluded, cross rejected.
+  // square inconsistent, ring excluded, cross rejected, dotted ring pending.
   switch (s) {
     case widgets::SampleState::Good: p.drawEllipse(QRectF(2, 2, 12, 12)); break;
     case widgets::SampleState::OverThreshold: {
@@ -41,6 +41,11 @@ QIcon SampleTableModel::stateIcon(widgets::SampleState s) {
       p.setPen(QPen(QColor::fromRgbF(c.r, c.g, c.b), 3));
       p.drawLine(3, 3, 13, 13);
       p.drawLine(3, 13, 13, 3);
+      break;
+    case widgets::SampleState::Pending:  // a dashed ring: not detected yet
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(QColor::fromRgbF(c.r, c.g, c.b), 2, Qt::DotLine));
+      p.drawEllipse(QRectF(3, 3, 10, 10));
       break;
   }
   p.end();

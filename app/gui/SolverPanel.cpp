@@ -99,12 +99,12 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
 SolverSettings SolverPanel::collect() const {
   SolverSettings s = current_;
   s.setup = setup_->currentIndex() == 1 ? handeye::Setup::EyeToHand : handeye::Setup::EyeInHand;
-  s.motions = kMotionSets[std::max(0, motions_->currentIndex())];
-  s.methods.clear();
+  s.calibration.motions = kMotionSets[std::max(0, motions_->currentIndex())];
+  s.calibration.methods.clear();
   for (int i = 0; i < 4; ++i)
-    if (methods_[i]->isChecked()) s.methods.push_back(kMethods[i]);
-  s.maxRotationResidualDeg = maxRot_->value();
-  s.maxTranslationResidualMm = maxTrans_->value();
+    if (methods_[i]->isChecked()) s.calibration.methods.push_back(kMethods[i]);
+  s.calibration.maxRotationResidualDeg = maxRot_->value();
+  s.calibration.maxTranslationResidualMm = maxTrans_->value();
   return s;
 }
 
@@ -115,18 +115,18 @@ void SolverPanel::emitEdit(const QString& what) {
   emit settingsEdited(s, what);
 }
 
-void SolverPanel::setFrom(const WorkbenchDocument& doc) {
+void SolverPanel::setFrom(const SessionDocument& doc) {
   updating_ = true;
   current_ = doc.settings();
   setup_->setCurrentIndex(current_.setup == handeye::Setup::EyeToHand ? 1 : 0);
   for (int i = 0; i < 4; ++i)
-    if (kMotionSets[i] == current_.motions) motions_->setCurrentIndex(i);
+    if (kMotionSets[i] == current_.calibration.motions) motions_->setCurrentIndex(i);
   for (int i = 0; i < 4; ++i)
-    methods_[i]->setChecked(std::find(current_.methods.begin(), current_.methods.end(), kMethods[i]) != current_.methods.end());
-  maxRot_->setValue(current_.maxRotationResidualDeg);
-  maxTrans_->setValue(current_.maxTranslationResidualMm);
+    methods_[i]->setChecked(std::find(current_.calibration.methods.begin(), current_.calibration.methods.end(), kMethods[i]) != current_.calibration.methods.end());
+  maxRot_->setValue(current_.calibration.maxRotationResidualDeg);
+  maxTrans_->setValue(current_.calibration.maxTranslationResidualMm);
   table_->setRowCount(0);
-  if (const auto& r = doc.report()) {
+  if (const handeye::HandEyeReport* r = doc.report()) {
     table_->setRowCount(static_cast<int>(r->results.size()));
     const int shown = doc.displayedMethod() >= 0 ? doc.displayedMethod() : r->selected;
     for (size_t i = 0; i < r->results.size(); ++i) {

@@ -2,7 +2,7 @@
 // Solver setup (setup, motion set, methods, thresholds), run/cancel, and the comparison of
 // every method in a table; choosing a row shows that method's result in every view.
 
-#include "gui/WorkbenchDocument.h"
+#include "gui/SessionDocument.h"
 
 #include <QWidget>
 
@@ -19,7 +19,7 @@ class SolverPanel : public QWidget {
   Q_OBJECT
  public:
   explicit SolverPanel(QWidget* parent = nullptr);
-  void setFrom(const WorkbenchDocument& doc);  // re-reads; emits nothing
+  void setFrom(const SessionDocument& doc);  // re-reads; emits nothing
   void setRunning(bool running);
 
  signals:

@@ -1,4 +1,5 @@
 #include "acquisition/NextPoseAdvisor.h"
+#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
 
@@ -11,7 +12,7 @@
 namespace hew::acquisition {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
+using geometry::kDegPerRad;
 
 Eigen::Vector3d singularValuesOf(const std::vector<Eigen::Vector3d>& axes) {
   if (axes.empty()) return Eigen::Vector3d::Zero();
@@ -62,9 +63,9 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
     const geometry::Rigid3 a =
         in.samples[i].cameraFromTarget * in.samples[i - 1].cameraFromTarget.inverse();
     const auto aa = geometry::axisAngleFromRotation(a.rotation());
-    if (aa.angle * kDeg < 0.5) continue;  // no axis to speak of
+    if (aa.angle * kDegPerRad < 0.5) continue;  // no axis to speak of
     out.axes.push_back(aa.axis);
-    out.anglesDeg.push_back(aa.angle * kDeg);
+    out.anglesDeg.push_back(aa.angle * kDegPerRad);
   }
   out.singularValues = singularValuesOf(out.axes);
 
@@ -95,7 +96,7 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
       const Eigen::Vector3d axis(r * std::cos(golden * c), r * std::sin(golden * c), z);
       for (double fraction : {1.0, 0.75, 0.5, 0.35}) {
         for (double sign : {1.0, -1.0}) {
-          const double angle = sign * fraction * in.limits.maxMoveDeg / kDeg;
+          const double angle = sign * fraction * in.limits.maxMoveDeg / kDegPerRad;
           // Orbit about the line through the board centre: camLastFromCamNew = D.
           const Eigen::Matrix3d rot = geometry::rotationFromAxisAngle(axis, angle);
           const geometry::Rigid3 d(rot, centreInCamera - rot * centreInCamera);
@@ -121,7 +122,7 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
             }
           if (!ok) continue;
           const Eigen::Vector3d normal = camNewFromTarget.rotation().col(2);
-          const double tilt = std::acos(std::min(1.0, std::abs(normal.z()))) * kDeg;
+          const double tilt = std::acos(std::min(1.0, std::abs(normal.z()))) * kDegPerRad;
           const double distance = (camNewFromTarget * centre).norm();
           if (tilt > in.limits.maxTiltDeg || tilt < in.limits.minTiltDeg ||
               distance < out.minDistanceM || distance > out.maxDistanceM)
@@ -143,7 +144,7 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
             for (const auto& x : in.samples)
               near = near || geometry::angleBetween(x.cameraFromTarget.rotation(),
                                                     camNewFromTarget.rotation()) *
-                                     kDeg <
+                                     kDegPerRad <
                                  in.limits.minViewSeparationDeg;
             if (near) continue;
           }
@@ -153,7 +154,7 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
           if (b + 1 != in.samples.size()) {
             const auto aa = geometry::axisAngleFromRotation(
                 (camNewFromTarget * last.cameraFromTarget.inverse()).rotation());
-            if (aa.angle * kDeg < 0.5) continue;
+            if (aa.angle * kDegPerRad < 0.5) continue;
             motionAxis = aa.axis;
           }
           std::vector<Eigen::Vector3d> axes = out.axes;
@@ -168,7 +169,7 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
             bestScore = score;
             best.found = true;
             best.axisInCamera = axis;
-            best.angleDeg = angle * kDeg;
+            best.angleDeg = angle * kDegPerRad;
             best.predictedSigmaMin = sigmaMin;
             best.tiltDeg = tilt;
             best.distanceM = distance;
@@ -207,8 +208,8 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
     std::snprintf(
         b, sizeof b,
         " Robot target base_from_gripper: position %s m, roll/pitch/yaw (%.1f, %.1f, %.1f) deg.",
-        vec(best.baseFromGripper->translation(), 3).c_str(), rpy.roll * kDeg, rpy.pitch * kDeg,
-        rpy.yaw * kDeg);
+        vec(best.baseFromGripper->translation(), 3).c_str(), rpy.roll * kDegPerRad, rpy.pitch * kDegPerRad,
+        rpy.yaw * kDegPerRad);
     best.message += b;
   } else {
     best.message +=

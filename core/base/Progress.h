@@ -21,6 +21,20 @@ class NullProgress final : public ProgressSink {
   void report(double, const std::string&) override {}
 };
 
+// Maps [0, 1] of a step onto [from, to] of the whole: a job with several steps hands each
+// step a sub-range of its own sink.
+class ScaledProgress final : public ProgressSink {
+ public:
+  ScaledProgress(ProgressSink& parent, double from, double to) : parent_(parent), from_(from), to_(to) {}
+  void report(double fraction, const std::string& message) override {
+    parent_.report(from_ + (to_ - from_) * fraction, message);
+  }
+
+ private:
+  ProgressSink& parent_;
+  double from_, to_;
+};
+
 // Shared stop flag: the owner keeps a StopSource, workers poll StopToken::stopRequested().
 class StopToken {
  public:

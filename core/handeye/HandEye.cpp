@@ -1,4 +1,5 @@
 #include "handeye/HandEye.h"
+#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
@@ -19,8 +20,8 @@ namespace hew::handeye {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-constexpr double kRad = M_PI / 180.0;
+using geometry::kDegPerRad;
+using geometry::kRadPerDeg;
 
 using Clock = std::chrono::steady_clock;
 double microsecondsSince(Clock::time_point start) {
@@ -34,10 +35,12 @@ std::string fixed(double v, int digits) {
 }
 
 // The problem of section 2.5 for AX = XB from motions, axes in canonical orientation.
-RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, double minAxisAngleRad) {
+RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, double minAxisAngleRad,
+                                        const StopToken& stop = StopToken()) {
   RotationTranslationProblem pr;
   pr.reserve(motions.size());
   for (const Motion& m : motions) {
+    if ((pr.size() & 0xfff) == 0 && stop.stopRequested()) break;  // the caller returns Cancelled
     const auto aa = geometry::axisAngleFromRotation(m.camera2FromCamera1.rotation());
     const auto bb = geometry::axisAngleFromRotation(m.gripper2FromGripper1.rotation());
     pr.v.push_back(bb.axis);       // n_B
@@ -53,6 +56,30 @@ RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, doub
   return pr;
 }
 
+// The motions (A, B) of the pairs (eq. 2.2–2.3); false when a stop was requested.
+bool buildMotions(const std::vector<PoseSample>& samples, const std::vector<std::pair<size_t, size_t>>& pairs,
+                  const StopToken& stop, std::vector<Motion>* motions) {
+  std::vector<Rigid3> targetFromCamera, gripperFromBase;
+  targetFromCamera.reserve(samples.size());
+  gripperFromBase.reserve(samples.size());
+  for (const auto& s : samples) {
+    targetFromCamera.push_back(s.cameraFromTarget.inverse());
+    gripperFromBase.push_back(s.baseFromGripper.inverse());
+  }
+  motions->clear();
+  motions->reserve(pairs.size());
+  for (const auto& [i, j] : pairs) {
+    if ((motions->size() & 0xfff) == 0 && stop.stopRequested()) return false;
+    Motion m;
+    m.from = i;
+    m.to = j;
+    m.camera2FromCamera1 = samples[j].cameraFromTarget * targetFromCamera[i];  // A = A2 A1⁻¹, eq. 2.2
+    m.gripper2FromGripper1 = gripperFromBase[j] * samples[i].baseFromGripper;  // B = B2⁻¹ B1, eq. 2.3
+    motions->push_back(m);
+  }
+  return true;
+}
+
 }  // namespace
 
 SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* mean) {
@@ -60,7 +87,7 @@ SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* me
   *mean = geometry::meanTransform(perSample);
   double sr2 = 0.0, st2 = 0.0;
   for (const auto& x : perSample) {
-    const double r = geometry::angleBetween(mean->rotation(), x.rotation()) * kDeg;
+    const double r = geometry::angleBetween(mean->rotation(), x.rotation()) * kDegPerRad;
     const double t = (x.translation() - mean->translation()).norm();
     s.rotationDeg.push_back(r);
     s.translationM.push_back(t);
@@ -92,7 +119,7 @@ MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigi
     const Eigen::Matrix3d xb = x.rotation() * m.gripper2FromGripper1.rotation();
     const Eigen::Vector3d tax = m.camera2FromCamera1.rotation() * x.translation() + m.camera2FromCamera1.translation();
     const Eigen::Vector3d txb = x.rotation() * m.gripper2FromGripper1.translation() + x.translation();
-    out.rotationDeg.push_back(geometry::angleBetween(ax, xb) * kDeg);
+    out.rotationDeg.push_back(geometry::angleBetween(ax, xb) * kDegPerRad);
     out.translationM.push_back((tax - txb).norm());
     out.rotationDegMean += out.rotationDeg.back();
     out.translationMMean += out.translationM.back();
@@ -100,6 +127,28 @@ MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigi
   if (!motions.empty()) {
     out.rotationDegMean /= static_cast<double>(motions.size());
     out.translationMMean /= static_cast<double>(motions.size());
+  }
+  return out;
+}
+
+std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions, const RotationTranslationProblem& pr,
+                                           const HandEyeOptions& o) {
+  std::vector<MotionInvariants> out;
+  out.reserve(pr.size());
+  for (size_t i = 0; i < pr.size(); ++i) {
+    MotionInvariants inv;
+    inv.from = motions[i].from;
+    inv.to = motions[i].to;
+    inv.angleCameraDeg = pr.angleK[i] * kDegPerRad;
+    inv.angleGripperDeg = pr.angleV[i] * kDegPerRad;
+    inv.pitchCameraM = pr.pPrime[i].dot(pr.vPrime[i]);
+    inv.pitchGripperM = pr.p[i].dot(pr.v[i]);
+    inv.angleMismatchDeg = std::abs(inv.angleCameraDeg - inv.angleGripperDeg);
+    inv.pitchMismatchM = pr.useAxis[i] ? std::abs(inv.pitchCameraM - inv.pitchGripperM)
+                                       : std::abs(pr.pPrime[i].norm() - pr.p[i].norm());
+    inv.inconsistent = inv.angleMismatchDeg > o.invariantAngleToleranceDeg ||
+                       inv.pitchMismatchM > o.invariantPitchToleranceM;
+    out.push_back(inv);
   }
   return out;
 }
@@ -113,7 +162,7 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   int axisCount = 0;
   for (size_t i = 0; i < pr.size(); ++i) {
-    angles.push_back(pr.angleV[i] * kDeg);
+    angles.push_back(pr.angleV[i] * kDegPerRad);
     if (pr.useAxis[i]) {
       scatter += pr.v[i] * pr.v[i].transpose();
       ++axisCount;
@@ -134,31 +183,17 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
     double spread = 0.0;
     for (size_t i = 0; i < pr.size(); ++i)
       if (pr.useAxis[i]) spread = std::max(spread, std::acos(std::min(1.0, std::abs(pr.v[i].dot(principal)))));
-    d.largestAxisSpreadDeg = spread * kDeg;
+    d.largestAxisSpreadDeg = spread * kDegPerRad;
   }
 
   // Screw invariants (eq. 2.22–2.23) with the oriented axes.
   std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
-  d.invariants.reserve(pr.size());
-  for (size_t i = 0; i < pr.size(); ++i) {
-    MotionInvariants inv;
-    inv.from = motions[i].from;
-    inv.to = motions[i].to;
-    inv.angleCameraDeg = pr.angleK[i] * kDeg;
-    inv.angleGripperDeg = angles[i];
-    inv.pitchCameraM = pr.pPrime[i].dot(pr.vPrime[i]);
-    inv.pitchGripperM = pr.p[i].dot(pr.v[i]);
-    inv.angleMismatchDeg = std::abs(inv.angleCameraDeg - inv.angleGripperDeg);
-    inv.pitchMismatchM = pr.useAxis[i] ? std::abs(inv.pitchCameraM - inv.pitchGripperM)
-                                       : std::abs(pr.pPrime[i].norm() - pr.p[i].norm());
-    inv.inconsistent = inv.angleMismatchDeg > o.invariantAngleToleranceDeg ||
-                       inv.pitchMismatchM > o.invariantPitchToleranceM;
+  d.invariants = invariantsOf(motions, pr, o);
+  for (const auto& inv : d.invariants)
     for (size_t s : {inv.from, inv.to}) {
       ++motionsPerSample[s];
       if (inv.inconsistent) ++flaggedPerSample[s];
     }
-    d.invariants.push_back(inv);
-  }
   for (size_t s = 0; s < samples.size(); ++s)
     if (motionsPerSample[s] > 0 && 2 * flaggedPerSample[s] > motionsPerSample[s])
       d.inconsistentSamples.push_back(samples[s].id);
@@ -201,6 +236,11 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
 }  // namespace
 
 const char* setupName(Setup s) { return s == Setup::EyeInHand ? "eye-in-hand" : "eye-to-hand"; }
+
+FrameNames frameNames(Setup s) {
+  if (s == Setup::EyeInHand) return {"gripper_from_camera", "camera_from_gripper", "base_from_target", "base_from_target"};
+  return {"base_from_camera", "camera_from_base", "gripper_from_target", "base_from_camera"};
+}
 
 const char* motionSetName(MotionSet m) {
   switch (m) {
@@ -307,8 +347,26 @@ std::vector<std::pair<size_t, size_t>> motionPairs(size_t n, MotionSet set) {
   return pairs;
 }
 
-Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, const HandEyeOptions& o) {
+std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samplesIn, const HandEyeOptions& o) {
+  std::vector<PoseSample> samples = samplesIn;
+  if (o.setup == Setup::EyeToHand)
+    for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
+  std::vector<Motion> motions;
+  buildMotions(samples, motionPairs(samples.size(), o.motions), StopToken(), &motions);
+  RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRadPerDeg);
+  orientNearPiAxes(pr, nullptr, o.nearPiDeg * kRadPerDeg);
+  return invariantsOf(motions, pr, o);
+}
+
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples, const HandEyeOptions& options) {
+  NullProgress progress;
+  return solveHandEye(samples, options, progress, StopToken());
+}
+
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, const HandEyeOptions& o,
+                                     ProgressSink& progress, const StopToken& stop) {
   const auto start = Clock::now();
+  const Status cancelled = Status::cancelled("the solve was cancelled");
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
   {
@@ -335,28 +393,15 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
   const MotionSet set = resolveMotionSet(samples.size(), o.motions);
   report.diagnostics.motionSet = motionSetName(set);
   const auto pairs = motionPairs(samples.size(), set);
+  progress.report(0.0, "building " + std::to_string(pairs.size()) + " motions");
   std::vector<Motion> motions;
-  motions.reserve(pairs.size());
-  std::vector<Rigid3> targetFromCamera, gripperFromBase;
-  targetFromCamera.reserve(samples.size());
-  gripperFromBase.reserve(samples.size());
-  for (const auto& s : samples) {
-    targetFromCamera.push_back(s.cameraFromTarget.inverse());
-    gripperFromBase.push_back(s.baseFromGripper.inverse());
-  }
-  for (const auto& [i, j] : pairs) {
-    Motion m;
-    m.from = i;
-    m.to = j;
-    m.camera2FromCamera1 = samples[j].cameraFromTarget * targetFromCamera[i];  // A = A2 A1⁻¹, eq. 2.2
-    m.gripper2FromGripper1 = gripperFromBase[j] * samples[i].baseFromGripper;  // B = B2⁻¹ B1, eq. 2.3
-    motions.push_back(m);
-  }
-  RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRad);
+  if (!buildMotions(samples, pairs, stop, &motions)) return cancelled;
+  RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRadPerDeg, stop);
+  if (stop.stopRequested()) return cancelled;
 
   // Near-π axes: the screw convention first, then a first estimate from the motions whose
   // axis sign is certain, then every near-π axis against that estimate.
-  const double nearPi = o.nearPiDeg * kRad;
+  const double nearPi = o.nearPiDeg * kRadPerDeg;
   AxisOrientationReport orient = orientNearPiAxes(pr, nullptr, nearPi);
   if (orient.nearPiCount > 0) {
     report.diagnostics.nearPiMotions = true;
@@ -375,14 +420,21 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     }
   }
   fillDiagnostics(samples, motions, pr, o, report.diagnostics);
+  if (stop.stopRequested()) return cancelled;
   if (report.diagnostics.degenerate) return Status::degenerate(report.diagnostics.degenerateReason);
   const double prepareUs = microsecondsSince(start);
 
   std::vector<std::pair<size_t, size_t>> motionSamples = pairs;
-  for (Method method : o.methods) {
+  for (size_t k = 0; k < o.methods.size(); ++k) {
+    const Method method = o.methods[k];
+    if (stop.stopRequested()) return cancelled;
+    const double base = 0.1 + 0.9 * static_cast<double>(k) / static_cast<double>(o.methods.size());
+    const double share = 0.9 / static_cast<double>(o.methods.size());
+    progress.report(base, std::string("solving: ") + methodName(method));
     const auto t0 = Clock::now();
     MethodResult r;
     r.method = method;
+    r.setup = o.setup;
     Expected<Eigen::Matrix3d> rotation = Status::internal("no rotation");
     Expected<Eigen::Vector3d> translation = Status::internal("no translation");
     switch (method) {
@@ -411,7 +463,13 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
         no.reduced = method == Method::NonlinearReduced;
         no.motionSamples = &motionSamples;
         no.computeCovariance = o.computeUncertainty;
+        no.stop = &stop;
+        no.onIteration = [&](int iteration) {
+          progress.report(base + share * std::min(0.9, iteration / 20.0),
+                          std::string(methodName(method)) + ": iteration " + std::to_string(iteration));
+        };
         auto nl = solveNonlinear(pr, *r0, *tt0, no);
+        if (stop.stopRequested()) return cancelled;
         if (!nl) {
           rotation = nl.status();
           break;
@@ -435,36 +493,40 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
       report.results.push_back(r);
       continue;
     }
-    r.cameraFromGripper = Rigid3(geometry::projectToRotation(*rotation), *translation);
-    if (!r.cameraFromGripper.allFinite()) {
+    // X of AX = XB: camera_from_gripper (eye-to-hand, where the solve used gripper_from_base:
+    // camera_from_base).
+    const Rigid3 x(geometry::projectToRotation(*rotation), *translation);
+    if (!x.allFinite()) {
       r.ok = false;
       r.error = "the solver produced a non-finite transform";
       report.results.push_back(r);
       continue;
     }
-    r.gripperFromCamera = r.cameraFromGripper.inverse();
+    // Eye-in-hand: handEye = gripper_from_camera = X⁻¹, world = base_from_target, the mean
+    // of B_i X⁻¹ A_i. Eye-to-hand (B'_i = gripper_from_base): handEye = base_from_camera =
+    // X'⁻¹, world = gripper_from_target, the mean of B'_i X'⁻¹ A_i; the spread a technician
+    // reads there is that of base_from_camera as each sample sees it.
+    r.handEye = x.inverse();
     std::vector<Rigid3> perSample;
     perSample.reserve(samples.size());
-    for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.gripperFromCamera * s.cameraFromTarget);
+    for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
     Rigid3 meanConstant;
     if (o.setup == Setup::EyeInHand) {
       r.spread = spreadResiduals(perSample, &meanConstant);
-      r.baseFromTarget = meanConstant;
+      r.world = meanConstant;
     } else {
-      // Here gripperFromCamera is baseFromCamera and the constant is gripperFromTarget; the
-      // spread a technician reads is that of baseFromCamera as each sample sees it.
-      r.gripperFromTarget = geometry::meanTransform(perSample);
-      r.baseFromCamera = r.gripperFromCamera;
+      r.world = geometry::meanTransform(perSample);
       std::vector<Rigid3> baseFromCameraPerSample;
+      baseFromCameraPerSample.reserve(samplesIn.size());
       for (const auto& s : samplesIn)
-        baseFromCameraPerSample.push_back(s.baseFromGripper * r.gripperFromTarget * s.cameraFromTarget.inverse());
+        baseFromCameraPerSample.push_back(s.baseFromGripper * r.world * s.cameraFromTarget.inverse());
       Rigid3 mean;
       r.spread = spreadResiduals(baseFromCameraPerSample, &mean);
     }
-    r.motionResiduals = motionResidualsOf(motions, r.cameraFromGripper);
+    r.motionResiduals = motionResidualsOf(motions, x);
     if (r.uncertainty.available) {
       const auto& c = r.uncertainty.covariance;
-      r.uncertainty.rotationDeg = std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDeg;
+      r.uncertainty.rotationDeg = std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDegPerRad;
       r.uncertainty.translationM = std::sqrt(std::max(0.0, c.bottomRightCorner<3, 3>().trace()));
       if (!std::isfinite(r.uncertainty.rotationDeg) || !std::isfinite(r.uncertainty.translationM)) {
         r.uncertainty = Uncertainty{};
@@ -480,6 +542,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
   std::vector<const SpreadResiduals*> spreads;
   for (const auto& r : report.results) spreads.push_back(r.ok ? &r.spread : nullptr);
   report.selected = selectLowestSpread(spreads);
+  progress.report(1.0, "solved");
   return report;
 }
 

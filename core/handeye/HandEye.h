@@ -4,6 +4,7 @@
 // screw-invariant diagnostics and uncertainty. Eye-to-hand is handled here: the caller
 // always passes baseFromGripper and cameraFromTarget.
 
+#include "base/Progress.h"
 #include "base/Status.h"
 #include "handeye/HandEyeTypes.h"
 
@@ -43,8 +44,18 @@ struct HandEyeReport {
 
 // Samples must have distinct ids. Degenerate data returns a Degenerate status with an
 // actionable message (and no results); a failing method is reported in its result.
+// With progress (per method and per iteration of the nonlinear methods) and cancel: a stop
+// request is honoured within one motion batch, one Ceres iteration or one jackknife
+// replicate, and returns a Cancelled status.
 Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
                                      const HandEyeOptions& options);
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples, const HandEyeOptions& options,
+                                     ProgressSink& progress, const StopToken& stop);
+
+// The screw invariants (eq. 2.22–2.23) of the motions a solve with `options` would use, with
+// the near-π axes oriented by the screw convention, without solving (the views of an
+// unsolved session show the same motions the solve will use). Indices into `samples`.
+std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samples, const HandEyeOptions& options);
 
 // Spread of per-sample copies of a transform that should be constant: each against their
 // mean (chordal mean rotation, arithmetic mean translation), which is returned in `mean`.

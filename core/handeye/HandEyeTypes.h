@@ -110,19 +110,28 @@ struct Diagnostics {
   std::string degenerateReason;                  // actionable message when degenerate
 };
 
+// The names of the two transforms a hand-eye setup determines (README "Frames"):
+//   eye-in-hand: handEye = gripper_from_camera (X⁻¹ of AX = XB, eq. 2.1), world = base_from_target
+//   eye-to-hand: handEye = base_from_camera,                           world = gripper_from_target
+struct FrameNames {
+  const char* handEye;          // "gripper_from_camera" | "base_from_camera"
+  const char* handEyeInverse;   // "camera_from_gripper" | "camera_from_base"
+  const char* world;            // "base_from_target" | "gripper_from_target"
+  const char* spreadOf;         // the transform whose per-sample spread is reported
+};
+FrameNames frameNames(Setup s);
+
 struct MethodResult {
   Method method = Method::TsaiLenz;
+  Setup setup = Setup::EyeInHand;
   bool ok = false;
   std::string error;                 // when !ok: why
-  Rigid3 cameraFromGripper;          // X
-  Rigid3 gripperFromCamera;          // X⁻¹, what we report for eye-in-hand
-  Rigid3 baseFromTarget;             // the chordal mean of B_i X⁻¹ A_i
-  // Eye-to-hand (camera fixed, target on the flange): the outputs by their frames.
-  Rigid3 baseFromCamera;             // eye-to-hand hand-eye result
-  Rigid3 gripperFromTarget;          // eye-to-hand: where the target sits on the flange
-  SpreadResiduals spread;
+  // The outputs, by the frames of `setup` (frameNames(setup)): only what is true is filled.
+  Rigid3 handEye;                    // gripper_from_camera (eye-in-hand) | base_from_camera (eye-to-hand)
+  Rigid3 world;                      // base_from_target (eye-in-hand) | gripper_from_target (eye-to-hand)
+  SpreadResiduals spread;            // of frameNames(setup).spreadOf over the samples
   MotionResiduals motionResiduals;
-  Uncertainty uncertainty;           // of gripperFromCamera (eye-to-hand: of baseFromCamera)
+  Uncertainty uncertainty;           // of handEye
   int iterations = 0;                // nonlinear methods
   double timeUs = 0.0;               // solve time (this method alone)
 };

@@ -15,6 +15,20 @@ namespace hew::handeye {
 
 namespace {
 
+// Ends the Ceres iterations when a stop is requested, and reports each iteration.
+class StopCallback final : public ceres::IterationCallback {
+ public:
+  explicit StopCallback(const NonlinearOptions& o) : options_(o) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (options_.onIteration) options_.onIteration(summary.iteration);
+    if (options_.stop != nullptr && options_.stop->stopRequested()) return ceres::SOLVER_ABORT;
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const NonlinearOptions& options_;
+};
+
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
 
@@ -25,9 +39,11 @@ struct MotionCost {
   Eigen::Matrix3d kMinusI;
   double w1, w2;
   bool useAxis;
+  const StopToken* stop = nullptr;  // a stop fails the evaluation: the iteration ends at once
 
   template <typename T>
   bool operator()(const T* q, const T* t, T* r) const {
+    if (stop != nullptr && stop->stopRequested()) return false;
     const T vv[3] = {T(v.x()), T(v.y()), T(v.z())};
     const T pp[3] = {T(p.x()), T(p.y()), T(p.z())};
     T rv[3], rp[3];
@@ -208,7 +224,7 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   } else {
     for (size_t i = 0; i < pr.size(); ++i) {
       auto* cost = new MotionCost{pr.v[i], pr.vPrime[i], pr.p[i], pr.pPrime[i],
-                                  pr.k[i] - Eigen::Matrix3d::Identity(), w1, w2, pr.useAxis[i]};
+                                  pr.k[i] - Eigen::Matrix3d::Identity(), w1, w2, pr.useAxis[i], options.stop};
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<MotionCost, 6, 4, 3>(cost), nullptr,
                                q.data(), t.data());
     }
@@ -223,8 +239,11 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   solverOptions.parameter_tolerance = 1e-14;
   solverOptions.logging_type = ceres::SILENT;
   solverOptions.num_threads = 1;
+  StopCallback callback(options);
+  if (options.stop != nullptr || options.onIteration) solverOptions.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(solverOptions, &problem, &summary);
+  if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
   if (!summary.IsSolutionUsable() || !q.allFinite() || !t.allFinite())
     return Status::notConverged("nonlinear: the optimisation failed (" + summary.message + ")");
   out.iterations = static_cast<int>(summary.iterations.size());
@@ -232,6 +251,7 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   out.translation = t;
   out.weightedCost = weightedFullCost(pr, out.rotation, out.translation, out.sigmaRotation, out.sigmaTranslation);
   if (!options.computeCovariance) return out;
+  if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
 
   // Bread: (JᵀJ)⁻¹ from Ceres, in the manifold's tangent space. QuaternionManifold
   // perturbs q ← [cos|δ|, sin|δ| δ/|δ|] * q, a rotation by 2|δ| on the left, so ω = 2δ.
@@ -284,6 +304,7 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
     // where the errors are independent.
     std::vector<Eigen::Matrix<double, 6, 1>> reps;
     for (size_t drop = 0; drop < samples; ++drop) {
+      if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
       RotationTranslationProblem sub;
       for (size_t m = 0; m < pr.size(); ++m) {
         const auto& [a, b] = (*options.motionSamples)[m];
@@ -295,6 +316,7 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
       subOptions.reduced = true;
       subOptions.computeCovariance = false;
       subOptions.maxIterations = options.maxIterations;
+      subOptions.stop = options.stop;
       auto rep = solveNonlinear(sub, out.rotation, out.translation, subOptions);
       if (!rep) continue;
       Eigen::Matrix<double, 6, 1> d;
@@ -316,6 +338,7 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
       return out;
     }
   }
+  if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
   if (options.motionSamples && options.motionSamples->size() == pr.size()) {
     // Motions are built from absolute samples, so motion (i, j) carries the errors of both.
     // Model: r_m ≈ e_j − e_i with e_s independent, Cov(e_s) = σ² I in whitened units. Then

@@ -12,11 +12,13 @@
 // motions. Unlike the thesis' eq. 2.44, which substitutes R_Xᵀ R_Ai = R_Bi R_Xᵀ (true only at
 // the solution), this reduction is exact everywhere.
 
+#include "base/Progress.h"
 #include "base/Status.h"
 #include "geometry/Rigid3.h"
 #include "handeye/RotationTranslationProblem.h"
 
 #include <Eigen/Core>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -32,6 +34,10 @@ struct NonlinearOptions {
   // Up to this many samples the covariance is a delete-one-sample jackknife (re-solving
   // with the reduced form); beyond, the sandwich estimate from Ceres' covariance.
   size_t maxJackknifeSamples = 60;
+  // Cancel: checked at every Ceres iteration and between jackknife replicates (the result
+  // is then a Cancelled status). onIteration(k) is called after iteration k (progress).
+  const StopToken* stop = nullptr;
+  std::function<void(int)> onIteration;
 };
 
 struct NonlinearResult {

@@ -47,7 +47,7 @@ Expected<ProjectionHandEyeReport> solveProjectionHandEye(const std::vector<Proje
         "N1^-1 Ni deviates from a rotation by up to " + std::to_string(out.maxRotationDefect) +
         ": the projection matrices do not share one camera's intrinsics (zoom or focus changed?)");
   out.handEye = std::move(*report);
-  for (const auto& r : out.handEye.results) out.targetFromGripper.push_back(r.cameraFromGripper);
+  for (const auto& r : out.handEye.results) out.targetFromGripper.push_back(r.handEye.inverse());  // X of AX = XB
   return out;
 }
 

@@ -1,4 +1,5 @@
 #include "handeye/RobotWorld.h"
+#include "geometry/Units.h"
 
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
@@ -18,7 +19,7 @@ namespace hew::handeye {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
+using geometry::kDegPerRad;
 using Clock = std::chrono::steady_clock;
 using geometry::Quat;
 
@@ -53,7 +54,7 @@ AxzbResiduals axzbResiduals(const std::vector<Rigid3>& a, const std::vector<Rigi
   AxzbResiduals r;
   for (size_t i = 0; i < a.size(); ++i) {
     const Rigid3 e = (a[i] * x).inverse() * (z * b[i]);
-    r.rotationDeg.push_back(geometry::rotationAngle(e.rotation()) * kDeg);
+    r.rotationDeg.push_back(geometry::rotationAngle(e.rotation()) * kDegPerRad);
     r.translationM.push_back(((a[i] * x).translation() - (z * b[i]).translation()).norm());
     r.rotationDegMean += r.rotationDeg.back();
     r.translationMMean += r.translationM.back();
@@ -203,7 +204,7 @@ Expected<NonlinearAxzb> solveNonlinearAxzb(const std::vector<Rigid3>& a, const s
 void fillUncertainty(const Eigen::Matrix<double, 6, 6>& c, Uncertainty* u) {
   u->available = true;
   u->covariance = c;
-  u->rotationDeg = std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDeg;
+  u->rotationDeg = std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDegPerRad;
   u->translationM = std::sqrt(std::max(0.0, c.bottomRightCorner<3, 3>().trace()));
   if (!std::isfinite(u->rotationDeg) || !std::isfinite(u->translationM)) {
     *u = Uncertainty{};
@@ -232,8 +233,8 @@ bool RobotWorldOptions::check(std::string* why) const {
   return handEye.check(why);
 }
 
-Expected<ZhuangResult> solveZhuangLinear(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
-                                         const Rigid3& x0, const Rigid3& z0) {
+Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
+                                                         const Rigid3& x0, const Rigid3& z0) {
   if (a.size() != b.size() || a.size() < 3) return Status::degenerate("AX = ZB needs at least 3 samples");
   ZhuangResult out;
   // Pre-rotations (not in the thesis): A' = R1 A and B' = R0 B give A'X = Z''B' with
@@ -335,11 +336,11 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
     a.push_back(s.cameraFromTarget.inverse());                            // A_i = targetFromCamera
     b.push_back(inHand ? s.baseFromGripper : s.baseFromGripper.inverse());  // B_i
   }
-  const Rigid3 x0 = first.cameraFromGripper;                                   // cameraFrom(gripper|base)
-  const Rigid3 z0 = (inHand ? first.baseFromTarget : first.gripperFromTarget).inverse();
+  const Rigid3 x0 = first.handEye.inverse();  // camera_from_gripper | camera_from_base
+  const Rigid3 z0 = first.world.inverse();     // target_from_base | target_from_gripper
   const double prepareUs = microsecondsSince(start);
 
-  Expected<ZhuangResult> linear = Status::internal("not run");
+  Expected<detail::ZhuangResult> linear = Status::internal("not run");
   for (RobotWorldMethod method : o.methods) {
     const auto t0 = Clock::now();
     RobotWorldResult r;
@@ -347,7 +348,7 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
     Rigid3 x, z;
     bool ok = false;
     if (method == RobotWorldMethod::Linear) {
-      linear = solveZhuangLinear(a, b, x0, z0);
+      linear = detail::solveZhuangLinear(a, b, x0, z0);
       if (linear) {
         x = linear->x;
         z = linear->z;
@@ -360,7 +361,7 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
       // Start from the linear solution or the AX = XB one, whichever fits better (the thesis
       // starts from AX = XB when camera rotations reach π, where the linear method fails).
       Rigid3 xs = x0, zs = z0;
-      if (!linear && linear.status().code() == StatusCode::Internal) linear = solveZhuangLinear(a, b, x0, z0);
+      if (!linear && linear.status().code() == StatusCode::Internal) linear = detail::solveZhuangLinear(a, b, x0, z0);
       const auto& lin = linear;
       double w1, w2;
       weightsFrom(a, b, x0, z0, &w1, &w2);
@@ -390,19 +391,16 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
       continue;
     }
     r.ok = true;
-    r.x = x;
-    r.z = z;
+    r.setup = o.setup;
+    r.handEye = x.inverse();  // X of AX = ZB is camera_from_gripper | camera_from_base
+    r.world = z.inverse();    // Z is target_from_base | target_from_gripper
     r.axzb = axzbResiduals(a, b, x, z);
     std::vector<Rigid3> perSample;
     Rigid3 mean;
     if (inHand) {
-      r.gripperFromCamera = x.inverse();
-      r.baseFromTarget = z.inverse();
-      for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.gripperFromCamera * s.cameraFromTarget);
+      for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
     } else {
-      r.baseFromCamera = x.inverse();
-      r.gripperFromTarget = z.inverse();
-      for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.gripperFromTarget * s.cameraFromTarget.inverse());
+      for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.world * s.cameraFromTarget.inverse());
     }
     r.spread = spreadResiduals(perSample, &mean);
     report.results.push_back(r);

@@ -42,15 +42,15 @@ struct RobotWorldResult {
   RobotWorldMethod method = RobotWorldMethod::Linear;
   bool ok = false;
   std::string error;
-  Rigid3 x;  // cameraFromGripper (eye-to-hand: cameraFromBase)
-  Rigid3 z;  // targetFromBase (eye-to-hand: targetFromGripper)
-  // By their frames: eye-in-hand gripperFromCamera + baseFromTarget; eye-to-hand
-  // baseFromCamera + gripperFromTarget.
-  Rigid3 gripperFromCamera, baseFromTarget, baseFromCamera, gripperFromTarget;
+  Setup setup = Setup::EyeInHand;
+  // By the frames of `setup` (frameNames(setup), as for AX = XB): eye-in-hand
+  // handEye = gripper_from_camera (X⁻¹), world = base_from_target (Z⁻¹); eye-to-hand
+  // handEye = base_from_camera, world = gripper_from_target.
+  Rigid3 handEye, world;
   SpreadResiduals spread;  // as for AX = XB (base_from_target / base_from_camera)
   AxzbResiduals axzb;
-  Uncertainty uncertaintyHandEye;  // of gripperFromCamera (eye-to-hand baseFromCamera)
-  Uncertainty uncertaintyWorld;    // of baseFromTarget (eye-to-hand gripperFromTarget)
+  Uncertainty uncertaintyHandEye;  // of handEye
+  Uncertainty uncertaintyWorld;    // of world
   int iterations = 0;
   double timeUs = 0.0;
   std::vector<std::string> notes;  // conditioning, pre-rotations applied
@@ -66,8 +66,10 @@ struct RobotWorldReport {
 
 Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& samples, const RobotWorldOptions& options);
 
-// The linear method alone on the AX = ZB form (A_i, B_i as the thesis names them); the
-// quaternion sign of each sample is chosen against (x0, z0). Exposed for tests and studies.
+namespace detail {
+// The linear method alone on the AX = ZB form, in the thesis' letters (A_i, B_i, X, Z of
+// §2.10: eye-in-hand X = camera_from_gripper, Z = target_from_base); the quaternion sign of
+// each sample is chosen against (x0, z0). Exposed for tests and studies.
 struct ZhuangResult {
   Rigid3 x, z;
   double conditionNumber = 0.0;  // of the 3n×6 system
@@ -75,5 +77,6 @@ struct ZhuangResult {
 };
 Expected<ZhuangResult> solveZhuangLinear(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
                                          const Rigid3& x0, const Rigid3& z0);
+}  // namespace detail
 
 }  // namespace hew::handeye

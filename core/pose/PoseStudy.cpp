@@ -1,4 +1,5 @@
 #include "pose/PoseStudy.h"
+#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
 #include "pose/PoseSolver.h"
@@ -14,7 +15,7 @@
 namespace hew::pose {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using geometry::kRadPerDeg;
 constexpr double kSize = 0.1;  // 10 cm, the characteristic size of every object
 
 struct Stat {
@@ -26,7 +27,7 @@ struct Stat {
       ++failures;
       return;
     }
-    orientation += geometry::angleBetween(r->cameraFromObject.rotation(), truth.rotation()) / kDeg;
+    orientation += geometry::angleBetween(r->cameraFromObject.rotation(), truth.rotation()) / kRadPerDeg;
     position += (r->cameraFromObject.translation() - truth.translation()).norm() /
                 truth.translation().norm();
     iterations += r->iterations;
@@ -226,7 +227,7 @@ Expected<PoseStudyTables> runPoseStudy(const PoseStudyOptions& o, ProgressSink& 
       for (int r = 0; r < o.rotations; ++r) {
         const double z = d * kSize;
         const geometry::Rigid3 truth(eulerRotation(rng),
-                                     Eigen::Vector3d(z * std::tan(angle * kDeg), 0, z));
+                                     Eigen::Vector3d(z * std::tan(angle * kRadPerDeg), 0, z));
         const auto px = project(tetra, truth, nominal(), 1.0, 0.0, rng);
         for (int rule = 0; rule < 2; ++rule) {
           PoseOptions po = poseOptions;
@@ -267,7 +268,7 @@ Expected<PoseStudyTables> runPoseStudy(const PoseStudyOptions& o, ProgressSink& 
       if (stop.stopRequested()) return Status::cancelled("pose study cancelled");
       for (int az = 0; az < o.azimuths; ++az) {
         const geometry::Rigid3 truth =
-            viewOfPlane(d * kSize, el * kDeg, 2.0 * M_PI * az / o.azimuths);
+            viewOfPlane(d * kSize, el * kRadPerDeg, 2.0 * M_PI * az / o.azimuths);
         const auto px = project(plane8, truth, nominal(), 0.0, 0.5, rng);
         for (PoseMethod m : kPlanarMethods)
           c[{d, el, m}].add(estimatePose(m, plane8, px, nominal(), poseOptions), truth);
@@ -303,7 +304,7 @@ Expected<PoseStudyTables> runPoseStudy(const PoseStudyOptions& o, ProgressSink& 
         if (stop.stopRequested()) return Status::cancelled("pose study cancelled");
         for (int az = 0; az < o.azimuths; ++az) {
           const geometry::Rigid3 truth =
-              viewOfPlane(d * kSize, el * kDeg, 2.0 * M_PI * az / o.azimuths);
+              viewOfPlane(d * kSize, el * kRadPerDeg, 2.0 * M_PI * az / o.azimuths);
           const auto px = project(plane4, truth, nominal(), 0.0, noise, rng);
           PoseOptions po = poseOptions;
           po.ambiguityThresholdPx = noise;

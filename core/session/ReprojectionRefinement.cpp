@@ -10,6 +10,20 @@
 
 namespace hew::session {
 
+namespace {
+// Ends the Ceres iterations when a stop is requested.
+class StopOnRequest final : public ceres::IterationCallback {
+ public:
+  explicit StopOnRequest(const StopToken* stop) : stop_(stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return stop_ != nullptr && stop_->stopRequested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const StopToken* stop_;
+};
+}  // namespace
+
 bool RefinementOptions::check(std::string* why) const {
   if (!(huberPx >= 0) || maxIterations < 1) {
     if (why) *why = "refinement: Huber scale must be >= 0 px and iterations >= 1";
@@ -158,8 +172,11 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
   so.max_num_iterations = o.maxIterations;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
+  StopOnRequest stopCallback(o.stop);
+  if (o.stop != nullptr) so.callbacks.push_back(&stopCallback);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
+  if (o.stop != nullptr && o.stop->stopRequested()) return Status::cancelled("the refinement was cancelled");
   if (!summary.IsSolutionUsable()) return Status::notConverged("refinement did not converge: " + summary.BriefReport());
   out.rmsAfterPx = rms(&out.perSampleRmsPx);
   out.iterations = static_cast<int>(summary.iterations.size());

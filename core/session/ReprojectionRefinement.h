@@ -7,10 +7,12 @@
 // The pose-based solvers minimise errors of the per-image PnP poses; this minimises what the
 // camera measured, the pixels, so the target's depth error no longer dominates.
 
+#include "base/Progress.h"
 #include "base/Status.h"
 #include "camera/CameraIntrinsics.h"
 #include "geometry/Rigid3.h"
 #include "handeye/HandEyeTypes.h"
+#include "session/CalibrationResult.h"
 #include "session/Session.h"
 
 namespace hew::session {
@@ -19,20 +21,10 @@ struct RefinementOptions {
   bool refineIntrinsics = false;
   double huberPx = 2.0;  // robust loss scale (0: plain least squares)
   int maxIterations = 100;
+  const StopToken* stop = nullptr;  // cancel, checked at every iteration
   bool check(std::string* why) const;
 };
 
-struct RefinementResult {
-  geometry::Rigid3 handEye;  // gripper_from_camera (eye-in-hand) or base_from_camera (eye-to-hand)
-  geometry::Rigid3 world;    // base_from_target (eye-in-hand) or gripper_from_target (eye-to-hand)
-  camera::CameraIntrinsics intrinsics;
-  bool refinedIntrinsics = false;
-  double rmsBeforePx = 0.0, rmsAfterPx = 0.0;  // over all points, with the initial / refined values
-  std::vector<double> perSampleRmsPx;          // after
-  handeye::SpreadResiduals spread;             // of the constant transform from the PnP poses and the refined hand-eye
-  int iterations = 0;
-  size_t sampleCount = 0, pointCount = 0;
-};
 
 // Uses the session's detected samples with detections and its intrinsics.
 Expected<RefinementResult> refineReprojection(const Session& s, const geometry::Rigid3& handEye,

@@ -1,4 +1,5 @@
 #include "session/RobotPoseFormat.h"
+#include "geometry/Units.h"
 
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
@@ -14,7 +15,7 @@ namespace hew::session {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using geometry::kRadPerDeg;
 
 Eigen::Matrix3d axisRotation(int axis, double angleRad) {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
@@ -140,13 +141,13 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v, co
       r = geometry::rotationFromRotationVector(Eigen::Vector3d(v[3], v[4], v[5]));
       break;
     case RotationFormat::EulerXyzDeg:
-      r = axisRotation(2, v[5] * kDegToRad) * axisRotation(1, v[4] * kDegToRad) * axisRotation(0, v[3] * kDegToRad);
+      r = axisRotation(2, v[5] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) * axisRotation(0, v[3] * kRadPerDeg);
       break;
     case RotationFormat::EulerZyxDeg:
-      r = axisRotation(2, v[3] * kDegToRad) * axisRotation(1, v[4] * kDegToRad) * axisRotation(0, v[5] * kDegToRad);
+      r = axisRotation(2, v[3] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) * axisRotation(0, v[5] * kRadPerDeg);
       break;
     case RotationFormat::EulerIntrinsicXyzDeg:
-      r = axisRotation(0, v[3] * kDegToRad) * axisRotation(1, v[4] * kDegToRad) * axisRotation(2, v[5] * kDegToRad);
+      r = axisRotation(0, v[3] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) * axisRotation(2, v[5] * kRadPerDeg);
       break;
     case RotationFormat::MatrixRowMajor:
       r << v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11];

@@ -5,7 +5,8 @@
 
 #include "camera/CameraIntrinsics.h"
 #include "geometry/Rigid3.h"
-#include "handeye/HandEyeTypes.h"
+#include "handeye/HandEye.h"
+#include "session/CalibrationResult.h"
 #include "targets/TargetDetection.h"
 #include "targets/TargetSpec.h"
 
@@ -17,7 +18,8 @@
 
 namespace hew::session {
 
-inline constexpr int kSessionSchemaVersion = 1;
+// 2: typed "settings" (schema 1 kept the workbench's under notes.workbench) and a typed "result".
+inline constexpr int kSessionSchemaVersion = 2;
 
 enum class SampleState {
   Pending,   // not detected yet
@@ -56,17 +58,37 @@ struct CameraInfo {
   double calibrationRmsPx = 0.0;  // when calibrated
 };
 
+// How a calibration of this session is solved and judged. Saved with the session, so the
+// CLI, the report and the GUI use the same settings for the same file.
+struct CalibrationSettings {
+  handeye::MotionSet motions = handeye::MotionSet::Auto;
+  std::vector<handeye::Method> methods = {handeye::Method::TsaiLenz, handeye::Method::Quaternion,
+                                          handeye::Method::Nonlinear, handeye::Method::NonlinearReduced};
+  double maxRotationResidualDeg = 0.5;     // a used sample beyond is flagged (verdict: fail)
+  double maxTranslationResidualMm = 2.0;
+  double invariantAngleToleranceDeg = 1.0; // screw invariants, eq. 2.22–2.23
+  double invariantPitchToleranceMm = 10.0;
+  bool refine = true;                      // image-space refinement when the session has images
+  bool refineIntrinsics = false;
+
+  bool check(std::string* why) const;
+  bool operator==(const CalibrationSettings&) const = default;
+  handeye::HandEyeOptions handEyeOptions(handeye::Setup setup) const;
+};
+
 struct Session {
   int schemaVersion = kSessionSchemaVersion;
   handeye::Setup setup = handeye::Setup::EyeInHand;
   std::optional<targets::TargetSpec> target;
   std::optional<CameraInfo> camera;
   std::vector<Sample> samples;
-  nlohmann::json result;  // the last calibration result (the `calibrate --json` structure)
+  CalibrationSettings settings;
+  std::optional<CalibrationResult> result;  // the last calibration (saved as `calibrate --json` writes it)
   nlohmann::json notes;   // free user data kept as is (sim: the ground-truth file name)
 
   const Sample* find(const std::string& id) const;
   size_t count(SampleState s) const;
+  Sample* find(const std::string& id);
 };
 
 }  // namespace hew::session

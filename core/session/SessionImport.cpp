@@ -1,4 +1,5 @@
 #include "session/SessionImport.h"
+#include "session/SessionJson.h"
 
 #include "camera/IntrinsicsIo.h"
 #include "geometry/Rotation.h"
@@ -192,6 +193,43 @@ Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup se
   }
   if (s.samples.empty()) return Status::invalidInput(path + ": no samples");
   return s;
+}
+
+Expected<OpenedSession> openSession(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Status::ioError("no such file or folder: " + path);
+  OpenedSession out;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) {
+    out.title = fs::absolute(p).filename().string();
+    if (out.title.empty()) out.title = fs::absolute(p).parent_path().filename().string();
+    const fs::path file = p / "session.json";
+    if (fs::is_regular_file(file, ec)) {
+      out.file = file.string();
+    } else if (fs::is_regular_file(p / "robot_poses.csv", ec) && fs::is_regular_file(p / "camera_poses.csv", ec)) {
+      CsvImport in;
+      in.robotPoses = (p / "robot_poses.csv").string();
+      in.cameraPoses = (p / "camera_poses.csv").string();
+      auto s = importCsv(in, file.string());
+      if (!s) return s.status();
+      out.session = std::move(*s);
+      out.file = file.string();
+      out.imported = true;
+      return out;
+    } else {
+      return Status::invalidInput("the folder " + path +
+                                  " holds neither a session.json nor robot_poses.csv and camera_poses.csv: give a "
+                                  "session file, or import pose files (handeye-workbench import)");
+    }
+  } else {
+    out.file = path;
+    out.title = fs::absolute(p).parent_path().filename().string();
+  }
+  auto s = loadSession(out.file);
+  if (!s) return s.status();
+  out.session = std::move(*s);
+  return out;
 }
 
 }  // namespace hew::session

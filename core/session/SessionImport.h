@@ -30,6 +30,17 @@ Expected<Session> importCsv(const CsvImport& in, const std::string& sessionPath)
 
 Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup setup);
 
+// What a user may hand any front end as "a session": a session file (.json), a folder holding
+// session.json, or a folder holding the solve command's robot_poses.csv and camera_poses.csv
+// (imported into a new session whose file would be <folder>/session.json, not written).
+struct OpenedSession {
+  Session session;
+  std::string file;     // the session file (to be created when imported)
+  std::string title;    // the folder's name
+  bool imported = false;
+};
+Expected<OpenedSession> openSession(const std::string& path);
+
 // Path of `file` relative to the folder of `sessionPath` (generic form, '/' separators).
 std::string relativeToSession(const std::string& file, const std::string& sessionPath);
 // Absolute path of a sample's image.

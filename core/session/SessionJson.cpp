@@ -4,6 +4,7 @@
 #include "geometry/Rotation.h"
 #include "handeye/HandEye.h"
 #include "session/PoseCsv.h"
+#include "session/ResultJson.h"
 #include "targets/TargetLayout.h"
 
 #include <filesystem>
@@ -141,6 +142,60 @@ Expected<targets::TargetDetection> detectionFromJson(const json& j, const target
 
 }  // namespace
 
+nlohmann::json settingsToJson(const CalibrationSettings& c) {
+  json methods = json::array();
+  for (auto m : c.methods) methods.push_back(handeye::methodName(m));
+  return {{"motion_set", handeye::motionSetName(c.motions)},
+          {"methods", methods},
+          {"max_rotation_residual_deg", c.maxRotationResidualDeg},
+          {"max_translation_residual_mm", c.maxTranslationResidualMm},
+          {"invariant_angle_tolerance_deg", c.invariantAngleToleranceDeg},
+          {"invariant_pitch_tolerance_mm", c.invariantPitchToleranceMm},
+          {"refine", c.refine},
+          {"refine_intrinsics", c.refineIntrinsics}};
+}
+
+Expected<CalibrationSettings> settingsFromJson(const json& j) {
+  if (!j.is_object()) return Status::invalidInput("settings: expected an object");
+  CalibrationSettings c;
+  auto number = [&](const char* key, double* out) -> Status {
+    if (!j.contains(key)) return Status::ok();
+    if (!j[key].is_number()) return Status::invalidInput(std::string("settings: ") + key + " must be a number");
+    *out = j[key].get<double>();
+    return Status::ok();
+  };
+  auto flag = [&](const char* key, bool* out) -> Status {
+    if (!j.contains(key)) return Status::ok();
+    if (!j[key].is_boolean()) return Status::invalidInput(std::string("settings: ") + key + " must be true or false");
+    *out = j[key].get<bool>();
+    return Status::ok();
+  };
+  if (j.contains("motion_set")) {
+    if (!j["motion_set"].is_string() || !handeye::parseMotionSet(j["motion_set"].get<std::string>(), &c.motions))
+      return Status::invalidInput("settings: motion_set must be auto, first, consecutive or all-pairs");
+  }
+  if (j.contains("methods")) {
+    if (!j["methods"].is_array()) return Status::invalidInput("settings: methods must be a list of method names");
+    c.methods.clear();
+    for (const auto& m : j["methods"]) {
+      handeye::Method method;
+      if (!m.is_string() || !handeye::parseMethod(m.get<std::string>(), &method))
+        return Status::invalidInput("settings: unknown method " + m.dump() +
+                                    " (tsai-lenz, quaternion, nonlinear, nonlinear-reduced)");
+      c.methods.push_back(method);
+    }
+  }
+  for (Status st : {number("max_rotation_residual_deg", &c.maxRotationResidualDeg),
+                    number("max_translation_residual_mm", &c.maxTranslationResidualMm),
+                    number("invariant_angle_tolerance_deg", &c.invariantAngleToleranceDeg),
+                    number("invariant_pitch_tolerance_mm", &c.invariantPitchToleranceMm),
+                    flag("refine", &c.refine), flag("refine_intrinsics", &c.refineIntrinsics)})
+    if (!st) return st;
+  std::string why;
+  if (!c.check(&why)) return Status::invalidInput(why);
+  return c;
+}
+
 nlohmann::json sessionToJson(const Session& s) {
   json j;
   j["format"] = "handeye-workbench-session";
@@ -174,7 +229,8 @@ nlohmann::json sessionToJson(const Session& s) {
     samples.push_back(e);
   }
   j["samples"] = samples;
-  if (!s.result.is_null()) j["result"] = s.result;
+  j["settings"] = settingsToJson(s.settings);
+  if (s.result) j["result"] = calibrationResultToJson(*s.result, s);
   if (!s.notes.is_null()) j["notes"] = s.notes;
   return j;
 }
@@ -183,7 +239,10 @@ Status migrateSessionJson(json& j) {
   if (!j.is_object()) return Status::invalidInput("a session file is a JSON object");
   if (j.value("format", std::string("handeye-workbench-session")) != "handeye-workbench-session")
     return Status::invalidInput("not a HandEye Workbench session (format is '" + j.value("format", std::string()) + "')");
+  if (j.contains("schema_version") && !j["schema_version"].is_number_integer())
+    return Status::invalidInput("schema_version must be a whole number, got " + j["schema_version"].dump());
   int version = j.contains("schema_version") ? j["schema_version"].get<int>() : 0;
+  if (version < 0) return Status::invalidInput("schema_version must be 0 or more, got " + std::to_string(version));
   if (version > kSessionSchemaVersion)
     return Status::invalidInput("session schema version " + std::to_string(version) +
                                 " is newer than this program reads (" + std::to_string(kSessionSchemaVersion) +
@@ -203,6 +262,21 @@ Status migrateSessionJson(json& j) {
         s.erase("robot_pose");
       }
     version = 1;
+  }
+  if (version == 1) {
+    // Schema 1 kept the workbench's settings in the free notes.
+    if (j.contains("notes") && j["notes"].is_object() && j["notes"].contains("workbench")) {
+      const json w = j["notes"]["workbench"];
+      j["notes"].erase("workbench");
+      if (j["notes"].empty()) j.erase("notes");
+      if (w.is_object()) {
+        json settings = json::object();
+        for (const char* key : {"max_rotation_residual_deg", "max_translation_residual_mm", "motion_set"})
+          if (w.contains(key)) settings[key] = w[key];
+        j["settings"] = settings;
+      }
+    }
+    version = 2;
   }
   j["schema_version"] = version;
   j["format"] = "handeye-workbench-session";
@@ -266,8 +340,22 @@ Expected<Session> sessionFromJson(const json& in) {
       }
       s.samples.push_back(std::move(x));
     }
-    if (j.contains("result")) s.result = j["result"];
     if (j.contains("notes")) s.notes = j["notes"];
+    if (j.contains("settings")) {
+      auto c = settingsFromJson(j["settings"]);
+      if (!c) return c.status();
+      s.settings = *c;
+    }
+    if (j.contains("result") && !j["result"].is_null()) {
+      auto r = calibrationResultFromJson(j["result"], s.setup);
+      if (r) {
+        s.result = std::move(*r);
+      } else {
+        // Not lost: kept for the record until the next calibration replaces it.
+        if (!s.notes.is_object()) s.notes = json::object();
+        s.notes["unreadable_result"] = {{"error", r.status().message()}, {"result", j["result"]}};
+      }
+    }
     return s;
   } catch (const json::exception& e) {
     return Status::invalidInput(std::string("malformed session: ") + e.what());

@@ -19,11 +19,15 @@ Expected<camera::CameraIntrinsics> intrinsicsFromJson(const nlohmann::json& j);
 nlohmann::json rigidToJson16(const geometry::Rigid3& t);
 Expected<geometry::Rigid3> rigidFromJson16(const nlohmann::json& j, const std::string& what);
 
+nlohmann::json settingsToJson(const CalibrationSettings& c);
+Expected<CalibrationSettings> settingsFromJson(const nlohmann::json& j);
+
 nlohmann::json sessionToJson(const Session& s);
 Expected<Session> sessionFromJson(const nlohmann::json& j);
 // Brings an older document to kSessionSchemaVersion in place. Schema 0 (pre-release files)
 // had no schema_version, "robot_pose": [tx, ty, tz, qx, qy, qz, qw] per sample and "mode"
-// instead of "setup".
+// instead of "setup". Schema 1 kept the workbench's thresholds under notes.workbench (now
+// "settings") and an untyped "result".
 Status migrateSessionJson(nlohmann::json& j);
 
 Expected<Session> loadSession(const std::string& path);

@@ -7,3 +7,11 @@ foreach(src IN LISTS HEW_APP_TESTS)
   target_compile_definitions(app_${name} PRIVATE HEW_CLI_EXE="$<TARGET_FILE:handeye-workbench>")
   add_dependencies(app_${name} handeye-workbench)
 endforeach()
+# tests/app/gui mirrors app/gui: the document and its undo commands, without a window.
+if(HEW_BUILD_GUI AND TARGET hew_gui)
+  add_executable(SessionDocumentTest gui/SessionDocumentTest.cpp)
+  target_link_libraries(SessionDocumentTest PRIVATE hew_gui Qt6::Test GTest::gtest)
+  add_test(NAME SessionDocumentTest COMMAND SessionDocumentTest)
+  set_tests_properties(SessionDocumentTest PROPERTIES LABELS unit TIMEOUT 120
+                       ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen")
+endif()

@@ -1,7 +1,7 @@
 # Widget tests (label gui) run a real window under Xvfb, started by the test itself
 # (xvfb-run -a). Image tests (label render) and the headless report test (label e2e) run
 # with no display at all (DISPLAY unset).
-hew_add_gtest(RenderTest SOURCES RenderTest.cpp DEPS hew_widgets LABELS render TIMEOUT 120)
+hew_add_gtest(RenderTest SOURCES RenderTest.cpp DEPS hew_widgets hew_jobs LABELS render TIMEOUT 120)
 set_tests_properties(RenderTest PROPERTIES ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen")
 
 hew_add_gtest(HeadlessReportTest SOURCES HeadlessReportTest.cpp DEPS hew_widgets Qt6::Gui nlohmann_json::nlohmann_json
@@ -13,7 +13,9 @@ find_program(HEW_XVFB_RUN xvfb-run)
 add_executable(MainWindowTest MainWindowTest.cpp)
 set_target_properties(MainWindowTest PROPERTIES AUTOMOC ON)
 target_link_libraries(MainWindowTest PRIVATE hew_gui Qt6::Test)
-target_compile_definitions(MainWindowTest PRIVATE HEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(MainWindowTest PRIVATE HEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEW_WORKBENCH_EXE="$<TARGET_FILE:handeye-workbench>")
+add_dependencies(MainWindowTest handeye-workbench)
 if(HEW_XVFB_RUN)
   add_test(NAME MainWindowTest COMMAND ${HEW_XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:MainWindowTest>)
 else()

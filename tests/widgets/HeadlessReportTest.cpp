@@ -1,4 +1,5 @@
-// The headless report (label e2e): handeye-workbench --headless with DISPLAY unset writes
+// The headless report (label e2e): handeye-workbench --headless (the `report` command) with
+// DISPLAY unset writes
 // result.json, report.html and PNG figures through the EGL software renderer, and its exit
 // code says pass (0), threshold exceeded / degenerate (1) or bad input (2).
 #include "SyntheticSamples.h"
@@ -105,10 +106,12 @@ TEST(HeadlessReport, CorruptedSamplesFailAndAreNamed) {
   ASSERT_FALSE(j.is_discarded());
   EXPECT_FALSE(j.value("passed", true));
   std::set<std::string> flagged;
-  for (const auto& f : j["flagged_samples"]) flagged.insert(f["id"].get<std::string>());
-  EXPECT_TRUE(flagged.count("s05")) << j["flagged_samples"].dump();
-  EXPECT_TRUE(flagged.count("s12")) << j["flagged_samples"].dump();
-  EXPECT_FALSE(flagged.count("s01")) << j["flagged_samples"].dump();
+  for (const auto& e : j["samples"])
+    if (e.value("verdict", std::string()) != "good") flagged.insert(e["id"].get<std::string>());
+  EXPECT_TRUE(flagged.count("s05")) << j["samples"].dump();
+  EXPECT_TRUE(flagged.count("s12")) << j["samples"].dump();
+  EXPECT_FALSE(flagged.count("s01")) << j["samples"].dump();
+  EXPECT_EQ(j["verdict"]["retakes"].size(), 2u) << j["verdict"].dump();
 }
 
 TEST(HeadlessReport, ThresholdDecidesTheExitCode) {
@@ -145,7 +148,7 @@ TEST(HeadlessReport, BadInputExitsTwoWithAMessage) {
   EXPECT_NE(missing.output.find("no such file"), std::string::npos) << missing.output;
   const RunResult badOption = runHeadless("x --max-rotation-residual-deg -3");
   EXPECT_EQ(badOption.code, 2);
-  EXPECT_NE(badOption.output.find("positive number"), std::string::npos) << badOption.output;
+  EXPECT_NE(badOption.output.find("positive"), std::string::npos) << badOption.output;
   const fs::path dir = tempDir("badcsv");
   std::ofstream(dir / "robot_poses.csv") << "id,tx,ty,tz,qx,qy,qz,qw\np1,0,0,0,0,0,0,7\n";
   std::ofstream(dir / "camera_poses.csv") << "id,tx,ty,tz,qx,qy,qz,qw\np1,0,0,0,0,0,0,1\n";

@@ -11,12 +11,14 @@
 #include "gui/LivePanel.h"
 #include "gui/MainWindow.h"
 #include "gui/SolverPanel.h"
+#include "session/ResultJson.h"
 #include "widgets/SceneView.h"
 
 #include <QAbstractItemModel>
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -26,6 +28,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QPushButton>
 #include <QScreen>
 #include <QSignalSpy>
@@ -34,6 +37,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+
+#include <nlohmann/json.hpp>
 
 using namespace hew;
 
@@ -48,6 +53,15 @@ void screenshot(QWidget* w, const QString& name) {
   // What the X server shows (QWidget::grab re-renders the GL widgets; this does not).
   if (QScreen* screen = w->screen())
     screen->grabWindow(w->window()->winId()).save(dir + "/" + name + "-screen.png");
+}
+
+// A writable copy of a project (the source tree may be read-only, as shared/ is in CI).
+bool copyProject(const QString& src, const QTemporaryDir& dir) {
+  QDir().mkpath(dir.filePath("images"));
+  for (const QString& f : QDir(src + "/images").entryList(QDir::Files))
+    if (!QFile::copy(src + "/images/" + f, dir.filePath("images/" + f))) return false;
+  if (!QFile::copy(src + "/session.json", dir.filePath("session.json"))) return false;
+  return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
 }
 
 QString writeSyntheticSession(const QTemporaryDir& dir, int count, std::vector<int> corrupted = {4, 11}) {
@@ -97,7 +111,7 @@ class MainWindowTest : public QObject {
     QVERIFY(!solve->isEnabled() || finished.count() == 1);
     QVERIFY(finished.wait(30000));
     QCOMPARE(finished.at(0).at(0).toBool(), true);
-    QVERIFY(w.document()->report().has_value());
+    QVERIFY(w.document()->report() != nullptr);
     const auto& r = *w.document()->report();
     QVERIFY(r.selected >= 0);
     // Against the sample session's ground truth (projects/sample-eye-in-hand/truth.json).
@@ -106,8 +120,9 @@ class MainWindowTest : public QObject {
     const auto truth = QJsonDocument::fromJson(f.readAll()).object()["gripper_from_camera"].toObject();
     const auto t = truth["translation_m"].toArray();
     const Eigen::Vector3d trueT(t[0].toDouble(), t[1].toDouble(), t[2].toDouble());
-    const auto& x = r.results[static_cast<size_t>(r.selected)].gripperFromCamera;
-    QVERIFY2((x.translation() - trueT).norm() < 0.005, "gripper_from_camera translation within 5 mm of the truth");
+    const auto& x = r.results[static_cast<size_t>(r.selected)].handEye;  // gripper_from_camera
+    // Measured 0.66 mm (README); the bound is a small multiple of it.
+    QVERIFY2((x.translation() - trueT).norm() < 0.0015, "gripper_from_camera translation within 1.5 mm of the truth");
     auto* text = w.findChild<QTextBrowser*>("resultText");
     QVERIFY(text->toPlainText().contains("gripper_from_camera"));
     QVERIFY(text->toPlainText().contains("quaternion"));
@@ -150,10 +165,7 @@ class MainWindowTest : public QObject {
     // projects/synthetic-eye-in-hand: session.json with 10 pending images and the truth.
     QTemporaryDir dir;
     const QString src = QStringLiteral(HEW_SOURCE_DIR "/projects/synthetic-eye-in-hand");
-    QDir().mkpath(dir.filePath("images"));
-    for (const QString& f : QDir(src + "/images").entryList(QDir::Files))
-      QVERIFY(QFile::copy(src + "/images/" + f, dir.filePath("images/" + f)));
-    QVERIFY(QFile::copy(src + "/session.json", dir.filePath("session.json")));
+    QVERIFY(copyProject(src, dir));
     gui::MainWindow w;
     w.resize(1600, 1000);
     w.show();
@@ -161,25 +173,25 @@ class MainWindowTest : public QObject {
     QSignalSpy opened(&w, &gui::MainWindow::sessionOpened);
     QVERIFY(w.openPath(dir.path()));
     // Detection runs in a worker: the call returned before the samples arrived.
-    QVERIFY(opened.count() == 1 || w.document()->samples().empty());
-    QVERIFY(opened.count() == 1 || opened.wait(60000));
+    QCOMPARE(opened.count(), 0);  // detection runs in the worker: nothing yet
+    QVERIFY(opened.wait(60000));
     QCOMPARE(opened.at(0).at(0).toBool(), true);
     const auto& samples = w.document()->samples();
     QCOMPARE(samples.size(), size_t(10));
     size_t withCorners = 0;
     for (const auto& s : samples) {
-      withCorners += !s.detectedCorners.empty() && !s.rejected;
-      QVERIFY(QFileInfo::exists(QString::fromStdString(s.imagePath)));
+      withCorners += s.detection && s.detection->found && s.state == session::SampleState::Detected;
+      QVERIFY(QFileInfo::exists(dir.filePath(QString::fromStdString(s.image))));
     }
     QVERIFY2(withCorners >= 8, "the chessboard is found in most synthetic images");
-    QVERIFY(w.document()->camera().known);
-    QVERIFY(std::abs(w.document()->camera().fx - 465.0) < 1.0);  // the session's intrinsics
+    QVERIFY(w.document()->session().camera.has_value());
+    QVERIFY(std::abs(w.document()->session().camera->intrinsics.fx - 465.0) < 1.0);  // the session's intrinsics
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
     w.solve();
     QVERIFY(finished.wait(30000));
     QVERIFY(finished.at(0).at(0).toBool());
     const auto& r = *w.document()->report();
-    const auto& x = r.results[static_cast<size_t>(r.selected)].gripperFromCamera;
+    const auto& x = r.results[static_cast<size_t>(r.selected)].handEye;  // gripper_from_camera
     QFile truthFile(src + "/ground_truth.json");
     QVERIFY(truthFile.open(QIODevice::ReadOnly));
     const QJsonArray t = QJsonDocument::fromJson(truthFile.readAll()).object()["gripper_from_camera"].toArray();
@@ -197,9 +209,69 @@ class MainWindowTest : public QObject {
     QVERIFY(again.openPath(dir.filePath("session.json")));
     QVERIFY(reopened.count() == 1 || reopened.wait(30000));
     QCOMPARE(again.document()->samples().size(), size_t(10));
-    QVERIFY(again.document()->samples()[1].excluded);
+    QCOMPARE(again.document()->samples()[1].state, session::SampleState::Excluded);
     QCOMPARE(again.document()->samples()[1].reason, std::string("blurred"));
-    QVERIFY(!again.document()->samples()[0].detectedCorners.empty());  // detections were saved
+    QVERIFY(again.document()->samples()[0].detection.has_value());  // detections were saved
+    QVERIFY(again.document()->report() == nullptr);  // the exclusion cleared the result before saving
+  }
+
+  void sameSessionSameAnswerInGuiCliAndReport() {
+    // One session, one pipeline: the GUI's solve, `calibrate --json` and `report` give the
+    // same selected transform, refinement, flagged samples and verdict; the saved result
+    // reloads without solving.
+    QTemporaryDir dir;
+    const QString src = QStringLiteral(HEW_SOURCE_DIR "/projects/synthetic-eye-in-hand");
+    QVERIFY(copyProject(src, dir));
+    const QString file = dir.filePath("session.json");
+    gui::MainWindow w;
+    w.show();
+    QSignalSpy opened(&w, &gui::MainWindow::sessionOpened);
+    QVERIFY(w.openPath(file));
+    QVERIFY(opened.wait(60000));
+    QVERIFY(w.saveTo(file));  // the prepared session (detections, poses), no result yet
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(60000));
+    const session::CalibrationResult gui = *w.document()->result();
+    QVERIFY(gui.report && gui.report->selected >= 0);
+
+    auto run = [](const QStringList& args) {
+      QProcess p;
+      p.start(QStringLiteral(HEW_WORKBENCH_EXE), args);
+      if (!p.waitForFinished(120000)) return -1;
+      return p.exitCode();
+    };
+    const int calibrateCode = run({"calibrate", file, "--dry-run", "--json", dir.filePath("calibrate.json")});
+    const int reportCode = run({"report", file, "--report", dir.filePath("report")});
+    QCOMPARE(calibrateCode, gui.assessment.verdict.exitCode);
+    QCOMPARE(reportCode, gui.assessment.verdict.exitCode);
+    const handeye::FrameNames names = handeye::frameNames(handeye::Setup::EyeInHand);
+    const auto& best = gui.report->results[static_cast<size_t>(gui.report->selected)];
+    for (const QString& out : {dir.filePath("calibrate.json"), dir.filePath("report/result.json")}) {
+      QFile f(out);
+      QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(out));
+      const auto j = nlohmann::json::parse(f.readAll().toStdString());
+      auto r = session::calibrationResultFromJson(j, handeye::Setup::EyeInHand);
+      QVERIFY2(r.hasValue(), r.status().message().c_str());
+      QVERIFY(r->report && r->report->selected == gui.report->selected);
+      const auto& other = r->report->results[static_cast<size_t>(r->report->selected)];
+      QVERIFY2((other.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12, names.handEye);
+      QVERIFY2((other.world.matrix() - best.world.matrix()).cwiseAbs().maxCoeff() < 1e-12, names.world);
+      QCOMPARE(r->refinement.has_value(), gui.refinement.has_value());
+      if (gui.refinement)
+        QVERIFY((r->refinement->handEye.matrix() - gui.refinement->handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12);
+      QCOMPARE(r->assessment.verdict.flagged, gui.assessment.verdict.flagged);
+      QCOMPARE(r->assessment.verdict.passed, gui.assessment.verdict.passed);
+    }
+    // Saved with its result, the session reopens showing it (no solve ran: the job is idle).
+    QVERIFY(w.saveTo(file));
+    gui::MainWindow again;
+    QVERIFY(again.openPath(file));
+    QVERIFY(again.document()->report() != nullptr);
+    QCOMPARE(again.jobRunner()->state(), gui::JobState::Idle);
+    const auto& reloaded = again.document()->report()->results[static_cast<size_t>(gui.report->selected)];
+    QVERIFY((reloaded.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12);
+    QVERIFY(again.findChild<QTextBrowser*>("resultText")->toPlainText().contains(names.handEye));
   }
 
   void liveAcquisitionInTheSimulatedCell() {
@@ -238,9 +310,11 @@ class MainWindowTest : public QObject {
       QVERIFY(recorded.wait(30000));
       ++taken;
       QCOMPARE(w.document()->samples().size(), taken);
-      if (!w.document()->samples().back().rejected) ++usable;
+      if (w.document()->samples().back().state == session::SampleState::Detected) ++usable;
       else qInfo("sample %zu rejected: %s", taken, w.document()->samples().back().reason.c_str());
       if (usable == wanted) break;
+      // The next suggestion is computed in a worker after the sample is in the document.
+      QTRY_VERIFY_WITH_TIMEOUT(!live->advicePending(), 20000);
       QVERIFY2(live->suggestion().has_value(), qPrintable("the guided mode suggests a next pose: " +
                                                          live->findChild<QLabel*>("liveNext")->text()));
       QVERIFY(live->findChild<QLabel*>("liveNext")->text().contains("Distance to go"));
@@ -256,14 +330,13 @@ class MainWindowTest : public QObject {
     QVERIFY2(moved + 2 >= wanted, "the arm reached (at least part of the way to) nearly every suggestion");
     const size_t count = taken;
     QVERIFY(QFileInfo::exists(dir.filePath("live/session.json")));
-    QVERIFY(w.document()->coreSession().has_value());
-    QCOMPARE(w.document()->coreSession()->samples.size(), size_t(count));
+    QCOMPARE(w.document()->session().samples.size(), size_t(count));
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
     w.solve();
     QVERIFY(finished.wait(30000));
     QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(w.findChild<QLabel*>("statusText") ? w.findChild<QLabel*>("statusText")->text() : QString()));
     const auto& r = *w.document()->report();
-    const auto& x = r.results[static_cast<size_t>(r.selected)].gripperFromCamera;
+    const auto& x = r.results[static_cast<size_t>(r.selected)].handEye;  // gripper_from_camera
     const auto truth = acquisition::defaultSimulatedCell(handeye::Setup::EyeInHand).handEye;
     const double rotDeg = geometry::angleBetween(x.rotation(), truth.rotation()) * 180.0 / M_PI;
     const double transMm = (x.translation() - truth.translation()).norm() * 1000.0;
@@ -315,36 +388,38 @@ class MainWindowTest : public QObject {
     w.solve();
     QVERIFY(finished.wait(30000));
     auto* doc = w.document();
-    QVERIFY(doc->report().has_value());
+    QVERIFY(doc->report() != nullptr);
     auto* table = w.findChild<QTableView*>("sampleTable");
     // Untick "use" of sample 2 through the model, like a click on the checkbox.
     QVERIFY(table->model()->setData(table->model()->index(2, 0), Qt::Unchecked, Qt::CheckStateRole));
-    QVERIFY(doc->samples()[2].excluded);
-    QVERIFY(!doc->report().has_value());  // the result no longer matches the data
+    QCOMPARE(doc->samples()[2].state, session::SampleState::Excluded);
+    QVERIFY(doc->report() == nullptr);  // the result no longer matches the data
     doc->undoStack()->undo();
-    QVERIFY(!doc->samples()[2].excluded);
-    QVERIFY(doc->report().has_value());   // the result comes back with the data
+    QCOMPARE(doc->samples()[2].state, session::SampleState::Detected);
+    QVERIFY(doc->report() != nullptr);  // the result comes back with the data
     doc->undoStack()->redo();
-    QVERIFY(doc->samples()[2].excluded);
+    QCOMPARE(doc->samples()[2].state, session::SampleState::Excluded);
     QTRY_COMPARE(table->model()->data(table->model()->index(2, 0), Qt::CheckStateRole).toInt(), int(Qt::Unchecked));
     doc->undoStack()->undo();
     // Settings: a threshold change is undoable and keeps the result.
     auto s = doc->settings();
-    s.maxRotationResidualDeg = 0.01;
+    s.calibration.maxRotationResidualDeg = 0.01;
     doc->undoStack()->push(new gui::SetSettingsCommand(doc, s, "Change thresholds"));
-    QCOMPARE(doc->settings().maxRotationResidualDeg, 0.01);
-    QVERIFY(doc->report().has_value());
+    QCOMPARE(doc->settings().calibration.maxRotationResidualDeg, 0.01);
+    QVERIFY(doc->report() != nullptr);
+    // The verdict follows the thresholds (decided by core again): every sample is beyond 0.01°.
+    QVERIFY(!doc->result()->assessment.verdict.passed);
     doc->undoStack()->undo();
-    QCOMPARE(doc->settings().maxRotationResidualDeg, 0.5);
+    QCOMPARE(doc->settings().calibration.maxRotationResidualDeg, 0.5);
     // Undo past the solve: no result.
     doc->undoStack()->undo();
-    QVERIFY(!doc->report().has_value());
+    QVERIFY(doc->report() == nullptr);
     QVERIFY(!doc->isModified());
   }
 
   void savesAtomicallyAndReloads() {
     QTemporaryDir dir;
-    const QString path = dir.filePath("session.hew.json");
+    const QString path = dir.filePath("session.json");
     {
       gui::MainWindow w;
       w.show();
@@ -352,7 +427,7 @@ class MainWindowTest : public QObject {
       auto* doc = w.document();
       doc->undoStack()->push(new gui::SetExcludedCommand(doc, {1, 5}, true, "blurred image"));
       auto s = doc->settings();
-      s.maxTranslationResidualMm = 3.5;
+      s.calibration.maxTranslationResidualMm = 3.5;
       doc->undoStack()->push(new gui::SetSettingsCommand(doc, s, "Change thresholds"));
       QVERIFY(doc->isModified());
       QVERIFY(w.saveTo(path));
@@ -366,27 +441,28 @@ class MainWindowTest : public QObject {
     QVERIFY(w2.openPath(path));
     const auto& samples = w2.document()->samples();
     QCOMPARE(samples.size(), size_t(12));
-    QVERIFY(samples[1].excluded && samples[5].excluded && !samples[0].excluded);
+    QVERIFY(samples[1].state == session::SampleState::Excluded && samples[5].state == session::SampleState::Excluded &&
+            samples[0].state != session::SampleState::Excluded);
     QCOMPARE(QString::fromStdString(samples[1].reason), QString("blurred image"));
-    QCOMPARE(w2.document()->settings().maxTranslationResidualMm, 3.5);
+    QCOMPARE(w2.document()->settings().calibration.maxTranslationResidualMm, 3.5);
     QVERIFY(!w2.document()->isModified());
     // Autosave and recovery: an unsaved edit survives through the autosave file.
     w2.document()->undoStack()->push(new gui::SetExcludedCommand(w2.document(), {7}, true, "late edit"));
     QVERIFY(w2.writeAutosave());
     gui::MainWindow w3;
     QVERIFY(w3.openPath(path));
-    QVERIFY(!w3.document()->samples()[7].excluded);
+    QVERIFY(w3.document()->samples()[7].state != session::SampleState::Excluded);
     QVERIFY(w3.recoverAutosave());
-    QVERIFY(w3.document()->samples()[7].excluded);
+    QCOMPARE(w3.document()->samples()[7].state, session::SampleState::Excluded);
     QFile::remove(w3.autosavePath());
   }
 
   void rejectsACorruptDocumentAndKeepsTheSession() {
     QTemporaryDir dir;
-    const QString bad = dir.filePath("bad.hew.json");
+    const QString bad = dir.filePath("bad.json");
     QFile f(bad);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("{\"format\": \"handeye-workbench-document\", \"version\": 1, \"samples\": [{\"id\": \"a\", "
+    f.write("{\"format\": \"handeye-workbench-session\", \"schema_version\": 2, \"samples\": [{\"id\": \"a\", "
             "\"base_from_gripper\": [1,2,3]}]}");
     f.close();
     gui::MainWindow w;
@@ -402,17 +478,20 @@ class MainWindowTest : public QObject {
     w.show();
     QVERIFY(w.openPath(writeSyntheticSession(dir, 400, {})));
     auto s = w.document()->settings();
-    s.motions = handeye::MotionSet::AllPairs;  // 79 800 motions: long enough to cancel
+    s.calibration.motions = handeye::MotionSet::AllPairs;  // 79 800 motions: long enough to cancel
     w.document()->undoStack()->push(new gui::SetSettingsCommand(w.document(), s, "Change motion set"));
     const int undoCount = w.document()->undoStack()->count();
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
     w.solve();
-    QVERIFY(w.solveJob()->isRunning());
+    QVERIFY(w.jobRunner()->isBusy());
     QTest::qWait(20);
+    QElapsedTimer cancelTimer;
+    cancelTimer.start();
     w.cancelSolve();
     QVERIFY(finished.wait(120000));
+    qInfo("cancel to finished: %lld ms", static_cast<long long>(cancelTimer.elapsed()));
     QCOMPARE(finished.at(0).at(0).toBool(), false);
-    QVERIFY(!w.document()->report().has_value());
+    QVERIFY(w.document()->report() == nullptr);
     QCOMPARE(w.document()->undoStack()->count(), undoCount);
     QVERIFY(w.lastMessage().contains("cancelled"));
   }
@@ -439,7 +518,7 @@ class MainWindowTest : public QObject {
     w.solve();
     QVERIFY(finished.wait(30000));
     QCOMPARE(finished.at(0).at(0).toBool(), false);
-    QVERIFY(!w.document()->report().has_value());
+    QVERIFY(w.document()->report() == nullptr);
     QVERIFY2(w.lastMessage().contains("axis") || w.lastMessage().contains("axes"), qPrintable(w.lastMessage()));
   }
 };

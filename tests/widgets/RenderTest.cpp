@@ -10,6 +10,7 @@
 // Regenerate baselines: HEW_UPDATE_BASELINES=1 ./RenderTest
 #include "SyntheticSamples.h"
 #include "handeye/HandEye.h"
+#include "jobs/Calibration.h"
 #include "widgets/OffscreenRenderer.h"
 #include "widgets/SnapshotFactory.h"
 
@@ -27,25 +28,19 @@ using namespace hew;
 
 const QString kBaselines = QStringLiteral(HEW_SOURCE_DIR "/tests/widgets/baselines/");
 
-widgets::SceneSnapshot solvedSnapshot(int count, handeye::HandEyeReport* keep) {
+// The session and its result must outlive the snapshot's construction only.
+widgets::SceneSnapshot solvedSnapshot(int count, session::CalibrationResult* keep) {
   testdata::SyntheticOptions so;
   so.count = count;
-  const auto samples = testdata::syntheticSamples(so);
-  handeye::HandEyeOptions opt;
-  auto report = handeye::solveHandEye(samples, opt);
-  EXPECT_TRUE(report.hasValue()) << report.status().toString();
-  if (report.hasValue()) *keep = *report;
+  const session::Session s = testdata::syntheticSession(so);
+  NullProgress progress;
+  auto result = jobs::solveSession(s, s.settings, progress, StopToken());
+  EXPECT_TRUE(result.hasValue()) << result.status().toString();
+  if (result.hasValue()) *keep = *result;
   widgets::SnapshotInput in;
-  in.title = "synthetic eye-in-hand, 15 samples";
-  for (const auto& s : samples) in.samples.push_back({s});
-  in.report = report.hasValue() ? keep : nullptr;
-  in.camera.known = true;
-  in.camera.fx = in.camera.fy = 600;
-  in.camera.cx = 320;
-  in.camera.cy = 240;
-  in.target.cols = 9;
-  in.target.rows = 6;
-  in.target.squareM = 0.025;
+  in.session = &s;
+  in.title = "synthetic eye-in-hand, " + std::to_string(count) + " samples";
+  in.result = result.hasValue() ? keep : nullptr;
   in.selectedSample = 2;
   return widgets::makeSnapshot(in);
 }
@@ -118,7 +113,7 @@ widgets::OffscreenRenderer* RenderTest::renderer_ = nullptr;
 
 TEST_F(RenderTest, SceneMatchesBaseline) {
   ASSERT_NE(renderer_, nullptr);
-  handeye::HandEyeReport report;
+  session::CalibrationResult report;
   const auto snap = solvedSnapshot(15, &report);
   auto image = renderer_->renderScene(snap, 800, 600);
   ASSERT_TRUE(image.hasValue()) << image.status().toString();
@@ -127,7 +122,7 @@ TEST_F(RenderTest, SceneMatchesBaseline) {
 
 TEST_F(RenderTest, ResidualPlotMatchesBaseline) {
   ASSERT_NE(renderer_, nullptr);
-  handeye::HandEyeReport report;
+  session::CalibrationResult report;
   const auto snap = solvedSnapshot(15, &report);
   auto image = renderer_->renderPlot(widgets::PlotKind::SampleResiduals, snap, 800, 600);
   ASSERT_TRUE(image.hasValue()) << image.status().toString();
@@ -138,7 +133,7 @@ TEST_F(RenderTest, ImageComparisonDetectsAMissingSample) {
   // The tolerance must not hide a real change: dropping the flagged samples from the scene
   // has to exceed it.
   ASSERT_NE(renderer_, nullptr);
-  handeye::HandEyeReport report;
+  session::CalibrationResult report;
   auto snap = solvedSnapshot(15, &report);
   auto full = renderer_->renderScene(snap, 800, 600);
   snap.samples.resize(8);
@@ -150,7 +145,7 @@ TEST_F(RenderTest, ImageComparisonDetectsAMissingSample) {
 
 TEST_F(RenderTest, RenderingIsDeterministic) {
   ASSERT_NE(renderer_, nullptr);
-  handeye::HandEyeReport report;
+  session::CalibrationResult report;
   const auto snap = solvedSnapshot(15, &report);
   auto a = renderer_->renderPlot(widgets::PlotKind::InvariantMismatch, snap, 640, 480);
   auto b = renderer_->renderPlot(widgets::PlotKind::InvariantMismatch, snap, 640, 480);
@@ -160,7 +155,7 @@ TEST_F(RenderTest, RenderingIsDeterministic) {
 
 TEST_F(RenderTest, RejectsAbsurdSizes) {
   ASSERT_NE(renderer_, nullptr);
-  handeye::HandEyeReport report;
+  session::CalibrationResult report;
   const auto snap = solvedSnapshot(15, &report);
   EXPECT_FALSE(renderer_->renderScene(snap, 0, 600).hasValue());
   EXPECT_FALSE(renderer_->renderPlot(widgets::PlotKind::SolverComparison, snap, 100000, 10).hasValue());

@@ -5,6 +5,8 @@
 
 #include "geometry/Rotation.h"
 #include "handeye/HandEyeTypes.h"
+#include "session/Session.h"
+#include "widgets/SnapshotFactory.h"
 
 #include <cmath>
 #include <cstdio>
@@ -77,6 +79,26 @@ inline std::vector<handeye::PoseSample> syntheticSamples(const SyntheticOptions&
     out.push_back(s);
   }
   return out;
+}
+
+// The same samples as a core session (given camera poses, no images), with a 640×480
+// f = 600 px camera and the default 9×6 / 25 mm chessboard.
+inline session::Session syntheticSession(const SyntheticOptions& o = {}) {
+  session::Session s;
+  s.target = targets::TargetSpec{};
+  s.camera = session::CameraInfo{widgets::nominalCamera(), "given", 0.0};
+  for (const auto& p : syntheticSamples(o)) {
+    session::Sample x;
+    x.id = p.id;
+    x.baseFromGripper = p.baseFromGripper;
+    x.state = session::SampleState::Detected;
+    session::SamplePose pose;
+    pose.cameraFromTarget = p.cameraFromTarget;
+    pose.source = "given";
+    x.pose = pose;
+    s.samples.push_back(std::move(x));
+  }
+  return s;
 }
 
 // The CSV pose files of the solve command: id,tx,ty,tz,qx,qy,qz,qw.

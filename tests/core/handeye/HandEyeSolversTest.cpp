@@ -22,8 +22,8 @@ void expectAllRecover(const HandEyeReport& report, const Rigid3& gripperFromCame
   ASSERT_EQ(report.results.size(), 4u);
   for (const auto& r : report.results) {
     ASSERT_TRUE(r.ok) << methodName(r.method) << ": " << r.error;
-    EXPECT_LT((r.gripperFromCamera.rotation() - gripperFromCamera.rotation()).norm(), tolerance) << methodName(r.method);
-    EXPECT_LT(synth::translationError(r.gripperFromCamera, gripperFromCamera), tolerance) << methodName(r.method);
+    EXPECT_LT((r.handEye.rotation() - gripperFromCamera.rotation()).norm(), tolerance) << methodName(r.method);
+    EXPECT_LT(synth::translationError(r.handEye, gripperFromCamera), tolerance) << methodName(r.method);
     EXPECT_LT(r.spread.rotationDegMax, 1e-6);
     EXPECT_LT(r.spread.translationMMax, 1e-9);
   }
@@ -43,7 +43,7 @@ TEST(HandEye, NoiseFreeRecoveryEveryMethodEveryMotionSet) {
       auto report = solveHandEye(scene.samples, o);
       ASSERT_TRUE(report) << report.status().toString();
       expectAllRecover(*report, x, 1e-9);
-      EXPECT_LT(synth::translationError(report->results[0].baseFromTarget, scene.baseFromTarget), 1e-9);
+      EXPECT_LT(synth::translationError(report->results[0].world, scene.baseFromTarget), 1e-9);
     }
   }
 }
@@ -109,8 +109,8 @@ TEST(HandEye, EyeToHandNeedsNoInversionByTheUser) {
     ASSERT_TRUE(report) << report.status().toString();
     for (const auto& r : report->results) {
       ASSERT_TRUE(r.ok) << r.error;
-      EXPECT_LT((r.baseFromCamera.matrix() - baseFromCamera.matrix()).norm(), 1e-9) << methodName(r.method);
-      EXPECT_LT((r.gripperFromTarget.matrix() - gripperFromTarget.matrix()).norm(), 1e-9) << methodName(r.method);
+      EXPECT_LT((r.handEye.matrix() - baseFromCamera.matrix()).norm(), 1e-9) << methodName(r.method);
+      EXPECT_LT((r.world.matrix() - gripperFromTarget.matrix()).norm(), 1e-9) << methodName(r.method);
       EXPECT_LT(r.spread.translationMMax, 1e-9);
     }
   }
@@ -220,7 +220,7 @@ TEST(NonlinearSolver, NoisyDataFullAndReducedAgreeAndCovarianceIsSane) {
   const auto& full = report->results[2];
   const auto& reduced = report->results[3];
   ASSERT_TRUE(full.ok && reduced.ok);
-  EXPECT_LT((full.gripperFromCamera.matrix() - reduced.gripperFromCamera.matrix()).norm(), 1e-7);
+  EXPECT_LT((full.handEye.matrix() - reduced.handEye.matrix()).norm(), 1e-7);
   ASSERT_TRUE(full.uncertainty.available) << full.uncertainty.note;
   EXPECT_GT(full.uncertainty.rotationDeg, 0.0);
   EXPECT_LT(full.uncertainty.rotationDeg, 2.0);
@@ -228,10 +228,10 @@ TEST(NonlinearSolver, NoisyDataFullAndReducedAgreeAndCovarianceIsSane) {
   EXPECT_LT(full.uncertainty.translationM, 0.05);
   EXPECT_NEAR(full.uncertainty.rotationDeg, reduced.uncertainty.rotationDeg, 1e-3 * full.uncertainty.rotationDeg);
   // The estimate is close to the truth (a few σ).
-  EXPECT_LT(synth::rotationErrorDeg(full.gripperFromCamera, x), 6 * full.uncertainty.rotationDeg);
-  EXPECT_LT(synth::translationError(full.gripperFromCamera, x), 6 * full.uncertainty.translationM);
+  EXPECT_LT(synth::rotationErrorDeg(full.handEye, x), 6 * full.uncertainty.rotationDeg);
+  EXPECT_LT(synth::translationError(full.handEye, x), 6 * full.uncertainty.translationM);
   for (const auto& r : report->results) {
-    EXPECT_TRUE(r.gripperFromCamera.allFinite());
+    EXPECT_TRUE(r.handEye.allFinite());
     EXPECT_GT(r.spread.translationMMean, 0.0);
   }
 }

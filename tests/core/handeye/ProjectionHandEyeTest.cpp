@@ -36,7 +36,7 @@ TEST(ProjectionHandEye, RecoversTargetFromGripperWithoutDecomposition) {
     for (size_t i = 0; i < 4; ++i) {
       ASSERT_TRUE(report->handEye.results[i].ok) << report->handEye.results[i].error;
       EXPECT_LT((report->targetFromGripper[i].matrix() - expectedY.matrix()).norm(), 1e-8) << i;
-      EXPECT_LT((report->handEye.results[i].baseFromTarget.matrix() - scene.baseFromTarget.matrix()).norm(), 1e-8);
+      EXPECT_LT((report->handEye.results[i].world.matrix() - scene.baseFromTarget.matrix()).norm(), 1e-8);
     }
     EXPECT_EQ(report->firstSampleId, "s1");
     // Lines of sight: the projection of a target point, seen from the gripper frame, passes

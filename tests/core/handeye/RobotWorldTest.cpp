@@ -17,8 +17,8 @@ void expectRecovered(const RobotWorldReport& report, const Rigid3& handEye, cons
   ASSERT_EQ(report.results.size(), 2u);
   for (const auto& r : report.results) {
     ASSERT_TRUE(r.ok) << robotWorldMethodName(r.method) << ": " << r.error;
-    const Rigid3& he = inHand ? r.gripperFromCamera : r.baseFromCamera;
-    const Rigid3& w = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    const Rigid3& he = r.handEye;
+    const Rigid3& w = r.world;
     EXPECT_LT((he.matrix() - handEye.matrix()).norm(), tol) << robotWorldMethodName(r.method);
     EXPECT_LT((w.matrix() - world.matrix()).norm(), tol) << robotWorldMethodName(r.method);
     EXPECT_LT(r.axzb.translationMMax, tol);
@@ -100,7 +100,7 @@ TEST(RobotWorld, QuaternionSignsAreChosenPerSample) {
   }
   // A rough first estimate (5° and 2 cm off) is enough to choose the signs.
   const Rigid3 off(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 2, 3), 5.0 * kPi / 180.0), Eigen::Vector3d(0.02, 0, 0));
-  auto r = solveZhuangLinear(a, b, off * gripperFromCamera.inverse(), scene.baseFromTarget.inverse() * off);
+  auto r = detail::solveZhuangLinear(a, b, off * gripperFromCamera.inverse(), scene.baseFromTarget.inverse() * off);
   ASSERT_TRUE(r) << r.status().toString();
   EXPECT_LT((r->x.matrix() - gripperFromCamera.inverse().matrix()).norm(), 1e-9);
   EXPECT_LT((r->z.matrix() - scene.baseFromTarget.inverse().matrix()).norm(), 1e-9);
@@ -118,9 +118,9 @@ TEST(RobotWorld, NoisyDataUncertaintyAndDegenerateInput) {
   ASSERT_TRUE(report) << report.status().toString();
   const auto& nl = report->results[1];
   ASSERT_TRUE(nl.ok && nl.uncertaintyHandEye.available && nl.uncertaintyWorld.available) << nl.uncertaintyHandEye.note;
-  EXPECT_LT(synth::rotationErrorDeg(nl.gripperFromCamera, gripperFromCamera), 6 * nl.uncertaintyHandEye.rotationDeg);
-  EXPECT_LT(synth::translationError(nl.gripperFromCamera, gripperFromCamera), 6 * nl.uncertaintyHandEye.translationM);
-  EXPECT_LT(synth::translationError(nl.baseFromTarget, scene.baseFromTarget), 6 * nl.uncertaintyWorld.translationM);
+  EXPECT_LT(synth::rotationErrorDeg(nl.handEye, gripperFromCamera), 6 * nl.uncertaintyHandEye.rotationDeg);
+  EXPECT_LT(synth::translationError(nl.handEye, gripperFromCamera), 6 * nl.uncertaintyHandEye.translationM);
+  EXPECT_LT(synth::translationError(nl.world, scene.baseFromTarget), 6 * nl.uncertaintyWorld.translationM);
   EXPECT_GT(nl.axzb.rotationDegMean, 0.0);
   // Degenerate: two samples.
   scene.samples.resize(2);

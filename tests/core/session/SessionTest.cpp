@@ -95,7 +95,10 @@ TEST(SessionJson, RoundTripKeepsEverything) {
     x.pose = p;
     s.samples.push_back(x);
   }
-  s.result = {{"selected_method", "tsai-lenz"}};
+  CalibrationResult failed;  // a result is kept even when the solve could not run
+  failed.degenerate = true;
+  failed.solveError = "only 2 samples";
+  s.result = failed;
   const fs::path dir = tempDir("roundtrip");
   const std::string path = (dir / "s.json").string();
   ASSERT_TRUE(saveSession(path, s).isOk());
@@ -123,7 +126,9 @@ TEST(SessionJson, RoundTripKeepsEverything) {
     EXPECT_EQ(a.pose->ambiguous, b.pose->ambiguous);
     EXPECT_EQ(a.pose->residualsPx, b.pose->residualsPx);
   }
-  EXPECT_EQ(back->result["selected_method"], "tsai-lenz");
+  ASSERT_TRUE(back->result.has_value());
+  EXPECT_EQ(back->result->solveError, "only 2 samples");
+  EXPECT_TRUE(back->result->degenerate);
   // Saving what was loaded gives the same file.
   const std::string again = (dir / "again.json").string();
   ASSERT_TRUE(saveSession(again, *back).isOk());

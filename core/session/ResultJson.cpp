@@ -1,17 +1,17 @@
-#include "cli/HandEyeJson.h"
+#include "session/ResultJson.h"
+#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
 #include "session/PoseCsv.h"
 
 #include <cmath>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
-namespace hew::cli {
+namespace hew::session {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
+using geometry::kDegPerRad;
 
 // JSON has no NaN: a non-finite number would be written as null; we never emit one.
 double finite(double v) { return std::isfinite(v) ? v : 0.0; }
@@ -30,8 +30,8 @@ nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t) {
   return {{"translation_m", {t.translation().x(), t.translation().y(), t.translation().z()}},
           {"quaternion_xyzw", {q(0), q(1), q(2), q(3)}},
           {"axis", {aa.axis.x(), aa.axis.y(), aa.axis.z()}},
-          {"angle_deg", aa.angle * kDeg},
-          {"rpy_deg", {{"roll_x", rpy.roll * kDeg}, {"pitch_y", rpy.pitch * kDeg}, {"yaw_z", rpy.yaw * kDeg}}}};
+          {"angle_deg", aa.angle * kDegPerRad},
+          {"rpy_deg", {{"roll_x", rpy.roll * kDegPerRad}, {"pitch_y", rpy.pitch * kDegPerRad}, {"yaw_z", rpy.yaw * kDegPerRad}}}};
 }
 
 namespace {
@@ -57,8 +57,8 @@ nlohmann::json uncertaintyToJson(const handeye::Uncertainty& u, const char* of) 
   for (int a = 0; a < 6; ++a)
     for (int b = 0; b < 6; ++b) cov.push_back(finite(u.covariance(a, b)));
   j["covariance_rad_m_row_major"] = cov;
-  j["per_axis_rotation_deg_1sigma"] = {std::sqrt(u.covariance(0, 0)) * kDeg, std::sqrt(u.covariance(1, 1)) * kDeg,
-                                       std::sqrt(u.covariance(2, 2)) * kDeg};
+  j["per_axis_rotation_deg_1sigma"] = {std::sqrt(u.covariance(0, 0)) * kDegPerRad, std::sqrt(u.covariance(1, 1)) * kDegPerRad,
+                                       std::sqrt(u.covariance(2, 2)) * kDegPerRad};
   j["per_axis_translation_m_1sigma"] = {std::sqrt(u.covariance(3, 3)), std::sqrt(u.covariance(4, 4)),
                                         std::sqrt(u.covariance(5, 5))};
   return j;
@@ -87,13 +87,13 @@ nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, c
       j["results"].push_back(e);
       continue;
     }
-    const geometry::Rigid3& he = inHand ? r.gripperFromCamera : r.baseFromCamera;
-    const geometry::Rigid3& w = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    const geometry::Rigid3& he = r.handEye;
+    const geometry::Rigid3& w = r.world;
     const char* heName = inHand ? "gripper_from_camera" : "base_from_camera";
     const char* wName = inHand ? "base_from_target" : "gripper_from_target";
     e["transforms"] = {{heName, rigidToJson(he)}, {wName, rigidToJson(w)},
-                       {inHand ? "camera_from_gripper" : "camera_from_base", rigidToJson(r.x)},
-                       {inHand ? "target_from_base" : "target_from_gripper", rigidToJson(r.z)}};
+                       {inHand ? "camera_from_gripper" : "camera_from_base", rigidToJson(he.inverse())},
+                       {inHand ? "target_from_base" : "target_from_gripper", rigidToJson(w.inverse())}};
     e["details"] = {{heName, rigidDetailsToJson(he)}, {wName, rigidDetailsToJson(w)}};
     e["residuals"] = spreadToJson(r.spread, inHand ? "base_from_target" : "base_from_camera");
     e["residuals_axzb"] = {{"rotation_deg_mean", finite(r.axzb.rotationDegMean)},
@@ -143,8 +143,8 @@ std::string robotWorldReportToText(const handeye::RobotWorldReport& report) {
   }
   if (report.selected >= 0) {
     const auto& r = report.results[static_cast<size_t>(report.selected)];
-    const geometry::Rigid3& he = inHand ? r.gripperFromCamera : r.baseFromCamera;
-    const geometry::Rigid3& w = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    const geometry::Rigid3& he = r.handEye;
+    const geometry::Rigid3& w = r.world;
     s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << ": t = [" << he.translation().transpose()
       << "] m, q_xyzw = [" << he.quaternionXyzw().transpose() << "]\n";
     s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = [" << w.translation().transpose() << "] m, q_xyzw = ["
@@ -171,28 +171,21 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const h
       j["results"].push_back(e);
       continue;
     }
+    const FrameNames names = frameNames(report.setup);
     nlohmann::json transforms, details;
-    if (report.setup == Setup::EyeInHand) {
-      transforms["gripper_from_camera"] = rigidToJson(r.gripperFromCamera);
-      transforms["camera_from_gripper"] = rigidToJson(r.cameraFromGripper);
-      transforms["base_from_target"] = rigidToJson(r.baseFromTarget);
-      details["gripper_from_camera"] = rigidDetailsToJson(r.gripperFromCamera);
-      details["base_from_target"] = rigidDetailsToJson(r.baseFromTarget);
-    } else {
-      transforms["base_from_camera"] = rigidToJson(r.baseFromCamera);
-      transforms["camera_from_base"] = rigidToJson(r.baseFromCamera.inverse());
-      transforms["gripper_from_target"] = rigidToJson(r.gripperFromTarget);
-      details["base_from_camera"] = rigidDetailsToJson(r.baseFromCamera);
-      details["gripper_from_target"] = rigidDetailsToJson(r.gripperFromTarget);
-    }
+    transforms[names.handEye] = rigidToJson(r.handEye);
+    transforms[names.handEyeInverse] = rigidToJson(r.handEye.inverse());
+    transforms[names.world] = rigidToJson(r.world);
+    details[names.handEye] = rigidDetailsToJson(r.handEye);
+    details[names.world] = rigidDetailsToJson(r.world);
     e["transforms"] = transforms;
     e["details"] = details;
-    e["residuals"] = spreadToJson(r.spread, report.setup == Setup::EyeInHand ? "base_from_target" : "base_from_camera");
+    e["residuals"] = spreadToJson(r.spread, names.spreadOf);
     e["residuals_motion"] = {{"rotation_deg_mean", finite(r.motionResiduals.rotationDegMean)},
                              {"translation_m_mean", finite(r.motionResiduals.translationMMean)},
                              {"per_motion_rotation_deg", r.motionResiduals.rotationDeg},
                              {"per_motion_translation_m", r.motionResiduals.translationM}};
-    e["uncertainty"] = uncertaintyToJson(r.uncertainty, report.setup == Setup::EyeInHand ? "gripper_from_camera" : "base_from_camera");
+    e["uncertainty"] = uncertaintyToJson(r.uncertainty, names.handEye);
     e["iterations"] = r.iterations;
     e["time_us"] = finite(r.timeUs);
     j["results"].push_back(e);
@@ -256,8 +249,8 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report) {
   }
   if (report.selected >= 0) {
     const auto& r = report.results[static_cast<size_t>(report.selected)];
-    const geometry::Rigid3& x = inHand ? r.gripperFromCamera : r.baseFromCamera;
-    const geometry::Rigid3& z = inHand ? r.baseFromTarget : r.gripperFromTarget;
+    const geometry::Rigid3& x = r.handEye;
+    const geometry::Rigid3& z = r.world;
     const Eigen::Vector4d q = x.quaternionXyzw(), qz = z.quaternionXyzw();
     s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << " (" << methodName(r.method)
       << "): t = [" << x.translation().transpose() << "] m, q_xyzw = [" << q.transpose() << "]\n";
@@ -274,15 +267,4 @@ bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string
   return st.isOk();
 }
 
-bool writeJsonOutput(const std::string& path, const nlohmann::json& j) {
-  if (path.empty()) return true;
-  std::string why;
-  if (!writeJsonFile(path, j, &why)) {
-    std::cerr << "error: " << why << "\n";
-    return false;
-  }
-  std::cout << "wrote " << path << "\n";
-  return true;
-}
-
-}  // namespace hew::cli
+}  // namespace hew::session

@@ -1,0 +1,91 @@
+#include "gui/JobRunner.h"
+
+#include <QPromise>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+
+namespace hew::gui {
+
+const char* jobStateName(JobState s) {
+  switch (s) {
+    case JobState::Idle: return "idle";
+    case JobState::Running: return "running";
+    case JobState::Cancelling: return "cancelling";
+    case JobState::Done: return "done";
+    case JobState::Failed: return "failed";
+  }
+  return "idle";
+}
+
+namespace {
+// Progress from the worker to the promise (the watcher forwards it to the GUI thread).
+class PromiseProgress final : public ProgressSink {
+ public:
+  explicit PromiseProgress(QPromise<std::shared_ptr<JobOutput>>& p) : promise_(p) {}
+  void report(double fraction, const std::string& message) override {
+    promise_.setProgressValueAndText(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100),
+                                     QString::fromStdString(message));
+  }
+
+ private:
+  QPromise<std::shared_ptr<JobOutput>>& promise_;
+};
+}  // namespace
+
+JobRunner::JobRunner(QObject* parent) : QObject(parent) {
+  connect(&watcher_, &QFutureWatcherBase::progressValueChanged, this,
+          [this](int v) { emit progress(v, watcher_.progressText()); });
+  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
+    JobOutput out;
+    if (watcher_.future().resultCount() > 0 && watcher_.future().result())
+      out = std::move(*watcher_.future().result());
+    else
+      out.status = Status::cancelled("cancelled");
+    stop_.reset();
+    setState(out.status ? JobState::Done : JobState::Failed);
+    emit finished(out);
+  });
+}
+
+JobRunner::~JobRunner() {
+  if (stop_) stop_->requestStop();
+}
+
+bool JobRunner::start(const QString& name, Work work) {
+  if (isBusy()) return false;
+  name_ = name;
+  stop_ = std::make_shared<StopSource>();
+  auto future = QtConcurrent::run(
+      [work = std::move(work), stop = stop_](QPromise<std::shared_ptr<JobOutput>>& promise) {
+        promise.setProgressRange(0, 100);
+        PromiseProgress sink(promise);
+        auto out = std::make_shared<JobOutput>();
+        try {
+          *out = work(sink, stop->token());
+        } catch (const std::exception& e) {
+          // Library exceptions (OpenCV, json) must not cross the thread boundary.
+          out->status = Status::internal(std::string("unexpected error: ") + e.what());
+        }
+        promise.addResult(out);
+      });
+  watcher_.setFuture(future);
+  setState(JobState::Running);
+  return true;
+}
+
+void JobRunner::cancel() {
+  if (state_ != JobState::Running || !stop_) return;
+  stop_->requestStop();
+  setState(JobState::Cancelling);
+}
+
+void JobRunner::waitForFinished() { watcher_.waitForFinished(); }
+
+void JobRunner::setState(JobState s) {
+  if (s == state_) return;
+  state_ = s;
+  emit stateChanged(s);
+}
+
+}  // namespace hew::gui

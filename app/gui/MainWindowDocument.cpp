@@ -1,0 +1,505 @@
+// MainWindow's file lifecycle (open, prepare, save, autosave, recovery, recent files), its
+// jobs (prepare and solve through core/jobs in the JobRunner), import, drag and drop, and the
+// exports. The shell (docks, menus, refresh, selection) is in MainWindow.cpp.
+#include "gui/DocumentCommands.h"
+#include "gui/MainWindow.h"
+#include "gui/ReportFigures.h"
+#include "gui/ResultPanel.h"
+#include "gui/SolverPanel.h"
+#include "jobs/Calibration.h"
+#include "jobs/Report.h"
+#include "session/ResultJson.h"
+#include "session/SessionImport.h"
+#include "session/SessionJson.h"
+#include "widgets/SceneView.h"
+#include "widgets/VtkView.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableView>
+
+#include <set>
+
+namespace hew::gui {
+
+bool dialogsEnabled();  // MainWindow.cpp
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+// What the prepare job hands back.
+struct Prepared {
+  session::Session session;
+  QString file, title, recent, summary;
+  std::shared_ptr<widgets::SceneSnapshot> snapshot;
+};
+
+// What the solve job hands back: the result and the snapshot of the document with it.
+struct Solved {
+  session::CalibrationResult result;
+  std::shared_ptr<widgets::SceneSnapshot> snapshot;
+};
+
+QString summaryOf(const session::PipelineReport& r) {
+  QString s = QString("%1 detected, %2 rejected, %3 excluded").arg(r.detected).arg(r.rejected).arg(r.excluded);
+  if (r.intrinsicsCalibrated) s += QString("; intrinsics calibrated (RMS %1 px)").arg(r.intrinsicsRmsPx, 0, 'f', 3);
+  for (const auto& m : r.messages) s += "\n" + QString::fromStdString(m);
+  return s;
+}
+
+}  // namespace
+
+bool MainWindow::openPath(const QString& path) {
+  if (job_.isBusy()) {
+    job_.cancel();
+    setMessage(tr("A %1 job was running: it is being cancelled, open the session again when it has stopped")
+                   .arg(job_.name()),
+               true);
+    emit sessionOpened(false);
+    return false;
+  }
+  auto opened = session::openSession(path.toStdString());
+  if (!opened) {
+    const QString why = QString::fromStdString(opened.status().message());
+    setMessage(tr("Cannot open %1: %2").arg(path, why), true);
+    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open %1").arg(path), why);
+    emit sessionOpened(false);
+    return false;
+  }
+  const QString file = opened->imported ? QString() : QString::fromStdString(opened->file);
+  const QString title = QString::fromStdString(opened->title);
+  if (!jobs::needsPreparation(opened->session)) {
+    finishOpen(std::move(opened->session), file, title, QFileInfo(path).absoluteFilePath());
+    return true;
+  }
+  startPrepare(std::move(opened->session), file, title);
+  return true;
+}
+
+void MainWindow::startPrepare(session::Session s, const QString& sessionFile, const QString& title) {
+  // Detection, intrinsics and poses take seconds: a worker, with progress and cancel; the
+  // current document stays until the prepared session replaces it.
+  const std::string file = sessionFile.toStdString();
+  job_.start("open", [s = std::move(s), file, sessionFile, title](ProgressSink& progress,
+                                                                  const StopToken& stop) mutable -> JobOutput {
+    session::PipelineReport report;
+    Status st = jobs::prepareSession(s, file, session::PipelineOptions{}, report, progress, stop);
+    if (!st) return {st, {}};
+    auto out = std::make_shared<Prepared>();
+    out->session = std::move(s);
+    out->file = sessionFile;
+    out->title = title;
+    out->recent = sessionFile;
+    out->summary = summaryOf(report);
+    widgets::SnapshotInput in;
+    in.session = &out->session;
+    in.sessionDir = QFileInfo(sessionFile).absolutePath().toStdString();
+    in.title = title.toStdString();
+    in.result = out->session.result ? &*out->session.result : nullptr;
+    out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
+    return {Status::ok(), out};
+  });
+  progress_->setValue(0);
+  progress_->show();
+  cancel_->show();
+  setMessage(tr("Detecting the target in %1…").arg(sessionFile));
+}
+
+void MainWindow::onPrepareFinished(const JobOutput& out) {
+  if (!out.status) {
+    const QString why = QString::fromStdString(out.status.message());
+    const bool cancelled = out.status.code() == StatusCode::Cancelled;
+    setMessage(cancelled ? tr("Opening cancelled: the current session is unchanged") : tr("Cannot prepare: %1").arg(why),
+               !cancelled);
+    if (!cancelled && dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open"), why);
+    emit sessionOpened(false);
+    return;
+  }
+  auto p = std::any_cast<std::shared_ptr<Prepared>>(out.value);
+  precomputed_ = p->snapshot;
+  finishOpen(std::move(p->session), p->file, p->title, p->recent);
+  // Detections and poses were added: the document differs from the file until saved.
+  if (!p->summary.isEmpty()) setMessage(tr("Opened %1 — %2").arg(p->file, p->summary.section('\n', 0, 0)));
+}
+
+void MainWindow::finishOpen(session::Session s, const QString& sessionFile, const QString& title,
+                            const QString& recentPath) {
+  doc_.adopt(std::move(s), sessionFile, title);
+  selected_ = -1;
+  if (!recentPath.isEmpty()) addRecent(recentPath);
+  setMessage(tr("Opened %1 (%2 samples)%3")
+                 .arg(sessionFile.isEmpty() ? title : sessionFile)
+                 .arg(doc_.samples().size())
+                 .arg(doc_.result() ? tr(", with its saved result") : QString()));
+  const QFileInfo autosave(autosavePath());
+  if (!sessionFile.isEmpty() && autosave.exists() && autosave.lastModified() > QFileInfo(sessionFile).lastModified() &&
+      dialogsEnabled()) {
+    if (QMessageBox::question(this, tr("Recover unsaved changes?"),
+                              tr("An autosave of this session is newer than the file (the workbench may have "
+                                 "stopped before saving). Recover it?")) == QMessageBox::Yes)
+      recoverAutosave();
+    else
+      QFile::remove(autosave.absoluteFilePath());
+  }
+  refresh();
+  scene_->resetCamera();
+  emit sessionOpened(true);
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  const QString oldAutosave = autosavePath();
+  if (Status st = doc_.save(path); !st) {
+    const QString why = QString::fromStdString(st.message());
+    setMessage(why, true);
+    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot save %1").arg(path), why);
+    return false;
+  }
+  // Both the autosave of the old name (Save As) and of the new one are stale now.
+  QFile::remove(oldAutosave);
+  QFile::remove(autosavePath());
+  addRecent(doc_.filePath());
+  setMessage(tr("Saved %1").arg(doc_.filePath()));
+  updateTitle();
+  return true;
+}
+
+QString MainWindow::autosavePath() const {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
+  const QString key = doc_.filePath().isEmpty() ? QString("untitled-") + doc_.title() : doc_.filePath();
+  const QString hash = QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex().left(12);
+  return dir + "/" + hash + ".session.json";
+}
+
+bool MainWindow::writeAutosave() {
+  const QString p = autosavePath();
+  QDir().mkpath(QFileInfo(p).absolutePath());
+  return static_cast<bool>(session::saveSession(p.toStdString(), doc_.session()));
+}
+
+bool MainWindow::recoverAutosave() {
+  auto recovered = session::loadSession(autosavePath().toStdString());
+  if (!recovered) {
+    setMessage(QFileInfo::exists(autosavePath())
+                   ? tr("The autosave cannot be read: %1").arg(QString::fromStdString(recovered.status().message()))
+                   : tr("No autosave for this session"),
+               true);
+    return false;
+  }
+  // The recovered state goes on the undo stack, so it can be undone and saved.
+  doc_.undoStack()->beginMacro(tr("Recover autosave"));
+  doc_.undoStack()->push(new SetSamplesCommand(&doc_, recovered->samples, tr("Recover autosave samples")));
+  const SolverSettings s{recovered->setup, recovered->settings};
+  if (!(s == doc_.settings())) doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, tr("Recover autosave settings")));
+  doc_.undoStack()->endMacro();
+  setMessage(tr("Recovered the autosave"));
+  return true;
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings s;
+  QStringList recent = s.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  s.setValue("recentFiles", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (int i = 0; i < recent.size(); ++i) {
+    const QString p = recent[i];
+    QAction* a = recentMenu_->addAction(QString("&%1 %2").arg(i + 1).arg(p), this, [this, p] {
+      if (maybeSave()) openPath(p);
+    });
+    a->setEnabled(QFileInfo::exists(p));
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+std::vector<size_t> MainWindow::selectedRows() const {
+  std::vector<size_t> rows;
+  for (const auto& i : table_->selectionModel()->selectedRows()) rows.push_back(static_cast<size_t>(i.row()));
+  if (rows.empty() && selected_ >= 0) rows.push_back(static_cast<size_t>(selected_));
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+void MainWindow::excludeSelected(bool exclude) {
+  const auto rows = selectedRows();
+  if (rows.empty()) return;
+  doc_.undoStack()->push(new SetExcludedCommand(&doc_, rows, exclude, exclude ? "excluded by the user" : ""));
+}
+
+void MainWindow::removeSelected() {
+  const auto rows = selectedRows();
+  if (rows.empty()) return;
+  std::vector<session::Sample> kept;
+  for (size_t i = 0; i < doc_.samples().size(); ++i)
+    if (!std::binary_search(rows.begin(), rows.end(), i)) kept.push_back(doc_.samples()[i]);
+  doc_.undoStack()->push(new SetSamplesCommand(&doc_, kept, tr("Remove %1 sample(s)").arg(rows.size())));
+}
+
+void MainWindow::solve() {
+  if (job_.isBusy()) return;
+  const size_t used = session::poseSamples(doc_.session()).size();
+  if (used < 3) {
+    setMessage(tr("At least 3 used samples are needed to solve (have %1)").arg(used), true);
+    return;
+  }
+  solveStartIndex_ = doc_.undoStack()->index();
+  // The job works on its own copy: the document may be edited while it runs.
+  job_.start("solve", [s = doc_.session(), dir = doc_.sessionDir(), title = doc_.title().toStdString(),
+                       selected = selected_](ProgressSink& progress, const StopToken& stop) -> JobOutput {
+    auto r = jobs::solveSession(s, s.settings, progress, stop);
+    if (!r) return {r.status(), {}};
+    auto out = std::make_shared<Solved>();
+    out->result = std::move(*r);
+    widgets::SnapshotInput in;
+    in.session = &s;
+    in.sessionDir = dir;
+    in.title = title;
+    in.result = &out->result;
+    in.selectedSample = selected;
+    out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
+    return {Status::ok(), out};
+  });
+  solver_->setRunning(true);
+  progress_->setValue(0);
+  progress_->show();
+  cancel_->show();
+  setMessage(tr("Solving %1 samples…").arg(used));
+}
+
+void MainWindow::cancelSolve() {
+  if (!job_.isBusy()) return;
+  job_.cancel();
+  setMessage(tr("Cancelling…"));
+}
+
+void MainWindow::onJobFinished(const JobOutput& out) {
+  progress_->hide();
+  cancel_->hide();
+  if (job_.name() == "open") onPrepareFinished(out);
+  else if (job_.name() == "solve") onSolveFinished(out);
+}
+
+void MainWindow::onSolveFinished(const JobOutput& out) {
+  solver_->setRunning(false);
+  if (!out.status) {
+    const bool cancelled = out.status.code() == StatusCode::Cancelled;
+    setMessage(cancelled ? tr("Solve cancelled: the session is unchanged")
+                         : QString::fromStdString(out.status.message()),
+               !cancelled);
+    emit solveFinished(false);
+    return;
+  }
+  auto solved = std::any_cast<std::shared_ptr<Solved>>(out.value);
+  const session::CalibrationResult& r = solved->result;
+  if (!r.report) {
+    const QString why = QString::fromStdString(r.solveError);
+    setMessage(why, true);
+    result_->setMessage(QString("<p style='color:#b00000'><b>%1</b></p><p>%2</p>")
+                            .arg(r.degenerate ? tr("The samples cannot determine the calibration")
+                                              : tr("The solve failed"),
+                                 why.toHtmlEscaped()));
+    emit solveFinished(false);
+    return;
+  }
+  // What the document with this result shows, built in the worker — unless the document
+  // was edited while the solve ran, or another method is on display.
+  if (doc_.undoStack()->index() == solveStartIndex_ && doc_.displayedMethod() < 0) precomputed_ = solved->snapshot;
+  doc_.undoStack()->push(new SetResultCommand(&doc_, r));
+  refresh();
+  const size_t flagged = r.assessment.verdict.flagged.size();
+  setMessage(flagged == 0 ? tr("Solved: every used sample is within the thresholds")
+                          : tr("Solved: %1 sample(s) flagged — see the red and orange entries").arg(flagged),
+             false);
+  emit solveFinished(true);
+}
+
+void MainWindow::exportResult() {
+  if (!doc_.result() || !doc_.report()) {
+    setMessage(tr("Nothing to export: solve first"), true);
+    return;
+  }
+  const QString p = QFileDialog::getSaveFileName(this, tr("Export result"), "result.json", tr("JSON (*.json)"));
+  if (p.isEmpty()) return;
+  std::string why;
+  if (!session::writeJsonFile(p.toStdString(), session::calibrationResultToJson(*doc_.result(), doc_.session()), &why))
+    setMessage(QString::fromStdString(why), true);
+  else
+    setMessage(tr("Exported %1").arg(p));
+}
+
+void MainWindow::exportReport() {
+  if (!doc_.result()) {
+    setMessage(tr("Nothing to report: solve first"), true);
+    return;
+  }
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Report folder"));
+  if (!dir.isEmpty()) writeReport(dir);
+}
+
+void MainWindow::writeReport(const QString& dir) {
+  // The same files as `report`: the document's result as it is (no re-solve), figures drawn
+  // on the render thread like every VTK view, the GUI thread told when it is done.
+  auto s = std::make_shared<session::Session>(doc_.session());
+  const std::string sessionDir = doc_.sessionDir();
+  const std::string label = doc_.filePath().isEmpty() ? doc_.title().toStdString() : doc_.filePath().toStdString();
+  QPointer<MainWindow> self(this);
+  setMessage(tr("Writing the report to %1…").arg(dir));
+  widgets::postToRenderThread([s, sessionDir, label, dir = dir.toStdString(), self] {
+    cli::FigureRequest req;
+    req.session = s.get();
+    req.sessionDir = sessionDir;
+    req.result = &*s->result;
+    req.dir = dir;
+    const cli::FigureOutcome figures = writeReportFigures(req);
+    jobs::ReportContent content;
+    content.sessionLabel = label;
+    content.figures = figures.written;
+    content.generatedBy = "the HandEye Workbench GUI";
+    const Status st = jobs::writeReport(dir, *s, *s->result, content);
+    QMetaObject::invokeMethod(qApp, [self, st, dir, n = figures.written.size()] {
+      if (!self) return;
+      if (!st) self->setMessage(QString::fromStdString(st.message()), true);
+      else self->setMessage(tr("Report written to %1 (%2 figures)").arg(QString::fromStdString(dir)).arg(n));
+      emit self->reportWritten(static_cast<bool>(st));
+    }, Qt::QueuedConnection);
+  });
+}
+
+void MainWindow::appendSamples(session::Session imported, const QString& what) {
+  std::set<std::string> ids;
+  for (const auto& s : doc_.samples()) ids.insert(s.id);
+  auto all = doc_.samples();
+  for (auto& s : imported.samples) {
+    if (!ids.insert(s.id).second) {
+      setMessage(tr("Not imported: sample id %1 is already in the session (ids must be unique): rename it in the "
+                    "file or remove the existing sample")
+                     .arg(QString::fromStdString(s.id)),
+                 true);
+      return;
+    }
+    all.push_back(std::move(s));
+  }
+  doc_.undoStack()->push(new SetSamplesCommand(&doc_, all, what.arg(imported.samples.size())));
+}
+
+void MainWindow::importCsvDialog() {
+  const QString robot = QFileDialog::getOpenFileName(this, tr("Robot poses (base_from_gripper) CSV"), QString(), "CSV (*.csv)");
+  if (robot.isEmpty()) return;
+  const QString camera = QFileDialog::getOpenFileName(this, tr("Camera poses (camera_from_target) CSV"),
+                                                      QFileInfo(robot).absolutePath(), "CSV (*.csv)");
+  if (camera.isEmpty()) return;
+  importCsv(robot, camera);
+}
+
+void MainWindow::importCsv(const QString& robot, const QString& camera) {
+  session::CsvImport in;
+  in.robotPoses = robot.toStdString();
+  in.cameraPoses = camera.toStdString();
+  in.setup = doc_.session().setup;
+  const std::string where = doc_.filePath().isEmpty() ? QDir(QFileInfo(robot).absolutePath()).filePath("session.json").toStdString()
+                                                      : doc_.filePath().toStdString();
+  auto imported = session::importCsv(in, where);
+  if (!imported) {
+    setMessage(QString::fromStdString(imported.status().message()), true);
+    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot import"), QString::fromStdString(imported.status().message()));
+    return;
+  }
+  appendSamples(std::move(*imported), tr("Import %1 samples"));
+}
+
+bool MainWindow::maybeSave() {
+  if (!doc_.isModified() || !dialogsEnabled()) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this session?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString p = doc_.filePath();
+    if (p.isEmpty()) p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"));
+    return !p.isEmpty() && saveTo(p);
+  }
+  QFile::remove(autosavePath());
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeSave()) {
+    e->ignore();
+    return;
+  }
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  QStringList csv, images;
+  for (const QUrl& url : e->mimeData()->urls()) {
+    const QString p = url.toLocalFile();
+    const QFileInfo info(p);
+    const QString ext = info.suffix().toLower();
+    if (info.isDir() || ext == "json") {
+      if (maybeSave()) openPath(p);
+      return;
+    }
+    if (ext == "csv") csv << p;
+    if (ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tif" || ext == "tiff") images << p;
+  }
+  if (csv.size() == 2) {
+    // Which is which: the file naming the robot/gripper holds base_from_gripper.
+    QString robot = csv[0], camera = csv[1];
+    if (QFileInfo(csv[1]).fileName().contains(QRegularExpression("robot|gripper|base", QRegularExpression::CaseInsensitiveOption)))
+      std::swap(robot, camera);
+    importCsv(robot, camera);
+  } else if (!csv.isEmpty()) {
+    setMessage(tr("Drop the robot and the camera pose CSV files together (two files)"), true);
+  }
+  if (!images.isEmpty()) {
+    // Images are attached, in name order, to the samples that have none yet; they are
+    // detected at the next opening (their samples become pending).
+    images.sort();
+    auto all = doc_.samples();
+    int k = 0;
+    for (auto& s : all)
+      if (s.image.empty() && k < images.size()) {
+        s.image = images[k++].toStdString();
+        if (s.state != session::SampleState::Excluded && !(s.pose && s.pose->source == "given")) {
+          s.state = session::SampleState::Pending;
+          s.detection.reset();
+          s.pose.reset();
+        }
+      }
+    if (k > 0) doc_.undoStack()->push(new SetSamplesCommand(&doc_, all, tr("Attach %1 image(s)").arg(k)));
+    if (k < images.size()) setMessage(tr("%1 image(s) left over: every sample already has one").arg(images.size() - k), true);
+  }
+  e->acceptProposedAction();
+}
+
+}  // namespace hew::gui

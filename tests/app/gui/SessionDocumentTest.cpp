@@ -1,0 +1,118 @@
+// The GUI's document and its undo commands (app/gui), without a window: every edit changes
+// the core Session, undo gives back exactly what was there (the result included), and a
+// threshold change re-decides the verdict through core.
+#include "../../widgets/SyntheticSamples.h"
+#include "gui/DocumentCommands.h"
+#include "gui/SessionDocument.h"
+#include "jobs/Calibration.h"
+#include "session/SessionJson.h"
+
+#include <QCoreApplication>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace hew::gui {
+namespace {
+
+session::CalibrationResult solve(const session::Session& s) {
+  NullProgress progress;
+  auto r = jobs::solveSession(s, s.settings, progress, StopToken());
+  EXPECT_TRUE(r.hasValue()) << r.status().toString();
+  return *r;
+}
+
+class SessionDocumentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    doc.adopt(testdata::syntheticSession(), "", "synthetic");
+    doc.undoStack()->push(new SetResultCommand(&doc, solve(doc.session())));
+  }
+  SessionDocument doc;
+};
+
+TEST_F(SessionDocumentTest, ExcludeClearsTheResultAndUndoGivesItBack) {
+  ASSERT_NE(doc.report(), nullptr);
+  const auto before = doc.report()->results[0].handEye;
+  QSignalSpy changed(&doc, &SessionDocument::changed);
+  doc.undoStack()->push(new SetExcludedCommand(&doc, {2, 5}, true, "blurred"));
+  EXPECT_GT(changed.count(), 0);
+  EXPECT_EQ(doc.samples()[2].state, session::SampleState::Excluded);
+  EXPECT_EQ(doc.samples()[5].reason, "blurred");
+  EXPECT_EQ(doc.report(), nullptr);
+  doc.undoStack()->undo();
+  EXPECT_EQ(doc.samples()[2].state, session::SampleState::Detected);
+  EXPECT_TRUE(doc.samples()[2].reason.empty());
+  ASSERT_NE(doc.report(), nullptr);
+  EXPECT_EQ((doc.report()->results[0].handEye.matrix() - before.matrix()).cwiseAbs().maxCoeff(), 0.0);
+  doc.undoStack()->redo();
+  EXPECT_EQ(doc.samples()[5].state, session::SampleState::Excluded);
+  // Including again restores what the pipeline had made of the sample.
+  doc.undoStack()->push(new SetExcludedCommand(&doc, {5}, false, ""));
+  EXPECT_EQ(doc.samples()[5].state, session::SampleState::Detected);
+}
+
+TEST_F(SessionDocumentTest, ThresholdsKeepTheResultButReDecideTheVerdict) {
+  ASSERT_TRUE(doc.result().has_value());
+  const auto flaggedBefore = doc.result()->assessment.verdict.flagged;
+  EXPECT_EQ(flaggedBefore.size(), 2u);  // the two corrupted samples of the synthetic set
+  SolverSettings s = doc.settings();
+  s.calibration.maxRotationResidualDeg = 90;
+  s.calibration.maxTranslationResidualMm = 1000;
+  s.calibration.invariantAngleToleranceDeg = 90;
+  doc.undoStack()->push(new SetSettingsCommand(&doc, s, "Change thresholds"));
+  // The invariant tolerance changes what a solve computes: the result is cleared.
+  EXPECT_EQ(doc.report(), nullptr);
+  doc.undoStack()->undo();
+  s = doc.settings();
+  s.calibration.maxRotationResidualDeg = 90;
+  s.calibration.maxTranslationResidualMm = 1000;
+  doc.undoStack()->push(new SetSettingsCommand(&doc, s, "Change thresholds"));
+  ASSERT_NE(doc.report(), nullptr);  // thresholds only re-judge the result
+  for (const auto& a : doc.result()->assessment.samples)
+    EXPECT_NE(a.verdict, session::SampleVerdict::OverThreshold) << a.id << ": " << a.reason;
+  doc.undoStack()->undo();
+  EXPECT_EQ(doc.result()->assessment.verdict.flagged, flaggedBefore);
+}
+
+TEST_F(SessionDocumentTest, SavesTheSessionWithItsResultAndReadsItBack) {
+  QTemporaryDir dir;
+  const QString file = dir.filePath("session.json");
+  ASSERT_TRUE(doc.save(file).isOk());
+  EXPECT_FALSE(doc.isModified());
+  EXPECT_EQ(doc.filePath(), file);
+  auto back = session::loadSession(file.toStdString());
+  ASSERT_TRUE(back.hasValue()) << back.status().toString();
+  ASSERT_TRUE(back->result && back->result->report);
+  EXPECT_EQ(back->result->report->selected, doc.report()->selected);
+  EXPECT_EQ(back->samples.size(), doc.samples().size());
+  EXPECT_EQ(back->result->assessment.verdict.retakes, doc.result()->assessment.verdict.retakes);
+}
+
+TEST_F(SessionDocumentTest, SnapshotShowsWhatCoreDecided) {
+  const widgets::SceneSnapshot snap = doc.snapshot(-1);
+  ASSERT_EQ(snap.samples.size(), doc.samples().size());
+  for (size_t i = 0; i < snap.samples.size(); ++i) {
+    EXPECT_EQ(snap.samples[i].state, doc.result()->assessment.samples[i].verdict) << snap.samples[i].id;
+    EXPECT_EQ(snap.samples[i].reason, doc.result()->assessment.samples[i].reason);
+  }
+  // The screw axes drawn are the motions the solver used (15 samples: all 105 pairs).
+  EXPECT_EQ(snap.motions.size(), doc.report()->diagnostics.invariants.size());
+  size_t bad = 0;
+  for (const auto& m : snap.motions) bad += m.inconsistent;
+  size_t badInReport = 0;
+  for (const auto& m : doc.report()->diagnostics.invariants) badInReport += m.inconsistent;
+  EXPECT_EQ(bad, badInReport);
+  ASSERT_TRUE(snap.gripperFromCamera.has_value());
+  EXPECT_FALSE(snap.baseFromCamera.has_value());  // eye-in-hand: only the true frames
+}
+
+}  // namespace
+}  // namespace hew::gui
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
