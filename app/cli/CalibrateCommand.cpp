@@ -135,9 +135,9 @@ void registerCalibrateCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--motions", a->motions, "auto, first, consecutive, all-pairs (default: the session's settings)");
   cmd->add_option("--method", a->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (default: the session's)");
   cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg, "flag samples beyond this rotation residual (default: the session's, 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber("degrees"));
   cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm, "flag samples beyond this translation residual (default: the session's, 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber("mm"));
   cmd->add_flag("--redetect", a->redetect, "detect again images that already have a detection");
   cmd->add_flag("--no-refine", a->noRefine, "skip the reprojection refinement over all images");
   cmd->add_flag("--refine-intrinsics", a->refineIntrinsics, "let the refinement adjust fx, fy, cx, cy and distortion");

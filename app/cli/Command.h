@@ -6,6 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <string>
+
 namespace hew::cli {
 
 struct CommandContext {
@@ -16,6 +19,21 @@ using Registrar = void (*)(CLI::App& app, CommandContext& context);
 
 // Every registrar, in the order `--help` lists them.
 const std::vector<Registrar>& commandRegistrars();
+
+// A CLI11 check for a positive, finite number; the message names the unit ("mm").
+inline CLI::Validator positiveNumber(const std::string& unit) {
+  return CLI::Validator(
+      [unit](std::string& text) -> std::string {
+        try {
+          size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(v) && v > 0) return {};
+        } catch (const std::exception&) {
+        }
+        return "needs a positive number of " + unit + ", got '" + text + "'";
+      },
+      "POSITIVE " + unit);
+}
 
 // The `study` parent command, created on first use, so that each study registers
 // `study <name>` from its own file.

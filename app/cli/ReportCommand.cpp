@@ -117,9 +117,9 @@ void registerReportCommand(CLI::App& app, CommandContext& context) {
       ->required();
   cmd->add_option("--report", a->reportDir, "write result.json, report.html and the figures into this folder");
   cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg, "flag samples beyond (default: the session's, 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber("degrees"));
   cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm, "flag samples beyond (default: the session's, 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber("mm"));
   cmd->add_option("--figure-size", a->figureSize, "figure size WxH in pixels")->capture_default_str();
   cmd->callback([a, &context] { context.exitCode = runReport(*a); });
 }

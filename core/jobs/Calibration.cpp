@@ -38,9 +38,11 @@ Status prepareSession(session::Session& s, const std::string& sessionPath, const
   if (needPoses) {
     progress.report(0.8, "intrinsics");
     if (Status st = session::ensureIntrinsics(s, o, report); !st) return st;
-    progress.report(0.9, "target poses");
-    if (Status st = session::estimatePoses(s, o, report); !st) return st;
   }
+  // Every estimated pose again (given ones are kept): the pose method or the intrinsics may
+  // have changed since they were estimated, and PnP per image costs little.
+  progress.report(0.9, "target poses");
+  if (Status st = session::estimatePoses(s, o, report); !st && needPoses) return st;
   session::countStates(s, report);
   progress.report(1.0, "prepared");
   return Status::ok();

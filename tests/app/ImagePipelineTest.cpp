@@ -34,6 +34,11 @@ hew::geometry::Rigid3 fromTu(const json& j) {
 
 hew::geometry::Rigid3 from16(const json& j) { return *hew::session::rigidFromJson16(j, "t"); }
 
+// The ViSP set's per-sample spread (0.4° / 5 mm mean, measured) is beyond the default
+// thresholds of 0.5° / 2 mm, which flag all 8 of its good samples (issue 12 makes the
+// thresholds statistical); these tests check the pipeline, so they judge with wider ones.
+const std::string kVispThresholds = " --max-rotation-residual-deg 1 --max-translation-residual-mm 10";
+
 }  // namespace
 
 TEST(ImagePipeline, VispFrankaMatchesTheReference) {
@@ -42,7 +47,7 @@ TEST(ImagePipeline, VispFrankaMatchesTheReference) {
   ASSERT_EQ(run("import visp " + kData + "/visp-franka-eye-in-hand --setup eye-in-hand --target chessboard --cols 9 "
                 "--rows 6 --square 0.0236 -o " + session),
             0);
-  ASSERT_EQ(run("calibrate " + session + " --json " + (dir / "out.json").string(), (dir / "log.txt").string()), 0)
+  ASSERT_EQ(run("calibrate " + session + kVispThresholds + " --json " + (dir / "out.json").string(), (dir / "log.txt").string()), 0)
       << readText(dir / "log.txt");
   const json out = readJson(dir / "out.json");
   const json ref = readJson(kData + "/visp-franka-eye-in-hand/reference.json");
@@ -80,7 +85,9 @@ TEST(ImagePipeline, VispFrankaMatchesTheReference) {
   // The result is in the session; exports round-trip.
   auto s = hew::session::loadSession(session);
   ASSERT_TRUE(s.hasValue());
-  EXPECT_EQ(s->result["selected_method"], out["selected_method"]);
+  ASSERT_TRUE(s->result && s->result->report && s->result->report->selected >= 0);
+  EXPECT_EQ(hew::handeye::methodName(s->result->report->results[static_cast<size_t>(s->result->report->selected)].method),
+            out["selected_method"].get<std::string>());
   EXPECT_EQ(s->count(hew::session::SampleState::Detected), 8u);
   json selected;
   for (const auto& r : out["results"])
@@ -103,7 +110,7 @@ TEST(ImagePipeline, VispFrankaMatchesTheReference) {
   ASSERT_EQ(run("import csv --robot-poses " + (dir / "cam_robot.csv").string() + " --camera-poses " + (dir / "cam.csv").string() +
                 " -o " + (dir / "csv_session.json").string()),
             0);
-  ASSERT_EQ(run("calibrate " + (dir / "csv_session.json").string() + " --json " + (dir / "csv_out.json").string()), 0);
+  ASSERT_EQ(run("calibrate " + (dir / "csv_session.json").string() + kVispThresholds + " --json " + (dir / "csv_out.json").string()), 0);
   for (const auto& r : readJson(dir / "csv_out.json")["results"])
     if (r["method"] == out["selected_method"])
       EXPECT_LT((from16(r["transforms"]["gripper_from_camera"]).matrix() - x.matrix()).norm(), 1e-6);
@@ -111,7 +118,7 @@ TEST(ImagePipeline, VispFrankaMatchesTheReference) {
   EXPECT_EQ(run("solve --robot-poses " + (dir / "m_robot.csv").string() + " --projection-matrices " + (dir / "m.csv").string()), 0);
   ASSERT_EQ(run("export " + session + " --format moveit -o " + (dir / "m.json").string()), 0);
   ASSERT_EQ(run("import moveit " + (dir / "m.json").string() + " -o " + (dir / "m_session.json").string()), 0);
-  ASSERT_EQ(run("calibrate " + (dir / "m_session.json").string() + " --json " + (dir / "m_out.json").string()), 0);
+  ASSERT_EQ(run("calibrate " + (dir / "m_session.json").string() + kVispThresholds + " --json " + (dir / "m_out.json").string()), 0);
   const json m = readJson(dir / "m_out.json");
   for (const auto& r : m["results"])
     if (r["method"] == out["selected_method"])
@@ -124,7 +131,7 @@ TEST(ImagePipeline, SectorBasedDetectorGivesTheSameFrame) {
   ASSERT_EQ(run("import visp " + kData + "/visp-franka-eye-in-hand --target chessboard --cols 9 --rows 6 --square 0.0236 "
                 "--detector sb -o " + session),
             0);
-  ASSERT_EQ(run("calibrate " + session + " --no-refine --json " + (dir / "out.json").string()), 0);
+  ASSERT_EQ(run("calibrate " + session + kVispThresholds + " --no-refine --json " + (dir / "out.json").string()), 0);
   const json out = readJson(dir / "out.json");
   const json ref = readJson(kData + "/visp-franka-eye-in-hand/reference.json");
   for (const auto& r : out["results"]) {

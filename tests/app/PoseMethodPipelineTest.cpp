@@ -25,6 +25,11 @@ using hew::testcli::run;
 
 hew::geometry::Rigid3 from16(const json& j) { return *hew::session::rigidFromJson16(j, "t"); }
 
+// The ViSP set's per-sample spread (0.4° / 5 mm mean, measured) is beyond the default
+// thresholds of 0.5° / 2 mm, which flag all 8 of its good samples (issue 12 makes the
+// thresholds statistical); these tests check the pipeline, so they judge with wider ones.
+const std::string kVispThresholds = " --max-rotation-residual-deg 1 --max-translation-residual-mm 10";
+
 }  // namespace
 
 TEST(PoseMethodPipeline, ParaperspectiveRefinedAgreesWithOpenCv) {
@@ -35,10 +40,10 @@ TEST(PoseMethodPipeline, ParaperspectiveRefinedAgreesWithOpenCv) {
   ASSERT_EQ(run("import visp " + kData + "/visp-franka-eye-in-hand --setup eye-in-hand --target chessboard --cols 9 "
                 "--rows 6 --square 0.0236 -o " + cv),
             0);
-  ASSERT_EQ(run("calibrate " + cv + " --json " + (dir / "cv_out.json").string(), (dir / "cv_log.txt").string()), 0)
+  ASSERT_EQ(run("calibrate " + cv + kVispThresholds + " --json " + (dir / "cv_out.json").string(), (dir / "cv_log.txt").string()), 0)
       << readText(dir / "cv_log.txt");
   fs::copy_file(cv, pp);  // the same detections: only the pose method differs
-  ASSERT_EQ(run("calibrate " + pp + " --pose-method paraperspective-refined --json " + (dir / "pp_out.json").string(),
+  ASSERT_EQ(run("calibrate " + pp + kVispThresholds + " --pose-method paraperspective-refined --json " + (dir / "pp_out.json").string(),
                 (dir / "pp_log.txt").string()),
             0)
       << readText(dir / "pp_log.txt");
@@ -87,5 +92,5 @@ TEST(PoseMethodPipeline, ParaperspectiveRefinedAgreesWithOpenCv) {
   for (const auto& e : b["samples"])
     if (e.contains("reprojection_px_rms")) EXPECT_EQ(e["pose_method"], "paraperspective-refined");
   // A method name the pipeline does not know is bad input.
-  EXPECT_EQ(run("calibrate " + pp + " --dry-run --pose-method posit"), 2);
+  EXPECT_EQ(run("calibrate " + pp + kVispThresholds + " --dry-run --pose-method posit"), 2);
 }

@@ -50,7 +50,9 @@ void BM_WorkbenchCalibrate(benchmark::State& state) {
     ho.computeUncertainty = false;
     auto rep = hew::handeye::solveHandEye(hew::session::poseSamples(*s), ho);
     benchmark::DoNotOptimize(rep);
-    s->result = {{"selected", rep ? rep->selected : -1}};
+    hew::session::CalibrationResult result;
+    if (rep) result.report = *rep;
+    s->result = result;
     (void)hew::session::saveSession(tmp.string(), *s);
     total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }

@@ -12,7 +12,7 @@
 //                              ratio = our full 4-method solve / OpenCV's Tsai.
 #include "../widgets/SyntheticSamples.h"
 #include "gui/MainWindow.h"
-#include "gui/SolveJob.h"
+#include "jobs/Calibration.h"
 #include "widgets/SceneView.h"
 #include "widgets/SnapshotFactory.h"
 
@@ -39,19 +39,18 @@ QApplication* app = nullptr;
 widgets::SceneSnapshot solvedSnapshot(int count) {
   testdata::SyntheticOptions o;
   o.count = count;
-  const auto samples = testdata::syntheticSamples(o);
-  static handeye::HandEyeReport report;
-  handeye::HandEyeOptions opt;
-  opt.motions = handeye::MotionSet::Consecutive;
-  auto r = handeye::solveHandEye(samples, opt);
+  static session::Session s;
+  static session::CalibrationResult result;
+  s = testdata::syntheticSession(o);
+  s.settings.motions = handeye::MotionSet::Consecutive;
+  NullProgress progress;
+  auto r = jobs::solveSession(s, s.settings, progress, StopToken());
   widgets::SnapshotInput in;
-  for (const auto& s : samples) in.samples.push_back({s});
+  in.session = &s;
   if (r) {
-    report = *r;
-    in.report = &report;
+    result = *r;
+    in.result = &result;
   }
-  in.camera.known = true;
-  in.camera.fx = in.camera.fy = 600;
   in.selectedSample = 3;
   return widgets::makeSnapshot(in);
 }

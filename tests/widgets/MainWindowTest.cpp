@@ -366,11 +366,15 @@ class MainWindowTest : public QObject {
     QVERIFY(panel);
     w.findChild<QDockWidget*>("dock_guided")->raise();
     QTRY_VERIFY(panel->isVisible());
-    QTRY_VERIFY(!panel->suggestionText().isEmpty());
+    // The advisor runs in a worker: an answer computed before the solve (when the dock was
+    // already on screen) may be shown first; the solved one follows.
+    QTRY_VERIFY_WITH_TIMEOUT(panel->suggestionText().contains("base_from_gripper") ||
+                                 panel->suggestionText().contains("No move"),
+                             20000);
     QVERIFY2(panel->suggestionText().contains("Next pose") || panel->suggestionText().contains("No move"),
              qPrintable(panel->suggestionText()));
     QVERIFY2(panel->suggestionText().contains("base_from_gripper") || panel->suggestionText().contains("No move"),
-             "once solved, the suggestion names the robot pose to go to");
+             qPrintable("once solved, the suggestion names the robot pose to go to: " + panel->suggestionText()));
     auto* retake = w.findChild<QListWidget*>("retakeList");
     QVERIFY(retake);
     QCOMPARE(retake->count(), 2);  // the two corrupted samples, s05 and s12

@@ -15,6 +15,7 @@
 #include "widgets/SnapshotFactory.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QImage>
 
@@ -27,6 +28,8 @@ namespace {
 using namespace hew;
 
 const QString kBaselines = QStringLiteral(HEW_SOURCE_DIR "/tests/widgets/baselines/");
+// One sample marker covers about 0.3 % of an 800×600 scene; a tolerance below that.
+constexpr double kMaxDifferingFraction = 0.002;
 
 // The session and its result must outlive the snapshot's construction only.
 widgets::SceneSnapshot solvedSnapshot(int count, session::CalibrationResult* keep) {
@@ -86,13 +89,14 @@ void checkAgainstBaseline(const QImage& produced, const QString& name) {
   ASSERT_FALSE(expected.isNull()) << "missing baseline " << baseline.toStdString()
                                   << " (run with HEW_UPDATE_BASELINES=1 to create it)";
   const Comparison c = compareImages(produced, expected);
-  if (c.differingFraction > 0.01) {
-    produced.save(kBaselines + name + ".actual.png");
-    if (!c.diff.isNull()) c.diff.save(kBaselines + name + ".diff.png");
-  }
-  EXPECT_LE(c.differingFraction, 0.01) << name.toStdString() << ": " << 100.0 * c.differingFraction
-                                       << " % of the pixels differ; produced image written to "
-                                       << (kBaselines + name + ".actual.png").toStdString();
+  // Outputs go to the build tree (the test's working directory), never the sources.
+  const QString out = QDir::current().filePath("render-test-output/");
+  QDir().mkpath(out);
+  produced.save(out + name + ".actual.png");
+  if (c.differingFraction > kMaxDifferingFraction && !c.diff.isNull()) c.diff.save(out + name + ".diff.png");
+  EXPECT_LE(c.differingFraction, kMaxDifferingFraction)
+      << name.toStdString() << ": " << 100.0 * c.differingFraction << " % of the pixels differ; produced image in "
+      << (out + name + ".actual.png").toStdString() << " (HEW_UPDATE_BASELINES=1 regenerates the baselines)";
 }
 
 class RenderTest : public ::testing::Test {
@@ -129,6 +133,50 @@ TEST_F(RenderTest, ResidualPlotMatchesBaseline) {
   checkAgainstBaseline(*image, "residuals_800x600");
 }
 
+TEST_F(RenderTest, InvariantPlotMatchesBaseline) {
+  ASSERT_NE(renderer_, nullptr);
+  session::CalibrationResult report;
+  const auto snap = solvedSnapshot(15, &report);
+  auto image = renderer_->renderPlot(widgets::PlotKind::InvariantMismatch, snap, 800, 600);
+  ASSERT_TRUE(image.hasValue()) << image.status().toString();
+  checkAgainstBaseline(*image, "invariants_800x600");
+}
+
+TEST_F(RenderTest, SolverPlotMatchesBaseline) {
+  ASSERT_NE(renderer_, nullptr);
+  session::CalibrationResult report;
+  const auto snap = solvedSnapshot(15, &report);
+  auto image = renderer_->renderPlot(widgets::PlotKind::SolverComparison, snap, 800, 400);
+  ASSERT_TRUE(image.hasValue()) << image.status().toString();
+  checkAgainstBaseline(*image, "solvers_800x400");
+}
+
+TEST_F(RenderTest, ReprojectionPlotMatchesBaseline) {
+  ASSERT_NE(renderer_, nullptr);
+  session::CalibrationResult report;
+  const auto snap = solvedSnapshot(15, &report);
+  auto image = renderer_->renderPlot(widgets::PlotKind::Reprojection, snap, 800, 400);
+  ASSERT_TRUE(image.hasValue()) << image.status().toString();
+  checkAgainstBaseline(*image, "reprojection_800x400");
+}
+
+TEST_F(RenderTest, OneSampleRecolouredIsCaught) {
+  // The tolerance must not hide what the view is for: one sample drawn in another state's
+  // colour changes more pixels than it allows.
+  ASSERT_NE(renderer_, nullptr);
+  session::CalibrationResult report;
+  auto snap = solvedSnapshot(15, &report);
+  auto before = renderer_->renderScene(snap, 800, 600);
+  for (auto& s : snap.samples)
+    if (s.state == widgets::SampleState::OverThreshold || s.state == widgets::SampleState::Inconsistent) {
+      s.state = widgets::SampleState::Good;
+      break;
+    }
+  auto after = renderer_->renderScene(snap, 800, 600);
+  ASSERT_TRUE(before.hasValue() && after.hasValue());
+  EXPECT_GT(compareImages(*before, *after).differingFraction, kMaxDifferingFraction);
+}
+
 TEST_F(RenderTest, ImageComparisonDetectsAMissingSample) {
   // The tolerance must not hide a real change: dropping the flagged samples from the scene
   // has to exceed it.
@@ -140,7 +188,7 @@ TEST_F(RenderTest, ImageComparisonDetectsAMissingSample) {
   snap.motions.clear();
   auto fewer = renderer_->renderScene(snap, 800, 600);
   ASSERT_TRUE(full.hasValue() && fewer.hasValue());
-  EXPECT_GT(compareImages(*full, *fewer).differingFraction, 0.01);
+  EXPECT_GT(compareImages(*full, *fewer).differingFraction, kMaxDifferingFraction);
 }
 
 TEST_F(RenderTest, RenderingIsDeterministic) {

@@ -87,15 +87,15 @@ E2e runE2e(handeye::Setup setup, const targets::TargetSpec* target, double noise
   const bool inHand = setup == handeye::Setup::EyeInHand;
   const auto trueX = *session::rigidFromJson16(gen->groundTruth[inHand ? "gripper_from_camera" : "base_from_camera"], "x");
   const auto trueZ = *session::rigidFromJson16(gen->groundTruth[inHand ? "base_from_target" : "gripper_from_target"], "z");
-  r.handEye = compare(inHand ? best.gripperFromCamera : best.baseFromCamera, trueX);
-  r.world = compare(inHand ? best.baseFromTarget : best.gripperFromTarget, trueZ);
-  auto ref = session::refineReprojection(*s, inHand ? best.gripperFromCamera : best.baseFromCamera,
-                                         inHand ? best.baseFromTarget : best.gripperFromTarget, {});
+  r.handEye = compare(best.handEye, trueX);
+  r.world = compare(best.world, trueZ);
+  auto ref = session::refineReprojection(*s, best.handEye,
+                                         best.world, {});
   EXPECT_TRUE(ref.hasValue()) << ref.status().toString();
   session::RefinementOptions withIntrinsics;
   withIntrinsics.refineIntrinsics = true;
-  auto refK = session::refineReprojection(*s, inHand ? best.gripperFromCamera : best.baseFromCamera,
-                                          inHand ? best.baseFromTarget : best.gripperFromTarget, withIntrinsics);
+  auto refK = session::refineReprojection(*s, best.handEye,
+                                          best.world, withIntrinsics);
   EXPECT_TRUE(refK.hasValue());
   if (refK) {
     EXPECT_TRUE(refK->refinedIntrinsics);
