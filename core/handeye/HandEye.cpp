@@ -132,10 +132,11 @@ MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigi
 }
 
 std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions, const RotationTranslationProblem& pr,
-                                           const HandEyeOptions& o) {
+                                           const HandEyeOptions& o, const StopToken& stop = StopToken()) {
   std::vector<MotionInvariants> out;
   out.reserve(pr.size());
   for (size_t i = 0; i < pr.size(); ++i) {
+    if ((i & 0xfff) == 0 && stop.stopRequested()) break;  // the caller returns Cancelled
     MotionInvariants inv;
     inv.from = motions[i].from;
     inv.to = motions[i].to;
@@ -154,7 +155,8 @@ std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions, c
 }
 
 void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<Motion>& motions,
-                     const RotationTranslationProblem& pr, const HandEyeOptions& o, Diagnostics& d) {
+                     const RotationTranslationProblem& pr, const HandEyeOptions& o, Diagnostics& d,
+                     const StopToken& stop) {
   d.sampleCount = samples.size();
   d.motionCount = motions.size();
   std::vector<double> angles;
@@ -188,7 +190,8 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
 
   // Screw invariants (eq. 2.22–2.23) with the oriented axes.
   std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
-  d.invariants = invariantsOf(motions, pr, o);
+  d.invariants = invariantsOf(motions, pr, o, stop);
+  if (stop.stopRequested()) return;
   for (const auto& inv : d.invariants)
     for (size_t s : {inv.from, inv.to}) {
       ++motionsPerSample[s];
@@ -402,14 +405,17 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
   // Near-π axes: the screw convention first, then a first estimate from the motions whose
   // axis sign is certain, then every near-π axis against that estimate.
   const double nearPi = o.nearPiDeg * kRadPerDeg;
+  progress.report(0.05, "orienting near-180° axes");
   AxisOrientationReport orient = orientNearPiAxes(pr, nullptr, nearPi);
   if (orient.nearPiCount > 0) {
     report.diagnostics.nearPiMotions = true;
+    if (stop.stopRequested()) return cancelled;
     RotationTranslationProblem reliable;
     for (size_t i = 0; i < pr.size(); ++i) {
       const bool ambiguousAndUnresolved = pr.angle[i] >= M_PI - nearPi && !screwConventionDecides(pr, i);
       if (!ambiguousAndUnresolved) reliable.appendFrom(pr, i);
     }
+    if (stop.stopRequested()) return cancelled;
     auto first = solveRotationQuaternion(reliable);
     if (first) {
       orient = orientNearPiAxes(pr, &*first, nearPi);
@@ -419,7 +425,9 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
           "smaller rotations between them");
     }
   }
-  fillDiagnostics(samples, motions, pr, o, report.diagnostics);
+  if (stop.stopRequested()) return cancelled;
+  progress.report(0.08, "screw-invariant diagnostics");
+  fillDiagnostics(samples, motions, pr, o, report.diagnostics, stop);
   if (stop.stopRequested()) return cancelled;
   if (report.diagnostics.degenerate) return Status::degenerate(report.diagnostics.degenerateReason);
   const double prepareUs = microsecondsSince(start);
@@ -450,6 +458,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
       case Method::NonlinearReduced: {
         // Start from the quaternion method (its cost is part of this method's time).
         auto r0 = solveRotationQuaternion(pr);
+        if (stop.stopRequested()) return cancelled;
         if (!r0) {
           rotation = r0.status();
           break;

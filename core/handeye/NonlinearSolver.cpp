@@ -29,6 +29,9 @@ class StopCallback final : public ceres::IterationCallback {
   const NonlinearOptions& options_;
 };
 
+// Above this many motions the per-motion form is solved through its exact reduction.
+constexpr size_t kMaxFullMotions = 20000;
+
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
 
@@ -215,7 +218,13 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   ceres::Problem::Options problemOptions;
   problemOptions.manifold_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problemOptions);
-  if (options.reduced) {
+  // Beyond kMaxFullMotions the per-motion form is minimised through its exact reduction: the
+  // two objectives differ by a constant at every (q, t) (README "Methods", tested), so the
+  // minimiser, the Gauss–Newton information and hence the covariance are the same, while one
+  // Ceres residual block per motion (500 000 for 1000 samples, all pairs) made set-up,
+  // iterations and clean-up cost seconds that a cancel could not interrupt.
+  const bool viaReduction = options.reduced || pr.size() > kMaxFullMotions;
+  if (viaReduction) {
     const Reduction red = reduce(buildQuadratic(pr, w1, w2));
     auto* cost = new ReducedCost{red.l, red.c};
     problem.AddResidualBlock(
@@ -280,6 +289,8 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   std::vector<Eigen::Matrix<double, 6, 6>> jac(pr.size());
   double rss = 0.0;
   for (size_t i = 0; i < pr.size(); ++i) {
+    if ((i & 0xfff) == 0 && options.stop != nullptr && options.stop->stopRequested())
+      return Status::cancelled("the solve was cancelled");
     Eigen::Matrix<double, 6, 6>& j = jac[i];
     j.setZero();
     if (pr.useAxis[i]) {

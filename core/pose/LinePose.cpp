@@ -130,8 +130,9 @@ Expected<PoseResult> lineIteration(LineProjection projection, const LinePoseInpu
     G.block<1, 3>(n + i, 3) = lines[i].y() * V[i].transpose();
   }
   if (coplanar) {
-    G.block<1, 3>(2 * n, 0) = u.transpose();
-    G.block<1, 3>(2 * n + 1, 3) = u.transpose();
+    const Eigen::Index last = Eigen::Index{2} * n;  // the two rows after the 2n line rows
+    G.block<1, 3>(last, 0) = u.transpose();
+    G.block<1, 3>(last + 1, 3) = u.transpose();
   }
   const Eigen::MatrixXd GtG = G.transpose() * G;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> geig(GtG);

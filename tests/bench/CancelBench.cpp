@@ -97,7 +97,7 @@ void BM_CancelLatency(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_CancelLatency)->Arg(50)->Arg(400)->Arg(1500)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(3)
+BENCHMARK(BM_CancelLatency)->Arg(50)->Arg(400)->Arg(800)->Arg(1200)->Arg(1600)->Arg(2400)->Arg(3200)->Unit(benchmark::kMillisecond)->Iterations(3)
     ->UseRealTime();
 
 BENCHMARK_MAIN();
