@@ -1,0 +1,4 @@
+hew_add_gtest(servo_test
+  SOURCES InteractionMatrixTest.cpp ServoTest.cpp GoalPatternTest.cpp BlobTrackerTest.cpp
+  DEPS hew::servo LABELS unit)
+hew_add_gtest(servo_study_test SOURCES ServoStudyTest.cpp DEPS hew::servo LABELS slow)
