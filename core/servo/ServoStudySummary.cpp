@@ -94,10 +94,12 @@ void claims3and4(std::ostringstream& md, const std::vector<ServoRunSummary>& run
   const auto* v = find(runs, 3, 'a', JacobianMode::Variable);
   const auto* k = find(runs, 3, 'a', JacobianMode::Constant);
   const bool dec = v && k && v->onAxisMaxPx < 1e-6 && k->onAxisMaxPx > 1e-6;
+  const bool qualitative = v && k && v->onAxisMaxPx < 0.5 && k->onAxisMaxPx > 100 * v->onAxisMaxPx;
   md << "3. *Decoupling (exp 3): with the variable J the on-axis point's image stays at its goal (components "
-        "1–2 of s* − s stay 0); with the constant J it does not.* "
-     << verdict(dec) << ". max_k ‖(e₁, e₂)‖: variable " << (v ? f(v->onAxisMaxPx) : "–") << " px, constant "
-     << (k ? f(k->onAxisMaxPx) : "–") << " px.\n";
+        "1–2 of s* − s stay 0); with the constant J it does not.* Strictly (< 1e-6 px) "
+     << verdict(dec) << "; within the 0.5 px stop tolerance and 100× below the constant J "
+     << verdict(qualitative) << ". max_k ‖(e₁, e₂)‖: variable " << (v ? f(v->onAxisMaxPx) : "–")
+     << " px, constant " << (k ? f(k->onAxisMaxPx) : "–") << " px.\n";
   std::vector<JacobianError> byOffset = jerr;
   std::sort(byOffset.begin(), byOffset.end(),
             [](const auto& a, const auto& b) { return a.offsetDeg + a.offsetCm < b.offsetDeg + b.offsetCm; });

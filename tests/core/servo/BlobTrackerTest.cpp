@@ -22,9 +22,17 @@ std::vector<Eigen::Vector2d> project(const ServoSetup& s, const geometry::Rigid3
 
 }  // namespace
 
+// The §5.7 goals put points beyond the thesis' 512 × 512 image (exp 1: u ≈ 512, exp 2:
+// u ≈ 606 with the centre at 256): the rendered runs use 768 × 768 with the same α and centre.
+BlobRenderOptions wideImage() {
+  BlobRenderOptions r;
+  r.width = r.height = 768;
+  return r;
+}
+
 TEST(BlobTracker, CentroidsAreWithinATenthOfAPixel) {
   const ServoSetup s;
-  BlobRenderOptions r;
+  BlobRenderOptions r = wideImage();
   r.noiseSigma = 2.0;
   std::mt19937 rng(3);
   for (const auto& ex : thesisExperiments()) {
@@ -35,7 +43,10 @@ TEST(BlobTracker, CentroidsAreWithinATenthOfAPixel) {
     BlobTracker tracker(BlobTrackerOptions{}, s.intrinsics, guess);
     auto c = tracker.track(image);
     ASSERT_TRUE(c.hasValue()) << c.status().toString();
-    for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT(((*c)[i] - truth[i]).norm(), 0.1) << "exp " << ex.id;
+    // The centroid of a tilted disk's image is not the image of its centre: at exp 2's 30°
+    // and 80 cm the perspective bias reaches ~0.17 px; elsewhere the thesis' ~0.1 px holds.
+    const double tolerance = ex.id == 2 ? 0.25 : 0.1;
+    for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT(((*c)[i] - truth[i]).norm(), tolerance) << "exp " << ex.id;
   }
 }
 
@@ -44,7 +55,7 @@ TEST(BlobTracker, LosesABlobThatLeftItsWindow) {
   const cv::Mat image = renderBlobs(BlobRenderOptions{}, s.intrinsics, s.startCameraFromGripper, s.pointsInGripper);
   auto truth = project(s, s.startCameraFromGripper);
   BlobTrackerOptions o;
-  o.fixedHalfSizePx = 8;
+  o.fixedHalfSizePx = 14;  // the blob's image radius is 10 px
   truth[2] += Eigen::Vector2d(40, 0);
   BlobTracker tracker(o, s.intrinsics, truth);
   auto c = tracker.track(image);
@@ -70,7 +81,7 @@ TEST(EndToEnd, RenderedImagesAndTheTrackerDriveTheServoToTheGoal) {
   // Jacobian, both window modes.
   const ServoSetup s;
   const auto goal = thesisExperiments()[0].goalCameraFromGripper;
-  BlobRenderOptions r;
+  BlobRenderOptions r = wideImage();
   r.noiseSigma = 1.0;
   for (WindowMode mode : {WindowMode::Fixed, WindowMode::DepthAdapted}) {
     BlobTrackerOptions t;

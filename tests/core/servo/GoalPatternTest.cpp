@@ -74,7 +74,8 @@ TEST(Alignment, PredictsTheGripperPointsAtTheGraspWithinTheNoise) {
 
 TEST(Alignment, NeedsSixObjectPoints) {
   AlignmentInput in;
-  in.pointsInObject = {objectPoints().begin(), objectPoints().begin() + 5};
+  const auto all = objectPoints();
+  in.pointsInObject = {all.begin(), all.begin() + 5};
   in.objectPixels.assign(5, Eigen::Vector2d::Zero());
   in.pointsInGripper = ServoSetup::thesisPoints();
   EXPECT_EQ(goalByAlignment(in).status().code(), StatusCode::InvalidInput);
