@@ -6,3 +6,8 @@ hew_core_library(servo
   SOURCES Twist.cpp InteractionMatrix.cpp ServoRobot.cpp Servo.cpp GoalPattern.cpp
           BlobRenderer.cpp BlobTracker.cpp RenderedBlobCamera.cpp ServoScenario.cpp ServoStudy.cpp ServoStudySummary.cpp
   DEPS hew::base hew::geometry hew::pose opencv_core)
+# The servo on acquisition's simulated cell (its arm and camera), kept apart so that
+# hew_servo stays free of acquisition's dependencies.
+if(TARGET hew_acquisition)
+  hew_core_library(servo_cell SOURCES CellServo.cpp DEPS hew::servo hew::acquisition)
+endif()
