@@ -40,7 +40,8 @@ nlohmann::json stateToJson(const servo::ServoState& s, const geometry::Rigid3& t
           {"error_norm_px", s.errorNormPx},
           {"features_px", px},
           {"error_px", e},
-          {"twist_gripper", {{"v_m_per_s", {t(0), t(1), t(2)}}, {"omega_rad_per_s", {t(3), t(4), t(5)}}}},
+          {"twist_gripper",
+           {{"v_m_per_s", {t(0), t(1), t(2)}}, {"omega_rad_per_s", {t(3), t(4), t(5)}}}},
           {"camera_from_gripper_true", rigidToJson(truth)},
           {"camera_from_gripper_estimated", rigidToJson(s.estimatedCameraFromGripper)},
           {"converged", s.converged}};
@@ -51,7 +52,8 @@ std::string trajectoryCsv(const Trajectory& t) {
   csv << std::setprecision(10) << "iteration,error_norm_px";
   const size_t n = t.states.empty() ? 0 : t.states.front().featuresPx.size();
   for (size_t i = 1; i <= n; ++i) csv << ",u" << i << "_px,v" << i << "_px";
-  csv << ",vx_m_per_s,vy_m_per_s,vz_m_per_s,wx_rad_per_s,wy_rad_per_s,wz_rad_per_s,x_true_m,y_true_m,z_true_m\n";
+  csv << ",vx_m_per_s,vy_m_per_s,vz_m_per_s,wx_rad_per_s,wy_rad_per_s,wz_rad_per_s,x_true_m,y_true_"
+         "m,z_true_m\n";
   for (size_t k = 0; k < t.states.size(); ++k) {
     const auto& s = t.states[k];
     csv << s.iteration << ',' << s.errorNormPx;
@@ -63,25 +65,30 @@ std::string trajectoryCsv(const Trajectory& t) {
   return csv.str();
 }
 
-bool parseArgs(const ServoArgs& a, servo::ServoOptions* o, servo::ErrorCase* c, geometry::Rigid3* goal,
-               geometry::Rigid3* start, std::string* why) {
+bool parseArgs(const ServoArgs& a, servo::ServoOptions* o, servo::ErrorCase* c,
+               geometry::Rigid3* goal, geometry::Rigid3* start, std::string* why) {
   if (!a.sim) return *why = "only the simulated cell is supported: pass --sim", false;
   if (a.jacobian != "variable" && a.jacobian != "constant")
     return *why = "--jacobian must be variable or constant", false;
-  o->jacobian = a.jacobian == "variable" ? servo::JacobianMode::Variable : servo::JacobianMode::Constant;
+  o->jacobian =
+      a.jacobian == "variable" ? servo::JacobianMode::Variable : servo::JacobianMode::Constant;
   if (a.errorCase.size() != 1 || a.errorCase[0] < 'a' || a.errorCase[0] > 'f')
     return *why = "--case must be one of a b c d e f (§5.7)", false;
   *c = static_cast<servo::ErrorCase>(a.errorCase[0] - 'a');
-  if (a.window != "fixed" && a.window != "depth-adapted") return *why = "--window must be fixed or depth-adapted", false;
-  o->gain = a.gain, o->periodS = a.periodS, o->tolerancePx = a.tolerancePx, o->maxIterations = a.maxIterations;
+  if (a.window != "fixed" && a.window != "depth-adapted")
+    return *why = "--window must be fixed or depth-adapted", false;
+  o->gain = a.gain, o->periodS = a.periodS, o->tolerancePx = a.tolerancePx,
+  o->maxIterations = a.maxIterations;
   if (!o->check(why)) return false;
   auto vec3 = [](const std::vector<double>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); };
   for (const auto* v : {&a.goalDeg, &a.goalCm, &a.startDeg, &a.startCm})
-    if (!v->empty() && v->size() != 3) return *why = "poses take three numbers: --goal-deg A,B,C --goal-cm X,Y,Z", false;
+    if (!v->empty() && v->size() != 3)
+      return *why = "poses take three numbers: --goal-deg A,B,C --goal-cm X,Y,Z", false;
   if (a.experiment < 1 || a.experiment > 3) return *why = "--experiment must be 1, 2 or 3", false;
   *goal = servo::thesisExperiments()[a.experiment - 1].goalCameraFromGripper;
   if (!a.goalDeg.empty() || !a.goalCm.empty()) {
-    if (a.goalDeg.empty() || a.goalCm.empty()) return *why = "give both --goal-deg and --goal-cm", false;
+    if (a.goalDeg.empty() || a.goalCm.empty())
+      return *why = "give both --goal-deg and --goal-cm", false;
     *goal = servo::poseFromDegCm(vec3(a.goalDeg), vec3(a.goalCm));
   }
   *start = servo::poseFromDegCm(vec3(a.startDeg), vec3(a.startCm));
@@ -106,11 +113,14 @@ int runServoCommand(const ServoArgs& a) {
   render.noiseSigma = a.noise;
   servo::BlobTrackerOptions tracking;
   tracking.mode = a.window == "fixed" ? servo::WindowMode::Fixed : servo::WindowMode::DepthAdapted;
-  auto makeSensor = [&](const geometry::Rigid3& at, unsigned seed) -> std::unique_ptr<servo::FeatureSensor> {
-    if (!a.images) return std::make_unique<servo::SimulatedCamera>(arm, setup.intrinsics, setup.pointsInGripper);
+  auto makeSensor = [&](const geometry::Rigid3& at,
+                        unsigned seed) -> std::unique_ptr<servo::FeatureSensor> {
+    if (!a.images)
+      return std::make_unique<servo::SimulatedCamera>(arm, setup.intrinsics, setup.pointsInGripper);
     auto guess = servo::goalFromModel(setup.intrinsics, at, setup.pointsInGripper);
-    return std::make_unique<servo::RenderedBlobCamera>(arm, setup.intrinsics, setup.pointsInGripper, render,
-                                                       tracking, guess ? *guess : std::vector<Eigen::Vector2d>{}, seed);
+    return std::make_unique<servo::RenderedBlobCamera>(
+        arm, setup.intrinsics, setup.pointsInGripper, render, tracking,
+        guess ? *guess : std::vector<Eigen::Vector2d>{}, seed);
   };
   auto goalPx = servo::goalByTeaching(*makeSensor(goal, 1));  // s* taught at the goal (§5.5)
   if (!goalPx) {
@@ -141,8 +151,8 @@ int runServoCommand(const ServoArgs& a) {
   }
   const bool ok = (*servo)->converged();
   const double finalPx = t.states.empty() ? -1 : t.states.back().errorNormPx;
-  std::cerr << (ok ? "converged" : "not converged") << " after " << (*servo)->iterations() << " iterations, ‖s* − s‖ = "
-            << finalPx << " px (" << reason << ")\n";
+  std::cerr << (ok ? "converged" : "not converged") << " after " << (*servo)->iterations()
+            << " iterations, ‖s* − s‖ = " << finalPx << " px (" << reason << ")\n";
   if (!a.csv.empty()) {
     std::ofstream f(a.csv);
     if (!(f << trajectoryCsv(t))) {
@@ -155,16 +165,29 @@ int runServoCommand(const ServoArgs& a) {
   for (size_t k = 0; k < t.states.size(); ++k) traj.push_back(stateToJson(t.states[k], t.truth[k]));
   nlohmann::json goalJson = nlohmann::json::array();
   for (const auto& g : *goalPx) goalJson.push_back({g.x(), g.y()});
-  const nlohmann::json j = {{"converged", ok}, {"iterations", (*servo)->iterations()}, {"final_error_px", finalPx},
-                            {"stop_reason", reason}, {"jacobian", a.jacobian}, {"error_case", a.errorCase},
-                            {"gain", o.gain}, {"period_s", o.periodS}, {"tolerance_px", o.tolerancePx},
-                            {"images", a.images}, {"window", a.images ? a.window : "none"},
-                            {"goal_px", goalJson}, {"camera_from_gripper_goal", rigidToJson(goal)},
-                            {"camera_from_gripper_start", rigidToJson(start)}, {"trajectory", traj}};
-  if (!a.printTwists && !writeJsonOutput(a.json, j)) return 2;
-  if (a.printTwists && !a.json.empty()) {
+  const nlohmann::json j = {{"converged", ok},
+                            {"iterations", (*servo)->iterations()},
+                            {"final_error_px", finalPx},
+                            {"stop_reason", reason},
+                            {"jacobian", a.jacobian},
+                            {"error_case", a.errorCase},
+                            {"gain", o.gain},
+                            {"period_s", o.periodS},
+                            {"tolerance_px", o.tolerancePx},
+                            {"images", a.images},
+                            {"window", a.images ? a.window : "none"},
+                            {"goal_px", goalJson},
+                            {"camera_from_gripper_goal", rigidToJson(goal)},
+                            {"camera_from_gripper_start", rigidToJson(start)},
+                            {"trajectory", traj}};
+  // With --print-twists stdout carries the twist stream only: "wrote PATH" goes to stderr.
+  if (!a.json.empty()) {
     std::string err;
-    if (!writeJsonFile(a.json, j, &err)) return std::cerr << "error: " << err << "\n", 2;
+    if (!writeJsonFile(a.json, j, &err)) {
+      std::cerr << "error: " << err << "\n";
+      return 2;
+    }
+    std::cerr << "wrote " << a.json << "\n";
   }
   return ok ? 0 : 1;
 }
@@ -173,26 +196,42 @@ int runServoCommand(const ServoArgs& a) {
 
 void registerServoCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<ServoArgs>();
-  CLI::App* cmd = app.add_subcommand("servo", "Thesis chapter 5: one image-based visual servo on the simulated cell");
+  CLI::App* cmd = app.add_subcommand(
+      "servo", "Thesis chapter 5: one image-based visual servo on the simulated cell");
   cmd->add_flag("--sim", a->sim, "run on the §5.7 simulated cell (required)");
-  cmd->add_option("--experiment", a->experiment, "goal of §5.7 experiment 1, 2 or 3")->capture_default_str();
-  cmd->add_option("--goal-deg", a->goalDeg, "goal orientation [a,b,c] deg, R = Rz(c) Ry(b) Rx(a)")->delimiter(',');
-  cmd->add_option("--goal-cm", a->goalCm, "goal position [x,y,z] cm, camera frame")->delimiter(',');
-  cmd->add_option("--start-deg", a->startDeg, "start orientation deg")->delimiter(',')->capture_default_str();
-  cmd->add_option("--start-cm", a->startCm, "start position cm")->delimiter(',')->capture_default_str();
-  cmd->add_option("--jacobian", a->jacobian, "variable (from the pose every step) or constant (at the goal)")
+  cmd->add_option("--experiment", a->experiment, "goal of §5.7 experiment 1, 2 or 3")
       ->capture_default_str();
-  cmd->add_option("--case", a->errorCase, "§5.7 error case a (ideal) .. f (all errors)")->capture_default_str();
+  cmd->add_option("--goal-deg", a->goalDeg, "goal orientation [a,b,c] deg, R = Rz(c) Ry(b) Rx(a)")
+      ->delimiter(',');
+  cmd->add_option("--goal-cm", a->goalCm, "goal position [x,y,z] cm, camera frame")->delimiter(',');
+  cmd->add_option("--start-deg", a->startDeg, "start orientation deg")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--start-cm", a->startCm, "start position cm")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--jacobian", a->jacobian,
+                  "variable (from the pose every step) or constant (at the goal)")
+      ->capture_default_str();
+  cmd->add_option("--case", a->errorCase, "§5.7 error case a (ideal) .. f (all errors)")
+      ->capture_default_str();
   cmd->add_option("--gain", a->gain, "g of eq. 5.34")->capture_default_str();
   cmd->add_option("--period-s", a->periodS, "sampling period t_e")->capture_default_str();
-  cmd->add_option("--tolerance-px", a->tolerancePx, "stop at ‖s* − s‖ below this")->capture_default_str();
-  cmd->add_option("--max-iterations", a->maxIterations, "give up after this many commands")->capture_default_str();
-  cmd->add_flag("--images", a->images, "render the blobs and track them (§5.9) instead of exact projections");
-  cmd->add_option("--window", a->window, "tracking windows: fixed or depth-adapted")->capture_default_str();
-  cmd->add_option("--image-size", a->imageSize, "rendered image side, px (centre stays at 256)")->capture_default_str();
-  cmd->add_option("--noise", a->noise, "rendered image noise σ, grey levels")->capture_default_str();
+  cmd->add_option("--tolerance-px", a->tolerancePx, "stop at ‖s* − s‖ below this")
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", a->maxIterations, "give up after this many commands")
+      ->capture_default_str();
+  cmd->add_flag("--images", a->images,
+                "render the blobs and track them (§5.9) instead of exact projections");
+  cmd->add_option("--window", a->window, "tracking windows: fixed or depth-adapted")
+      ->capture_default_str();
+  cmd->add_option("--image-size", a->imageSize, "rendered image side, px (centre stays at 256)")
+      ->capture_default_str();
+  cmd->add_option("--noise", a->noise, "rendered image noise σ, grey levels")
+      ->capture_default_str();
   cmd->add_flag("--print-twists", a->printTwists,
-                "print the commanded twists on stdout, one JSON line each (what a real arm's controller takes)");
+                "print the commanded twists on stdout, one JSON line each (what a real arm's "
+                "controller takes)");
   cmd->add_option("--csv", a->csv, "write the trajectory CSV here");
   cmd->add_option("--json", a->json, "write the result and trajectory JSON here");
   cmd->callback([a, &context] { context.exitCode = runServoCommand(*a); });

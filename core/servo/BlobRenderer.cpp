@@ -21,8 +21,8 @@ bool BlobRenderOptions::check(std::string* why) const {
 namespace {
 
 // Accumulates one disk's coverage (0..1 per pixel) into `coverage`.
-void drawDisk(const BlobRenderOptions& o, const pose::PinholeIntrinsics& k, const Eigen::Vector3d& centre,
-              const Eigen::Vector3d& normal, cv::Mat& coverage) {
+void drawDisk(const BlobRenderOptions& o, const pose::PinholeIntrinsics& k,
+              const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, cv::Mat& coverage) {
   Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
   for (int i = 0; i < 32; ++i) {
@@ -51,7 +51,8 @@ void drawDisk(const BlobRenderOptions& o, const pose::PinholeIntrinsics& k, cons
           const double lambda = nc / nd;
           if (lambda > 0 && (lambda * ray - centre).squaredNorm() <= r2) cover += w;
         }
-      coverage.at<float>(j, i) = std::min(1.0f, coverage.at<float>(j, i) + static_cast<float>(cover));
+      coverage.at<float>(j, i) =
+          std::min(1.0f, coverage.at<float>(j, i) + static_cast<float>(cover));
     }
 }
 

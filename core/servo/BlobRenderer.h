@@ -17,12 +17,12 @@
 namespace hew::servo {
 
 struct BlobRenderOptions {
-  int width = 512, height = 512;  // §5.7: u_c = v_c = 256
-  double radiusM = 0.01;          // disk radius
+  int width = 512, height = 512;                               // §5.7: u_c = v_c = 256
+  double radiusM = 0.01;                                       // disk radius
   Eigen::Vector3d normalInGripper = Eigen::Vector3d::UnitZ();  // of the plate
-  double background = 20.0, foreground = 230.0;  // grey levels
-  int supersampling = 3;          // samples per pixel side
-  double noiseSigma = 0.0;        // additive Gaussian noise, grey levels
+  double background = 20.0, foreground = 230.0;                // grey levels
+  int supersampling = 3;                                       // samples per pixel side
+  double noiseSigma = 0.0;  // additive Gaussian noise, grey levels
 
   bool check(std::string* why) const;
 };
@@ -31,6 +31,7 @@ struct BlobRenderOptions {
 // Pixel (i, j) covers u ∈ [i − ½, i + ½], v ∈ [j − ½, j + ½] with u = α_u x/z + u_c.
 cv::Mat renderBlobs(const BlobRenderOptions& options, const pose::PinholeIntrinsics& intrinsics,
                     const geometry::Rigid3& cameraFromGripper,
-                    const std::vector<Eigen::Vector3d>& centresInGripper, std::mt19937* rng = nullptr);
+                    const std::vector<Eigen::Vector3d>& centresInGripper,
+                    std::mt19937* rng = nullptr);
 
 }  // namespace hew::servo

@@ -17,13 +17,16 @@ bool BlobTrackerOptions::check(std::string* why) const {
   if (fixedHalfSizePx < 2) return fail("blob tracker: the fixed half size must be >= 2 px");
   if (!(blobRadiusM > 0)) return fail("blob tracker: the blob radius must be > 0 m");
   if (!(depthSizeFactor >= 1)) return fail("blob tracker: the depth size factor must be >= 1");
-  if (marginPx < 0 || minHalfSizePx < 2) return fail("blob tracker: margin >= 0, minimum half size >= 2");
-  if (!(thresholdFraction > 0 && thresholdFraction < 1)) return fail("blob tracker: threshold fraction in (0, 1)");
+  if (marginPx < 0 || minHalfSizePx < 2)
+    return fail("blob tracker: margin >= 0, minimum half size >= 2");
+  if (!(thresholdFraction > 0 && thresholdFraction < 1))
+    return fail("blob tracker: threshold fraction in (0, 1)");
   if (!(minContrast > 0)) return fail("blob tracker: the minimum contrast must be > 0");
   return true;
 }
 
-BlobTracker::BlobTracker(const BlobTrackerOptions& options, const pose::PinholeIntrinsics& intrinsics,
+BlobTracker::BlobTracker(const BlobTrackerOptions& options,
+                         const pose::PinholeIntrinsics& intrinsics,
                          std::vector<Eigen::Vector2d> initialCentresPx)
     : options_(options), intrinsics_(intrinsics), centroids_(std::move(initialCentresPx)) {
   for (const auto& c : centroids_) windows_.push_back({c, options_.fixedHalfSizePx});
@@ -32,9 +35,11 @@ BlobTracker::BlobTracker(const BlobTrackerOptions& options, const pose::PinholeI
 Expected<Eigen::Vector2d> windowCentroid(const cv::Mat& image, const TrackWindow& w,
                                          const BlobTrackerOptions& o, bool* touchesEdge) {
   const int i0 = std::max(0, static_cast<int>(std::lround(w.centrePx.x())) - w.halfSizePx);
-  const int i1 = std::min(image.cols - 1, static_cast<int>(std::lround(w.centrePx.x())) + w.halfSizePx);
+  const int i1 =
+      std::min(image.cols - 1, static_cast<int>(std::lround(w.centrePx.x())) + w.halfSizePx);
   const int j0 = std::max(0, static_cast<int>(std::lround(w.centrePx.y())) - w.halfSizePx);
-  const int j1 = std::min(image.rows - 1, static_cast<int>(std::lround(w.centrePx.y())) + w.halfSizePx);
+  const int j1 =
+      std::min(image.rows - 1, static_cast<int>(std::lround(w.centrePx.y())) + w.halfSizePx);
   if (i0 > i1 || j0 > j1) return Status::degenerate("the window left the image");
   int lo = 255, hi = 0;
   for (int j = j0; j <= j1; ++j)
@@ -68,7 +73,9 @@ Expected<std::vector<Eigen::Vector2d>> BlobTracker::track(const cv::Mat& image) 
     bool edge = true;
     for (int pass = 0; pass < passes && edge; ++pass) {
       auto c = windowCentroid(image, w, options_, &edge);
-      if (!c) return Status::degenerate("blob tracker: blob " + std::to_string(b + 1) + " lost: " + c.status().message());
+      if (!c)
+        return Status::degenerate("blob tracker: blob " + std::to_string(b + 1) +
+                                  " lost: " + c.status().message());
       found[b] = *c;
       w.centrePx = *c;
     }
@@ -88,7 +95,8 @@ void BlobTracker::predict(const std::vector<Eigen::Vector2d>& displacementPx, do
   int half = options_.fixedHalfSizePx;
   if (depthM > 0)
     half = std::max(options_.minHalfSizePx,
-                    static_cast<int>(std::ceil(options_.depthSizeFactor * alpha * options_.blobRadiusM / depthM)) +
+                    static_cast<int>(std::ceil(options_.depthSizeFactor * alpha *
+                                               options_.blobRadiusM / depthM)) +
                         options_.marginPx);
   for (size_t b = 0; b < windows_.size(); ++b) {
     windows_[b].halfSizePx = half;

@@ -23,10 +23,10 @@ const char* windowModeName(WindowMode mode);  // "fixed", "depth-adapted"
 
 struct BlobTrackerOptions {
   WindowMode mode = WindowMode::Fixed;
-  int fixedHalfSizePx = 24;       // (1): half the window side
-  double blobRadiusM = 0.01;      // (2): the disk radius, for the size from the depth
-  double depthSizeFactor = 1.5;   // (2): half size = factor · max(α_u, α_v) r / z + margin
-  int marginPx = 4;               // (2)
+  int fixedHalfSizePx = 24;      // (1): half the window side
+  double blobRadiusM = 0.01;     // (2): the disk radius, for the size from the depth
+  double depthSizeFactor = 1.5;  // (2): half size = factor · max(α_u, α_v) r / z + margin
+  int marginPx = 4;              // (2)
   int minHalfSizePx = 4;
   // Weight of a pixel: its grey level above threshold = min + thresholdFraction (max − min)
   // of the window; a window whose contrast (max − min) is below minContrast has lost its blob.

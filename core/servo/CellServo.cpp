@@ -16,7 +16,8 @@ Status CellArm::applyTwist(const Twist& twistInGripper, double periodS) {
 }
 
 Expected<std::vector<Eigen::Vector2d>> CellPointCamera::measure() {
-  auto cameraFromTarget = session::rigidFromJson16(cell_.truthSample("servo")["camera_from_target"], "camera_from_target");
+  auto cameraFromTarget = session::rigidFromJson16(cell_.truthSample("servo")["camera_from_target"],
+                                                   "camera_from_target");
   if (!cameraFromTarget) return cameraFromTarget.status();
   const pose::PinholeIntrinsics k = cellIntrinsics(cell_);
   std::vector<Eigen::Vector2d> px;
@@ -35,10 +36,11 @@ pose::PinholeIntrinsics cellIntrinsics(const acquisition::SimulatedCell& cell) {
   return k;
 }
 
-std::vector<Eigen::Vector3d> cellPointsInGripper(const acquisition::SimulatedCell& cell,
-                                                 const std::vector<Eigen::Vector3d>& pointsInTarget) {
+std::vector<Eigen::Vector3d> cellPointsInGripper(
+    const acquisition::SimulatedCell& cell, const std::vector<Eigen::Vector3d>& pointsInTarget) {
   std::vector<Eigen::Vector3d> out;
-  for (const auto& p : pointsInTarget) out.push_back(cell.options().world * p);  // gripper_from_target
+  for (const auto& p : pointsInTarget)
+    out.push_back(cell.options().world * p);  // gripper_from_target
   return out;
 }
 
@@ -47,10 +49,13 @@ std::vector<Eigen::Vector3d> cellOuterCorners(const acquisition::SimulatedCell& 
   if (pts.empty()) return {};
   // Extremes of x + y and x − y: the four corners of a rectangular grid.
   auto by = [&](auto key) {
-    return *std::max_element(pts.begin(), pts.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    return *std::max_element(pts.begin(), pts.end(),
+                             [&](const auto& a, const auto& b) { return key(a) < key(b); });
   };
-  return {by([](const Eigen::Vector3d& p) { return -p.x() - p.y(); }), by([](const Eigen::Vector3d& p) { return p.x() - p.y(); }),
-          by([](const Eigen::Vector3d& p) { return p.x() + p.y(); }), by([](const Eigen::Vector3d& p) { return -p.x() + p.y(); })};
+  return {by([](const Eigen::Vector3d& p) { return -p.x() - p.y(); }),
+          by([](const Eigen::Vector3d& p) { return p.x() - p.y(); }),
+          by([](const Eigen::Vector3d& p) { return p.x() + p.y(); }),
+          by([](const Eigen::Vector3d& p) { return -p.x() + p.y(); })};
 }
 
 }  // namespace hew::servo

@@ -25,7 +25,8 @@ class CellArm final : public ServoRobot {
 
 class CellPointCamera final : public FeatureSensor {
  public:
-  CellPointCamera(const acquisition::SimulatedCell& cell, std::vector<Eigen::Vector3d> pointsInTarget)
+  CellPointCamera(const acquisition::SimulatedCell& cell,
+                  std::vector<Eigen::Vector3d> pointsInTarget)
       : cell_(cell), pointsInTarget_(std::move(pointsInTarget)) {}
   Expected<std::vector<Eigen::Vector2d>> measure() override;
 
@@ -37,8 +38,8 @@ class CellPointCamera final : public FeatureSensor {
 // The cell's pinhole intrinsics (its distortion is ignored by the servo model).
 pose::PinholeIntrinsics cellIntrinsics(const acquisition::SimulatedCell& cell);
 // Target points in the gripper frame: gripper_from_target · p (the cell must be eye-to-hand).
-std::vector<Eigen::Vector3d> cellPointsInGripper(const acquisition::SimulatedCell& cell,
-                                                 const std::vector<Eigen::Vector3d>& pointsInTarget);
+std::vector<Eigen::Vector3d> cellPointsInGripper(
+    const acquisition::SimulatedCell& cell, const std::vector<Eigen::Vector3d>& pointsInTarget);
 // The 4 outer corners of the cell's target layout (its first and last rows' ends).
 std::vector<Eigen::Vector3d> cellOuterCorners(const acquisition::SimulatedCell& cell);
 

@@ -13,14 +13,15 @@ Expected<std::vector<Eigen::Vector2d>> goalByTeaching(FeatureSensor& sensor) {
   return s;
 }
 
-Expected<std::vector<Eigen::Vector2d>> goalFromModel(const pose::PinholeIntrinsics& intrinsics,
-                                                     const geometry::Rigid3& goalCameraFromGripper,
-                                                     const std::vector<Eigen::Vector3d>& pointsInGripper) {
+Expected<std::vector<Eigen::Vector2d>> goalFromModel(
+    const pose::PinholeIntrinsics& intrinsics, const geometry::Rigid3& goalCameraFromGripper,
+    const std::vector<Eigen::Vector3d>& pointsInGripper) {
   std::vector<Eigen::Vector2d> goal;
   for (const auto& p : pointsInGripper) {
     const Eigen::Vector3d q = goalCameraFromGripper * p;
     if (!(q.z() > 0))
-      return Status::invalidInput("goal from a model: a gripper point is behind the camera at the goal pose");
+      return Status::invalidInput(
+          "goal from a model: a gripper point is behind the camera at the goal pose");
     goal.push_back(pose::projectToPixel(intrinsics, q));
   }
   return goal;
@@ -47,16 +48,19 @@ Expected<Eigen::Matrix4d> projectiveBasis(const std::vector<Eigen::Vector3d>& po
     return Status::invalidInput("projective basis: 5 object points are needed (eq. 5.35)");
   // No 4 of the 5 coplanar: every 4-subset spans a tetrahedron of nonzero volume.
   double scale = 0;
-  for (int i = 1; i < 5; ++i) scale = std::max(scale, (pointsInObject[i] - pointsInObject[0]).norm());
+  for (int i = 1; i < 5; ++i)
+    scale = std::max(scale, (pointsInObject[i] - pointsInObject[0]).norm());
   for (int skip = 0; skip < 5; ++skip) {
     Eigen::Matrix4d m;
     for (int i = 0, c = 0; i < 5; ++i)
       if (i != skip) m.col(c++) << pointsInObject[i], 1.0;
     if (std::abs(m.determinant()) < 1e-6 * scale * scale * scale)
-      return Status::degenerate("projective basis: 4 of the first 5 object points are coplanar; "
-                                "choose 5 points with no 4 in one plane");
+      return Status::degenerate(
+          "projective basis: 4 of the first 5 object points are coplanar; "
+          "choose 5 points with no 4 in one plane");
   }
-  const Eigen::Vector4d canonical[5] = {{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
+  const Eigen::Vector4d canonical[5] = {
+      {0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
   std::vector<Eigen::Matrix<double, 1, 16>> rows;
   for (int i = 0; i < 5; ++i) {
     Eigen::Vector4d a;
@@ -76,10 +80,12 @@ Expected<Eigen::Matrix4d> projectiveBasis(const std::vector<Eigen::Vector3d>& po
 }
 
 Expected<Eigen::Matrix<double, 3, 4>> projectionFromProjectiveBasis(
-    const std::vector<Eigen::Vector4d>& projectivePoints, const std::vector<Eigen::Vector2d>& pixels) {
+    const std::vector<Eigen::Vector4d>& projectivePoints,
+    const std::vector<Eigen::Vector2d>& pixels) {
   const size_t n = projectivePoints.size();
   if (n < 6 || pixels.size() != n)
-    return Status::invalidInput("projection M: at least 6 object points with their images (eq. 5.36)");
+    return Status::invalidInput(
+        "projection M: at least 6 object points with their images (eq. 5.36)");
   // Hartley normalisation of the pixels: centroid at 0, mean distance √2.
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& p : pixels) c += p;
@@ -101,7 +107,8 @@ Expected<Eigen::Matrix<double, 3, 4>> projectionFromProjectiveBasis(
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
   const auto& sv = svd.singularValues();
   if (!(sv(10) > 1e-9 * sv(0)))
-    return Status::degenerate("projection M: the object points do not determine M (coplanar or too few)");
+    return Status::degenerate(
+        "projection M: the object points do not determine M (coplanar or too few)");
   Eigen::Matrix<double, 3, 4> m;
   for (int r = 0; r < 3; ++r) m.row(r) = svd.matrixV().col(11).segment<4>(4 * r).transpose();
   m = t.inverse() * m;
@@ -110,7 +117,8 @@ Expected<Eigen::Matrix<double, 3, 4>> projectionFromProjectiveBasis(
 
 Expected<AlignmentResult> goalByAlignment(const AlignmentInput& in) {
   if (in.pointsInObject.size() < 6 || in.objectPixels.size() != in.pointsInObject.size())
-    return Status::invalidInput("alignment: at least 6 object points with one image point each (§5.6)");
+    return Status::invalidInput(
+        "alignment: at least 6 object points with one image point each (§5.6)");
   if (in.pointsInGripper.empty()) return Status::invalidInput("alignment: no gripper points");
   auto basis = projectiveBasis(in.pointsInObject);  // offline
   if (!basis) return basis.status();
@@ -118,12 +126,13 @@ Expected<AlignmentResult> goalByAlignment(const AlignmentInput& in) {
   r.basisFromObject = *basis;
   std::vector<Eigen::Vector4d> ap;
   for (const auto& a : in.pointsInObject) ap.push_back(*basis * a.homogeneous());  // eq. 5.35
-  auto m = projectionFromProjectiveBasis(ap, in.objectPixels);                       // online
+  auto m = projectionFromProjectiveBasis(ap, in.objectPixels);                     // online
   if (!m) return m.status();
   r.projection = *m;
   for (size_t i = 0; i < ap.size(); ++i) {
     const Eigen::Vector3d a = *m * ap[i];
-    r.objectResidualMaxPx = std::max(r.objectResidualMaxPx, (a.hnormalized() - in.objectPixels[i]).norm());
+    r.objectResidualMaxPx =
+        std::max(r.objectResidualMaxPx, (a.hnormalized() - in.objectPixels[i]).norm());
   }
   const Eigen::Matrix4d pd = *basis * in.objectFromGripperAtGoal.matrix();
   for (const auto& b : in.pointsInGripper) {

@@ -20,9 +20,9 @@ namespace hew::servo {
 Expected<std::vector<Eigen::Vector2d>> goalByTeaching(FeatureSensor& sensor);
 
 // From a model: the pixels of pointsInGripper at goalCameraFromGripper.
-Expected<std::vector<Eigen::Vector2d>> goalFromModel(const pose::PinholeIntrinsics& intrinsics,
-                                                     const geometry::Rigid3& goalCameraFromGripper,
-                                                     const std::vector<Eigen::Vector3d>& pointsInGripper);
+Expected<std::vector<Eigen::Vector2d>> goalFromModel(
+    const pose::PinholeIntrinsics& intrinsics, const geometry::Rigid3& goalCameraFromGripper,
+    const std::vector<Eigen::Vector3d>& pointsInGripper);
 
 // Eq. 5.35: P (4×4) with P A_i ∝ (0,0,0,1), (1,0,0,1), (0,1,0,1), (0,0,1,1), (1,1,1,1) for
 // the first 5 object points (no 4 coplanar), normalised so that Σ p_ij = 1 (unit Frobenius
@@ -32,7 +32,8 @@ Expected<Eigen::Matrix4d> projectiveBasis(const std::vector<Eigen::Vector3d>& po
 // Eq. 5.36: M (3×4), a_i ∝ M A_i^p, by the DLT on ≥ 6 correspondences (pixels normalised
 // for conditioning), unit Frobenius norm.
 Expected<Eigen::Matrix<double, 3, 4>> projectionFromProjectiveBasis(
-    const std::vector<Eigen::Vector4d>& projectivePoints, const std::vector<Eigen::Vector2d>& pixels);
+    const std::vector<Eigen::Vector4d>& projectivePoints,
+    const std::vector<Eigen::Vector2d>& pixels);
 
 struct AlignmentInput {
   std::vector<Eigen::Vector3d> pointsInObject;  // ≥ 6; the first 5 form the basis
@@ -44,10 +45,10 @@ struct AlignmentInput {
 };
 
 struct AlignmentResult {
-  std::vector<Eigen::Vector2d> goalPx;      // s* = (b_j), eq. 5.37
-  Eigen::Matrix4d basisFromObject;          // P
-  Eigen::Matrix<double, 3, 4> projection;   // M
-  double objectResidualMaxPx = 0.0;         // max ‖a_i − M A_i^p‖ over the object points
+  std::vector<Eigen::Vector2d> goalPx;     // s* = (b_j), eq. 5.37
+  Eigen::Matrix4d basisFromObject;         // P
+  Eigen::Matrix<double, 3, 4> projection;  // M
+  double objectResidualMaxPx = 0.0;        // max ‖a_i − M A_i^p‖ over the object points
 };
 
 // §5.6 offline and online steps together.

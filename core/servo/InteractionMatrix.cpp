@@ -82,9 +82,9 @@ Matrix46d segmentJacobian(const geometry::Rigid3& cameraFromGripper,
   const double l = std::hypot(du, dv), l2 = l * l;
   // §5.4.2: the chain rule from (u_1, v_1, u_2, v_2) to (u_g, v_g, l, α).
   Eigen::Matrix4d chain;
-  chain << 0.5, 0.0, 0.5, 0.0,                //
-      0.0, 0.5, 0.0, 0.5,                     //
-      du / l, dv / l, -du / l, -dv / l,       //
+  chain << 0.5, 0.0, 0.5, 0.0,           //
+      0.0, 0.5, 0.0, 0.5,                //
+      du / l, dv / l, -du / l, -dv / l,  //
       dv / l2, -du / l2, -dv / l2, du / l2;
   return chain * segmentEndpointJacobian(cameraFromGripper, b1InGripper, b2InGripper, intrinsics);
 }

@@ -19,8 +19,8 @@ class RenderedBlobCamera final : public FeatureSensor {
   // initialGuessPx: where the blobs roughly are in the first image (the first windows).
   RenderedBlobCamera(const SimulatedArm& arm, const pose::PinholeIntrinsics& intrinsics,
                      std::vector<Eigen::Vector3d> centresInGripper, const BlobRenderOptions& render,
-                     const BlobTrackerOptions& tracking, std::vector<Eigen::Vector2d> initialGuessPx,
-                     unsigned seed = 1);
+                     const BlobTrackerOptions& tracking,
+                     std::vector<Eigen::Vector2d> initialGuessPx, unsigned seed = 1);
   Expected<std::vector<Eigen::Vector2d>> measure() override;
   void expectMotion(const std::vector<Eigen::Vector2d>& displacementPx, double depthM) override;
 

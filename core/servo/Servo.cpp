@@ -20,11 +20,14 @@ bool ServoModel::check(std::string* why) const {
     return false;
   };
   if (pointsInGripper.size() < 4)
-    return fail("servo model: at least 4 gripper points (3 give a singular Ĵ at infinitely many poses, §5.5)");
+    return fail(
+        "servo model: at least 4 gripper points (3 give a singular Ĵ at infinitely many poses, "
+        "§5.5)");
   for (const auto& p : pointsInGripper)
     if (!p.allFinite()) return fail("servo model: a gripper point is not finite");
   if (!(intrinsics.fx != 0 && intrinsics.fy != 0) || !std::isfinite(intrinsics.fx) ||
-      !std::isfinite(intrinsics.fy) || !std::isfinite(intrinsics.cx) || !std::isfinite(intrinsics.cy))
+      !std::isfinite(intrinsics.fy) || !std::isfinite(intrinsics.cx) ||
+      !std::isfinite(intrinsics.cy))
     return fail("servo model: α_u, α_v must be finite and nonzero, u_c, v_c finite");
   if (!geometry::isRotation(poseRotationError, 1e-6))
     return fail("servo model: the case-e rotation error is not a rotation");
@@ -48,8 +51,10 @@ bool ServoOptions::check(std::string* why) const {
     return fail("servo: g·t_e must be below 2 or the sampled loop oscillates (§5.7 uses 0.05)");
   if (!(tolerancePx > 0)) return fail("servo: the stop tolerance must be > 0 px");
   if (maxIterations < 1) return fail("servo: maxIterations must be >= 1");
-  if (!(divergenceErrorPx > tolerancePx)) return fail("servo: divergenceErrorPx must exceed the tolerance");
-  if (!(singularRatio > 0 && singularRatio < 1)) return fail("servo: singularRatio must be in (0, 1)");
+  if (!(divergenceErrorPx > tolerancePx))
+    return fail("servo: divergenceErrorPx must exceed the tolerance");
+  if (!(singularRatio > 0 && singularRatio < 1))
+    return fail("servo: singularRatio must be in (0, 1)");
   return poseOptions.check(why);
 }
 
@@ -69,10 +74,14 @@ Eigen::VectorXd stack(const std::vector<Eigen::Vector2d>& pixels) {
 
 }  // namespace
 
-Servo::Servo(const ServoOptions& options, const ServoModel& model, std::vector<Eigen::Vector2d> goalPx,
-             FeatureSensor& sensor, ServoRobot& robot)
-    : options_(options), model_(model), goalPx_(std::move(goalPx)), goal_(stack(goalPx_)),
-      sensor_(sensor), robot_(robot) {}
+Servo::Servo(const ServoOptions& options, const ServoModel& model,
+             std::vector<Eigen::Vector2d> goalPx, FeatureSensor& sensor, ServoRobot& robot)
+    : options_(options),
+      model_(model),
+      goalPx_(std::move(goalPx)),
+      goal_(stack(goalPx_)),
+      sensor_(sensor),
+      robot_(robot) {}
 
 Expected<std::unique_ptr<Servo>> Servo::create(const ServoOptions& options, const ServoModel& model,
                                                std::vector<Eigen::Vector2d> goalPx,
@@ -81,15 +90,16 @@ Expected<std::unique_ptr<Servo>> Servo::create(const ServoOptions& options, cons
   if (!options.check(&why) || !model.check(&why)) return Status::invalidInput(why);
   if (goalPx.size() != model.pointsInGripper.size())
     return Status::invalidInput("servo: the goal pattern s* has " + std::to_string(goalPx.size()) +
-                                " points, the model " + std::to_string(model.pointsInGripper.size()));
+                                " points, the model " +
+                                std::to_string(model.pointsInGripper.size()));
   for (const auto& g : goalPx)
     if (!g.allFinite()) return Status::invalidInput("servo: the goal pattern s* is not finite");
   std::unique_ptr<Servo> servo(new Servo(options, model, std::move(goalPx), sensor, robot));
   // The pose s* stands for: the constant Jacobian's linearisation point (§5.5 (ii)).
   auto goalPose = servo->estimatePose(servo->goalPx_);
   if (!goalPose)
-    return Status(goalPose.status().code(),
-                  "servo: no gripper pose fits the goal pattern s*: " + goalPose.status().message());
+    return Status(goalPose.status().code(), "servo: no gripper pose fits the goal pattern s*: " +
+                                                goalPose.status().message());
   servo->goalPose_ = *goalPose;
   servo->constantJacobian_ =
       pointsJacobianPixel(model.jacobianPose(*goalPose), model.pointsInGripper, model.intrinsics);
@@ -97,8 +107,8 @@ Expected<std::unique_ptr<Servo>> Servo::create(const ServoOptions& options, cons
 }
 
 Expected<geometry::Rigid3> Servo::estimatePose(const std::vector<Eigen::Vector2d>& pixels) const {
-  auto pose = pose::estimatePose(options_.poseMethod, model_.pointsInGripper, pixels, model_.intrinsics,
-                                 options_.poseOptions);
+  auto pose = pose::estimatePose(options_.poseMethod, model_.pointsInGripper, pixels,
+                                 model_.intrinsics, options_.poseOptions);
   if (!pose) return pose.status();
   if (!hasPrevious_ || pose->solutions.size() < 2) return pose->cameraFromObject;
   // Coplanar points have two poses (fig. 4.8). Of those that fit the image about as well as
@@ -108,7 +118,8 @@ Expected<geometry::Rigid3> Servo::estimatePose(const std::vector<Eigen::Vector2d
   double nearest = std::numeric_limits<double>::infinity();
   for (const auto& s : pose->solutions) {
     if (s.reprojectionRmsPx > std::max(2.0 * best, best + 0.5)) continue;
-    const double angle = geometry::angleBetween(s.cameraFromObject.rotation(), previousPose_.rotation());
+    const double angle =
+        geometry::angleBetween(s.cameraFromObject.rotation(), previousPose_.rotation());
     if (angle < nearest) {
       nearest = angle;
       chosen = s.cameraFromObject;
@@ -117,12 +128,15 @@ Expected<geometry::Rigid3> Servo::estimatePose(const std::vector<Eigen::Vector2d
   return chosen;
 }
 
-Expected<Twist> Servo::command(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error) const {
+Expected<Twist> Servo::command(const Eigen::MatrixXd& jacobian,
+                               const Eigen::VectorXd& error) const {
   if (!jacobian.allFinite()) return Status::degenerate("servo: the image Jacobian is not finite");
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& sv = svd.singularValues();
   if (!(sv(sv.size() - 1) > options_.singularRatio * sv(0)))
-    return Status::degenerate("servo: the image Jacobian is singular here (rank < 6): add points or move off the singular pose");
+    return Status::degenerate(
+        "servo: the image Jacobian is singular here (rank < 6): add points or move off the "
+        "singular pose");
   // Eq. 5.34: the least-squares, minimum-norm twist, J⁺ = (JᵀJ)⁻¹Jᵀ.
   return Twist(options_.gain * svd.solve(error));
 }
@@ -148,12 +162,14 @@ Expected<ServoState> Servo::step() {
   converged_ = false;
   if (!(state.errorNormPx < options_.divergenceErrorPx) || !std::isfinite(state.errorNormPx)) {
     history_.push_back(state);
-    return Status::notConverged("servo: diverged, ‖s* − s‖ = " + std::to_string(state.errorNormPx) + " px");
+    return Status::notConverged("servo: diverged, ‖s* − s‖ = " + std::to_string(state.errorNormPx) +
+                                " px");
   }
   if (iterations_ >= options_.maxIterations) {
     history_.push_back(state);
     return Status::notConverged("servo: not converged after " + std::to_string(iterations_) +
-                                " iterations, ‖s* − s‖ = " + std::to_string(state.errorNormPx) + " px");
+                                " iterations, ‖s* − s‖ = " + std::to_string(state.errorNormPx) +
+                                " px");
   }
   Eigen::MatrixXd jacobian = constantJacobian_;
   if (options_.jacobian == JacobianMode::Variable) {
@@ -209,7 +225,8 @@ Expected<ServoRun> runServo(const ServoOptions& options, const ServoModel& model
     }
     if (state->iteration % 10 == 0 && firstError > 0)
       progress.report(std::clamp(std::log(firstError / state->errorNormPx) /
-                                     std::log(firstError / options.tolerancePx), 0.0, 1.0),
+                                     std::log(firstError / options.tolerancePx),
+                                 0.0, 1.0),
                       "servo: ‖s* − s‖ = " + std::to_string(state->errorNormPx) + " px");
   }
   run.history = (*servo)->history();

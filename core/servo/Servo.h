@@ -45,10 +45,10 @@ struct ServoModel {
 };
 
 struct ServoOptions {
-  double gain = 0.5;           // g of eq. 5.32–5.34 (§5.7: 0.5)
-  double periodS = 0.1;        // t_e (§5.7: 100 ms)
-  double tolerancePx = 0.5;    // stop at ‖s* − s‖ < this (§5.8)
-  int maxIterations = 1000;    // commands sent before giving up
+  double gain = 0.5;               // g of eq. 5.32–5.34 (§5.7: 0.5)
+  double periodS = 0.1;            // t_e (§5.7: 100 ms)
+  double tolerancePx = 0.5;        // stop at ‖s* − s‖ < this (§5.8)
+  int maxIterations = 1000;        // commands sent before giving up
   double divergenceErrorPx = 1e5;  // ‖s* − s‖ above this: diverged
   JacobianMode jacobian = JacobianMode::Variable;
   pose::PoseMethod poseMethod = pose::PoseMethod::Paraperspective;  // chapter 4, §4.5.2
@@ -67,7 +67,7 @@ struct ServoState {
   std::vector<Eigen::Vector2d> featuresPx;  // s
   Eigen::VectorXd errorPx;                  // s* − s, (u_1 v_1 … u_n v_n)
   double errorNormPx = 0.0;
-  Twist twistInGripper = Twist::Zero();     // T_O sent after this image (0 when converged)
+  Twist twistInGripper = Twist::Zero();  // T_O sent after this image (0 when converged)
   // The pose Ĵ was built from (before the case-e error): estimated now (variable) or at
   // the goal (constant).
   geometry::Rigid3 estimatedCameraFromGripper;
@@ -77,7 +77,8 @@ struct ServoState {
 class Servo {
  public:
   // goalPx = s*, in the model's point order (servo/GoalPattern.h computes it).
-  static Expected<std::unique_ptr<Servo>> create(const ServoOptions& options, const ServoModel& model,
+  static Expected<std::unique_ptr<Servo>> create(const ServoOptions& options,
+                                                 const ServoModel& model,
                                                  std::vector<Eigen::Vector2d> goalPx,
                                                  FeatureSensor& sensor, ServoRobot& robot);
   // One pass of the §5.5 loop. After convergence it measures again and sends nothing.
@@ -105,7 +106,7 @@ class Servo {
   Eigen::VectorXd goal_;
   FeatureSensor& sensor_;
   ServoRobot& robot_;
-  geometry::Rigid3 goalPose_;        // chapter-4 pose of s*
+  geometry::Rigid3 goalPose_;  // chapter-4 pose of s*
   Eigen::MatrixXd constantJacobian_;
   bool hasPrevious_ = false;
   geometry::Rigid3 previousPose_;
@@ -117,9 +118,9 @@ class Servo {
 struct ServoRun {
   std::vector<ServoState> history;  // one state per image, the last one converged or not
   bool converged = false;
-  int iterations = 0;                // commands sent
+  int iterations = 0;  // commands sent
   double finalErrorPx = 0.0;
-  std::string stopReason;            // "converged", or the status that ended the run
+  std::string stopReason;  // "converged", or the status that ended the run
 };
 
 // Runs a servo to convergence; NotConverged/Degenerate/… end the run without an error

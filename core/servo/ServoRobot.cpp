@@ -12,7 +12,8 @@ ServoRobot::~ServoRobot() = default;
 Status SimulatedArm::applyTwist(const Twist& twistInGripper, double periodS) {
   if (!twistInGripper.allFinite() || !(periodS > 0))
     return Status::invalidInput("simulated arm: the twist is not finite or the period is not > 0");
-  cameraFromGripper_ = moveByTwist(cameraFromGripper_, twistScale_.cwiseProduct(twistInGripper), periodS);
+  cameraFromGripper_ =
+      moveByTwist(cameraFromGripper_, twistScale_.cwiseProduct(twistInGripper), periodS);
   return Status::ok();
 }
 

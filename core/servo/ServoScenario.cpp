@@ -12,7 +12,8 @@ constexpr double kDeg = M_PI / 180.0;
 }
 
 geometry::Rigid3 poseFromDegCm(const Eigen::Vector3d& a, const Eigen::Vector3d& cm) {
-  return {geometry::rotationFromRollPitchYaw({a.x() * kDeg, a.y() * kDeg, a.z() * kDeg}), 0.01 * cm};
+  return {geometry::rotationFromRollPitchYaw({a.x() * kDeg, a.y() * kDeg, a.z() * kDeg}),
+          0.01 * cm};
 }
 
 pose::PinholeIntrinsics ServoSetup::thesisIntrinsics() {
@@ -26,9 +27,10 @@ std::vector<Eigen::Vector3d> ServoSetup::thesisPoints() {
 }
 
 std::vector<Experiment> thesisExperiments() {
-  return {{1, "small offset", poseFromDegCm({15, 15, 15}, {10, 10, 115})},
-          {2, "large offset", poseFromDegCm({30, 30, 30}, {10, 10, 80})},
-          {3, "medium offset, a point on the optical axis", poseFromDegCm({20, 20, 20}, {0, 0, 100})}};
+  return {
+      {1, "small offset", poseFromDegCm({15, 15, 15}, {10, 10, 115})},
+      {2, "large offset", poseFromDegCm({30, 30, 30}, {10, 10, 80})},
+      {3, "medium offset, a point on the optical axis", poseFromDegCm({20, 20, 20}, {0, 0, 100})}};
 }
 
 const std::vector<ErrorCase>& allErrorCases() {
@@ -41,12 +43,18 @@ char errorCaseLetter(ErrorCase c) { return static_cast<char>('a' + static_cast<i
 
 const char* errorCaseDescription(ErrorCase c) {
   switch (c) {
-    case ErrorCase::A: return "ideal";
-    case ErrorCase::B: return "robot model: twist x Diag[0.9,1.2,0.8,1.1,1.2,0.7]";
-    case ErrorCase::C: return "gripper points: +2 cm, 5 deg about each axis";
-    case ErrorCase::D: return "camera: alpha_v +20 %";
-    case ErrorCase::E: return "gripper-camera pose: 8 deg, +10 % translation";
-    case ErrorCase::F: return "all together";
+    case ErrorCase::A:
+      return "ideal";
+    case ErrorCase::B:
+      return "robot model: twist x Diag[0.9,1.2,0.8,1.1,1.2,0.7]";
+    case ErrorCase::C:
+      return "gripper points: +2 cm, 5 deg about each axis";
+    case ErrorCase::D:
+      return "camera: alpha_v +20 %";
+    case ErrorCase::E:
+      return "gripper-camera pose: 8 deg, +10 % translation";
+    case ErrorCase::F:
+      return "all together";
   }
   return "";
 }
@@ -58,7 +66,8 @@ Perturbation perturbationFor(ErrorCase c) {
   if (all || c == ErrorCase::C) p.pointsError = poseFromDegCm({5, 5, 5}, {2, 2, 2});
   if (all || c == ErrorCase::D) p.alphaVScale = 1.2;
   if (all || c == ErrorCase::E) {
-    p.poseRotationError = geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 1).normalized(), 8 * kDeg);
+    p.poseRotationError =
+        geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 1).normalized(), 8 * kDeg);
     p.poseTranslationScale = 1.1;
   }
   return p;
@@ -75,8 +84,9 @@ ServoModel perturbedModel(const ServoSetup& setup, const Perturbation& p) {
 }
 
 Expected<SimulatedServo> simulateServo(const ServoSetup& setup, const geometry::Rigid3& goal,
-                                       const Perturbation& perturbation, const ServoOptions& options,
-                                       ProgressSink& progress, const StopToken& stop) {
+                                       const Perturbation& perturbation,
+                                       const ServoOptions& options, ProgressSink& progress,
+                                       const StopToken& stop) {
   SimulatedServo out;
   SimulatedArm arm(goal, perturbation.twistScale);
   SimulatedCamera camera(arm, setup.intrinsics, setup.pointsInGripper);
@@ -99,8 +109,8 @@ Expected<SimulatedServo> simulateServo(const ServoSetup& setup, const geometry::
       break;
     }
     if (state->iteration % 20 == 0)
-      progress.report(0.0, "servo: iteration " + std::to_string(state->iteration) + ", ‖s* − s‖ = " +
-                               std::to_string(state->errorNormPx) + " px");
+      progress.report(0.0, "servo: iteration " + std::to_string(state->iteration) +
+                               ", ‖s* − s‖ = " + std::to_string(state->errorNormPx) + " px");
   }
   out.run.history = (*servo)->history();
   out.trueCameraFromGripper.resize(out.run.history.size());

@@ -36,7 +36,7 @@ struct ServoSetup {
 
 struct Experiment {
   int id = 1;
-  std::string name;                      // "small offset", …
+  std::string name;  // "small offset", …
   geometry::Rigid3 goalCameraFromGripper;
 };
 // Exp 1: [15,15,15]° [10,10,115] cm; exp 2: [30,30,30]° [10,10,80] cm; exp 3: [20,20,20]°
@@ -49,11 +49,11 @@ char errorCaseLetter(ErrorCase c);
 const char* errorCaseDescription(ErrorCase c);
 
 struct Perturbation {
-  Twist twistScale = Twist::Ones();                            // b: the robot executes Diag(·) T_O
-  geometry::Rigid3 pointsError;                                // c: B̂_j = R_c B_j + t_c
-  double alphaVScale = 1.0;                                    // d: α̂_v = scale · α_v
+  Twist twistScale = Twist::Ones();  // b: the robot executes Diag(·) T_O
+  geometry::Rigid3 pointsError;      // c: B̂_j = R_c B_j + t_c
+  double alphaVScale = 1.0;          // d: α̂_v = scale · α_v
   Eigen::Matrix3d poseRotationError = Eigen::Matrix3d::Identity();  // e: R̂ = R_err R
-  double poseTranslationScale = 1.0;                           // e: t̂ = scale · t
+  double poseTranslationScale = 1.0;                                // e: t̂ = scale · t
 };
 // b: Diag[0.9, 1.2, 0.8, 1.1, 1.2, 0.7]; c: +2 cm on x, y, z and rpy [5, 5, 5]°; d: α_v +20 %;
 // e: 8° about (1, 1, 1)/√3 [assumption: the axis] and +10 % translation; f: all four.
@@ -68,8 +68,10 @@ struct SimulatedServo {
 };
 
 // One §5.7 run: SimulatedArm + SimulatedCamera, s* taught at the goal, the given errors.
-Expected<SimulatedServo> simulateServo(const ServoSetup& setup, const geometry::Rigid3& goalCameraFromGripper,
-                                       const Perturbation& perturbation, const ServoOptions& options,
-                                       ProgressSink& progress, const StopToken& stop);
+Expected<SimulatedServo> simulateServo(const ServoSetup& setup,
+                                       const geometry::Rigid3& goalCameraFromGripper,
+                                       const Perturbation& perturbation,
+                                       const ServoOptions& options, ProgressSink& progress,
+                                       const StopToken& stop);
 
 }  // namespace hew::servo

@@ -33,7 +33,9 @@ bool ServoStudyOptions::check(std::string* why) const {
   if (!servo.check(why)) return false;
   for (double e : depthOffsetsCm)
     if (!(e < setup.startCameraFromGripper.translation().z() * 100 - 5)) {
-      if (why) *why = "study servo: a depth offset ε leaves less than 5 cm between the camera and the goal";
+      if (why)
+        *why =
+            "study servo: a depth offset ε leaves less than 5 cm between the camera and the goal";
       return false;
     }
   return true;
@@ -56,7 +58,8 @@ ServoRunSummary summariseRun(const ServoRun& run) {
     s.onAxisMaxPx = std::max(s.onAxisMaxPx, h.errorPx.head<2>().norm());
     for (int i = 0; i < h.errorPx.size(); ++i)
       if (std::abs(e0(i)) > 1.0)  // components that start at a pixel or more
-        s.maxComponentOvershoot = std::max(s.maxComponentOvershoot, std::abs(h.errorPx(i)) / std::abs(e0(i)));
+        s.maxComponentOvershoot =
+            std::max(s.maxComponentOvershoot, std::abs(h.errorPx(i)) / std::abs(e0(i)));
     if (k > 0) {
       const double r = h.errorNormPx / run.history[k - 1].errorNormPx;
       decay.push_back(r);
@@ -86,8 +89,8 @@ void appendTraces(std::ostringstream& csv, int experiment, char errorCase, Jacob
   csv << std::setprecision(9);
   for (size_t k = 0; k < sim.run.history.size(); ++k) {
     const auto& h = sim.run.history[k];
-    csv << experiment << ',' << errorCase << ',' << jacobianModeName(mode) << ',' << h.iteration << ','
-        << h.errorNormPx;
+    csv << experiment << ',' << errorCase << ',' << jacobianModeName(mode) << ',' << h.iteration
+        << ',' << h.errorNormPx;
     for (int i = 0; i < h.errorPx.size(); ++i) csv << ',' << h.errorPx(i);
     for (const auto& p : h.featuresPx) csv << ',' << p.x() << ',' << p.y();
     const Eigen::Vector3d t = 100 * sim.trueCameraFromGripper[k].translation();
@@ -116,20 +119,25 @@ JacobianError constantJacobianError(const ServoSetup& setup, const geometry::Rig
   // The sufficient condition of §5.5 in its 6 × 6 form: Ĵ⁺ J > 0.
   const Eigen::MatrixXd pinv = jHat.completeOrthogonalDecomposition().pseudoInverse();
   const Eigen::MatrixXd m = pinv * j;
-  e.minEigen = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose())).eigenvalues().minCoeff();
-  e.offsetDeg = geometry::angleBetween(goal.rotation(), setup.startCameraFromGripper.rotation()) * 180 / M_PI;
+  e.minEigen = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose()))
+                   .eigenvalues()
+                   .minCoeff();
+  e.offsetDeg =
+      geometry::angleBetween(goal.rotation(), setup.startCameraFromGripper.rotation()) * 180 / M_PI;
   e.offsetCm = 100 * (goal.translation() - setup.startCameraFromGripper.translation()).norm();
   return e;
 }
 
-Expected<std::vector<SweepRow>> sweep(const ServoStudyOptions& o, bool depth, ProgressSink& progress,
-                                      const StopToken& stop, double from, double span) {
+Expected<std::vector<SweepRow>> sweep(const ServoStudyOptions& o, bool depth,
+                                      ProgressSink& progress, const StopToken& stop, double from,
+                                      double span) {
   const auto& xs = depth ? o.depthOffsetsCm : o.rotationsDeg;
   std::vector<SweepRow> rows;
   NullProgress quiet;
   for (size_t i = 0; i < xs.size(); ++i) {
     const double x = xs[i];
-    const geometry::Rigid3 goal = depth ? poseFromDegCm({0, 0, 0}, {0, 0, 150 - x}) : poseFromDegCm({x, x, x}, {0, 0, 150});
+    const geometry::Rigid3 goal =
+        depth ? poseFromDegCm({0, 0, 0}, {0, 0, 150 - x}) : poseFromDegCm({x, x, x}, {0, 0, 150});
     SweepRow row{x, {}};
     for (int m = 0; m < 2; ++m) {
       ServoOptions so = o.servo;
@@ -139,8 +147,9 @@ Expected<std::vector<SweepRow>> sweep(const ServoStudyOptions& o, bool depth, Pr
       row.run[m] = summariseRun(sim->run);
     }
     rows.push_back(row);
-    progress.report(from + span * (i + 1) / xs.size(),
-                    std::string(depth ? "§5.8 depth sweep, ε = " : "§5.8 rotation sweep, β = ") + fmt(x));
+    progress.report(
+        from + span * (i + 1) / xs.size(),
+        std::string(depth ? "§5.8 depth sweep, ε = " : "§5.8 rotation sweep, β = ") + fmt(x));
   }
   return rows;
 }
@@ -149,8 +158,8 @@ std::string sweepCsv(const std::vector<SweepRow>& rows, const char* key) {
   std::ostringstream csv;
   csv << key << ",iterations_variable,converged_variable,iterations_constant,converged_constant\n";
   for (const auto& r : rows)
-    csv << r.x << ',' << r.run[0].iterations << ',' << r.run[0].converged << ',' << r.run[1].iterations << ','
-        << r.run[1].converged << '\n';
+    csv << r.x << ',' << r.run[0].iterations << ',' << r.run[0].converged << ','
+        << r.run[1].iterations << ',' << r.run[1].converged << '\n';
   return csv.str();
 }
 
@@ -162,37 +171,42 @@ Expected<ServoStudyTables> runServoStudy(const ServoStudyOptions& o, ProgressSin
   if (!o.check(&why)) return Status::invalidInput(why);
   ServoStudyTables t;
   std::ostringstream exps, traces, jcsv;
-  exps << "experiment,case,jacobian,converged,iterations,initial_error_px,final_error_px,max_error_px,"
+  exps << "experiment,case,jacobian,converged,iterations,initial_error_px,final_error_px,max_error_"
+          "px,"
           "monotonic,median_decay,max_decay,max_component_overshoot,on_axis_max_px,stop_reason\n";
   traces << tracesHeader(o.setup.pointsInGripper.size());
   NullProgress quiet;
   const auto experiments = thesisExperiments();
   const size_t total = experiments.size() * allErrorCases().size() * 2;
   std::vector<JacobianError> jerr;
-  jcsv << "experiment,offset_deg,offset_cm,constant_jacobian_relative_error,min_eigenvalue_sym_pinvJhat_J\n";
+  jcsv << "experiment,offset_deg,offset_cm,constant_jacobian_relative_error,min_eigenvalue_sym_"
+          "pinvJhat_J\n";
   for (const auto& ex : experiments) {
     JacobianError je = constantJacobianError(o.setup, ex.goalCameraFromGripper);
     je.experiment = ex.id;
     jerr.push_back(je);
-    jcsv << ex.id << ',' << fmt(je.offsetDeg) << ',' << fmt(je.offsetCm) << ',' << fmt(je.relativeError) << ','
-         << fmt(je.minEigen) << '\n';
+    jcsv << ex.id << ',' << fmt(je.offsetDeg) << ',' << fmt(je.offsetCm) << ','
+         << fmt(je.relativeError) << ',' << fmt(je.minEigen) << '\n';
     for (ErrorCase c : allErrorCases())
       for (JacobianMode mode : kModes) {
         ServoOptions so = o.servo;
         so.jacobian = mode;
-        auto sim = simulateServo(o.setup, ex.goalCameraFromGripper, perturbationFor(c), so, quiet, stop);
+        auto sim =
+            simulateServo(o.setup, ex.goalCameraFromGripper, perturbationFor(c), so, quiet, stop);
         if (!sim) return sim.status();
         ServoRunSummary s = summariseRun(sim->run);
         s.experiment = ex.id, s.errorCase = errorCaseLetter(c), s.jacobian = mode;
         t.runs.push_back(s);
-        exps << s.experiment << ',' << s.errorCase << ',' << jacobianModeName(mode) << ',' << s.converged << ','
-             << s.iterations << ',' << fmt(s.initialErrorPx, 6) << ',' << fmt(s.finalErrorPx, 6) << ','
-             << fmt(s.maxErrorPx, 6) << ',' << s.monotonic << ',' << fmt(s.medianDecay, 6) << ','
-             << fmt(s.maxDecay, 6) << ',' << fmt(s.maxComponentOvershoot, 6) << ',' << fmt(s.onAxisMaxPx, 6)
-             << ",\"" << s.stopReason << "\"\n";
+        exps << s.experiment << ',' << s.errorCase << ',' << jacobianModeName(mode) << ','
+             << s.converged << ',' << s.iterations << ',' << fmt(s.initialErrorPx, 6) << ','
+             << fmt(s.finalErrorPx, 6) << ',' << fmt(s.maxErrorPx, 6) << ',' << s.monotonic << ','
+             << fmt(s.medianDecay, 6) << ',' << fmt(s.maxDecay, 6) << ','
+             << fmt(s.maxComponentOvershoot, 6) << ',' << fmt(s.onAxisMaxPx, 6) << ",\""
+             << s.stopReason << "\"\n";
         if (o.traces) appendTraces(traces, ex.id, s.errorCase, mode, *sim);
-        progress.report(0.6 * t.runs.size() / total, "§5.7 experiment " + std::to_string(ex.id) + " case " +
-                                                         std::string(1, s.errorCase) + " " + jacobianModeName(mode));
+        progress.report(0.6 * t.runs.size() / total, "§5.7 experiment " + std::to_string(ex.id) +
+                                                         " case " + std::string(1, s.errorCase) +
+                                                         " " + jacobianModeName(mode));
       }
   }
   auto depth = sweep(o, true, progress, stop, 0.6, 0.2);

@@ -33,9 +33,9 @@ struct ServoRunSummary {
   bool converged = false;
   int iterations = 0;
   double initialErrorPx = 0, finalErrorPx = 0;
-  double maxErrorPx = 0;             // overshoot of ‖e‖ above its initial value when > initial
-  bool monotonic = false;            // ‖e_{k+1}‖ ≤ ‖e_k‖ at every step
-  double medianDecay = 0;            // median of ‖e_{k+1}‖/‖e_k‖ (ideal: 1 − g t_e)
+  double maxErrorPx = 0;   // overshoot of ‖e‖ above its initial value when > initial
+  bool monotonic = false;  // ‖e_{k+1}‖ ≤ ‖e_k‖ at every step
+  double medianDecay = 0;  // median of ‖e_{k+1}‖/‖e_k‖ (ideal: 1 − g t_e)
   double maxDecay = 0;
   double maxComponentOvershoot = 0;  // max over components of max_k |e_i(k)| / |e_i(0)|
   double onAxisMaxPx = 0;            // max_k ‖(e_1, e_2)(k)‖: point 1's error
@@ -44,11 +44,11 @@ struct ServoRunSummary {
 
 struct ServoStudyTables {
   std::vector<ServoRunSummary> runs;
-  std::string experimentsCsv;      // one row per (experiment, case, Jacobian)
-  std::string tracesCsv;           // one row per iteration of every run
-  std::string depthSweepCsv;       // epsilon_cm, iterations per Jacobian
-  std::string rotationSweepCsv;    // beta_deg, iterations per Jacobian
-  std::string jacobianErrorCsv;    // claim 4: the constant Ĵ's error at the start pose
+  std::string experimentsCsv;    // one row per (experiment, case, Jacobian)
+  std::string tracesCsv;         // one row per iteration of every run
+  std::string depthSweepCsv;     // epsilon_cm, iterations per Jacobian
+  std::string rotationSweepCsv;  // beta_deg, iterations per Jacobian
+  std::string jacobianErrorCsv;  // claim 4: the constant Ĵ's error at the start pose
   std::string summaryMarkdown;
 };
 

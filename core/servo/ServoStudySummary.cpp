@@ -16,7 +16,8 @@ std::string f(double v, int precision = 3) {
   return o.str();
 }
 
-const ServoRunSummary* find(const std::vector<ServoRunSummary>& runs, int ex, char c, JacobianMode m) {
+const ServoRunSummary* find(const std::vector<ServoRunSummary>& runs, int ex, char c,
+                            JacobianMode m) {
   for (const auto& r : runs)
     if (r.experiment == ex && r.errorCase == c && r.jacobian == m) return &r;
   return nullptr;
@@ -24,7 +25,8 @@ const ServoRunSummary* find(const std::vector<ServoRunSummary>& runs, int ex, ch
 
 std::string iterations(const ServoRunSummary* r) {
   if (!r) return "–";
-  return r->converged ? std::to_string(r->iterations) : "no (" + std::to_string(r->iterations) + ")";
+  return r->converged ? std::to_string(r->iterations)
+                      : "no (" + std::to_string(r->iterations) + ")";
 }
 
 const char* verdict(bool ok) { return ok ? "**reproduced**" : "**not reproduced**"; }
@@ -49,11 +51,13 @@ void experimentTable(std::ostringstream& md, const std::vector<ServoRunSummary>&
       if (!v || !k) continue;
       md << "| " << ex << " | " << c << " | " << iterations(v) << " | " << iterations(k) << " | "
          << f(v->medianDecay, 4) << " | " << (v->monotonic ? "yes" : "no") << " | "
-         << f(k->maxErrorPx / std::max(k->initialErrorPx, 1e-12)) << " | " << f(k->maxComponentOvershoot) << " |\n";
+         << f(k->maxErrorPx / std::max(k->initialErrorPx, 1e-12)) << " | "
+         << f(k->maxComponentOvershoot) << " |\n";
     }
 }
 
-void claims1and2(std::ostringstream& md, const ServoStudyOptions& o, const std::vector<ServoRunSummary>& runs) {
+void claims1and2(std::ostringstream& md, const ServoStudyOptions& o,
+                 const std::vector<ServoRunSummary>& runs) {
   const double ideal = 1 - o.servo.gain * o.servo.periodS;
   bool varOk = true;
   std::string decays;
@@ -66,26 +70,32 @@ void claims1and2(std::ostringstream& md, const ServoStudyOptions& o, const std::
   }
   const auto* k1 = find(runs, 1, 'a', JacobianMode::Constant);
   const auto* k2 = find(runs, 2, 'a', JacobianMode::Constant);
-  const bool degrades = k1 && k2 && (!k2->converged || k2->iterations > k1->iterations ||
-                                     k2->maxComponentOvershoot > k1->maxComponentOvershoot);
+  const bool degrades = k1 && k2 &&
+                        (!k2->converged || k2->iterations > k1->iterations ||
+                         k2->maxComponentOvershoot > k1->maxComponentOvershoot);
   md << "1. *Variable J: exponential convergence even for large offsets; constant J: the transient "
         "degrades as the offset grows.* "
-     << verdict(varOk && degrades) << ". Variable J, ideal case, median per-step ratio ‖e_{k+1}‖/‖e_k‖ (1 − g t_e = "
-     << f(ideal) << "): " << decays << ". Constant J, ideal case: exp 1 " << iterations(k1)
-     << " iterations, max component overshoot " << (k1 ? f(k1->maxComponentOvershoot) : "–") << "; exp 2 "
-     << iterations(k2) << " iterations, overshoot " << (k2 ? f(k2->maxComponentOvershoot) : "–") << ".\n";
+     << verdict(varOk && degrades)
+     << ". Variable J, ideal case, median per-step ratio ‖e_{k+1}‖/‖e_k‖ (1 − g t_e = " << f(ideal)
+     << "): " << decays << ". Constant J, ideal case: exp 1 " << iterations(k1)
+     << " iterations, max component overshoot " << (k1 ? f(k1->maxComponentOvershoot) : "–")
+     << "; exp 2 " << iterations(k2) << " iterations, overshoot "
+     << (k2 ? f(k2->maxComponentOvershoot) : "–") << ".\n";
   bool sens = true;
   std::string gaps;
   for (int ex = 1; ex <= 2; ++ex) {
     const double geo = std::max(gap(runs, ex, 'c'), gap(runs, ex, 'e'));
     const double other = std::max(gap(runs, ex, 'b'), gap(runs, ex, 'd'));
     sens = sens && geo > other;
-    gaps += std::string(ex > 1 ? "; " : "") + "exp " + std::to_string(ex) + ": b " + f(gap(runs, ex, 'b')) +
-            ", c " + f(gap(runs, ex, 'c')) + ", d " + f(gap(runs, ex, 'd')) + ", e " + f(gap(runs, ex, 'e'));
+    gaps += std::string(ex > 1 ? "; " : "") + "exp " + std::to_string(ex) + ": b " +
+            f(gap(runs, ex, 'b')) + ", c " + f(gap(runs, ex, 'c')) + ", d " +
+            f(gap(runs, ex, 'd')) + ", e " + f(gap(runs, ex, 'e'));
   }
-  md << "2. *The difference between the two controllers is most sensitive to the geometric parameters "
+  md << "2. *The difference between the two controllers is most sensitive to the geometric "
+        "parameters "
         "(c: gripper points, e: gripper–camera pose).* "
-     << verdict(sens) << ". |iterations constant − iterations variable| per case (10000 = one did not converge): "
+     << verdict(sens)
+     << ". |iterations constant − iterations variable| per case (10000 = one did not converge): "
      << gaps << ".\n";
 }
 
@@ -95,52 +105,62 @@ void claims3and4(std::ostringstream& md, const std::vector<ServoRunSummary>& run
   const auto* k = find(runs, 3, 'a', JacobianMode::Constant);
   const bool dec = v && k && v->onAxisMaxPx < 1e-6 && k->onAxisMaxPx > 1e-6;
   const bool qualitative = v && k && v->onAxisMaxPx < 0.5 && k->onAxisMaxPx > 100 * v->onAxisMaxPx;
-  md << "3. *Decoupling (exp 3): with the variable J the on-axis point's image stays at its goal (components "
+  md << "3. *Decoupling (exp 3): with the variable J the on-axis point's image stays at its goal "
+        "(components "
         "1–2 of s* − s stay 0); with the constant J it does not.* Strictly (< 1e-6 px) "
      << verdict(dec) << "; within the 0.5 px stop tolerance and 100× below the constant J "
      << verdict(qualitative) << ". max_k ‖(e₁, e₂)‖: variable " << (v ? f(v->onAxisMaxPx) : "–")
      << " px, constant " << (k ? f(k->onAxisMaxPx) : "–") << " px.\n";
   std::vector<JacobianError> byOffset = jerr;
-  std::sort(byOffset.begin(), byOffset.end(),
-            [](const auto& a, const auto& b) { return a.offsetDeg + a.offsetCm < b.offsetDeg + b.offsetCm; });
+  std::sort(byOffset.begin(), byOffset.end(), [](const auto& a, const auto& b) {
+    return a.offsetDeg + a.offsetCm < b.offsetDeg + b.offsetCm;
+  });
   bool grows = true;
   std::string nums;
   for (size_t i = 0; i < byOffset.size(); ++i) {
     if (i > 0 && byOffset[i].relativeError <= byOffset[i - 1].relativeError) grows = false;
     nums += std::string(i ? "; " : "") + "exp " + std::to_string(byOffset[i].experiment) + " (" +
-            f(byOffset[i].offsetDeg) + "°, " + f(byOffset[i].offsetCm) + " cm): " + f(byOffset[i].relativeError) +
-            ", min eig sym(Ĵ⁺J) " + f(byOffset[i].minEigen);
+            f(byOffset[i].offsetDeg) + "°, " + f(byOffset[i].offsetCm) +
+            " cm): " + f(byOffset[i].relativeError) + ", min eig sym(Ĵ⁺J) " +
+            f(byOffset[i].minEigen);
   }
-  md << "4. *A constant J amounts to an error in the extrinsics that grows with the initial offset.* "
+  md << "4. *A constant J amounts to an error in the extrinsics that grows with the initial "
+        "offset.* "
      << verdict(grows) << ". ‖Ĵ_goal − J_start‖_F/‖J_start‖_F by growing offset: " << nums << ".\n";
 }
 
-void sweeps(std::ostringstream& md, const std::vector<SweepRow>& depth, const std::vector<SweepRow>& rotation) {
-  md << "\n### §5.8 iterations to ‖s* − s‖ < 0.5 px\n\n| ε (cm) | variable | constant |\n|---|---|---|\n";
+void sweeps(std::ostringstream& md, const std::vector<SweepRow>& depth,
+            const std::vector<SweepRow>& rotation) {
+  md << "\n### §5.8 iterations to ‖s* − s‖ < 0.5 px\n\n| ε (cm) | variable | constant "
+        "|\n|---|---|---|\n";
   int faster = 0, closer = 0;
   for (const auto& r : depth) {
     md << "| " << r.x << " | " << iterations(&r.run[0]) << " | " << iterations(&r.run[1]) << " |\n";
     if (r.x > 0) {
       ++closer;
-      if (r.run[0].converged && (!r.run[1].converged || r.run[0].iterations < r.run[1].iterations)) ++faster;
+      if (r.run[0].converged && (!r.run[1].converged || r.run[0].iterations < r.run[1].iterations))
+        ++faster;
     }
   }
   md << "\n| β (deg) | variable | constant |\n|---|---|---|\n";
   for (const auto& r : rotation)
     md << "| " << r.x << " | " << iterations(&r.run[0]) << " | " << iterations(&r.run[1]) << " |\n";
-  md << "\n§5.8 claim, *a goal nearer than the start (ε > 0): the variable J converges faster (the depths act as an "
+  md << "\n§5.8 claim, *a goal nearer than the start (ε > 0): the variable J converges faster (the "
+        "depths act as an "
         "adaptive gain).* "
-     << verdict(closer > 0 && faster == closer) << ": faster at " << faster << " of " << closer << " offsets ε > 0.\n";
+     << verdict(closer > 0 && faster == closer) << ": faster at " << faster << " of " << closer
+     << " offsets ε > 0.\n";
 }
 
 }  // namespace
 
 std::string summaryMarkdown(const ServoStudyOptions& o, const std::vector<ServoRunSummary>& runs,
-                            const std::vector<JacobianError>& jerr, const std::vector<SweepRow>& depth,
+                            const std::vector<JacobianError>& jerr,
+                            const std::vector<SweepRow>& depth,
                             const std::vector<SweepRow>& rotation) {
   std::ostringstream md;
-  md << "### §5.7 experiments: iterations to ‖s* − s‖ < " << o.servo.tolerancePx << " px (g = " << o.servo.gain
-     << ", t_e = " << o.servo.periodS << " s)\n\n";
+  md << "### §5.7 experiments: iterations to ‖s* − s‖ < " << o.servo.tolerancePx
+     << " px (g = " << o.servo.gain << ", t_e = " << o.servo.periodS << " s)\n\n";
   experimentTable(md, runs);
   md << "\n### Claims of §5.7\n\n";
   claims1and2(md, o, runs);

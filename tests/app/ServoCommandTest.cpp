@@ -22,7 +22,9 @@ TEST(ServoCommand, ConvergesAndWritesTheTrajectory) {
 
 TEST(ServoCommand, ThroughRenderedImagesAndTheTracker) {
   const fs::path dir = tempDir("servo", "images");
-  ASSERT_EQ(run("servo --sim --images --window depth-adapted --experiment 3 --json " + (dir / "t.json").string()), 0);
+  ASSERT_EQ(run("servo --sim --images --window depth-adapted --experiment 3 --json " +
+                (dir / "t.json").string()),
+            0);
   EXPECT_TRUE(readJson(dir / "t.json")["converged"].get<bool>());
 }
 
@@ -45,8 +47,9 @@ TEST(ServoCommand, PrintsTheTwistStreamOnlyWhenAsked) {
 TEST(StudyServoCommand, QuickStudyWritesTheTables) {
   const fs::path dir = tempDir("servo", "study");
   ASSERT_EQ(run("study servo --quick --out " + dir.string()), 0);
-  for (const char* f : {"servo_experiments.csv", "servo_sweep_depth.csv", "servo_sweep_rotation.csv",
-                        "servo_constant_jacobian.csv", "servo_summary.md"})
+  for (const char* f :
+       {"servo_experiments.csv", "servo_sweep_depth.csv", "servo_sweep_rotation.csv",
+        "servo_constant_jacobian.csv", "servo_summary.md"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_NE(readText(dir / "servo_summary.md").find("reproduced"), std::string::npos);
 }

@@ -16,7 +16,8 @@ namespace {
 
 std::vector<Eigen::Vector2d> project(const ServoSetup& s, const geometry::Rigid3& pose) {
   std::vector<Eigen::Vector2d> px;
-  for (const auto& p : s.pointsInGripper) px.push_back(pose::projectToPixel(s.intrinsics, pose * p));
+  for (const auto& p : s.pointsInGripper)
+    px.push_back(pose::projectToPixel(s.intrinsics, pose * p));
   return px;
 }
 
@@ -36,7 +37,8 @@ TEST(BlobTracker, CentroidsAreWithinATenthOfAPixel) {
   r.noiseSigma = 2.0;
   std::mt19937 rng(3);
   for (const auto& ex : thesisExperiments()) {
-    const cv::Mat image = renderBlobs(r, s.intrinsics, ex.goalCameraFromGripper, s.pointsInGripper, &rng);
+    const cv::Mat image =
+        renderBlobs(r, s.intrinsics, ex.goalCameraFromGripper, s.pointsInGripper, &rng);
     auto truth = project(s, ex.goalCameraFromGripper);
     std::vector<Eigen::Vector2d> guess;
     for (const auto& t : truth) guess.push_back(t + Eigen::Vector2d(5, -4));
@@ -46,13 +48,15 @@ TEST(BlobTracker, CentroidsAreWithinATenthOfAPixel) {
     // The centroid of a tilted disk's image is not the image of its centre: at exp 2's 30°
     // and 80 cm the perspective bias reaches ~0.17 px; elsewhere the thesis' ~0.1 px holds.
     const double tolerance = ex.id == 2 ? 0.25 : 0.1;
-    for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT(((*c)[i] - truth[i]).norm(), tolerance) << "exp " << ex.id;
+    for (size_t i = 0; i < truth.size(); ++i)
+      EXPECT_LT(((*c)[i] - truth[i]).norm(), tolerance) << "exp " << ex.id;
   }
 }
 
 TEST(BlobTracker, LosesABlobThatLeftItsWindow) {
   const ServoSetup s;
-  const cv::Mat image = renderBlobs(BlobRenderOptions{}, s.intrinsics, s.startCameraFromGripper, s.pointsInGripper);
+  const cv::Mat image =
+      renderBlobs(BlobRenderOptions{}, s.intrinsics, s.startCameraFromGripper, s.pointsInGripper);
   auto truth = project(s, s.startCameraFromGripper);
   BlobTrackerOptions o;
   o.fixedHalfSizePx = 14;  // the blob's image radius is 10 px
@@ -99,11 +103,12 @@ TEST(EndToEnd, RenderedImagesAndTheTrackerDriveTheServoToTheGoal) {
     for (auto& g : guess) g += Eigen::Vector2d(3, 3);
     RenderedBlobCamera camera(arm, s.intrinsics, s.pointsInGripper, r, t, guess, 8);
     NullProgress quiet;
-    auto run = runServo(ServoOptions{}, ServoModel{s.intrinsics, s.pointsInGripper}, goalPx, camera, arm, quiet,
-                        StopToken());
+    auto run = runServo(ServoOptions{}, ServoModel{s.intrinsics, s.pointsInGripper}, goalPx, camera,
+                        arm, quiet, StopToken());
     ASSERT_TRUE(run.hasValue()) << run.status().toString();
     EXPECT_TRUE(run->converged) << windowModeName(mode) << ": " << run->stopReason;
-    EXPECT_LT((arm.cameraFromGripper().translation() - goal.translation()).norm(), 0.005) << windowModeName(mode);
+    EXPECT_LT((arm.cameraFromGripper().translation() - goal.translation()).norm(), 0.005)
+        << windowModeName(mode);
     EXPECT_GT(camera.framesRendered(), 50);
     const ServoRunSummary sum = summariseRun(*run);
     EXPECT_NEAR(sum.medianDecay, 0.95, 0.01);

@@ -26,7 +26,8 @@ TEST(CellServo, TheCellArmReachesATaughtGoal) {
     ASSERT_TRUE(cell);
     const geometry::Rigid3 home = cell->homePose();
     const geometry::Rigid3 goal =
-        home * geometry::Rigid3(geometry::rotationFromRollPitchYaw({0.08, -0.05, 0.1}), Eigen::Vector3d(0.02, -0.01, 0.03));
+        home * geometry::Rigid3(geometry::rotationFromRollPitchYaw({0.08, -0.05, 0.1}),
+                                Eigen::Vector3d(0.02, -0.01, 0.03));
     const auto corners = cellOuterCorners(*cell);
     ASSERT_EQ(corners.size(), 4u);
     CellPointCamera camera(*cell, corners);

@@ -14,7 +14,7 @@ namespace {
 
 std::vector<Eigen::Vector3d> objectPoints() {
   // A box-like object: 5 points with no 4 coplanar first, then 4 more (9 as in §5.9.1).
-  return {{0, 0, 0}, {0.2, 0, 0}, {0, 0.15, 0}, {0, 0, 0.1}, {0.2, 0.15, 0.1},
+  return {{0, 0, 0},      {0.2, 0, 0},   {0, 0.15, 0},   {0, 0, 0.1},      {0.2, 0.15, 0.1},
           {0.2, 0.15, 0}, {0.2, 0, 0.1}, {0, 0.15, 0.1}, {0.1, 0.075, 0.1}};
 }
 
@@ -25,7 +25,8 @@ TEST(ProjectiveBasis, MapsTheFiveBasisPointsToTheCanonicalBasis) {
   auto p = projectiveBasis(pts);
   ASSERT_TRUE(p.hasValue()) << p.status().toString();
   EXPECT_NEAR(p->sum(), 1.0, 1e-9);
-  const Eigen::Vector4d canonical[5] = {{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
+  const Eigen::Vector4d canonical[5] = {
+      {0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
   for (int i = 0; i < 5; ++i) {
     const Eigen::Vector4d q = *p * pts[i].homogeneous();
     EXPECT_LT((q / q(3) - canonical[i]).norm(), 1e-9) << i;  // eq. 5.35 up to λ_i
@@ -33,7 +34,8 @@ TEST(ProjectiveBasis, MapsTheFiveBasisPointsToTheCanonicalBasis) {
 }
 
 TEST(ProjectiveBasis, RefusesFourCoplanarPoints) {
-  std::vector<Eigen::Vector3d> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  std::vector<Eigen::Vector3d> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},
+                                      {1, 1, 0}, {0, 0, 1}, {1, 1, 1}};
   EXPECT_EQ(projectiveBasis(pts).status().code(), StatusCode::Degenerate);
 }
 
@@ -51,15 +53,17 @@ TEST(Alignment, PredictsTheGripperPointsAtTheGraspWithinTheNoise) {
     AlignmentInput in;
     in.pointsInObject = objectPoints();
     for (const auto& a : in.pointsInObject)
-      in.objectPixels.push_back(pose::projectToPixel(camera, cameraFromObject * a) +
-                                (noisePx > 0 ? Eigen::Vector2d(n(rng), n(rng)) : Eigen::Vector2d::Zero()));
+      in.objectPixels.push_back(
+          pose::projectToPixel(camera, cameraFromObject * a) +
+          (noisePx > 0 ? Eigen::Vector2d(n(rng), n(rng)) : Eigen::Vector2d::Zero()));
     in.objectFromGripperAtGoal = objectFromGripper;
     in.pointsInGripper = gripper;
     auto r = goalByAlignment(in);
     ASSERT_TRUE(r.hasValue()) << r.status().toString();
     double worst = 0;
     for (size_t j = 0; j < gripper.size(); ++j) {
-      const Eigen::Vector2d truth = pose::projectToPixel(camera, cameraFromObject * objectFromGripper * gripper[j]);
+      const Eigen::Vector2d truth =
+          pose::projectToPixel(camera, cameraFromObject * objectFromGripper * gripper[j]);
       worst = std::max(worst, (r->goalPx[j] - truth).norm());
     }
     if (noisePx == 0) {

@@ -24,7 +24,8 @@ pose::PinholeIntrinsics intrinsics() {
 geometry::Rigid3 randomPose(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
   const Eigen::Vector3d rv(u(rng), u(rng), u(rng));
-  return {geometry::rotationFromRotationVector(1.2 * rv), Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1.0 + 0.5 * u(rng))};
+  return {geometry::rotationFromRotationVector(1.2 * rv),
+          Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1.0 + 0.5 * u(rng))};
 }
 
 Eigen::Vector3d randomPoint(std::mt19937& rng) {
@@ -44,14 +45,19 @@ Eigen::MatrixXd numericJacobian(const geometry::Rigid3& pose, F f) {
   const Eigen::VectorXd f0 = f(pose);
   Eigen::MatrixXd j(f0.size(), 6);
   for (int i = 0; i < 6; ++i)
-    j.col(i) = (f(moveByTwist(pose, unitTwist(i), kH)) - f(moveByTwist(pose, unitTwist(i), -kH))) / (2 * kH);
+    j.col(i) = (f(moveByTwist(pose, unitTwist(i), kH)) - f(moveByTwist(pose, unitTwist(i), -kH))) /
+               (2 * kH);
   return j;
 }
 
-void expectClose(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& numeric, double rel = 1e-6) {
+void expectClose(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& numeric,
+                 double rel = 1e-6) {
   ASSERT_EQ(analytic.rows(), numeric.rows());
-  EXPECT_LE((analytic - numeric).cwiseAbs().maxCoeff(), rel * std::max(1.0, analytic.cwiseAbs().maxCoeff()))
-      << "analytic\n" << analytic << "\nnumeric\n" << numeric;
+  EXPECT_LE((analytic - numeric).cwiseAbs().maxCoeff(),
+            rel * std::max(1.0, analytic.cwiseAbs().maxCoeff()))
+      << "analytic\n"
+      << analytic << "\nnumeric\n"
+      << numeric;
 }
 
 }  // namespace
@@ -62,7 +68,8 @@ TEST(Theta, CarriesTheGripperTwistToTheCameraFrame) {
     const geometry::Rigid3 l = randomPose(rng);
     const Matrix6d theta = twistToCamera(l);
     for (int i = 0; i < 6; ++i) {
-      const geometry::Rigid3 plus = moveByTwist(l, unitTwist(i), kH), minus = moveByTwist(l, unitTwist(i), -kH);
+      const geometry::Rigid3 plus = moveByTwist(l, unitTwist(i), kH),
+                             minus = moveByTwist(l, unitTwist(i), -kH);
       // Ω_C from Ṙ Rᵀ = S(Ω_C); V_C from the motion of the point at the camera origin:
       // d/dt (L x₀) with x₀ = L⁻¹ 0, i.e. V_C = ṫ − S(Ω_C) t.
       const Eigen::Matrix3d rdot = (plus.rotation() - minus.rotation()) / (2 * kH);
@@ -93,7 +100,9 @@ TEST(PointJacobian, PixelEq514MatchesFiniteDifferences) {
   for (int trial = 0; trial < 100; ++trial) {
     const geometry::Rigid3 l = randomPose(rng);
     const Eigen::Vector3d b = randomPoint(rng);
-    const auto f = [&](const geometry::Rigid3& p) -> Eigen::VectorXd { return pose::projectToPixel(k, p * b); };
+    const auto f = [&](const geometry::Rigid3& p) -> Eigen::VectorXd {
+      return pose::projectToPixel(k, p * b);
+    };
     expectClose(pointJacobianPixel(l, b, k), numericJacobian(l, f));
   }
 }
@@ -103,7 +112,9 @@ TEST(PointJacobian, NormalisedEq518MatchesFiniteDifferences) {
   for (int trial = 0; trial < 100; ++trial) {
     const geometry::Rigid3 l = randomPose(rng);
     const Eigen::Vector3d b = randomPoint(rng);
-    const auto f = [&](const geometry::Rigid3& p) -> Eigen::VectorXd { return (p * b).hnormalized(); };
+    const auto f = [&](const geometry::Rigid3& p) -> Eigen::VectorXd {
+      return (p * b).hnormalized();
+    };
     expectClose(pointJacobianNormalised(l, b), numericJacobian(l, f));
   }
 }
@@ -156,7 +167,9 @@ TEST(LineJacobian, Eq526To527MatchesFiniteDifferences) {
   for (int trial = 0; trial < 200; ++trial) {
     const geometry::Rigid3 l = randomPose(rng);
     GripperLine line{randomPoint(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()};
-    const auto f = [&](const geometry::Rigid3& p) -> Eigen::VectorXd { return lineFeatures(p, line); };
+    const auto f = [&](const geometry::Rigid3& p) -> Eigen::VectorXd {
+      return lineFeatures(p, line);
+    };
     const Eigen::Vector2d f0 = f(l);
     // The line must miss the camera centre by a margin and its image must not be at ρ → ∞.
     if (std::abs(f0(1)) > 2) continue;
@@ -177,7 +190,8 @@ TEST(LineFeatures, ImageLineEquationHolds) {
   GripperLine line{{0.05, -0.02, 0.01}, Eigen::Vector3d(1, 0.3, 0.2).normalized()};
   const Eigen::Vector2d tr = lineFeatures(l, line);
   for (double s : {-0.1, 0.0, 0.2}) {
-    const Eigen::Vector2d x = (l * (line.pointInGripper + s * line.directionInGripper)).hnormalized();
+    const Eigen::Vector2d x =
+        (l * (line.pointInGripper + s * line.directionInGripper)).hnormalized();
     EXPECT_NEAR(x.x() * std::cos(tr(0)) + x.y() * std::sin(tr(0)) - tr(1), 0.0, 1e-12);  // eq. 5.21
   }
 }

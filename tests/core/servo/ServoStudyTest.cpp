@@ -16,5 +16,6 @@ TEST(ServoStudy, QuickStudyWritesEveryTableAndJudgesTheClaims) {
   EXPECT_NE(t->summaryMarkdown.find("1. *Variable J"), std::string::npos);
   EXPECT_NE(t->summaryMarkdown.find("4. *A constant J"), std::string::npos);
   for (const auto& r : t->runs)
-    if (r.errorCase == 'a') EXPECT_TRUE(r.converged) << r.experiment << " " << jacobianModeName(r.jacobian);
+    if (r.errorCase == 'a')
+      EXPECT_TRUE(r.converged) << r.experiment << " " << jacobianModeName(r.jacobian);
 }

@@ -30,11 +30,13 @@ TEST(Servo, BothJacobiansConvergeInTheThreeExperimentsWithoutPerturbation) {
   for (int ex = 1; ex <= 3; ++ex)
     for (JacobianMode mode : {JacobianMode::Variable, JacobianMode::Constant}) {
       const SimulatedServo sim = simulate(ex, mode);
-      EXPECT_TRUE(sim.run.converged) << "exp " << ex << " " << jacobianModeName(mode) << ": " << sim.run.stopReason;
+      EXPECT_TRUE(sim.run.converged)
+          << "exp " << ex << " " << jacobianModeName(mode) << ": " << sim.run.stopReason;
       EXPECT_LT(sim.run.finalErrorPx, 0.5);
       // The gripper really is at the goal: s = s* fixes the pose for 4 points.
       const auto goal = thesisExperiments()[ex - 1].goalCameraFromGripper;
-      EXPECT_LT((sim.trueCameraFromGripper.back().translation() - goal.translation()).norm(), 0.005);
+      EXPECT_LT((sim.trueCameraFromGripper.back().translation() - goal.translation()).norm(),
+                0.005);
     }
 }
 
@@ -63,7 +65,8 @@ TEST(Servo, Experiment3OnAxisPointStaysWithVariableJacobianNotWithConstant) {
   const SimulatedServo cst = simulate(3, JacobianMode::Constant);
   ASSERT_TRUE(var.run.converged);
   ASSERT_TRUE(cst.run.converged);
-  const double varMax = summariseRun(var.run).onAxisMaxPx, cstMax = summariseRun(cst.run).onAxisMaxPx;
+  const double varMax = summariseRun(var.run).onAxisMaxPx,
+               cstMax = summariseRun(cst.run).onAxisMaxPx;
   EXPECT_LT(varMax, 0.5);
   EXPECT_GT(cstMax, 50.0);
   EXPECT_LT(varMax, cstMax / 100);
@@ -77,7 +80,8 @@ TEST(Servo, VariableJacobianConvergesInEveryErrorCase) {
   for (int ex = 1; ex <= 2; ++ex)
     for (ErrorCase c : allErrorCases()) {
       const SimulatedServo sim = simulate(ex, JacobianMode::Variable, c);
-      EXPECT_TRUE(sim.run.converged) << "exp " << ex << " case " << errorCaseLetter(c) << ": " << sim.run.stopReason;
+      EXPECT_TRUE(sim.run.converged)
+          << "exp " << ex << " case " << errorCaseLetter(c) << ": " << sim.run.stopReason;
     }
 }
 
@@ -87,7 +91,8 @@ TEST(Servo, IsSteppableAndStopsSendingOnceConverged) {
   SimulatedCamera camera(arm, setup.intrinsics, setup.pointsInGripper);
   const geometry::Rigid3 goal = poseFromDegCm({5, 0, 0}, {2, 0, 140});
   std::vector<Eigen::Vector2d> goalPx;
-  for (const auto& p : setup.pointsInGripper) goalPx.push_back(pose::projectToPixel(setup.intrinsics, goal * p));
+  for (const auto& p : setup.pointsInGripper)
+    goalPx.push_back(pose::projectToPixel(setup.intrinsics, goal * p));
   ServoModel model{setup.intrinsics, setup.pointsInGripper};
   auto servo = Servo::create(ServoOptions{}, model, goalPx, camera, arm);
   ASSERT_TRUE(servo.hasValue()) << servo.status().toString();
@@ -116,7 +121,8 @@ TEST(Servo, RefusesBadInputAndReportsNonConvergence) {
   SimulatedCamera camera(arm, setup.intrinsics, setup.pointsInGripper);
   ServoModel model{setup.intrinsics, setup.pointsInGripper};
   std::vector<Eigen::Vector2d> goal(3, Eigen::Vector2d(256, 256));
-  EXPECT_EQ(Servo::create(ServoOptions{}, model, goal, camera, arm).status().code(), StatusCode::InvalidInput);
+  EXPECT_EQ(Servo::create(ServoOptions{}, model, goal, camera, arm).status().code(),
+            StatusCode::InvalidInput);
   ServoOptions bad;
   bad.gain = -1;
   std::string why;
@@ -127,7 +133,8 @@ TEST(Servo, RefusesBadInputAndReportsNonConvergence) {
   ServoOptions few;
   few.maxIterations = 2;
   NullProgress quiet;
-  auto sim = simulateServo(setup, thesisExperiments()[0].goalCameraFromGripper, {}, few, quiet, StopToken());
+  auto sim = simulateServo(setup, thesisExperiments()[0].goalCameraFromGripper, {}, few, quiet,
+                           StopToken());
   ASSERT_TRUE(sim.hasValue());
   EXPECT_FALSE(sim->run.converged);
   EXPECT_EQ(sim->run.iterations, 2);
@@ -140,12 +147,13 @@ TEST(Servo, RunServoCancelsOnStop) {
   SimulatedCamera camera(arm, setup.intrinsics, setup.pointsInGripper);
   const auto goal = thesisExperiments()[0].goalCameraFromGripper;
   std::vector<Eigen::Vector2d> goalPx;
-  for (const auto& p : setup.pointsInGripper) goalPx.push_back(pose::projectToPixel(setup.intrinsics, goal * p));
+  for (const auto& p : setup.pointsInGripper)
+    goalPx.push_back(pose::projectToPixel(setup.intrinsics, goal * p));
   StopSource stop;
   stop.requestStop();
   NullProgress quiet;
-  auto run = runServo(ServoOptions{}, ServoModel{setup.intrinsics, setup.pointsInGripper}, goalPx, camera, arm,
-                      quiet, stop.token());
+  auto run = runServo(ServoOptions{}, ServoModel{setup.intrinsics, setup.pointsInGripper}, goalPx,
+                      camera, arm, quiet, stop.token());
   EXPECT_EQ(run.status().code(), StatusCode::Cancelled);
 }
 
