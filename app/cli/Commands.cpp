@@ -17,6 +17,8 @@ void registerExportCommand(CLI::App& app, CommandContext& context);
 void registerSimulateCommand(CLI::App& app, CommandContext& context);
 void registerAcquireCommand(CLI::App& app, CommandContext& context);
 void registerReportCommand(CLI::App& app, CommandContext& context);
+void registerServoCommand(CLI::App& app, CommandContext& context);
+void registerStudyServoCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
@@ -34,6 +36,8 @@ const std::vector<Registrar>& commandRegistrars() {
       &registerStudyRobotWorldCommand,
       &registerPoseCommand,
       &registerStudyPoseCommand,
+      &registerServoCommand,
+      &registerStudyServoCommand,
   };
   return registrars;
 }
