@@ -16,6 +16,8 @@ void registerCalibrateCommand(CLI::App& app, CommandContext& context);
 void registerExportCommand(CLI::App& app, CommandContext& context);
 void registerSimulateCommand(CLI::App& app, CommandContext& context);
 void registerAcquireCommand(CLI::App& app, CommandContext& context);
+void registerSelfCalibrateCommand(CLI::App& app, CommandContext& context);
+void registerStudySelfCalibCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
@@ -32,6 +34,8 @@ const std::vector<Registrar>& commandRegistrars() {
       &registerStudyRobotWorldCommand,
       &registerPoseCommand,
       &registerStudyPoseCommand,
+      &registerSelfCalibrateCommand,
+      &registerStudySelfCalibCommand,
   };
   return registrars;
 }

@@ -11,10 +11,10 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // The grid in the base frame: table plane z = 0, centre (0.6, 0, 0); depths raise it along z.
-std::vector<Eigen::Vector3d> gridInBase() {
+std::vector<Eigen::Vector3d> gridInBase(int depths) {
   std::vector<Eigen::Vector3d> out;
   const double cellX = 0.200 / 5.0, cellY = 0.300 / 9.0, sqX = 0.030, sqY = 0.025;
-  for (int depth = 0; depth < 5; ++depth)
+  for (int depth = 0; depth < depths; ++depth)
     for (int r = 0; r < 9; ++r)
       for (int c = 0; c < 5; ++c) {
         if ((r * 5 + c) % 2 != 0) continue;  // 23 black squares of a 5 × 9 checker
@@ -76,7 +76,7 @@ SyntheticScene makeScene(const SceneOptions& o) {
   SyntheticScene s;
   s.intrinsics = tab31Intrinsics();
   s.cameraFromGripper = tab31CameraFromGripper();
-  const std::vector<Eigen::Vector3d> grid = gridInBase();
+  const std::vector<Eigen::Vector3d> grid = gridInBase(o.planar ? 1 : 5);
   const std::vector<geometry::Rigid3> baseFromCamera = cameraPoses(o, rng);
   for (const auto& c : baseFromCamera) s.baseFromGripper.push_back(c * s.cameraFromGripper);
   s.gripperMotions = gripperMotionsFromFirst(s.baseFromGripper);

@@ -23,6 +23,7 @@ struct SceneOptions {
   double noisePx = 0.0;  // σ of the Gaussian pixel noise
   unsigned seed = 1995;
   SceneMotions motions = SceneMotions::General;
+  bool planar = false;  // one depth only (92 coplanar points): no projective reconstruction exists
 };
 
 struct SyntheticScene {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace hew::selfcalib {
 namespace {
 
@@ -105,6 +107,59 @@ TEST(SelfCalibration, CancelledBeforeBundle) {
   auto r = runSelfCalibration(o, s.tracks, s.baseFromGripper, progress, stop.token());
   ASSERT_FALSE(r.hasValue());
   EXPECT_EQ(r.status().code(), StatusCode::Cancelled);
+}
+
+}  // namespace
+}  // namespace hew::selfcalib
+
+namespace hew::selfcalib {
+namespace {
+
+TEST(SelfCalibration, PlanarSceneTakesTheHomographyStart) {
+  SceneOptions so;
+  so.planar = true;
+  so.noisePx = 0.2;
+  const SyntheticScene s = makeScene(so);
+  SelfCalibOptions o;
+  o.initialIntrinsics = tab31Initialisation();
+  NullProgress progress;
+  auto r = runSelfCalibration(o, s.tracks, s.baseFromGripper, progress, StopToken());
+  ASSERT_TRUE(r.hasValue()) << r.status().message();
+  EXPECT_EQ(r->path, "planar");
+  EXPECT_LT(r->planarityRmsPx, 1.0);
+  std::printf("planar: rms %.3f px, start X off %.2f deg\n", r->rmsPx,
+              geometry::angleBetween(r->startCameraFromGripper.rotation(), s.cameraFromGripper.rotation()) / kDeg);
+  expectIntrinsicsRelative(r->intrinsics, s.intrinsics, 0.03, 0.03 * std::abs(s.intrinsics.alphaU));
+  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()), 1.0 * kDeg);
+  EXPECT_LT((r->cameraFromGripper.translation() - s.cameraFromGripper.translation()).norm(), 0.01);
+}
+
+TEST(SelfCalibration, PlanarSceneWithoutBundleIsRefused) {
+  SceneOptions so;
+  so.planar = true;
+  const SyntheticScene s = makeScene(so);
+  SelfCalibOptions o;
+  o.initialIntrinsics = tab31Initialisation();
+  o.euclideanBundle = false;
+  NullProgress progress;
+  auto r = runSelfCalibration(o, s.tracks, s.baseFromGripper, progress, StopToken());
+  ASSERT_FALSE(r.hasValue());
+  EXPECT_EQ(r.status().code(), StatusCode::Degenerate);
+  EXPECT_NE(r.status().message().find("coplanar"), std::string::npos);
+}
+
+TEST(SelfCalibration, RoughStartWithoutInitialX) {
+  // No X̃: the essential-matrix start of RoughStart.h feeds the linear step.
+  SceneOptions so;
+  so.noisePx = 0.2;
+  const SyntheticScene s = makeScene(so);
+  SelfCalibOptions o;
+  o.initialIntrinsics = tab31Initialisation();
+  NullProgress progress;
+  auto r = runSelfCalibration(o, s.tracks, s.baseFromGripper, progress, StopToken());
+  ASSERT_TRUE(r.hasValue()) << r.status().message();
+  expectIntrinsicsRelative(r->intrinsics, s.intrinsics, 0.02, 0.02 * std::abs(s.intrinsics.alphaU));
+  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()), 1.0 * kDeg);
 }
 
 }  // namespace
