@@ -24,6 +24,7 @@ namespace {
 struct SelfCalibArgs {
   std::string session, json, features = "target-corners";
   bool noBundle = false;
+  double pixelSigma = 0.3, robotSigmaDeg = 0.2, robotSigmaMm = 2.0;
 };
 
 struct Input {
@@ -128,6 +129,9 @@ nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in, 
     j["bundle"] = {{"reprojection_px_rms_before", r.bundle->rmsBeforePx},
                    {"reprojection_px_rms_after", r.bundle->rmsAfterPx},
                    {"iterations", r.bundle->iterations},
+                   {"pixel_sigma_px", a.pixelSigma},
+                   {"robot_sigma_deg", a.robotSigmaDeg},
+                   {"robot_sigma_mm", a.robotSigmaMm},
                    {"covariance_ok", r.bundle->covarianceOk},
                    {"standard_deviation", sd}};
     nlohmann::json cov = nlohmann::json::array();
@@ -164,6 +168,9 @@ int runSelfCalibrate(const SelfCalibArgs& a) {
   o.imageHeight = in.height;
   o.euclideanBundle = !a.noBundle;
   o.bundle.huberPx = a.features == "target-corners" ? 0.0 : 2.0;
+  o.bundle.pixelSigma = a.pixelSigma;
+  o.bundle.robotRotationSigmaDeg = a.robotSigmaDeg;
+  o.bundle.robotTranslationSigmaM = a.robotSigmaMm / 1000.0;
   o.projective.huberPx = o.bundle.huberPx;
   NullProgress progress;
   auto r = selfcalib::runSelfCalibration(o, in.tracks, in.baseFromGripper, progress, StopToken());
@@ -189,6 +196,11 @@ void registerSelfCalibrateCommand(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--json", a->json, "write the result JSON here");
   cmd->add_flag("--no-bundle", a->noBundle, "stop after eq. 3.6 (no Euclidean bundle adjustment)");
+  cmd->add_option("--pixel-sigma", a->pixelSigma, "image noise assumed by the bundle (px)")->capture_default_str();
+  cmd->add_option("--robot-sigma-deg", a->robotSigmaDeg, "robot pose noise per axis in the bundle (deg; 0: exact)")
+      ->capture_default_str();
+  cmd->add_option("--robot-sigma-mm", a->robotSigmaMm, "robot pose noise per axis in the bundle (mm; 0: exact)")
+      ->capture_default_str();
   cmd->callback([a, &context] { context.exitCode = runSelfCalibrate(*a); });
 }
 

@@ -3,7 +3,11 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include "geometry/Rotation.h"
+
 #include <Eigen/Geometry>
+
+#include <array>
 
 #include <cmath>
 #include <cstdio>
@@ -13,20 +17,38 @@ namespace hew::selfcalib {
 
 namespace {
 
-// Blocks: intrinsics [α_u, α_v, s, u_c, v_c], quaternion (x, y, z, w), translation, point.
+// Blocks: intrinsics [α_u, α_v, s, u_c, v_c], quaternion (x, y, z, w), translation, point,
+// robot correction Δ_i = [ω (rotation vector), τ]. Residuals in units of σ_px.
 struct Reprojection {
   Eigen::Vector2d pixel;
   Eigen::Matrix3d rB;
   Eigen::Vector3d tB;
+  double sigma;
 
   template <typename T>
-  bool operator()(const T* k, const T* q, const T* t, const T* p, T* r) const {
+  bool operator()(const T* k, const T* q, const T* t, const T* p, const T* d, T* r) const {
     const Eigen::Matrix<T, 3, 1> pg = rB.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p) + tB.cast<T>();
+    // Δ⁻¹ p = R_ωᵀ (p − τ)
+    const T minusOmega[3] = {-d[0], -d[1], -d[2]};
+    const T shifted[3] = {pg(0) - d[3], pg(1) - d[4], pg(2) - d[5]};
+    T corrected[3];
+    ceres::AngleAxisRotatePoint(minusOmega, shifted, corrected);
     const Eigen::Quaternion<T> quat(q[3], q[0], q[1], q[2]);
-    const Eigen::Matrix<T, 3, 1> pc = quat * pg + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(t);
+    const Eigen::Matrix<T, 3, 1> pc =
+        quat * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(corrected) + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(t);
     const T x = pc(0) / pc(2), y = pc(1) / pc(2);
-    r[0] = k[0] * x + k[2] * y + k[3] - T(pixel.x());  // eq. 3.2
-    r[1] = k[1] * y + k[4] - T(pixel.y());
+    r[0] = (k[0] * x + k[2] * y + k[3] - T(pixel.x())) / sigma;  // eq. 3.2
+    r[1] = (k[1] * y + k[4] - T(pixel.y())) / sigma;
+    return true;
+  }
+};
+
+struct RobotPrior {
+  double sigmaRot, sigmaTrans;
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    for (int k = 0; k < 3; ++k) r[k] = d[k] / sigmaRot;
+    for (int k = 3; k < 6; ++k) r[k] = d[k] / sigmaTrans;
     return true;
   }
 };
@@ -34,8 +56,9 @@ struct Reprojection {
 }  // namespace
 
 bool BundleOptions::check(std::string* why) const {
-  if (maxIterations < 0 || huberPx < 0.0) {
-    if (why) *why = "bundle options: maxIterations >= 0 and huberPx >= 0";
+  if (maxIterations < 0 || huberPx < 0.0 || !(pixelSigma > 0.0) || robotRotationSigmaDeg < 0.0 ||
+      robotTranslationSigmaM < 0.0 || ((robotRotationSigmaDeg > 0.0) != (robotTranslationSigmaM > 0.0))) {
+    if (why) *why = "bundle options: maxIterations >= 0, huberPx >= 0, pixelSigma > 0, both robot sigmas 0 or both > 0";
     return false;
   }
   return true;
@@ -85,20 +108,32 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
   double q[4] = {q0.x(), q0.y(), q0.z(), q0.w()};
   Eigen::Vector3d t = x0.translation();
   std::vector<Eigen::Vector3d> points = points0;
+  std::vector<std::array<double, 6>> corrections(motions.size(), std::array<double, 6>{0, 0, 0, 0, 0, 0});
+  const bool robotNoise = o.robotRotationSigmaDeg > 0.0;
   ceres::Problem problem;
   int observations = 0;
   for (size_t j = 0; j < tracks.tracks.size(); ++j) {
     const Track& tr = tracks.tracks[j];
     for (size_t oi = 0; oi < tr.images.size(); ++oi) {
       const geometry::Rigid3& b = motions[static_cast<size_t>(tr.images[oi])];
-      auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 5, 4, 3, 3>(
-          new Reprojection{tr.pixels[oi], b.rotation(), b.translation()});
-      problem.AddResidualBlock(cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx) : nullptr, k, q, t.data(),
-                               points[j].data());
+      auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 5, 4, 3, 3, 6>(
+          new Reprojection{tr.pixels[oi], b.rotation(), b.translation(), o.pixelSigma});
+      problem.AddResidualBlock(cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx / o.pixelSigma) : nullptr, k, q,
+                               t.data(), points[j].data(), corrections[static_cast<size_t>(tr.images[oi])].data());
       ++observations;
     }
   }
   problem.SetManifold(q, new ceres::EigenQuaternionManifold());
+  for (size_t i = 0; i < corrections.size(); ++i) {
+    if (!problem.HasParameterBlock(corrections[i].data())) continue;
+    if (!robotNoise || i == 0) {
+      problem.SetParameterBlockConstant(corrections[i].data());  // Δ_1 = I: absorbed by the points
+      continue;
+    }
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RobotPrior, 6, 6>(new RobotPrior{
+                                 o.robotRotationSigmaDeg * 3.14159265358979323846 / 180.0, o.robotTranslationSigmaM}),
+                             nullptr, corrections[i].data());
+  }
   if (!o.refineSkew) problem.SetManifold(k, new ceres::SubsetManifold(5, {2}));
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::SPARSE_SCHUR;
@@ -113,7 +148,14 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
   out.intrinsics = {k[0], k[1], k[2], k[3], k[4]};
   out.cameraFromGripper = geometry::Rigid3(Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix(), t);
   out.pointsInGripper = points;
-  out.perImageRmsPx = perImageRms(tracks, motions, out.intrinsics, out.cameraFromGripper, points, &out.rmsAfterPx);
+  std::vector<geometry::Rigid3> corrected;
+  for (size_t i = 0; i < motions.size(); ++i) {
+    const auto& d = corrections[i];
+    const geometry::Rigid3 delta(geometry::rotationFromRotationVector({d[0], d[1], d[2]}), {d[3], d[4], d[5]});
+    out.robotCorrections.push_back(delta);
+    corrected.push_back(delta.inverse() * motions[i]);
+  }
+  out.perImageRmsPx = perImageRms(tracks, corrected, out.intrinsics, out.cameraFromGripper, points, &out.rmsAfterPx);
   out.iterations = static_cast<int>(summary.iterations.size());
   if (o.computeCovariance) {
     ceres::Covariance::Options co;
@@ -132,6 +174,7 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
         j.block<3, 3>(5, kT) = 2.0 * Eigen::Matrix3d::Identity();
         j.block<3, 3>(8, kT + 3) = Eigen::Matrix3d::Identity();
         const int dof = 2 * observations - summary.num_effective_parameters;
+        // Residuals are in σ_px units: scale by the measured variance of unit weight.
         const double sigma2 = dof > 0 ? 2.0 * summary.final_cost / dof : 0.0;
         out.covariance = sigma2 * j * m * j.transpose();
         out.covarianceOk = true;

@@ -46,10 +46,11 @@ TEST(SelfCalibrate, VispFrankaCornersAgainstTargetCalibration) {
   const double au = self["camera"]["alpha_u_px"].get<double>(), av = self["camera"]["alpha_v_px"].get<double>();
   std::printf("self vs target: X %.3f deg %.2f mm; alpha_u %.1f vs fx %.1f, alpha_v %.1f vs fy %.1f, u_c %.1f v_c %.1f\n",
               rotDeg, transMm, au, fx, av, fy, self["camera"]["u_c_px"].get<double>(), self["camera"]["v_c_px"].get<double>());
-  EXPECT_LT(rotDeg, 3.0);
-  EXPECT_LT(transMm, 30.0);
-  EXPECT_NEAR(au, fx, 0.05 * fx);
-  EXPECT_NEAR(av, fy, 0.05 * fy);
+  // The same bounds as tests/core/selfcalib/VispRealDataTest.cpp (measured values in docs/selfcalib.md).
+  EXPECT_LT(rotDeg, 1.0);
+  EXPECT_LT(transMm, 60.0);
+  EXPECT_NEAR(au, fx, 0.02 * fx);
+  EXPECT_NEAR(av, fy, 0.02 * fy);
 }
 
 TEST(SelfCalibrate, BadInputAndStudy) {

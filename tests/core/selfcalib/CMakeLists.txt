@@ -1,3 +1,6 @@
 hew_add_gtest(selfcalib_test
   SOURCES UniquenessTest.cpp SelfCalibrationTest.cpp VispRealDataTest.cpp
   DEPS hew::selfcalib hew::targets nlohmann_json::nlohmann_json LABELS unit)
+hew_add_gtest(selfcalib_study_test
+  SOURCES SelfCalibStudyTest.cpp
+  DEPS hew::selfcalib LABELS slow TIMEOUT 300)

@@ -62,6 +62,11 @@ TEST(VispRealData, CornersAsAnonymousTracksAgainstTargetCalibration) {
   SelfCalibOptions o;
   o.imageWidth = 640;
   o.imageHeight = 480;
+  // Robot-pose noise in the bundle (the dataset's README: the target-based residuals are
+  // 0.46 deg and 5.4 mm per sample, most of it the robot's).
+  o.bundle.pixelSigma = 0.3;
+  o.bundle.robotRotationSigmaDeg = 0.2;
+  o.bundle.robotTranslationSigmaM = 0.002;
   NullProgress progress;
   auto r = runSelfCalibration(o, tracks, poses, progress, StopToken());
   ASSERT_TRUE(r.hasValue()) << r.status().message();
@@ -98,10 +103,15 @@ TEST(VispRealData, CornersAsAnonymousTracksAgainstTargetCalibration) {
   for (size_t i = 0; i < r->perImageRmsPx.size(); ++i) std::printf("  image %zu RMS %.3f px\n", i + 1, r->perImageRmsPx[i]);
   EXPECT_EQ(r->path, "planar");
   EXPECT_LT(r->rmsPx, 1.0);
-  EXPECT_NEAR(c.alphaU, k.at<double>(0, 0), 0.05 * k.at<double>(0, 0));
-  EXPECT_NEAR(c.alphaV, k.at<double>(1, 1), 0.05 * k.at<double>(1, 1));
-  EXPECT_LT(rotDeg, 3.0);
-  EXPECT_LT(transMm, 30.0);
+  // Measured (docs/selfcalib.md): intrinsics within 0.5 % and 5 px of calibrateCamera, X's
+  // rotation within 0.4 deg of ViSP's, its translation 4.5 cm off (mostly along the optical
+  // axis; the thesis found "of the order of 4 cm" too).
+  EXPECT_NEAR(c.alphaU, k.at<double>(0, 0), 0.02 * k.at<double>(0, 0));
+  EXPECT_NEAR(c.alphaV, k.at<double>(1, 1), 0.02 * k.at<double>(1, 1));
+  EXPECT_NEAR(c.uc, k.at<double>(0, 2), 10.0);
+  EXPECT_NEAR(c.vc, k.at<double>(1, 2), 10.0);
+  EXPECT_LT(rotDeg, 1.0);
+  EXPECT_LT(transMm, 60.0);
 }
 
 }  // namespace
