@@ -10,8 +10,6 @@
 #include <array>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace hew::selfcalib {
 
@@ -143,7 +141,6 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
   so.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  if (std::getenv("HEW_DEBUG")) std::fprintf(stderr, "euclidean BA: %s\n", summary.BriefReport().c_str());
   if (!summary.IsSolutionUsable()) return Status::notConverged("the Euclidean bundle failed: " + summary.message);
   out.intrinsics = {k[0], k[1], k[2], k[3], k[4]};
   out.cameraFromGripper = geometry::Rigid3(Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix(), t);

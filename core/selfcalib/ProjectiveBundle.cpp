@@ -5,8 +5,6 @@
 #include <Eigen/SVD>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace hew::selfcalib {
 
@@ -159,7 +157,6 @@ Expected<ProjectiveReconstruction> projectiveBundle(const TrackSet& tracks, cons
   so.parameter_tolerance = 1e-14;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  if (std::getenv("HEW_DEBUG")) std::fprintf(stderr, "projective BA: %s %s\n", summary.BriefReport().c_str(), summary.message.c_str());
   if (!summary.IsSolutionUsable()) return Status::notConverged("projective bundle adjustment failed: " + summary.message);
   ProjectiveReconstruction r;
   const Eigen::Matrix3d denorm = norm.inverse();
@@ -178,7 +175,6 @@ Expected<ProjectiveReconstruction> reconstructProjective(const TrackSet& tracks,
   progress.report(0.0, "projective factorisation");
   auto init = factoriseProjective(tracks, o);
   if (!init) return init.status();
-  if (std::getenv("HEW_DEBUG")) std::fprintf(stderr, "factorisation rms %g px\n", init->rmsPx);
   if (stop.stopRequested()) return Status::cancelled("stopped after the projective factorisation");
   progress.report(0.5, "projective bundle adjustment");
   return projectiveBundle(tracks, *init, o);
