@@ -19,6 +19,8 @@ void registerAcquireCommand(CLI::App& app, CommandContext& context);
 void registerReportCommand(CLI::App& app, CommandContext& context);
 void registerServoCommand(CLI::App& app, CommandContext& context);
 void registerStudyServoCommand(CLI::App& app, CommandContext& context);
+void registerSelfCalibrateCommand(CLI::App& app, CommandContext& context);
+void registerStudySelfCalibCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
@@ -38,6 +40,8 @@ const std::vector<Registrar>& commandRegistrars() {
       &registerStudyPoseCommand,
       &registerServoCommand,
       &registerStudyServoCommand,
+      &registerSelfCalibrateCommand,
+      &registerStudySelfCalibCommand,
   };
   return registrars;
 }
