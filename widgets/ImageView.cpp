@@ -34,9 +34,13 @@ void ImageView::setSample(const SampleView* sample, const CameraIntrinsics& came
       loading_ = !path.isEmpty();
       if (loading_) {
         QPointer<ImageView> self(this);
-        (void)QtConcurrent::run([path] { return QImage(path); }).then(this, [self, path](const QImage& decoded) {
+        (void)QtConcurrent::run([path] {
+          return QImage(path);
+        }).then(this, [self, path](const QImage& decoded) {
           if (!self) return;
-          if (!decoded.isNull()) self->cache_.insert(path, new QImage(decoded), static_cast<int>(decoded.sizeInBytes() >> 20) + 1);
+          if (!decoded.isNull())
+            self->cache_.insert(path, new QImage(decoded),
+                                static_cast<int>(decoded.sizeInBytes() >> 20) + 1);
           if (path != self->loadedPath_) return;  // a newer selection is on display
           self->image_ = decoded;
           self->loading_ = false;
@@ -62,21 +66,27 @@ void ImageView::paintEvent(QPaintEvent*) {
     p.drawText(rect(), Qt::AlignCenter, tr("Select a sample to see its image"));
     return;
   }
-  const QSizeF imageSize = image_.isNull() ? QSizeF(camera_.width, camera_.height) : QSizeF(image_.size());
-  const double scale = std::min((width() - 8) / imageSize.width(), (height() - 40) / imageSize.height());
-  const QPointF origin((width() - imageSize.width() * scale) / 2, 32 + (height() - 40 - imageSize.height() * scale) / 2);
+  const QSizeF imageSize =
+      image_.isNull() ? QSizeF(camera_.width, camera_.height) : QSizeF(image_.size());
+  const double scale =
+      std::min((width() - 8) / imageSize.width(), (height() - 40) / imageSize.height());
+  const QPointF origin((width() - imageSize.width() * scale) / 2,
+                       32 + (height() - 40 - imageSize.height() * scale) / 2);
   const QRectF target(origin, imageSize * scale);
   if (image_.isNull()) {
     p.fillRect(target, QColor(28, 30, 34));
     p.setPen(QColor(150, 150, 150));
     p.drawText(target.adjusted(6, 6, -6, -6), Qt::AlignTop | Qt::AlignLeft,
                sample_.imagePath.empty() ? tr("no image in this session")
-               : loading_                ? tr("loading %1…").arg(QString::fromStdString(sample_.imagePath))
-                                         : tr("image not found: %1").arg(QString::fromStdString(sample_.imagePath)));
+               : loading_
+                   ? tr("loading %1…").arg(QString::fromStdString(sample_.imagePath))
+                   : tr("image not found: %1").arg(QString::fromStdString(sample_.imagePath)));
   } else {
     p.drawImage(target, image_);
   }
-  auto toWidget = [&](const Eigen::Vector2d& px) { return QPointF(origin.x() + px.x() * scale, origin.y() + px.y() * scale); };
+  auto toWidget = [&](const Eigen::Vector2d& px) {
+    return QPointF(origin.x() + px.x() * scale, origin.y() + px.y() * scale);
+  };
 
   const Rgb state = stateColor(sample_.state);
   const QColor stateQ = QColor::fromRgbF(state.r, state.g, state.b);
@@ -94,7 +104,8 @@ void ImageView::paintEvent(QPaintEvent*) {
   p.setFont(f);
   p.setPen(QColor(230, 230, 230));
   if (!sample_.reason.empty())
-    p.drawText(QRectF(hx + 110, 4, width() - hx - 116, 24), Qt::AlignVCenter | Qt::AlignLeft | Qt::TextSingleLine,
+    p.drawText(QRectF(hx + 110, 4, width() - hx - 116, 24),
+               Qt::AlignVCenter | Qt::AlignLeft | Qt::TextSingleLine,
                QString::fromStdString(sample_.reason));
 
   const size_t n = std::min(sample_.detectedCorners.size(), sample_.reprojectedCorners.size());
@@ -117,13 +128,14 @@ void ImageView::paintEvent(QPaintEvent*) {
   if (n > 0) rms = std::sqrt(rms / static_cast<double>(n));
   // Legend at the bottom.
   p.setPen(QColor(230, 230, 230));
-  QString legend = n > 0 ? tr("o %1   x predicted by the calibration   — residual ×%2   RMS %3 px")
-                               .arg(sample_.cornersFromPose ? tr("board seen through this sample's camera pose")
-                                                            : tr("detected corners"))
-                               .arg(magnification_, 0, 'f', 0)
-                               .arg(rms, 0, 'f', 2)
-                         : (sample_.detectedCorners.empty() ? tr("no corners for this sample")
-                                                            : tr("not solved yet: no predicted corners"));
+  QString legend =
+      n > 0 ? tr("o %1   x predicted by the calibration   — residual ×%2   RMS %3 px")
+                  .arg(sample_.cornersFromPose ? tr("board seen through this sample's camera pose")
+                                               : tr("detected corners"))
+                  .arg(magnification_, 0, 'f', 0)
+                  .arg(rms, 0, 'f', 2)
+            : (sample_.detectedCorners.empty() ? tr("no corners for this sample")
+                                               : tr("not solved yet: no predicted corners"));
   p.drawText(QRectF(8, height() - 22, width() - 16, 20), Qt::AlignLeft | Qt::AlignVCenter, legend);
 }
 

@@ -6,7 +6,6 @@
 
 #include "widgets/SceneSnapshot.h"
 
-#include <QImage>
 #include <QCache>
 #include <QImage>
 #include <QWidget>

@@ -5,7 +5,6 @@
 #include <EGL/eglext.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
-
 #include <cstdint>
 #include <vector>
 
@@ -43,8 +42,8 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(std::string* why) {
   if (clientExtensions == nullptr ||
       std::string(clientExtensions).find("EGL_MESA_platform_surfaceless") == std::string::npos)
     return fail("EGL has no Mesa surfaceless platform (install libegl-mesa0)");
-  auto getPlatformDisplay =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (getPlatformDisplay == nullptr) return fail("eglGetPlatformDisplayEXT is not available");
   std::unique_ptr<OffscreenContext> ctx(new OffscreenContext());
   Impl& d = *ctx->impl_;
@@ -53,16 +52,21 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(std::string* why) {
   if (d.display == EGL_NO_DISPLAY || !eglInitialize(d.display, &major, &minor))
     return fail("cannot initialise the EGL surfaceless display");
   if (!eglBindAPI(EGL_OPENGL_API)) return fail("EGL cannot bind desktop OpenGL");
-  const EGLint configAttributes[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                     EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const EGLint configAttributes[] = {EGL_RED_SIZE,   8,  EGL_GREEN_SIZE,      8,
+                                     EGL_BLUE_SIZE,  8,  EGL_ALPHA_SIZE,      8,
+                                     EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                     EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   eglChooseConfig(d.display, configAttributes, &config, 1, &count);
   // VTK 9.1 needs OpenGL 3.2; llvmpipe offers 4.5 in the compatibility profile.
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      2,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+                                      EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+                                      EGL_NONE};
   d.context = eglCreateContext(d.display, count > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
                                contextAttributes);
   if (d.context == EGL_NO_CONTEXT) return fail("cannot create an OpenGL 3.2 context on EGL");
@@ -94,7 +98,8 @@ unsigned int OffscreenContext::bindFramebuffer(int width, int height) {
     glGenRenderbuffers(1, &d.depth);
     glBindRenderbuffer(GL_RENDERBUFFER, d.depth);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, d.depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              d.depth);
     d.width = width;
     d.height = height;
   }
@@ -117,7 +122,8 @@ QImage OffscreenContext::readFramebuffer() const {
 
 void OffscreenContext::readPixelsInto(QImage* image, int width, int height) const {
   if (width <= 0 || height <= 0) return;
-  if (image->width() != width || image->height() != height || image->format() != QImage::Format_RGB32)
+  if (image->width() != width || image->height() != height ||
+      image->format() != QImage::Format_RGB32)
     *image = QImage(width, height, QImage::Format_RGB32);
   thread_local std::vector<unsigned char> pixels;
   pixels.resize(static_cast<size_t>(width) * height * 4);
@@ -128,7 +134,8 @@ void OffscreenContext::readPixelsInto(QImage* image, int width, int height) cons
   const size_t row = static_cast<size_t>(width) * 4;
   for (int y = 0; y < height; ++y) {  // GL's first row is the bottom one
     auto* dst = reinterpret_cast<uint32_t*>(image->scanLine(height - 1 - y));
-    const auto* src = reinterpret_cast<const uint32_t*>(pixels.data() + static_cast<size_t>(y) * row);
+    const auto* src =
+        reinterpret_cast<const uint32_t*>(pixels.data() + static_cast<size_t>(y) * row);
     for (int x = 0; x < width; ++x) dst[x] = src[x] | 0xff000000u;
   }
 }

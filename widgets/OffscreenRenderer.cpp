@@ -69,7 +69,8 @@ QImage renderWindow(OffscreenContext* ctx, vtkGenericOpenGLRenderWindow* window,
 
 }  // namespace
 
-Expected<QImage> OffscreenRenderer::renderScene(const SceneSnapshot& snapshot, int width, int height) {
+Expected<QImage> OffscreenRenderer::renderScene(const SceneSnapshot& snapshot, int width,
+                                                int height) {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     return Status::invalidInput("image size must be between 1 and 8192 pixels");
   auto window = makeWindow(impl_->context.get(), width, height);
@@ -82,7 +83,8 @@ Expected<QImage> OffscreenRenderer::renderScene(const SceneSnapshot& snapshot, i
   return image;
 }
 
-Expected<QImage> OffscreenRenderer::renderPlot(PlotKind kind, const SceneSnapshot& snapshot, int width, int height) {
+Expected<QImage> OffscreenRenderer::renderPlot(PlotKind kind, const SceneSnapshot& snapshot,
+                                               int width, int height) {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     return Status::invalidInput("image size must be between 1 and 8192 pixels");
   auto window = makeWindow(impl_->context.get(), width, height);

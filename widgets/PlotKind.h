@@ -5,10 +5,10 @@
 namespace hew::widgets {
 
 enum class PlotKind {
-  SampleResiduals,     // per-sample rotation and translation residuals, every method
-  Reprojection,        // reprojection error per image and the histogram over corners
-  InvariantMismatch,   // screw-invariant mismatch (θ, d of eq. 2.22–2.23) per motion
-  SolverComparison     // RMS residuals and time of every method
+  SampleResiduals,    // per-sample rotation and translation residuals, every method
+  Reprojection,       // reprojection error per image and the histogram over corners
+  InvariantMismatch,  // screw-invariant mismatch (θ, d of eq. 2.22–2.23) per motion
+  SolverComparison    // RMS residuals and time of every method
 };
 
 const char* plotKindName(PlotKind k);  // "residuals", "reprojection", "invariants", "solvers"

@@ -19,18 +19,21 @@ struct PlotView::Work {
   std::atomic<long long> latest{0};
 };
 
-PlotView::PlotView(PlotKind kind, QWidget* parent) : VtkView(parent), work_(std::make_shared<Work>()), kind_(kind) {
+PlotView::PlotView(PlotKind kind, QWidget* parent)
+    : VtkView(parent), work_(std::make_shared<Work>()), kind_(kind) {
   setObjectName(QString("plot_") + plotKindName(kind));
   auto work = work_;
-  post([work](detail::VtkWindow& w) {
-    work->actor = vtkSmartPointer<vtkContextActor>::New();
-    work->style = vtkSmartPointer<vtkContextInteractorStyle>::New();
-    w.renderer->SetBackground(1, 1, 1);
-    work->actor->GetScene()->SetRenderer(w.renderer);
-    w.renderer->AddActor(work->actor);
-    work->style->SetScene(work->actor->GetScene());
-    w.interactor->SetInteractorStyle(work->style);
-  }, false);
+  post(
+      [work](detail::VtkWindow& w) {
+        work->actor = vtkSmartPointer<vtkContextActor>::New();
+        work->style = vtkSmartPointer<vtkContextInteractorStyle>::New();
+        w.renderer->SetBackground(1, 1, 1);
+        work->actor->GetScene()->SetRenderer(w.renderer);
+        w.renderer->AddActor(work->actor);
+        work->style->SetScene(work->actor->GetScene());
+        w.interactor->SetInteractorStyle(work->style);
+      },
+      false);
 }
 
 PlotView::~PlotView() = default;

@@ -4,12 +4,13 @@
 // views by value, and the headless report builds the same one, so both draw one scene.
 // All transforms are frame-explicit (<to>From<from>); lengths in metres, angles in degrees.
 
+#include "camera/CameraIntrinsics.h"
 #include "geometry/Rigid3.h"
 #include "geometry/Screw.h"
-#include "camera/CameraIntrinsics.h"
 #include "session/CalibrationResult.h"
 
 #include <Eigen/Core>
+
 #include <limits>
 #include <optional>
 #include <string>
@@ -27,10 +28,10 @@ const char* sampleStateName(SampleState s);  // display words ("over threshold")
 struct SampleView {
   std::string id;
   SampleState state = SampleState::Good;
-  std::string reason;                     // why it is not Good, in words
-  Rigid3 baseFromGripper;                 // robot pose (B_i)
+  std::string reason;      // why it is not Good, in words
+  Rigid3 baseFromGripper;  // robot pose (B_i)
   bool hasCameraPose = true;
-  Rigid3 cameraFromTarget;                // camera's view of the target (A_i)
+  Rigid3 cameraFromTarget;  // camera's view of the target (A_i)
   // Residual of this sample under the selected method: the spread of the transform that
   // must be constant (eye-in-hand: baseFromTarget), against its mean. NaN when unsolved.
   double rotationResidualDeg = std::numeric_limits<double>::quiet_NaN();
@@ -50,7 +51,7 @@ using CameraIntrinsics = camera::CameraIntrinsics;
 
 struct TargetLayoutView {
   std::string type = "chessboard";
-  int cols = 9, rows = 6;          // inner corners (chessboard)
+  int cols = 9, rows = 6;  // inner corners (chessboard)
   double squareM = 0.025;
   // Board points in the target frame (metres), e.g. the chessboard's inner corners.
   std::vector<Eigen::Vector3d> points;
@@ -76,7 +77,7 @@ struct MethodView {
   std::string name;
   bool ok = false;
   std::string error;
-  std::vector<double> rotationResidualDeg;    // per sample (sample order; NaN if unused)
+  std::vector<double> rotationResidualDeg;  // per sample (sample order; NaN if unused)
   std::vector<double> translationResidualMm;
   double rotationRmsDeg = 0, translationRmsMm = 0;
   double rotationSigmaDeg = 0, translationSigmaMm = 0;  // 1σ of the estimate, 0 if unknown
@@ -88,7 +89,7 @@ struct SceneSnapshot {
   std::string title;
   std::vector<SampleView> samples;
   CameraIntrinsics camera;
-  bool cameraKnown = false;    // false: the session has no intrinsics (a nominal camera is drawn)
+  bool cameraKnown = false;  // false: the session has no intrinsics (a nominal camera is drawn)
   TargetLayoutView target;
   // The calibrated transforms of the selected method, when solved: eye-in-hand fills
   // gripperFromCamera (X⁻¹, thesis eq. 2.1) and baseFromTarget; eye-to-hand fills
@@ -101,11 +102,10 @@ struct SceneSnapshot {
   std::vector<MethodView> methods;
   int selectedMethod = -1;
   int selectedSample = -1;
-  double maxRotationResidualDeg = 0.5;   // thresholds the user set (for colours and plots)
+  double maxRotationResidualDeg = 0.5;  // thresholds the user set (for colours and plots)
   double maxTranslationResidualMm = 2.0;
-  double maxAngleMismatchDeg = 0.5;      // invariant agreement thresholds
+  double maxAngleMismatchDeg = 0.5;  // invariant agreement thresholds
   double maxPitchMismatchMm = 2.0;
 };
-
 
 }  // namespace hew::widgets

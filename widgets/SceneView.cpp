@@ -4,7 +4,6 @@
 #include "widgets/detail/VtkWindow.h"
 
 #include <QPointer>
-
 #include <vtkCamera.h>
 
 #include <atomic>
@@ -70,7 +69,9 @@ void SceneView::setSelectedSample(int index) {
 
 void SceneView::resetCamera() {
   auto work = work_;
-  post([work](detail::VtkWindow& w) { detail::buildScene(w.renderer, work->snapshot, &work->props, true); });
+  post([work](detail::VtkWindow& w) {
+    detail::buildScene(w.renderer, work->snapshot, &work->props, true);
+  });
 }
 
 void SceneView::orbitCamera(double azimuthDeg) {

@@ -35,7 +35,7 @@ class SceneView : public VtkView {
   struct Work;
   std::shared_ptr<const SceneSnapshot> snapshot_ = std::make_shared<const SceneSnapshot>();
   int selected_ = -1;
-  std::shared_ptr<Work> work_;         // the render thread's
+  std::shared_ptr<Work> work_;  // the render thread's
   long long generation_ = 0;
   bool firstSnapshot_ = true;
 };

@@ -16,7 +16,8 @@ namespace {
 
 using geometry::kDegPerRad;
 
-std::vector<Eigen::Vector2d> project(const camera::CameraIntrinsics& k, const Rigid3& cameraFromTarget,
+std::vector<Eigen::Vector2d> project(const camera::CameraIntrinsics& k,
+                                     const Rigid3& cameraFromTarget,
                                      const std::vector<Eigen::Vector3d>& pointsInTarget) {
   std::vector<Eigen::Vector3d> inCamera;
   inCamera.reserve(pointsInTarget.size());
@@ -42,7 +43,8 @@ TargetLayoutView targetView(const session::Session& s) {
   return v;
 }
 
-SampleView sampleView(const session::Sample& smp, const session::SampleAssessment& a, const std::string& dir) {
+SampleView sampleView(const session::Sample& smp, const session::SampleAssessment& a,
+                      const std::string& dir) {
   SampleView v;
   v.id = smp.id;
   v.state = a.verdict;
@@ -54,14 +56,15 @@ SampleView sampleView(const session::Sample& smp, const session::SampleAssessmen
   if (a.translationResidualMm) v.translationResidualMm = *a.translationResidualMm;
   if (!smp.image.empty()) {
     const std::filesystem::path p(smp.image);
-    v.imagePath = p.is_absolute() || dir.empty() ? smp.image : (std::filesystem::path(dir) / p).string();
+    v.imagePath =
+        p.is_absolute() || dir.empty() ? smp.image : (std::filesystem::path(dir) / p).string();
   }
   if (smp.detection && smp.detection->found) v.detectedCorners = smp.detection->imagePoints;
   return v;
 }
 
-MotionView motionView(const SceneSnapshot& snap, size_t i, size_t j, const handeye::MotionInvariants& inv,
-                      const handeye::MethodResult* result) {
+MotionView motionView(const SceneSnapshot& snap, size_t i, size_t j,
+                      const handeye::MotionInvariants& inv, const handeye::MethodResult* result) {
   const SampleView& si = snap.samples[i];
   const SampleView& sj = snap.samples[j];
   MotionView m;
@@ -78,10 +81,11 @@ MotionView motionView(const SceneSnapshot& snap, size_t i, size_t j, const hande
   m.inconsistent = inv.inconsistent;
   if (result != nullptr) {
     // The camera's motion carried into the base frame through the calibrated chain.
-    const Rigid3 visionInBase =
-        snap.eyeInHand
-            ? result->world * sj.cameraFromTarget.inverse() * si.cameraFromTarget * result->world.inverse()
-            : result->handEye * sj.cameraFromTarget * si.cameraFromTarget.inverse() * result->handEye.inverse();
+    const Rigid3 visionInBase = snap.eyeInHand
+                                    ? result->world * sj.cameraFromTarget.inverse() *
+                                          si.cameraFromTarget * result->world.inverse()
+                                    : result->handEye * sj.cameraFromTarget *
+                                          si.cameraFromTarget.inverse() * result->handEye.inverse();
     m.visionScrewInBase = geometry::screwFromRigid(visionInBase);
   }
   return m;
@@ -138,7 +142,8 @@ SceneSnapshot makeSnapshot(const SnapshotInput& in) {
   snap.maxPitchMismatchMm = s.settings.invariantPitchToleranceMm;
   snap.selectedSample = in.selectedSample;
 
-  const handeye::HandEyeReport* report = in.result != nullptr && in.result->report ? &*in.result->report : nullptr;
+  const handeye::HandEyeReport* report =
+      in.result != nullptr && in.result->report ? &*in.result->report : nullptr;
   // The verdicts: those of the saved assessment for its method, re-assessed by the same core
   // function when another method is displayed.
   session::Assessment assessment;
@@ -150,7 +155,8 @@ SceneSnapshot makeSnapshot(const SnapshotInput& in) {
     assessment = session::assessSamples(s, report, s.settings, wanted);
   snap.selectedMethod = assessment.method;
   const handeye::MethodResult* result =
-      (report != nullptr && assessment.method >= 0 && report->results[static_cast<size_t>(assessment.method)].ok)
+      (report != nullptr && assessment.method >= 0 &&
+       report->results[static_cast<size_t>(assessment.method)].ok)
           ? &report->results[static_cast<size_t>(assessment.method)]
           : nullptr;
   if (result != nullptr) {
@@ -187,23 +193,28 @@ SceneSnapshot makeSnapshot(const SnapshotInput& in) {
     for (size_t k = 0; k < report->sampleIds.size(); ++k) reportIndex[report->sampleIds[k]] = k;
     for (const auto& m : session::motionInvariantsById(*report)) {
       auto a = sessionIndex.find(m.from), b = sessionIndex.find(m.to);
-      if (a != sessionIndex.end() && b != sessionIndex.end()) motions.push_back({{a->second, b->second}, m.invariants});
+      if (a != sessionIndex.end() && b != sessionIndex.end())
+        motions.push_back({{a->second, b->second}, m.invariants});
     }
   } else {
     const auto used = session::poseSamples(s);
     handeye::HandEyeOptions o = s.settings.handEyeOptions(s.setup);
     // Before a solve the views show the motions the solve will use, unless that set is too
     // large to compute on every edit (all pairs of hundreds of samples): consecutive ones then.
-    if (handeye::motionPairs(used.size(), o.motions).size() > 20 * in.maxMotions) o.motions = handeye::MotionSet::Consecutive;
+    if (handeye::motionPairs(used.size(), o.motions).size() > 20 * in.maxMotions)
+      o.motions = handeye::MotionSet::Consecutive;
     if (used.size() >= 2)
       for (const auto& inv : handeye::motionInvariants(used, o))
         motions.push_back({{sessionIndex[used[inv.from].id], sessionIndex[used[inv.to].id]}, inv});
   }
   // The inconsistent motions are drawn first when there are more than the view can hold.
-  std::stable_partition(motions.begin(), motions.end(), [](const auto& m) { return m.second.inconsistent; });
+  std::stable_partition(motions.begin(), motions.end(),
+                        [](const auto& m) { return m.second.inconsistent; });
   if (motions.size() > in.maxMotions) motions.resize(in.maxMotions);
-  std::stable_sort(motions.begin(), motions.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [pair, inv] : motions) snap.motions.push_back(motionView(snap, pair.first, pair.second, inv, result));
+  std::stable_sort(motions.begin(), motions.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [pair, inv] : motions)
+    snap.motions.push_back(motionView(snap, pair.first, pair.second, inv, result));
 
   if (report != nullptr)
     for (const auto& r : report->results) snap.methods.push_back(methodView(r, s, reportIndex));

@@ -15,13 +15,13 @@
 namespace hew::widgets {
 
 struct SnapshotInput {
-  const session::Session* session = nullptr;        // required
-  std::string sessionDir;                            // resolves relative image paths
+  const session::Session* session = nullptr;  // required
+  std::string sessionDir;                     // resolves relative image paths
   std::string title;
   const session::CalibrationResult* result = nullptr;  // the last calibration, or null
-  int method = -1;          // index into result->report->results shown; −1 = the recommended one
+  int method = -1;  // index into result->report->results shown; −1 = the recommended one
   int selectedSample = -1;
-  size_t maxMotions = 2000; // motions drawn (all when fewer; the inconsistent ones first)
+  size_t maxMotions = 2000;  // motions drawn (all when fewer; the inconsistent ones first)
 };
 
 SceneSnapshot makeSnapshot(const SnapshotInput& input);

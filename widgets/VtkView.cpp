@@ -9,9 +9,6 @@
 #include <QPointer>
 #include <QThread>
 #include <QWheelEvent>
-
-#include <future>
-
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -20,14 +17,13 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
-
+#include <atomic>
+#include <cmath>
+#include <future>
+#include <mutex>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
-
-#include <atomic>
-#include <cmath>
-#include <mutex>
 
 namespace hew::widgets {
 
@@ -44,9 +40,9 @@ struct ViewCore {
   std::unique_ptr<OffscreenContext> context;
   std::string error;
   bool initialised = false;
-  bool dead = false;             // the widget is gone: ignore late jobs
-  bool renderQueued = false;     // a render is already queued behind the pending jobs
-  int width = 1, height = 1;     // pixels
+  bool dead = false;          // the widget is gone: ignore late jobs
+  bool renderQueued = false;  // a render is already queued behind the pending jobs
+  int width = 1, height = 1;  // pixels
   double dpr = 1.0;
   std::weak_ptr<GuiHandle> gui;  // where frames go (locked on the GUI thread only)
   std::function<void(VtkWindow&, int, int)> onClick;
@@ -82,8 +78,9 @@ class RenderThread {
     // Nice the render thread (Linux: per thread) before it creates any context: Mesa's
     // llvmpipe threads inherit it, so on a 2-core machine the GUI thread wins the CPU and
     // stays responsive while a big scene renders.
-    QMetaObject::invokeMethod(worker_, [] { setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 5); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [] { setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 5); },
+        Qt::QueuedConnection);
     instanceRef() = this;
   }
   static RenderThread*& instanceRef() {
@@ -197,13 +194,14 @@ VtkView::~VtkView() {
   // released on the render thread after the jobs already queued. Nothing waits.
   gui_.reset();
   auto core = core_;
-  QMetaObject::invokeMethod(detail::RenderThread::worker(), [core] { detail::finalise(*core); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      detail::RenderThread::worker(), [core] { detail::finalise(*core); }, Qt::QueuedConnection);
 }
 
 std::weak_ptr<detail::GuiHandle> VtkView::guiHandle() const { return gui_; }
 
-void VtkView::callOnGui(const std::weak_ptr<detail::GuiHandle>& handle, std::function<void(VtkView&)> call) {
+void VtkView::callOnGui(const std::weak_ptr<detail::GuiHandle>& handle,
+                        std::function<void(VtkView&)> call) {
   QMetaObject::invokeMethod(
       qApp,
       [handle, call = std::move(call)] {
@@ -219,32 +217,43 @@ void postToRenderThread(std::function<void()> job) {
 void VtkView::post(Job job, bool render) {
   auto core = core_;
   QObject* worker = detail::RenderThread::worker();
-  QMetaObject::invokeMethod(worker, [core, job = std::move(job)] {
-    if (core->dead) return;
-    detail::ensureInitialised(*core);
-    if (job) job(*core->vtk);
-  }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker,
+      [core, job = std::move(job)] {
+        if (core->dead) return;
+        detail::ensureInitialised(*core);
+        if (job) job(*core->vtk);
+      },
+      Qt::QueuedConnection);
   if (!render) return;
   if (!isVisible()) return;  // hidden tabs and docks render when shown (showEvent → postSize)
   // One render behind all the jobs queued so far (a drag posts many moves, one frame each
   // burst).
-  QMetaObject::invokeMethod(worker, [core, worker] {
-    if (core->dead || core->renderQueued) return;
-    core->renderQueued = true;
-    QMetaObject::invokeMethod(worker, [core] {
-      core->renderQueued = false;
-      if (core->dead) return;
-      std::string error;
-      const QImage image = detail::renderFrame(*core, &error);
-      const QString message = QString::fromStdString(error);
-      VtkView::callOnGui(core->gui, [image, message](VtkView& v) { v.receiveFrame(image, message); });
-    }, Qt::QueuedConnection);
-  }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker,
+      [core, worker] {
+        if (core->dead || core->renderQueued) return;
+        core->renderQueued = true;
+        QMetaObject::invokeMethod(
+            worker,
+            [core] {
+              core->renderQueued = false;
+              if (core->dead) return;
+              std::string error;
+              const QImage image = detail::renderFrame(*core, &error);
+              const QString message = QString::fromStdString(error);
+              VtkView::callOnGui(core->gui,
+                                 [image, message](VtkView& v) { v.receiveFrame(image, message); });
+            },
+            Qt::QueuedConnection);
+      },
+      Qt::QueuedConnection);
 }
 
 void VtkView::setClickHandler(ClickHandler handler) {
   auto core = core_;
-  post([core, handler = std::move(handler)](detail::VtkWindow&) { core->onClick = handler; }, false);
+  post([core, handler = std::move(handler)](detail::VtkWindow&) { core->onClick = handler; },
+       false);
 }
 
 void VtkView::renderNow() {
@@ -278,7 +287,8 @@ void VtkView::receiveFrame(const QImage& image, const QString& error) {
 
 void VtkView::postSize() {
   const double dpr = devicePixelRatioF();
-  const int w = std::max(1L, std::lround(width() * dpr)), h = std::max(1L, std::lround(height() * dpr));
+  const int w = std::max(1L, std::lround(width() * dpr)),
+            h = std::max(1L, std::lround(height() * dpr));
   auto core = core_;
   post([core, w, h, dpr](detail::VtkWindow&) {
     core->width = w;
@@ -329,37 +339,58 @@ void VtkView::postMouse(unsigned long vtkEvent, const QPointF& pos, Qt::Keyboard
 void VtkView::mousePressEvent(QMouseEvent* e) {
   pressPos_ = e->position().toPoint();
   switch (e->button()) {
-    case Qt::LeftButton: postMouse(vtkCommand::LeftButtonPressEvent, e->position(), e->modifiers()); break;
-    case Qt::MiddleButton: postMouse(vtkCommand::MiddleButtonPressEvent, e->position(), e->modifiers()); break;
-    case Qt::RightButton: postMouse(vtkCommand::RightButtonPressEvent, e->position(), e->modifiers()); break;
-    default: break;
+    case Qt::LeftButton:
+      postMouse(vtkCommand::LeftButtonPressEvent, e->position(), e->modifiers());
+      break;
+    case Qt::MiddleButton:
+      postMouse(vtkCommand::MiddleButtonPressEvent, e->position(), e->modifiers());
+      break;
+    case Qt::RightButton:
+      postMouse(vtkCommand::RightButtonPressEvent, e->position(), e->modifiers());
+      break;
+    default:
+      break;
   }
 }
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
   switch (e->button()) {
-    case Qt::LeftButton: postMouse(vtkCommand::LeftButtonReleaseEvent, e->position(), e->modifiers()); break;
-    case Qt::MiddleButton: postMouse(vtkCommand::MiddleButtonReleaseEvent, e->position(), e->modifiers()); break;
-    case Qt::RightButton: postMouse(vtkCommand::RightButtonReleaseEvent, e->position(), e->modifiers()); break;
-    default: break;
+    case Qt::LeftButton:
+      postMouse(vtkCommand::LeftButtonReleaseEvent, e->position(), e->modifiers());
+      break;
+    case Qt::MiddleButton:
+      postMouse(vtkCommand::MiddleButtonReleaseEvent, e->position(), e->modifiers());
+      break;
+    case Qt::RightButton:
+      postMouse(vtkCommand::RightButtonReleaseEvent, e->position(), e->modifiers());
+      break;
+    default:
+      break;
   }
-  if (e->button() == Qt::LeftButton && (e->position().toPoint() - pressPos_).manhattanLength() <= 3) {
+  if (e->button() == Qt::LeftButton &&
+      (e->position().toPoint() - pressPos_).manhattanLength() <= 3) {
     const double dpr = devicePixelRatioF();
     const int x = static_cast<int>(e->position().x() * dpr);
     const int y = static_cast<int>((height() - e->position().y()) * dpr);  // VTK's y goes up
     auto core = core_;
-    post([core, x, y](detail::VtkWindow& w) {
-      if (core->onClick) core->onClick(w, x, y);
-    }, false);
+    post(
+        [core, x, y](detail::VtkWindow& w) {
+          if (core->onClick) core->onClick(w, x, y);
+        },
+        false);
   }
 }
 
-void VtkView::mouseMoveEvent(QMouseEvent* e) { postMouse(vtkCommand::MouseMoveEvent, e->position(), e->modifiers()); }
+void VtkView::mouseMoveEvent(QMouseEvent* e) {
+  postMouse(vtkCommand::MouseMoveEvent, e->position(), e->modifiers());
+}
 
 void VtkView::wheelEvent(QWheelEvent* e) {
   const int delta = e->angleDelta().y();
-  if (delta > 0) postMouse(vtkCommand::MouseWheelForwardEvent, e->position(), e->modifiers());
-  else if (delta < 0) postMouse(vtkCommand::MouseWheelBackwardEvent, e->position(), e->modifiers());
+  if (delta > 0)
+    postMouse(vtkCommand::MouseWheelForwardEvent, e->position(), e->modifiers());
+  else if (delta < 0)
+    postMouse(vtkCommand::MouseWheelBackwardEvent, e->position(), e->modifiers());
   e->accept();
 }
 
@@ -367,8 +398,10 @@ void VtkView::keyPressEvent(QKeyEvent* e) {
   const QByteArray text = e->text().toLatin1();
   const char key = text.isEmpty() ? 0 : text.at(0);
   // 'q'/'e' would end VTK's event loop, which the generic interactor does not own.
-  if (key == 0 || key == 'q' || key == 'e' || key == 'Q' || key == 'E') return QWidget::keyPressEvent(e);
-  const int ctrl = (e->modifiers() & Qt::ControlModifier) ? 1 : 0, shift = (e->modifiers() & Qt::ShiftModifier) ? 1 : 0;
+  if (key == 0 || key == 'q' || key == 'e' || key == 'Q' || key == 'E')
+    return QWidget::keyPressEvent(e);
+  const int ctrl = (e->modifiers() & Qt::ControlModifier) ? 1 : 0,
+            shift = (e->modifiers() & Qt::ShiftModifier) ? 1 : 0;
   post([key, ctrl, shift](detail::VtkWindow& w) {
     const char s[2] = {key, 0};
     w.interactor->SetKeyEventInformation(ctrl, shift, key, 0, s);

@@ -29,7 +29,7 @@ namespace detail {
 struct VtkWindow;
 struct ViewCore;
 struct GuiHandle;  // the GUI-thread side of a view, reachable from the render thread by weak_ptr
-}
+}  // namespace detail
 
 // Runs `job` on the one render thread (after the jobs already posted), for VTK work that is
 // not a view's, such as the GUI's report figures. `job` must capture by value.
@@ -66,7 +66,8 @@ class VtkView : public QWidget {
   // From the render thread: runs `call` on the GUI thread with this view, unless the view is
   // gone by then (the handle is weak; it is only dereferenced on the GUI thread).
   std::weak_ptr<detail::GuiHandle> guiHandle() const;
-  static void callOnGui(const std::weak_ptr<detail::GuiHandle>& handle, std::function<void(VtkView&)> call);
+  static void callOnGui(const std::weak_ptr<detail::GuiHandle>& handle,
+                        std::function<void(VtkView&)> call);
 
   void paintEvent(QPaintEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;

@@ -73,7 +73,8 @@ std::optional<geometry::Rigid3> estimateHandEye(const std::vector<handeye::PoseS
   o.computeUncertainty = false;
   auto rep = handeye::solveHandEye(views, o);
   if (!rep || rep->selected < 0) return std::nullopt;
-  return rep->results[static_cast<size_t>(rep->selected)].handEye;  // eye-in-hand (o.setup): gripper_from_camera
+  return rep->results[static_cast<size_t>(rep->selected)]
+      .handEye;  // eye-in-hand (o.setup): gripper_from_camera
 }
 
 Expected<session::RobotPoseFormat> robotFormat(const AcquireArgs& a) {

@@ -8,8 +8,8 @@
 #include "cli/JsonOutput.h"
 #include "handeye/HandEye.h"
 #include "jobs/Calibration.h"
-#include "session/ResultJson.h"
 #include "session/ReprojectionRefinement.h"
+#include "session/ResultJson.h"
 #include "session/SampleTargetPose.h"
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"
@@ -44,7 +44,8 @@ int runCalibrate(const CalibrateArgs& a) {
       std::cerr << "error: " << c.status().message() << "\n";
       return 2;
     }
-    s.camera = session::CameraInfo{*c, "file:" + session::relativeToSession(a.intrinsics, a.session), 0.0};
+    s.camera =
+        session::CameraInfo{*c, "file:" + session::relativeToSession(a.intrinsics, a.session), 0.0};
     for (auto& x : s.samples)
       if (x.pose && x.pose->source != "given") x.pose.reset();
   }
@@ -60,7 +61,8 @@ int runCalibrate(const CalibrateArgs& a) {
   if (a.method && *a.method != "all") {
     handeye::Method m;
     if (!handeye::parseMethod(*a.method, &m)) {
-      std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all\n";
+      std::cerr
+          << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all\n";
       return 2;
     }
     settings.methods = {m};
@@ -79,7 +81,8 @@ int runCalibrate(const CalibrateArgs& a) {
   o.pipeline.poseMethod = a.poseMethod;
   o.settings = settings;
   if (!session::isTargetPoseMethod(o.pipeline.poseMethod)) {
-    std::cerr << "error: --pose-method must be opencv, paraperspective, paraperspective-refined, nonlinear or "
+    std::cerr << "error: --pose-method must be opencv, paraperspective, paraperspective-refined, "
+                 "nonlinear or "
                  "weak-perspective\n";
     return 2;
   }
@@ -95,8 +98,9 @@ int runCalibrate(const CalibrateArgs& a) {
     return outcome.status().code() == StatusCode::Degenerate ? 1 : 2;
   }
   if (outcome->pipeline.intrinsicsCalibrated)
-    std::cout << "intrinsics calibrated from the session's images: " << s.camera->intrinsics.describe() << ", RMS "
-              << outcome->pipeline.intrinsicsRmsPx << " px\n";
+    std::cout << "intrinsics calibrated from the session's images: "
+              << s.camera->intrinsics.describe() << ", RMS " << outcome->pipeline.intrinsicsRmsPx
+              << " px\n";
   for (const auto& m : outcome->pipeline.messages) std::cerr << "warning: " << m << "\n";
   const session::CalibrationResult& r = outcome->result;
   std::cout << outcome->usedSamples << " of " << s.samples.size() << " samples usable\n";
@@ -108,7 +112,8 @@ int runCalibrate(const CalibrateArgs& a) {
     std::cerr << "warning: reprojection refinement: " << r.refinementError << "\n";
   for (const auto& f : r.assessment.verdict.flagged) std::cout << "  flagged " << f << "\n";
   const int code = r.assessment.verdict.exitCode;
-  (code == 0 ? std::cout : std::cerr) << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";
+  (code == 0 ? std::cout : std::cerr)
+      << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";
   nlohmann::json j = session::calibrationResultToJson(r, s);
   j["session"] = a.session;
   // A run that could not solve leaves the session file as it was (detections included).
@@ -128,25 +133,36 @@ int runCalibrate(const CalibrateArgs& a) {
 
 void registerCalibrateCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<CalibrateArgs>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate a session: detect, intrinsics, poses, every solver, result");
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Calibrate a session: detect, intrinsics, poses, every solver, result");
   cmd->add_option("session", a->session, "session file")->required();
   cmd->add_option("--json", a->json, "write the result JSON (the structure of solve --json) here");
-  cmd->add_option("--intrinsics", a->intrinsics, "use this intrinsics file instead of the session's");
-  cmd->add_option("--motions", a->motions, "auto, first, consecutive, all-pairs (default: the session's settings)");
-  cmd->add_option("--method", a->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (default: the session's)");
-  cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg, "flag samples beyond this rotation residual (default: the session's, 0.5)")
+  cmd->add_option("--intrinsics", a->intrinsics,
+                  "use this intrinsics file instead of the session's");
+  cmd->add_option("--motions", a->motions,
+                  "auto, first, consecutive, all-pairs (default: the session's settings)");
+  cmd->add_option(
+      "--method", a->method,
+      "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (default: the session's)");
+  cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg,
+                  "flag samples beyond this rotation residual (default: the session's, 0.5)")
       ->check(positiveNumber("degrees"));
-  cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm, "flag samples beyond this translation residual (default: the session's, 2)")
+  cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm,
+                  "flag samples beyond this translation residual (default: the session's, 2)")
       ->check(positiveNumber("mm"));
   cmd->add_flag("--redetect", a->redetect, "detect again images that already have a detection");
   cmd->add_flag("--no-refine", a->noRefine, "skip the reprojection refinement over all images");
-  cmd->add_flag("--refine-intrinsics", a->refineIntrinsics, "let the refinement adjust fx, fy, cx, cy and distortion");
+  cmd->add_flag("--refine-intrinsics", a->refineIntrinsics,
+                "let the refinement adjust fx, fy, cx, cy and distortion");
   cmd->add_flag("--dry-run", a->dryRun, "do not write the result back to the session");
   cmd->add_option("--pose-method", a->poseMethod,
-                  "camera_from_target method: opencv (solvePnP), paraperspective, paraperspective-refined, nonlinear, "
+                  "camera_from_target method: opencv (solvePnP), paraperspective, "
+                  "paraperspective-refined, nonlinear, "
                   "weak-perspective (thesis chapter 4)")
       ->capture_default_str();
-  cmd->add_option("--max-reprojection", a->maxRms, "reject samples whose target pose reprojects worse (px)")->capture_default_str();
+  cmd->add_option("--max-reprojection", a->maxRms,
+                  "reject samples whose target pose reprojects worse (px)")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "detection threads (0: all cores)");
   cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: automatic)");
   cmd->callback([a, &context] { context.exitCode = runCalibrate(*a); });

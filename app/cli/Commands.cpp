@@ -24,24 +24,12 @@ void registerStudySelfCalibCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
-      &registerImportCommand,
-      &registerDetectCommand,
-      &registerCalibrateCommand,
-      &registerReportCommand,
-      &registerIntrinsicsCommand,
-      &registerTargetPoseCommand,
-      &registerExportCommand,
-      &registerSimulateCommand,
-      &registerAcquireCommand,
-      &registerSolveCommand,
-      &registerStudyHandEyeCommand,
-      &registerStudyRobotWorldCommand,
-      &registerPoseCommand,
-      &registerStudyPoseCommand,
-      &registerServoCommand,
-      &registerStudyServoCommand,
-      &registerSelfCalibrateCommand,
-      &registerStudySelfCalibCommand,
+      &registerImportCommand,     &registerDetectCommand,        &registerCalibrateCommand,
+      &registerReportCommand,     &registerIntrinsicsCommand,    &registerTargetPoseCommand,
+      &registerExportCommand,     &registerSimulateCommand,      &registerAcquireCommand,
+      &registerSolveCommand,      &registerStudyHandEyeCommand,  &registerStudyRobotWorldCommand,
+      &registerPoseCommand,       &registerStudyPoseCommand,     &registerServoCommand,
+      &registerStudyServoCommand, &registerSelfCalibrateCommand, &registerStudySelfCalibCommand,
   };
   return registrars;
 }

@@ -41,8 +41,8 @@ int runDetect(const DetectArgs& a) {
     std::cerr << "error: " << st.message() << "\n";
     return 2;
   }
-  std::cout << a.session << ": " << r.detected << " detected, " << r.rejected << " rejected, " << r.excluded
-            << " excluded, " << r.pending << " pending\n";
+  std::cout << a.session << ": " << r.detected << " detected, " << r.rejected << " rejected, "
+            << r.excluded << " excluded, " << r.pending << " pending\n";
   return r.detected > 0 ? 0 : 1;
 }
 
@@ -50,7 +50,8 @@ int runDetect(const DetectArgs& a) {
 
 void registerDetectCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<DetectArgs>();
-  CLI::App* cmd = app.add_subcommand("detect", "Detect the target in every image of a session (written back to it)");
+  CLI::App* cmd = app.add_subcommand(
+      "detect", "Detect the target in every image of a session (written back to it)");
   cmd->add_option("session", a->session, "session file")->required();
   cmd->add_option("--threads", a->threads, "detection threads (0: all cores)");
   cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: automatic)");

@@ -41,7 +41,9 @@ int runExport(const ExportArgs& a) {
       if (x.state != session::SampleState::Detected || !x.pose) continue;
       robot.push_back({x.id, x.baseFromGripper});
       camera.push_back({x.id, x.pose->cameraFromTarget});
-      if (s->camera) projections.push_back({x.id, camera::projectionFromPose(s->camera->intrinsics.K(), x.pose->cameraFromTarget)});
+      if (s->camera)
+        projections.push_back({x.id, camera::projectionFromPose(s->camera->intrinsics.K(),
+                                                                x.pose->cameraFromTarget)});
     }
     if (robot.empty()) {
       std::cerr << "error: no sample with a target pose: run detect/calibrate first\n";
@@ -52,18 +54,23 @@ int runExport(const ExportArgs& a) {
       return 1;
     }
     const std::filesystem::path out(a.output);
-    const std::string robotPath = (out.parent_path() / (out.stem().string() + "_robot" + out.extension().string())).string();
+    const std::string robotPath =
+        (out.parent_path() / (out.stem().string() + "_robot" + out.extension().string())).string();
     Status st = session::writePoseCsv(robotPath, robot);
-    if (st) st = a.format == "pose-csv" ? session::writePoseCsv(a.output, camera) : session::writeProjectionCsv(a.output, projections);
+    if (st)
+      st = a.format == "pose-csv" ? session::writePoseCsv(a.output, camera)
+                                  : session::writeProjectionCsv(a.output, projections);
     if (!st) {
       std::cerr << "error: " << st.message() << "\n";
       return 2;
     }
-    std::cout << "wrote " << a.output << " and " << robotPath << " (" << robot.size() << " samples)\n";
+    std::cout << "wrote " << a.output << " and " << robotPath << " (" << robot.size()
+              << " samples)\n";
     return 0;
   }
   if (!s->result || !s->result->report) {
-    std::cerr << "error: " << a.session << " has no result yet: run `handeye-workbench calibrate " << a.session << "` first\n";
+    std::cerr << "error: " << a.session << " has no result yet: run `handeye-workbench calibrate "
+              << a.session << "` first\n";
     return 1;
   }
   const nlohmann::json r = session::calibrationResultToJson(*s->result, *s);
@@ -76,14 +83,18 @@ int runExport(const ExportArgs& a) {
     std::cout << "wrote " << a.output << "\n";
     return 0;
   }
-  const std::string method = a.method.empty() ? (r["selected_method"].is_string() ? r["selected_method"].get<std::string>() : "") : a.method;
+  const std::string method =
+      a.method.empty()
+          ? (r["selected_method"].is_string() ? r["selected_method"].get<std::string>() : "")
+          : a.method;
   const bool inHand = s->setup == handeye::Setup::EyeInHand;
   const std::string key = inHand ? "gripper_from_camera" : "base_from_camera";
   const nlohmann::json* transform = nullptr;
   if (method == "refinement" && r.contains("refinement") && r["refinement"].value("ok", false))
     transform = &r["refinement"]["transforms"][key];
   for (const auto& e : r["results"])
-    if (!transform && e.value("method", "") == method && e.value("ok", false)) transform = &e["transforms"][key];
+    if (!transform && e.value("method", "") == method && e.value("ok", false))
+      transform = &e["transforms"][key];
   if (!transform) {
     std::cerr << "error: no successful result for method '" << method << "' in the session\n";
     return 1;
@@ -104,7 +115,8 @@ int runExport(const ExportArgs& a) {
   } else if (a.format == "urdf") {
     st = session::writeFileAtomically(a.output, session::urdfJoint(*t, f));
   } else {
-    std::cerr << "error: --format must be json, opencv-yaml, ros-launch, urdf, moveit, pose-csv or projection-csv\n";
+    std::cerr << "error: --format must be json, opencv-yaml, ros-launch, urdf, moveit, pose-csv or "
+                 "projection-csv\n";
     return 2;
   }
   if (!st) {
@@ -119,12 +131,18 @@ int runExport(const ExportArgs& a) {
 
 void registerExportCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<ExportArgs>();
-  CLI::App* cmd = app.add_subcommand("export", "Export a calibrated session: json, opencv-yaml, ros-launch, urdf, moveit samples");
+  CLI::App* cmd = app.add_subcommand(
+      "export", "Export a calibrated session: json, opencv-yaml, ros-launch, urdf, moveit samples");
   cmd->add_option("session", a->session, "session file")->required();
-  cmd->add_option("--format", a->format, "json, opencv-yaml, ros-launch, urdf, moveit, pose-csv, projection-csv")->required();
+  cmd->add_option("--format", a->format,
+                  "json, opencv-yaml, ros-launch, urdf, moveit, pose-csv, projection-csv")
+      ->required();
   cmd->add_option("-o,--output", a->output, "file to write")->required();
-  cmd->add_option("--method", a->method, "result to export (default: the selected method; 'refinement' for the image refinement)");
-  cmd->add_option("--parent", a->parent, "parent frame (default tool0 for eye-in-hand, base_link for eye-to-hand)");
+  cmd->add_option(
+      "--method", a->method,
+      "result to export (default: the selected method; 'refinement' for the image refinement)");
+  cmd->add_option("--parent", a->parent,
+                  "parent frame (default tool0 for eye-in-hand, base_link for eye-to-hand)");
   cmd->add_option("--child", a->child, "child frame (default camera_optical_frame)");
   cmd->callback([a, &context] { context.exitCode = runExport(*a); });
 }

@@ -28,7 +28,8 @@ int finishImport(Expected<session::Session> s, const ImportArgs& a) {
       std::cerr << "error: " << c.status().message() << "\n";
       return 2;
     }
-    s->camera = session::CameraInfo{*c, "file:" + session::relativeToSession(a.intrinsics, a.output), 0.0};
+    s->camera =
+        session::CameraInfo{*c, "file:" + session::relativeToSession(a.intrinsics, a.output), 0.0};
   }
   if (Status st = session::saveSession(a.output, *s); !st) {
     std::cerr << "error: " << st.message() << "\n";
@@ -36,11 +37,15 @@ int finishImport(Expected<session::Session> s, const ImportArgs& a) {
   }
   size_t withImage = 0;
   for (const auto& x : s->samples) withImage += !x.image.empty();
-  std::cout << "wrote " << a.output << ": " << s->samples.size() << " samples (" << withImage << " with images), "
-            << handeye::setupName(s->setup) << (s->target ? ", " + s->target->describe() : std::string())
-            << (s->camera ? ", camera " + s->camera->intrinsics.describe() : std::string(", no intrinsics yet")) << "\n";
+  std::cout << "wrote " << a.output << ": " << s->samples.size() << " samples (" << withImage
+            << " with images), " << handeye::setupName(s->setup)
+            << (s->target ? ", " + s->target->describe() : std::string())
+            << (s->camera ? ", camera " + s->camera->intrinsics.describe()
+                          : std::string(", no intrinsics yet"))
+            << "\n";
   for (const auto& x : s->samples)
-    if (x.state == session::SampleState::Rejected) std::cerr << "warning: sample " << x.id << ": " << x.reason << "\n";
+    if (x.state == session::SampleState::Rejected)
+      std::cerr << "warning: sample " << x.id << ": " << x.reason << "\n";
   return 0;
 }
 
@@ -53,15 +58,19 @@ bool parseSetupArg(const std::string& s, handeye::Setup* out) {
 }  // namespace
 
 void registerImportCommand(CLI::App& app, CommandContext& context) {
-  CLI::App* imp = app.add_subcommand("import", "Create a session from a ViSP folder, CSV pose files or MoveIt samples");
+  CLI::App* imp = app.add_subcommand(
+      "import", "Create a session from a ViSP folder, CSV pose files or MoveIt samples");
   imp->require_subcommand(1);
 
   auto v = std::make_shared<ImportArgs>();
-  CLI::App* visp = imp->add_subcommand("visp", "ViSP data folder: *pose_rPe_N.yaml, *image-N.png, camera XML");
+  CLI::App* visp =
+      imp->add_subcommand("visp", "ViSP data folder: *pose_rPe_N.yaml, *image-N.png, camera XML");
   visp->add_option("dir", v->dir, "the folder")->required();
   visp->add_option("--setup", v->setup, "eye-in-hand or eye-to-hand")->capture_default_str();
   addTargetOptions(visp, v->target, true);
-  visp->add_option("--intrinsics", v->intrinsics, "intrinsics file (OpenCV, ROS camera_info, ViSP XML) instead of the folder's XML");
+  visp->add_option(
+      "--intrinsics", v->intrinsics,
+      "intrinsics file (OpenCV, ROS camera_info, ViSP XML) instead of the folder's XML");
   visp->add_option("-o,--output", v->output, "session file to write")->required();
   visp->callback([v, &context] {
     handeye::Setup setup;
@@ -79,13 +88,16 @@ void registerImportCommand(CLI::App& app, CommandContext& context) {
   });
 
   auto c = std::make_shared<ImportArgs>();
-  CLI::App* csv = imp->add_subcommand("csv", "CSV pose files of the solve command (id,tx,ty,tz,qx,qy,qz,qw)");
+  CLI::App* csv =
+      imp->add_subcommand("csv", "CSV pose files of the solve command (id,tx,ty,tz,qx,qy,qz,qw)");
   csv->add_option("--robot-poses", c->robot, "base_from_gripper CSV")->required();
-  csv->add_option("--camera-poses", c->camera, "camera_from_target CSV (optional when images are given)");
+  csv->add_option("--camera-poses", c->camera,
+                  "camera_from_target CSV (optional when images are given)");
   csv->add_option("--images", c->images, "folder with images named <id>.png|jpg");
   csv->add_option("--setup", c->setup, "eye-in-hand or eye-to-hand")->capture_default_str();
   addTargetOptions(csv, c->target, false);
-  csv->add_option("--intrinsics", c->intrinsics, "intrinsics file (OpenCV, ROS camera_info, ViSP XML)");
+  csv->add_option("--intrinsics", c->intrinsics,
+                  "intrinsics file (OpenCV, ROS camera_info, ViSP XML)");
   csv->add_option("-o,--output", c->output, "session file to write")->required();
   csv->callback([c, &context] {
     session::CsvImport in;
@@ -114,7 +126,8 @@ void registerImportCommand(CLI::App& app, CommandContext& context) {
   });
 
   auto m = std::make_shared<ImportArgs>();
-  CLI::App* moveit = imp->add_subcommand("moveit", "MoveIt Calibration pose samples (effector_wrt_world, object_wrt_sensor)");
+  CLI::App* moveit = imp->add_subcommand(
+      "moveit", "MoveIt Calibration pose samples (effector_wrt_world, object_wrt_sensor)");
   moveit->add_option("file", m->moveit, "samples file (JSON or YAML)")->required();
   moveit->add_option("--setup", m->setup, "eye-in-hand or eye-to-hand")->capture_default_str();
   moveit->add_option("-o,--output", m->output, "session file to write")->required();

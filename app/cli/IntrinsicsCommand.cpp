@@ -19,7 +19,8 @@ namespace {
 struct IntrinsicsArgs {
   std::string input, json, saveOpenCv, saveRos, model = "plumb-bob";
   TargetArgs target;
-  bool fixAspect = false, zeroTangent = false, fixK3 = false, fixPrincipalPoint = false, writeSession = false;
+  bool fixAspect = false, zeroTangent = false, fixK3 = false, fixPrincipalPoint = false,
+       writeSession = false;
   int subpix = 0, threads = 0;
 };
 
@@ -33,7 +34,8 @@ int runIntrinsics(const IntrinsicsArgs& a) {
     for (const auto& e : fs::directory_iterator(a.input, ec)) {
       std::string ext = e.path().extension().string();
       std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".pgm" || ext == ".tif")
+      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".pgm" ||
+          ext == ".tif")
         paths.push_back(e.path().string());
     }
     std::sort(paths.begin(), paths.end());
@@ -90,15 +92,21 @@ int runIntrinsics(const IntrinsicsArgs& a) {
   std::map<std::pair<int, int>, int> sizes;
   for (size_t i = 0; i < dets->size(); ++i) {
     const auto& x = (*dets)[i];
-    if (!x.found) std::cerr << "warning: " << paths[i] << ": " << x.reason << "\n";
-    else ++sizes[{x.imageWidth, x.imageHeight}];
+    if (!x.found)
+      std::cerr << "warning: " << paths[i] << ": " << x.reason << "\n";
+    else
+      ++sizes[{x.imageWidth, x.imageHeight}];
   }
   if (sizes.empty()) {
-    std::cerr << "error: the target was found in none of the " << paths.size() << " images (check --cols/--rows/--target)\n";
+    std::cerr << "error: the target was found in none of the " << paths.size()
+              << " images (check --cols/--rows/--target)\n";
     return 1;
   }
-  if (sizes.size() > 1) std::cerr << "warning: images of different sizes; using the most common size\n";
-  auto best = std::max_element(sizes.begin(), sizes.end(), [](auto& x, auto& y) { return x.second < y.second; })->first;
+  if (sizes.size() > 1)
+    std::cerr << "warning: images of different sizes; using the most common size\n";
+  auto best = std::max_element(sizes.begin(), sizes.end(), [](auto& x, auto& y) {
+                return x.second < y.second;
+              })->first;
   auto r = camera::calibrateIntrinsics(*dets, best.first, best.second, o);
   if (!r) {
     std::cerr << "error: " << r.status().message() << "\n";
@@ -110,18 +118,22 @@ int runIntrinsics(const IntrinsicsArgs& a) {
   j["target"] = session::targetToJson(*spec);
   const char* names[] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
   if (c.model == camera::DistortionModel::Fisheye) {
-    for (size_t k = 0; k < c.distortion.size(); ++k) j["k" + std::to_string(k + 1)] = c.distortion[k];
+    for (size_t k = 0; k < c.distortion.size(); ++k)
+      j["k" + std::to_string(k + 1)] = c.distortion[k];
   } else {
     for (size_t k = 0; k < c.distortion.size(); ++k) j[names[k]] = c.distortion[k];
   }
   j["fix_aspect_ratio"] = a.fixAspect;
   nlohmann::json images = nlohmann::json::array();
-  std::cout << "intrinsics from " << r->views.size() << " of " << paths.size() << " images: " << c.describe()
-            << "\nRMS reprojection " << r->rmsPx << " px\n";
+  std::cout << "intrinsics from " << r->views.size() << " of " << paths.size()
+            << " images: " << c.describe() << "\nRMS reprojection " << r->rmsPx << " px\n";
   for (size_t k = 0; k < r->views.size(); ++k) {
-    images.push_back({{"image", paths[r->views[k]]}, {"rms_px", r->viewRmsPx[k]}, {"outlier", static_cast<bool>(r->viewOutlier[k])}});
+    images.push_back({{"image", paths[r->views[k]]},
+                      {"rms_px", r->viewRmsPx[k]},
+                      {"outlier", static_cast<bool>(r->viewOutlier[k])}});
     if (r->viewOutlier[k])
-      std::cout << "  outlier: " << paths[r->views[k]] << " at " << r->viewRmsPx[k] << " px (remove it or check its corners)\n";
+      std::cout << "  outlier: " << paths[r->views[k]] << " at " << r->viewRmsPx[k]
+                << " px (remove it or check its corners)\n";
   }
   j["images"] = images;
   j["images_used"] = r->views.size();
@@ -154,22 +166,27 @@ int runIntrinsics(const IntrinsicsArgs& a) {
 
 void registerIntrinsicsCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<IntrinsicsArgs>();
-  CLI::App* cmd = app.add_subcommand("intrinsics", "Calibrate the camera intrinsics from the images of a folder or a session");
+  CLI::App* cmd = app.add_subcommand(
+      "intrinsics", "Calibrate the camera intrinsics from the images of a folder or a session");
   cmd->add_option("input", a->input, "folder of images, or a session file")->required();
   addTargetOptions(cmd, a->target, false);
-  cmd->add_option("--model", a->model, "distortion model: none, plumb-bob (k1 k2 p1 p2 k3), rational, fisheye")
+  cmd->add_option("--model", a->model,
+                  "distortion model: none, plumb-bob (k1 k2 p1 p2 k3), rational, fisheye")
       ->capture_default_str();
   cmd->add_flag("--fix-aspect", a->fixAspect, "keep fx / fy = 1");
   cmd->add_flag("--zero-tangent", a->zeroTangent, "p1 = p2 = 0");
   cmd->add_flag("--fix-k3", a->fixK3, "k3 = 0 (plumb-bob with k1 k2 p1 p2)");
-  cmd->add_flag("--fix-principal-point", a->fixPrincipalPoint, "principal point at the image centre");
-  cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: a third of the corner spacing; "
-                                                "OpenCV's calibration sample uses 11)");
+  cmd->add_flag("--fix-principal-point", a->fixPrincipalPoint,
+                "principal point at the image centre");
+  cmd->add_option("--subpix-window", a->subpix,
+                  "cornerSubPix half window in px (0: a third of the corner spacing; "
+                  "OpenCV's calibration sample uses 11)");
   cmd->add_option("--threads", a->threads, "detection threads (0: all cores)");
   cmd->add_option("--json", a->json, "write fx, fy, cx, cy, the distortion and rms_px here");
   cmd->add_option("--save-opencv", a->saveOpenCv, "also write an OpenCV FileStorage YAML/XML");
   cmd->add_option("--save-ros", a->saveRos, "also write a ROS camera_info YAML");
-  cmd->add_flag("--write-session", a->writeSession, "store the intrinsics in the session (input is a session)");
+  cmd->add_flag("--write-session", a->writeSession,
+                "store the intrinsics in the session (input is a session)");
   cmd->callback([a, &context] { context.exitCode = runIntrinsics(*a); });
 }
 

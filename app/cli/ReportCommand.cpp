@@ -45,7 +45,8 @@ bool parseSize(const std::string& s, int* w, int* h) {
 int runReport(const ReportArgs& a) {
   int width = 0, height = 0;
   if (!parseSize(a.figureSize, &width, &height)) {
-    std::cerr << "error: --figure-size needs WxH between 64 and 8192, got '" << a.figureSize << "'\n";
+    std::cerr << "error: --figure-size needs WxH between 64 and 8192, got '" << a.figureSize
+              << "'\n";
     return 2;
   }
   auto opened = session::openSession(a.session);
@@ -76,7 +77,8 @@ int runReport(const ReportArgs& a) {
   for (const auto& m : outcome->pipeline.messages) std::cerr << "warning: " << m << "\n";
   std::cout << "session: " << file << " (" << jobs::reportText(s, r, outcome->usedSamples);
   const int code = r.assessment.verdict.exitCode;
-  (code == 0 ? std::cout : std::cerr) << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";
+  (code == 0 ? std::cout : std::cerr)
+      << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";
   if (a.reportDir.empty()) return code;
   jobs::ReportContent content;
   content.sessionLabel = file;
@@ -98,8 +100,10 @@ int runReport(const ReportArgs& a) {
     std::cerr << "error: " << st.message() << "\n";
     return 2;
   }
-  std::cout << "report: " << std::filesystem::absolute(std::filesystem::path(a.reportDir) / "report.html").string()
-            << "\n";
+  std::cout
+      << "report: "
+      << std::filesystem::absolute(std::filesystem::path(a.reportDir) / "report.html").string()
+      << "\n";
   return code;
 }
 
@@ -110,17 +114,23 @@ const FigureRenderer& figureRenderer() { return rendererSlot(); }
 
 void registerReportCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<ReportArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "report", "Calibrate a session as `calibrate` does, print the verdict, write a report (the CI check; also --headless)");
+  CLI::App* cmd = app.add_subcommand("report",
+                                     "Calibrate a session as `calibrate` does, print the verdict, "
+                                     "write a report (the CI check; also --headless)");
   cmd->add_option("session", a->session,
-                  "session file, a folder holding session.json, or a folder of robot_poses.csv + camera_poses.csv")
+                  "session file, a folder holding session.json, or a folder of robot_poses.csv + "
+                  "camera_poses.csv")
       ->required();
-  cmd->add_option("--report", a->reportDir, "write result.json, report.html and the figures into this folder");
-  cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg, "flag samples beyond (default: the session's, 0.5)")
+  cmd->add_option("--report", a->reportDir,
+                  "write result.json, report.html and the figures into this folder");
+  cmd->add_option("--max-rotation-residual-deg", a->maxRotationDeg,
+                  "flag samples beyond (default: the session's, 0.5)")
       ->check(positiveNumber("degrees"));
-  cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm, "flag samples beyond (default: the session's, 2)")
+  cmd->add_option("--max-translation-residual-mm", a->maxTranslationMm,
+                  "flag samples beyond (default: the session's, 2)")
       ->check(positiveNumber("mm"));
-  cmd->add_option("--figure-size", a->figureSize, "figure size WxH in pixels")->capture_default_str();
+  cmd->add_option("--figure-size", a->figureSize, "figure size WxH in pixels")
+      ->capture_default_str();
   cmd->callback([a, &context] { context.exitCode = runReport(*a); });
 }
 

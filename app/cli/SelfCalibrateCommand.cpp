@@ -1,5 +1,5 @@
-// `handeye-workbench selfcalibrate SESSION [--features orb|sift|akaze|target-corners] [--json OUT]`:
-// hand-eye self-calibration without a target (thesis chapter 3): the intrinsics, X =
+// `handeye-workbench selfcalibrate SESSION [--features orb|sift|akaze|target-corners] [--json
+// OUT]`: hand-eye self-calibration without a target (thesis chapter 3): the intrinsics, X =
 // camera_from_gripper and the scene points in the gripper frame from image tracks and the
 // robot poses alone. The session's intrinsics and target geometry are not used (with
 // target-corners only the corners' ids join observations into tracks).
@@ -35,7 +35,11 @@ struct Input {
 };
 
 nlohmann::json intrinsicsJson(const selfcalib::Intrinsics5& c) {
-  return {{"alpha_u_px", c.alphaU}, {"alpha_v_px", c.alphaV}, {"skew_px", c.skew}, {"u_c_px", c.uc}, {"v_c_px", c.vc}};
+  return {{"alpha_u_px", c.alphaU},
+          {"alpha_v_px", c.alphaV},
+          {"skew_px", c.skew},
+          {"u_c_px", c.uc},
+          {"v_c_px", c.vc}};
 }
 
 // Usable samples: not excluded, with an image; target corners need a detection.
@@ -43,7 +47,9 @@ int loadInput(const SelfCalibArgs& a, session::Session& s, Input* in) {
   const bool corners = a.features == "target-corners";
   if (corners) {
     bool needDetect = false;
-    for (const auto& x : s.samples) needDetect = needDetect || (!x.image.empty() && x.state != session::SampleState::Excluded && !x.detection);
+    for (const auto& x : s.samples)
+      needDetect = needDetect ||
+                   (!x.image.empty() && x.state != session::SampleState::Excluded && !x.detection);
     session::PipelineOptions po;
     session::PipelineReport pr;
     NullProgress progress;
@@ -95,16 +101,20 @@ int loadInput(const SelfCalibArgs& a, session::Session& s, Input* in) {
   return 0;
 }
 
-nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in, const SelfCalibArgs& a) {
-  nlohmann::json j = {{"problem", "self-calibration"},
-                      {"method", "thesis chapter 3: projective reconstruction, eq. 3.6, RQ (eq. 3.16), Euclidean bundle"},
-                      {"path", r.path},
-                      {"session", a.session},
-                      {"features", a.features},
-                      {"images", in.tracks.imageCount},
-                      {"tracks", in.tracks.tracks.size()},
-                      {"planarity_homography_px_rms", r.planarityRmsPx}};
-  j["uniqueness"] = {{"axis_spread_deg", r.uniqueness.axisSpreadDeg}, {"largest_pitch_m", r.uniqueness.largestPitchM},
+nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in,
+                          const SelfCalibArgs& a) {
+  nlohmann::json j = {
+      {"problem", "self-calibration"},
+      {"method",
+       "thesis chapter 3: projective reconstruction, eq. 3.6, RQ (eq. 3.16), Euclidean bundle"},
+      {"path", r.path},
+      {"session", a.session},
+      {"features", a.features},
+      {"images", in.tracks.imageCount},
+      {"tracks", in.tracks.tracks.size()},
+      {"planarity_homography_px_rms", r.planarityRmsPx}};
+  j["uniqueness"] = {{"axis_spread_deg", r.uniqueness.axisSpreadDeg},
+                     {"largest_pitch_m", r.uniqueness.largestPitchM},
                      {"largest_rotation_deg", r.uniqueness.largestRotationDeg}};
   j["camera"] = intrinsicsJson(r.intrinsics);
   j["camera"]["left_handed_image"] = r.intrinsics.alphaU < 0;
@@ -114,17 +124,19 @@ nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in, 
   j["start"] = {{"camera", intrinsicsJson(r.startIntrinsics)},
                 {"camera_from_gripper", rigidToJson(r.startCameraFromGripper)}};
   if (r.path == "projective")
-    j["projective"] = {{"reprojection_px_rms", r.projective.rmsPx},
-                       {"eq36_linear_residual", r.collineation.linearResidual},
-                       {"eq36_final_residual", r.collineation.finalResidual},
-                       {"eq36_camera", intrinsicsJson(r.upgrade.camera.intrinsics)},
-                       {"eq36_camera_from_gripper", rigidToJson(r.upgrade.camera.cameraFromGripper)}};
+    j["projective"] = {
+        {"reprojection_px_rms", r.projective.rmsPx},
+        {"eq36_linear_residual", r.collineation.linearResidual},
+        {"eq36_final_residual", r.collineation.finalResidual},
+        {"eq36_camera", intrinsicsJson(r.upgrade.camera.intrinsics)},
+        {"eq36_camera_from_gripper", rigidToJson(r.upgrade.camera.cameraFromGripper)}};
   if (r.bundle) {
     const auto& c = r.bundle->covariance;
     nlohmann::json sd = nlohmann::json::object();
     const char* names[] = {"alpha_u_px", "alpha_v_px", "skew_px", "u_c_px", "v_c_px"};
     for (int k = 0; k < 5; ++k) sd[names[k]] = std::sqrt(std::max(0.0, c(k, k)));
-    sd["camera_from_gripper_rotation_deg"] = std::sqrt(std::max(0.0, c.block<3, 3>(5, 5).trace())) * 180.0 / M_PI;
+    sd["camera_from_gripper_rotation_deg"] =
+        std::sqrt(std::max(0.0, c.block<3, 3>(5, 5).trace())) * 180.0 / M_PI;
     sd["camera_from_gripper_translation_m"] = std::sqrt(std::max(0.0, c.block<3, 3>(8, 8).trace()));
     j["bundle"] = {{"reprojection_px_rms_before", r.bundle->rmsBeforePx},
                    {"reprojection_px_rms_after", r.bundle->rmsAfterPx},
@@ -137,11 +149,14 @@ nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in, 
     nlohmann::json cov = nlohmann::json::array();
     for (int row = 0; row < 11; ++row)
       for (int col = 0; col < 11; ++col) cov.push_back(c(row, col));
-    j["bundle"]["covariance_order"] = "alpha_u, alpha_v, skew, u_c, v_c (px); rotation of camera_from_gripper (rad, camera frame); translation (m)";
+    j["bundle"]["covariance_order"] =
+        "alpha_u, alpha_v, skew, u_c, v_c (px); rotation of camera_from_gripper (rad, camera "
+        "frame); translation (m)";
     j["bundle"]["covariance"] = cov;
   }
   nlohmann::json per = nlohmann::json::array();
-  for (size_t i = 0; i < in.ids.size(); ++i) per.push_back({{"id", in.ids[i]}, {"reprojection_px_rms", r.perImageRmsPx[i]}});
+  for (size_t i = 0; i < in.ids.size(); ++i)
+    per.push_back({{"id", in.ids[i]}, {"reprojection_px_rms", r.perImageRmsPx[i]}});
   j["samples"] = per;
   j["reprojection_px_rms"] = r.rmsPx;
   nlohmann::json pts = nlohmann::json::array();
@@ -157,12 +172,14 @@ int runSelfCalibrate(const SelfCalibArgs& a) {
     return 2;
   }
   if (loaded->setup != handeye::Setup::EyeInHand) {
-    std::cerr << "error: self-calibration needs an eye-in-hand session (the camera on the gripper)\n";
+    std::cerr
+        << "error: self-calibration needs an eye-in-hand session (the camera on the gripper)\n";
     return 2;
   }
   Input in;
   if (int rc = loadInput(a, *loaded, &in); rc != 0) return rc;
-  std::cout << in.tracks.imageCount << " images, " << in.tracks.tracks.size() << " tracks (" << a.features << ")\n";
+  std::cout << in.tracks.imageCount << " images, " << in.tracks.tracks.size() << " tracks ("
+            << a.features << ")\n";
   selfcalib::SelfCalibOptions o;
   o.imageWidth = in.width;
   o.imageHeight = in.height;
@@ -179,10 +196,12 @@ int runSelfCalibrate(const SelfCalibArgs& a) {
     return r.status().code() == StatusCode::InvalidInput ? 2 : 1;
   }
   const auto& c = r->intrinsics;
-  std::cout << "path: " << r->path << "\nintrinsics: alpha_u " << c.alphaU << " alpha_v " << c.alphaV << " skew " << c.skew
-            << " u_c " << c.uc << " v_c " << c.vc << " px\n"
-            << "gripper_from_camera t = " << r->cameraFromGripper.inverse().translation().transpose() << " m\n"
-            << "reprojection RMS " << r->rmsPx << " px over " << in.tracks.tracks.size() << " tracks\n";
+  std::cout << "path: " << r->path << "\nintrinsics: alpha_u " << c.alphaU << " alpha_v "
+            << c.alphaV << " skew " << c.skew << " u_c " << c.uc << " v_c " << c.vc << " px\n"
+            << "gripper_from_camera t = "
+            << r->cameraFromGripper.inverse().translation().transpose() << " m\n"
+            << "reprojection RMS " << r->rmsPx << " px over " << in.tracks.tracks.size()
+            << " tracks\n";
   return writeJsonOutput(a.json, resultJson(*r, in, a)) ? 0 : 2;
 }
 
@@ -190,16 +209,21 @@ int runSelfCalibrate(const SelfCalibArgs& a) {
 
 void registerSelfCalibrateCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<SelfCalibArgs>();
-  CLI::App* cmd = app.add_subcommand("selfcalibrate", "Hand-eye self-calibration without a target (thesis chapter 3)");
+  CLI::App* cmd = app.add_subcommand(
+      "selfcalibrate", "Hand-eye self-calibration without a target (thesis chapter 3)");
   cmd->add_option("session", a->session, "eye-in-hand session file")->required();
-  cmd->add_option("--features", a->features, "orb, sift, akaze, or target-corners (the target's corners as anonymous points)")
+  cmd->add_option("--features", a->features,
+                  "orb, sift, akaze, or target-corners (the target's corners as anonymous points)")
       ->capture_default_str();
   cmd->add_option("--json", a->json, "write the result JSON here");
   cmd->add_flag("--no-bundle", a->noBundle, "stop after eq. 3.6 (no Euclidean bundle adjustment)");
-  cmd->add_option("--pixel-sigma", a->pixelSigma, "image noise assumed by the bundle (px)")->capture_default_str();
-  cmd->add_option("--robot-sigma-deg", a->robotSigmaDeg, "robot pose noise per axis in the bundle (deg; 0: exact)")
+  cmd->add_option("--pixel-sigma", a->pixelSigma, "image noise assumed by the bundle (px)")
       ->capture_default_str();
-  cmd->add_option("--robot-sigma-mm", a->robotSigmaMm, "robot pose noise per axis in the bundle (mm; 0: exact)")
+  cmd->add_option("--robot-sigma-deg", a->robotSigmaDeg,
+                  "robot pose noise per axis in the bundle (deg; 0: exact)")
+      ->capture_default_str();
+  cmd->add_option("--robot-sigma-mm", a->robotSigmaMm,
+                  "robot pose noise per axis in the bundle (mm; 0: exact)")
       ->capture_default_str();
   cmd->callback([a, &context] { context.exitCode = runSelfCalibrate(*a); });
 }

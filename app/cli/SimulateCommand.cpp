@@ -4,7 +4,6 @@
 #include "cli/Command.h"
 #include "cli/TargetArgs.h"
 #include "handeye/HandEye.h"
-#include "handeye/HandEye.h"
 #include "sim/SyntheticSession.h"
 
 #include <iostream>
@@ -45,7 +44,8 @@ int runSimulate(const SimulateArgs& a) {
     }
     o.camera = *c;
   }
-  const double sx = static_cast<double>(a.width) / o.camera.width, sy = static_cast<double>(a.height) / o.camera.height;
+  const double sx = static_cast<double>(a.width) / o.camera.width,
+               sy = static_cast<double>(a.height) / o.camera.height;
   if (a.intrinsics.empty() && (sx != 1.0 || sy != 1.0)) {
     o.camera.fx *= sx;
     o.camera.fy *= sy;
@@ -72,8 +72,9 @@ int runSimulate(const SimulateArgs& a) {
     std::cerr << "error: " << st.message() << "\n";
     return 2;
   }
-  std::cout << "wrote " << a.output << "/session.json with " << s->session.samples.size() << " images of a "
-            << o.target.describe() << " (" << handeye::setupName(setup) << "), truth in " << a.output << "/ground_truth.json\n";
+  std::cout << "wrote " << a.output << "/session.json with " << s->session.samples.size()
+            << " images of a " << o.target.describe() << " (" << handeye::setupName(setup)
+            << "), truth in " << a.output << "/ground_truth.json\n";
   return 0;
 }
 
@@ -81,7 +82,8 @@ int runSimulate(const SimulateArgs& a) {
 
 void registerSimulateCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<SimulateArgs>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Generate a synthetic session: rendered images, robot poses, ground truth");
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Generate a synthetic session: rendered images, robot poses, ground truth");
   cmd->add_option("-o,--output", a->output, "folder to write")->required();
   cmd->add_option("--setup", a->setup, "eye-in-hand or eye-to-hand")->capture_default_str();
   addTargetOptions(cmd, a->target, false);
@@ -89,13 +91,18 @@ void registerSimulateCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--seed", a->seed, "random seed")->capture_default_str();
   cmd->add_option("--width", a->width, "image width (px)")->capture_default_str();
   cmd->add_option("--height", a->height, "image height (px)")->capture_default_str();
-  cmd->add_option("--camera", a->intrinsics, "fx,fy,cx,cy[,k1,k2,p1,p2,k3] (default: a 640x480 camera with distortion)");
+  cmd->add_option("--camera", a->intrinsics,
+                  "fx,fy,cx,cy[,k1,k2,p1,p2,k3] (default: a 640x480 camera with distortion)");
   cmd->add_option("--blur", a->blur, "Gaussian blur sigma (px)")->capture_default_str();
   cmd->add_option("--noise", a->noise, "image noise sigma (grey levels)")->capture_default_str();
-  cmd->add_option("--exposure", a->exposure, "exposure gain (1: paper at grey 225)")->capture_default_str();
-  cmd->add_option("--robot-noise-mm", a->robotNoiseMm, "robot repeatability, translation sigma per axis (mm)");
-  cmd->add_option("--robot-noise-deg", a->robotNoiseDeg, "robot repeatability, rotation sigma per axis (deg)");
-  cmd->add_flag("--no-intrinsics", a->noIntrinsics, "leave the intrinsics out of the session (calibrate computes them)");
+  cmd->add_option("--exposure", a->exposure, "exposure gain (1: paper at grey 225)")
+      ->capture_default_str();
+  cmd->add_option("--robot-noise-mm", a->robotNoiseMm,
+                  "robot repeatability, translation sigma per axis (mm)");
+  cmd->add_option("--robot-noise-deg", a->robotNoiseDeg,
+                  "robot repeatability, rotation sigma per axis (deg)");
+  cmd->add_flag("--no-intrinsics", a->noIntrinsics,
+                "leave the intrinsics out of the session (calibrate computes them)");
   cmd->callback([a, &context] { context.exitCode = runSimulate(*a); });
 }
 

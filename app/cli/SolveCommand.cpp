@@ -10,8 +10,8 @@
 
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <map>
+#include <sstream>
 
 namespace hew::cli {
 
@@ -24,7 +24,8 @@ struct SolveArgs {
 };
 
 // Rows id,u,v (pixels) after a header.
-Expected<std::vector<std::pair<std::string, Eigen::Vector2d>>> readImagePoints(const std::string& path) {
+Expected<std::vector<std::pair<std::string, Eigen::Vector2d>>> readImagePoints(
+    const std::string& path) {
   std::ifstream in(path);
   if (!in) return Status::ioError("cannot open image points file '" + path + "'");
   std::vector<std::pair<std::string, Eigen::Vector2d>> out;
@@ -35,11 +36,13 @@ Expected<std::vector<std::pair<std::string, Eigen::Vector2d>>> readImagePoints(c
     std::istringstream s(line);
     std::string id, u, v;
     if (!std::getline(s, id, ',') || !std::getline(s, u, ',') || !std::getline(s, v, ','))
-      return Status::invalidInput("image points file '" + path + "' line " + std::to_string(lineNo) + ": expected id,u,v");
+      return Status::invalidInput("image points file '" + path + "' line " +
+                                  std::to_string(lineNo) + ": expected id,u,v");
     try {
       out.emplace_back(id, Eigen::Vector2d(std::stod(u), std::stod(v)));
     } catch (const std::exception&) {
-      return Status::invalidInput("image points file '" + path + "' line " + std::to_string(lineNo) + ": u and v must be numbers");
+      return Status::invalidInput("image points file '" + path + "' line " +
+                                  std::to_string(lineNo) + ": u and v must be numbers");
     }
   }
   if (out.empty()) return Status::invalidInput("image points file '" + path + "' has no rows");
@@ -54,20 +57,23 @@ int runSolve(const SolveArgs& a) {
     return 2;
   }
   if (!parseMotionSet(a.motions, &options.motions)) {
-    std::cerr << "error: --motions must be auto, first, consecutive or all-pairs, not '" << a.motions << "'\n";
+    std::cerr << "error: --motions must be auto, first, consecutive or all-pairs, not '"
+              << a.motions << "'\n";
     return 2;
   }
   if (a.method != "all" && a.problem == "hand-eye") {
     Method m;
     if (!parseMethod(a.method, &m)) {
-      std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all, not '"
+      std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or "
+                   "all, not '"
                 << a.method << "'\n";
       return 2;
     }
     options.methods = {m};
   }
   if (a.cameraPoses.empty() == a.projectionMatrices.empty()) {
-    std::cerr << "error: give exactly one of --camera-poses (camera_from_target) and --projection-matrices\n";
+    std::cerr << "error: give exactly one of --camera-poses (camera_from_target) and "
+                 "--projection-matrices\n";
     return 2;
   }
   // Robot pose conventions: a preset, then explicit flags on top of it.
@@ -80,7 +86,8 @@ int runSolve(const SolveArgs& a) {
     }
     format = *p;
   }
-  if (!a.robotDirection.empty() && !session::RobotPoseFormat::parseDirection(a.robotDirection, &format.direction)) {
+  if (!a.robotDirection.empty() &&
+      !session::RobotPoseFormat::parseDirection(a.robotDirection, &format.direction)) {
     std::cerr << "error: --robot-direction must be base_from_gripper or gripper_from_base\n";
     return 2;
   }
@@ -88,9 +95,12 @@ int runSolve(const SolveArgs& a) {
     std::cerr << "error: --units must be m or mm\n";
     return 2;
   }
-  if (!a.rotation.empty() && !session::RobotPoseFormat::parseRotation(a.rotation, &format.rotation)) {
-    std::cerr << "error: --rotation must be quaternion-xyzw, quaternion-wxyz, rotvec, euler-xyz-deg, euler-zyx-deg, "
-                 "euler-intrinsic-xyz-deg, matrix-row-major, matrix4-row-major or matrix4-column-major\n";
+  if (!a.rotation.empty() &&
+      !session::RobotPoseFormat::parseRotation(a.rotation, &format.rotation)) {
+    std::cerr
+        << "error: --rotation must be quaternion-xyzw, quaternion-wxyz, rotvec, euler-xyz-deg, "
+           "euler-zyx-deg, "
+           "euler-intrinsic-xyz-deg, matrix-row-major, matrix4-row-major or matrix4-column-major\n";
     return 2;
   }
   if (a.problem != "hand-eye" && a.problem != "robot-world") {
@@ -135,7 +145,8 @@ int runSolve(const SolveArgs& a) {
       if (a.method != "all") {
         RobotWorldMethod m;
         if (!parseRobotWorldMethod(a.method, &m)) {
-          std::cerr << "error: with --problem robot-world, --method must be zhuang-linear, nonlinear or all\n";
+          std::cerr << "error: with --problem robot-world, --method must be zhuang-linear, "
+                       "nonlinear or all\n";
           return 2;
         }
         rw.methods = {m};
@@ -185,9 +196,12 @@ int runSolve(const SolveArgs& a) {
       if (sel >= 0 && !samples.empty()) {
         nlohmann::json lines = nlohmann::json::array();
         for (const auto& [id, uv] : *points) {
-          const Line3 l = lineOfSightInGripper(samples.front().projection,
-                                               projectionReport->targetFromGripper[static_cast<size_t>(sel)], uv.x(), uv.y());
-          lines.push_back({{"id", id}, {"u_px", uv.x()}, {"v_px", uv.y()},
+          const Line3 l = lineOfSightInGripper(
+              samples.front().projection,
+              projectionReport->targetFromGripper[static_cast<size_t>(sel)], uv.x(), uv.y());
+          lines.push_back({{"id", id},
+                           {"u_px", uv.x()},
+                           {"v_px", uv.y()},
                            {"point_m", {l.point.x(), l.point.y(), l.point.z()}},
                            {"direction", {l.direction.x(), l.direction.y(), l.direction.z()}}});
         }
@@ -198,7 +212,8 @@ int runSolve(const SolveArgs& a) {
       nlohmann::json ys = nlohmann::json::array();
       for (size_t i = 0; i < projectionReport->targetFromGripper.size(); ++i)
         ys.push_back(rigidToJson(projectionReport->targetFromGripper[i]));
-      extra = {{"first_sample_id", projectionReport->firstSampleId}, {"target_from_gripper", ys},
+      extra = {{"first_sample_id", projectionReport->firstSampleId},
+               {"target_from_gripper", ys},
                {"max_rotation_defect", projectionReport->maxRotationDefect}};
       report = std::move(projectionReport->handEye);
     } else {
@@ -242,27 +257,43 @@ int runSolve(const SolveArgs& a) {
 
 void registerSolveCommand(CLI::App& app, CommandContext& context) {
   auto args = std::make_shared<SolveArgs>();
-  CLI::App* cmd = app.add_subcommand("solve", "Hand-eye calibration from pose files (AX = XB) or projection matrices (MY = M'YB)");
-  cmd->add_option("--robot-poses", args->robotPoses, "CSV id,tx,ty,tz,qx,qy,qz,qw of base_from_gripper (m)")->required();
-  cmd->add_option("--camera-poses", args->cameraPoses, "CSV id,tx,ty,tz,qx,qy,qz,qw of camera_from_target (m)");
-  cmd->add_option("--projection-matrices", args->projectionMatrices, "CSV id,m11..m34 (replaces --camera-poses)");
-  cmd->add_option("--setup", args->setup, "eye-in-hand (camera on the flange) or eye-to-hand (camera fixed)")
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Hand-eye calibration from pose files (AX = XB) or projection matrices (MY = M'YB)");
+  cmd->add_option("--robot-poses", args->robotPoses,
+                  "CSV id,tx,ty,tz,qx,qy,qz,qw of base_from_gripper (m)")
+      ->required();
+  cmd->add_option("--camera-poses", args->cameraPoses,
+                  "CSV id,tx,ty,tz,qx,qy,qz,qw of camera_from_target (m)");
+  cmd->add_option("--projection-matrices", args->projectionMatrices,
+                  "CSV id,m11..m34 (replaces --camera-poses)");
+  cmd->add_option("--setup", args->setup,
+                  "eye-in-hand (camera on the flange) or eye-to-hand (camera fixed)")
       ->capture_default_str();
-  cmd->add_option("--method", args->method, "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (robot-world: zhuang-linear, nonlinear, all)")
+  cmd->add_option("--method", args->method,
+                  "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (robot-world: "
+                  "zhuang-linear, nonlinear, all)")
       ->capture_default_str();
-  cmd->add_option("--motions", args->motions,
-                  "auto (all pairs up to 20 samples, consecutive beyond), first, consecutive, all-pairs")
+  cmd->add_option(
+         "--motions", args->motions,
+         "auto (all pairs up to 20 samples, consecutive beyond), first, consecutive, all-pairs")
       ->capture_default_str();
   cmd->add_option("--image-points", args->imagePoints,
-                  "with --projection-matrices: CSV id,u,v of points of the first image; their lines of sight in the gripper frame go into the JSON");
-  cmd->add_option("--problem", args->problem, "hand-eye (AX = XB) or robot-world (AX = ZB: hand-eye and base-to-target at once)")
+                  "with --projection-matrices: CSV id,u,v of points of the first image; their "
+                  "lines of sight in the gripper frame go into the JSON");
+  cmd->add_option(
+         "--problem", args->problem,
+         "hand-eye (AX = XB) or robot-world (AX = ZB: hand-eye and base-to-target at once)")
       ->capture_default_str();
-  cmd->add_option("--preset", args->preset, "robot pose convention preset: ur, kuka, fanuc, abb, franka (README)");
-  cmd->add_option("--robot-direction", args->robotDirection, "base_from_gripper (default) or gripper_from_base");
+  cmd->add_option("--preset", args->preset,
+                  "robot pose convention preset: ur, kuka, fanuc, abb, franka (README)");
+  cmd->add_option("--robot-direction", args->robotDirection,
+                  "base_from_gripper (default) or gripper_from_base");
   cmd->add_option("--units", args->units, "robot translation unit: m (default) or mm");
   cmd->add_option("--rotation", args->rotation,
-                  "robot rotation format: quaternion-xyzw (default), quaternion-wxyz, rotvec, euler-xyz-deg (extrinsic), "
-                  "euler-zyx-deg (intrinsic), euler-intrinsic-xyz-deg, matrix-row-major, matrix4-row-major, matrix4-column-major");
+                  "robot rotation format: quaternion-xyzw (default), quaternion-wxyz, rotvec, "
+                  "euler-xyz-deg (extrinsic), "
+                  "euler-zyx-deg (intrinsic), euler-intrinsic-xyz-deg, matrix-row-major, "
+                  "matrix4-row-major, matrix4-column-major");
   cmd->add_option("--json", args->json, "write the result JSON here");
   cmd->callback([args, &context] { context.exitCode = runSolve(*args); });
 }

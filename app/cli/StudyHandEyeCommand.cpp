@@ -26,9 +26,9 @@ namespace {
 
 using geometry::Rigid3;
 using study::haarRotation;
+using study::kPi;
 using study::Noise;
 using study::randomDirection;
-using study::kPi;
 
 struct StudyArgs {
   std::string out = "study-handeye";
@@ -36,8 +36,6 @@ struct StudyArgs {
   unsigned seed = 1995;
   int poses = 10;
 };
-
-
 
 // X = cameraFromGripper with ‖t‖ = 157 mm (section 2.8).
 Rigid3 randomX(std::mt19937& rng, bool halfTurn) {
@@ -57,7 +55,8 @@ Rigid3 randomX(std::mt19937& rng, bool halfTurn) {
 std::vector<Rigid3> cameraPositions(std::mt19937& rng, int count) {
   std::uniform_real_distribution<double> u(-0.15, 0.15), depth(0.4, 0.8);
   std::vector<Rigid3> a;
-  for (int i = 0; i < count; ++i) a.emplace_back(haarRotation(rng), Eigen::Vector3d(u(rng), u(rng), depth(rng)));
+  for (int i = 0; i < count; ++i)
+    a.emplace_back(haarRotation(rng), Eigen::Vector3d(u(rng), u(rng), depth(rng)));
   return a;
 }
 
@@ -73,7 +72,8 @@ std::vector<Rigid3> cameraMotions(std::mt19937& rng, int count) {
   while (static_cast<int>(out.size()) < count) {
     const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     bool separated = true;
-    for (const auto& other : axes) separated = separated && std::abs(axis.dot(other)) < std::cos(kPi / 6.0);
+    for (const auto& other : axes)
+      separated = separated && std::abs(axis.dot(other)) < std::cos(kPi / 6.0);
     if (!separated && axes.size() < 6) continue;  // beyond 6 axes the sphere is crowded: accept
     axes.push_back(axis);
     const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
@@ -99,9 +99,10 @@ struct Row {
   int n;
 };
 
-void writeRow(std::ostream& out, const Row& r, const std::string& method, const Accumulator& a, double tNorm) {
-  out << r.protocol << ',' << r.noise << ',' << r.parts << ',' << r.xRotation << ',' << r.levelPct << ',' << r.n
-      << ',' << method << ',';
+void writeRow(std::ostream& out, const Row& r, const std::string& method, const Accumulator& a,
+              double tNorm) {
+  out << r.protocol << ',' << r.noise << ',' << r.parts << ',' << r.xRotation << ',' << r.levelPct
+      << ',' << r.n << ',' << method << ',';
   if (a.count > 0)
     out << std::sqrt(a.sumRot2 / a.count) << ',' << std::sqrt(a.sumTr2 / a.count) / tNorm << ',';
   else
@@ -113,8 +114,8 @@ void writeRow(std::ostream& out, const Row& r, const std::string& method, const 
 
 // Thesis protocol: n camera motions (cameraMotions), B = X⁻¹ A X, noise on the
 // motions' rotation axes (angle kept) and translations; our three solvers.
-void motionProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, const Noise& trNoise, int trials,
-                    std::ostream& out) {
+void motionProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, const Noise& trNoise,
+                    int trials, std::ostream& out) {
   Accumulator acc[3];
   for (int trial = 0; trial < trials; ++trial) {
     const Rigid3 x = randomX(rng, false);
@@ -145,15 +146,23 @@ void motionProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, co
     }
     auto tsai = handeye::solveRotationTsaiLenz(pr);
     auto quat = handeye::solveRotationQuaternion(pr);
-    Expected<Eigen::Vector3d> tTsai = tsai ? handeye::solveTranslationLinear(pr, *tsai) : Expected<Eigen::Vector3d>(tsai.status());
-    Expected<Eigen::Vector3d> tQuat = quat ? handeye::solveTranslationLinear(pr, *quat) : Expected<Eigen::Vector3d>(quat.status());
-    if (tsai && tTsai) acc[0].add(Rigid3(*tsai, *tTsai), x); else ++acc[0].failures;
+    Expected<Eigen::Vector3d> tTsai = tsai ? handeye::solveTranslationLinear(pr, *tsai)
+                                           : Expected<Eigen::Vector3d>(tsai.status());
+    Expected<Eigen::Vector3d> tQuat = quat ? handeye::solveTranslationLinear(pr, *quat)
+                                           : Expected<Eigen::Vector3d>(quat.status());
+    if (tsai && tTsai)
+      acc[0].add(Rigid3(*tsai, *tTsai), x);
+    else
+      ++acc[0].failures;
     if (quat && tQuat) {
       acc[1].add(Rigid3(*quat, *tQuat), x);
       handeye::NonlinearOptions no;
       no.computeCovariance = false;
       auto nl = handeye::solveNonlinear(pr, *quat, *tQuat, no);
-      if (nl) acc[2].add(Rigid3(nl->rotation, nl->translation), x); else ++acc[2].failures;
+      if (nl)
+        acc[2].add(Rigid3(nl->rotation, nl->translation), x);
+      else
+        ++acc[2].failures;
     } else {
       ++acc[1].failures;
       ++acc[2].failures;
@@ -165,17 +174,20 @@ void motionProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, co
 
 // Absolute poses perturbed, every method (ours with all pairs, as OpenCV builds) on the
 // same samples; coverage of the nonlinear method's reported 1σ.
-void absoluteProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, const Noise& trNoise, int trials,
-                      std::ostream& out) {
+void absoluteProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise,
+                      const Noise& trNoise, int trials, std::ostream& out) {
   const std::vector<std::pair<std::string, cv::HandEyeCalibrationMethod>> opencv = {
-      {"opencv-tsai", cv::CALIB_HAND_EYE_TSAI}, {"opencv-park", cv::CALIB_HAND_EYE_PARK},
-      {"opencv-horaud", cv::CALIB_HAND_EYE_HORAUD}, {"opencv-andreff", cv::CALIB_HAND_EYE_ANDREFF},
+      {"opencv-tsai", cv::CALIB_HAND_EYE_TSAI},
+      {"opencv-park", cv::CALIB_HAND_EYE_PARK},
+      {"opencv-horaud", cv::CALIB_HAND_EYE_HORAUD},
+      {"opencv-andreff", cv::CALIB_HAND_EYE_ANDREFF},
       {"opencv-daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
   std::map<std::string, Accumulator> acc;
   const std::vector<std::string> ours = {"tsai-lenz", "quaternion", "nonlinear"};
   handeye::HandEyeOptions options;
   options.motions = handeye::MotionSet::AllPairs;
-  options.methods = {handeye::Method::TsaiLenz, handeye::Method::Quaternion, handeye::Method::Nonlinear};
+  options.methods = {handeye::Method::TsaiLenz, handeye::Method::Quaternion,
+                     handeye::Method::Nonlinear};
   for (int trial = 0; trial < trials; ++trial) {
     const Rigid3 x = randomX(rng, row.xRotation == "pi");  // cameraFromGripper
     const Rigid3 baseFromTarget(haarRotation(rng), Eigen::Vector3d(0.6, 0.1, 0.2));
@@ -188,15 +200,18 @@ void absoluteProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, 
       samples.push_back({std::to_string(i), baseFromGripper, cameraFromTarget});
     }
     for (int i = 0; i + 1 < row.n; ++i) {
-      const Rigid3 a = positions[static_cast<size_t>(i + 1)] * positions[static_cast<size_t>(i)].inverse();
+      const Rigid3 a =
+          positions[static_cast<size_t>(i + 1)] * positions[static_cast<size_t>(i)].inverse();
       nominal += 2.0 * a.translation().norm();  // |t_A| = |t_B| up to X's lever arm; average both
     }
     nominal /= 2.0 * (row.n - 1);
     for (auto& s : samples) {
-      s.cameraFromTarget = Rigid3(geometry::rotationFromRotationVector(rotNoise.vec(rng)) * s.cameraFromTarget.rotation(),
-                                  s.cameraFromTarget.translation() + nominal * trNoise.vec(rng));
-      s.baseFromGripper = Rigid3(geometry::rotationFromRotationVector(rotNoise.vec(rng)) * s.baseFromGripper.rotation(),
-                                 s.baseFromGripper.translation() + nominal * trNoise.vec(rng));
+      s.cameraFromTarget = Rigid3(
+          geometry::rotationFromRotationVector(rotNoise.vec(rng)) * s.cameraFromTarget.rotation(),
+          s.cameraFromTarget.translation() + nominal * trNoise.vec(rng));
+      s.baseFromGripper = Rigid3(
+          geometry::rotationFromRotationVector(rotNoise.vec(rng)) * s.baseFromGripper.rotation(),
+          s.baseFromGripper.translation() + nominal * trNoise.vec(rng));
     }
     const Rigid3 gripperFromCamera = x.inverse();
     auto report = handeye::solveHandEye(samples, options);
@@ -210,8 +225,8 @@ void absoluteProtocol(std::mt19937& rng, const Row& row, const Noise& rotNoise, 
       a.add(r.handEye.inverse(), x);
       if (r.uncertainty.available) {
         // Error of gripperFromCamera in the reported tangent space: R = Exp(ω) R̂.
-        const Eigen::Vector3d w =
-            geometry::rotationVectorFromRotation(gripperFromCamera.rotation() * r.handEye.rotation().transpose());
+        const Eigen::Vector3d w = geometry::rotationVectorFromRotation(
+            gripperFromCamera.rotation() * r.handEye.rotation().transpose());
         const Eigen::Vector3d dt = gripperFromCamera.translation() - r.handEye.translation();
         for (int k = 0; k < 6; ++k) {
           const double e = k < 3 ? w(k) : dt(k - 3);
@@ -275,7 +290,8 @@ int runStudy(const StudyArgs& a) {
   }
   std::ostringstream csv;
   csv << std::setprecision(6);
-  csv << "protocol,noise,parts,x_rotation,level_pct,n,method,e_rot,e_tr_rel,failures,coverage_1sigma\n";
+  csv << "protocol,noise,parts,x_rotation,level_pct,n,method,e_rot,e_tr_rel,failures,coverage_"
+         "1sigma\n";
   std::mt19937 rng(a.seed);
   std::vector<double> levels;
   for (int k = 1; k <= 12; ++k) levels.push_back(0.5 * k);
@@ -288,20 +304,22 @@ int runStudy(const StudyArgs& a) {
       for (double level : levels) {
         const Noise rot{gaussian, level / 100.0};
         const Noise tr{gaussian, both ? level / 100.0 : 0.0};
-        motionProtocol(rng, {"motion", gaussian ? "gaussian" : "uniform", both ? "rotation+translation" : "rotation",
-                             "random", level, 2},
+        motionProtocol(rng,
+                       {"motion", gaussian ? "gaussian" : "uniform",
+                        both ? "rotation+translation" : "rotation", "random", level, 2},
                        rot, tr, a.trials, csv);
         progress();
       }
   // Figure 2.12: n = 2..9, Gaussian 6 % on the axes, 2 % on the translations.
   for (int n = 2; n <= 9; ++n) {
-    motionProtocol(rng, {"motion", "gaussian", "rotation+translation", "random", 6.0, n}, Noise{true, 0.06},
-                   Noise{true, 0.02}, a.trials, csv);
+    motionProtocol(rng, {"motion", "gaussian", "rotation+translation", "random", 6.0, n},
+                   Noise{true, 0.06}, Noise{true, 0.02}, a.trials, csv);
     progress();
   }
   // Absolute poses, every method on identical data (Gaussian, both parts).
   for (double level : levels) {
-    absoluteProtocol(rng, {"absolute", "gaussian", "rotation+translation", "random", level, a.poses},
+    absoluteProtocol(rng,
+                     {"absolute", "gaussian", "rotation+translation", "random", level, a.poses},
                      Noise{true, level / 100.0}, Noise{true, level / 100.0}, a.trials, csv);
     progress();
   }
@@ -326,11 +344,15 @@ int runStudy(const StudyArgs& a) {
 
 void registerStudyHandEyeCommand(CLI::App& app, CommandContext& context) {
   auto args = std::make_shared<StudyArgs>();
-  CLI::App* cmd = studyCommand(app)->add_subcommand(
-      "handeye", "Thesis section 2.8 stability study (and the absolute-pose variant with OpenCV's five methods)");
+  CLI::App* cmd =
+      studyCommand(app)->add_subcommand("handeye",
+                                        "Thesis section 2.8 stability study (and the absolute-pose "
+                                        "variant with OpenCV's five methods)");
   cmd->add_option("--out", args->out, "output folder (handeye-study.csv)")->capture_default_str();
-  cmd->add_option("--trials", args->trials, "random configurations per noise level")->capture_default_str();
-  cmd->add_option("--poses", args->poses, "samples per configuration in the absolute-pose variant")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "random configurations per noise level")
+      ->capture_default_str();
+  cmd->add_option("--poses", args->poses, "samples per configuration in the absolute-pose variant")
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "random seed")->capture_default_str();
   cmd->callback([args, &context] { context.exitCode = runStudy(*args); });
 }

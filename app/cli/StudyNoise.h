@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
 #include <random>
 
 namespace hew::cli::study {

@@ -7,9 +7,9 @@
 #include "handeye/RobotWorld.h"
 #include "session/PoseCsv.h"
 
+#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 
-#include <Eigen/Geometry>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -23,9 +23,9 @@ namespace {
 
 using geometry::Rigid3;
 using study::haarRotation;
+using study::kPi;
 using study::Noise;
 using study::randomDirection;
-using study::kPi;
 
 struct Args {
   std::string out = "study-robot-world";
@@ -33,12 +33,10 @@ struct Args {
   unsigned seed = 2010;
 };
 
-
-
-
 // Section 2.8's perturbation applied to a pose: its rotation axis moved (angle kept) and its
 // translation moved by `nominal` times the noise.
-Rigid3 perturb(std::mt19937& rng, const Rigid3& t, const Noise& axis, const Noise& trans, double nominal) {
+Rigid3 perturb(std::mt19937& rng, const Rigid3& t, const Noise& axis, const Noise& trans,
+               double nominal) {
   const auto aa = geometry::axisAngleFromRotation(t.rotation());
   const Eigen::Vector3d n = (aa.axis + axis.vec(rng)).normalized();
   return {geometry::rotationFromAxisAngle(n, aa.angle), t.translation() + nominal * trans.vec(rng)};
@@ -49,8 +47,9 @@ struct Acc {
   int n = 0, failures = 0, covHits = 0, covTotal = 0;
 };
 
-void run(std::mt19937& rng, const std::string& noiseName, const std::string& perturbed, double levelPct, int n,
-         const Noise& axis, const Noise& trans, int trials, std::ostream& out) {
+void run(std::mt19937& rng, const std::string& noiseName, const std::string& perturbed,
+         double levelPct, int n, const Noise& axis, const Noise& trans, int trials,
+         std::ostream& out) {
   std::map<std::string, Acc> acc;
   const std::vector<std::string> names = {"zhuang-linear", "nonlinear", "opencv-shah", "opencv-li"};
   for (int trial = 0; trial < trials; ++trial) {
@@ -59,7 +58,8 @@ void run(std::mt19937& rng, const std::string& noiseName, const std::string& per
     const Rigid3 z(haarRotation(rng), 0.768 * randomDirection(rng));  // targetFromBase
     std::vector<Rigid3> b, a;
     for (int i = 0; i < n; ++i) {
-      const Rigid3 bi(haarRotation(rng), Eigen::Vector3d(0.3, 0.0, 0.4) + 0.2 * randomDirection(rng));  // baseFromGripper
+      const Rigid3 bi(haarRotation(rng), Eigen::Vector3d(0.3, 0.0, 0.4) +
+                                             0.2 * randomDirection(rng));  // baseFromGripper
       b.push_back(bi);
       a.push_back(z * bi * x.inverse());  // A X = Z B
     }
@@ -88,14 +88,18 @@ void run(std::mt19937& rng, const std::string& noiseName, const std::string& per
         continue;
       }
       const auto& res = report->results[m];
-      r.rotX += geometry::angleBetween(res.handEye.inverse().rotation(), x.rotation()) * 180.0 / kPi;
-      r.trX += (res.handEye.inverse().translation() - x.translation()).norm() / x.translation().norm();
+      r.rotX +=
+          geometry::angleBetween(res.handEye.inverse().rotation(), x.rotation()) * 180.0 / kPi;
+      r.trX +=
+          (res.handEye.inverse().translation() - x.translation()).norm() / x.translation().norm();
       r.rotZ += geometry::angleBetween(res.world.inverse().rotation(), z.rotation()) * 180.0 / kPi;
-      r.trZ += (res.world.inverse().translation() - z.translation()).norm() / z.translation().norm();
+      r.trZ +=
+          (res.world.inverse().translation() - z.translation()).norm() / z.translation().norm();
       ++r.n;
       if (res.uncertaintyHandEye.available) {
         const Rigid3 truth = x.inverse();  // gripperFromCamera, as reported
-        const Eigen::Vector3d w = geometry::rotationVectorFromRotation(truth.rotation() * res.handEye.rotation().transpose());
+        const Eigen::Vector3d w = geometry::rotationVectorFromRotation(
+            truth.rotation() * res.handEye.rotation().transpose());
         const Eigen::Vector3d dt = truth.translation() - res.handEye.translation();
         for (int k = 0; k < 6; ++k) {
           const double e = k < 3 ? w(k) : dt(k - 3);
@@ -121,8 +125,10 @@ void run(std::mt19937& rng, const std::string& noiseName, const std::string& per
       rB2G.push_back(r2);
       tB2G.push_back(t2);
     }
-    for (const auto& [name, method] : {std::pair<std::string, cv::RobotWorldHandEyeCalibrationMethod>{"opencv-shah", cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH},
-                                       {"opencv-li", cv::CALIB_ROBOT_WORLD_HAND_EYE_LI}}) {
+    for (const auto& [name, method] :
+         {std::pair<std::string, cv::RobotWorldHandEyeCalibrationMethod>{
+              "opencv-shah", cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH},
+          {"opencv-li", cv::CALIB_ROBOT_WORLD_HAND_EYE_LI}}) {
       Acc& r = acc[name];
       cv::Mat rB2W, tB2W, rG2C, tG2C;
       try {
@@ -179,15 +185,19 @@ int runStudy(const Args& a) {
   }
   std::ostringstream csv;
   csv << std::setprecision(6)
-      << "noise,perturbed,level_pct,n,method,x_rot_err_deg,x_tr_err_rel,z_rot_err_deg,z_tr_err_rel,failures,coverage_1sigma_x\n";
+      << "noise,perturbed,level_pct,n,method,x_rot_err_deg,x_tr_err_rel,z_rot_err_deg,z_tr_err_rel,"
+         "failures,coverage_1sigma_x\n";
   std::mt19937 rng(a.seed);
   // Figures 2.16 (uniform) and 2.17 (Gaussian): noise on the rotation axes, n = 3.
   for (bool gaussian : {false, true})
     for (int k = 1; k <= 12; ++k)
-      run(rng, gaussian ? "gaussian" : "uniform", "robot+camera", 0.5 * k, 3, Noise{gaussian, 0.005 * k}, Noise{}, a.trials, csv);
-  // Figures 2.18 (robot poses only) and 2.19 (robot and camera): Gaussian 6 % axes, 2 % translations.
+      run(rng, gaussian ? "gaussian" : "uniform", "robot+camera", 0.5 * k, 3,
+          Noise{gaussian, 0.005 * k}, Noise{}, a.trials, csv);
+  // Figures 2.18 (robot poses only) and 2.19 (robot and camera): Gaussian 6 % axes, 2 %
+  // translations.
   for (const std::string perturbed : {"robot", "robot+camera"})
-    for (int n = 3; n <= 8; ++n) run(rng, "gaussian", perturbed, 6.0, n, Noise{true, 0.06}, Noise{true, 0.02}, a.trials, csv);
+    for (int n = 3; n <= 8; ++n)
+      run(rng, "gaussian", perturbed, 6.0, n, Noise{true, 0.06}, Noise{true, 0.02}, a.trials, csv);
   const std::string path = (std::filesystem::path(a.out) / "robot-world-study.csv").string();
   const Status st = session::writeFileAtomically(path, csv.str());
   if (!st.isOk()) {
@@ -202,9 +212,13 @@ int runStudy(const Args& a) {
 
 void registerStudyRobotWorldCommand(CLI::App& app, CommandContext& context) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = studyCommand(app)->add_subcommand("robot-world", "Thesis section 2.10.3: AX = ZB linear vs nonlinear, with OpenCV's Shah and Li");
-  cmd->add_option("--out", args->out, "output folder (robot-world-study.csv)")->capture_default_str();
-  cmd->add_option("--trials", args->trials, "noise configurations per level")->capture_default_str();
+  CLI::App* cmd = studyCommand(app)->add_subcommand(
+      "robot-world",
+      "Thesis section 2.10.3: AX = ZB linear vs nonlinear, with OpenCV's Shah and Li");
+  cmd->add_option("--out", args->out, "output folder (robot-world-study.csv)")
+      ->capture_default_str();
+  cmd->add_option("--trials", args->trials, "noise configurations per level")
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "random seed")->capture_default_str();
   cmd->callback([args, &context] { context.exitCode = runStudy(*args); });
 }

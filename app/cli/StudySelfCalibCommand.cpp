@@ -30,7 +30,8 @@ int runStudy(StudyArgs a) {
   a.options.noisePx.clear();
   std::stringstream ss(a.noise);
   try {
-    for (std::string item; std::getline(ss, item, ',');) a.options.noisePx.push_back(std::stod(item));
+    for (std::string item; std::getline(ss, item, ',');)
+      a.options.noisePx.push_back(std::stod(item));
   } catch (const std::exception&) {
     std::cerr << "error: --noise must be comma-separated numbers (px)\n";
     return 2;
@@ -41,13 +42,15 @@ int runStudy(StudyArgs a) {
   }
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
-  std::ofstream errors(a.out + "/errors.csv"), tab(a.out + "/tab31.csv"), deg(a.out + "/degenerate.csv");
+  std::ofstream errors(a.out + "/errors.csv"), tab(a.out + "/tab31.csv"),
+      deg(a.out + "/degenerate.csv");
   if (!errors || !tab || !deg) {
     std::cerr << "error: cannot write into " << a.out << "\n";
     return 2;
   }
   ConsoleProgress progress;
-  const Status st = selfcalib::runSelfCalibStudy(a.options, {&errors, &tab, &deg}, progress, StopToken());
+  const Status st =
+      selfcalib::runSelfCalibStudy(a.options, {&errors, &tab, &deg}, progress, StopToken());
   std::cout << "wrote " << a.out << "/errors.csv, tab31.csv, degenerate.csv\n";
   if (!st) {
     std::cerr << "error: " << st.message() << "\n";
@@ -60,7 +63,8 @@ int runStudy(StudyArgs a) {
 
 void registerStudySelfCalibCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<StudyArgs>();
-  CLI::App* cmd = studyCommand(app)->add_subcommand("selfcalib", "Self-calibration without a target: thesis Tab. 3.1 (chapter 3)");
+  CLI::App* cmd = studyCommand(app)->add_subcommand(
+      "selfcalib", "Self-calibration without a target: thesis Tab. 3.1 (chapter 3)");
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_option("--trials", a->options.trials, "trials per cell")->capture_default_str();
   cmd->add_option("--seed", a->options.seed, "random seed")->capture_default_str();

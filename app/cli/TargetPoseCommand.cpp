@@ -52,7 +52,8 @@ int runTargetPose(const TargetPoseArgs& a) {
     return found.reason.find("decode") != std::string::npos ? 2 : 1;
   }
   if (!session::isTargetPoseMethod(a.poseMethod)) {
-    std::cerr << "error: --pose-method must be opencv, paraperspective, paraperspective-refined, nonlinear or "
+    std::cerr << "error: --pose-method must be opencv, paraperspective, paraperspective-refined, "
+                 "nonlinear or "
                  "weak-perspective\n";
     return 2;
   }
@@ -65,7 +66,8 @@ int runTargetPose(const TargetPoseArgs& a) {
   const camera::TargetPoseResult* pose = &chosen->pose;
   nlohmann::json sols = nlohmann::json::array();
   for (const auto& s : pose->solutions)
-    sols.push_back({{"camera_from_target", rigidToJson(s.cameraFromTarget)}, {"reprojection_px_rms", s.rmsPx}});
+    sols.push_back({{"camera_from_target", rigidToJson(s.cameraFromTarget)},
+                    {"reprojection_px_rms", s.rmsPx}});
   nlohmann::json res = nlohmann::json::array(), ids = nlohmann::json::array();
   for (size_t k = 0; k < pose->residualsPx.size(); ++k) {
     res.push_back({pose->residualsPx[k].x(), pose->residualsPx[k].y()});
@@ -83,9 +85,10 @@ int runTargetPose(const TargetPoseArgs& a) {
                       {"details", rigidDetailsToJson(pose->cameraFromTarget)}};
   const Eigen::Vector3d t = pose->cameraFromTarget.translation();
   if (!chosen->fallback.empty()) j["fallback"] = chosen->fallback;
-  std::cout << found.detector << ": " << found.size() << " points, " << chosen->method << " pose, reprojection RMS " << pose->rmsPx << " px"
-            << (pose->ambiguous ? " (AMBIGUOUS: two poses fit almost equally)" : "") << "\ncamera_from_target t = ["
-            << t.transpose() << "] m\n";
+  std::cout << found.detector << ": " << found.size() << " points, " << chosen->method
+            << " pose, reprojection RMS " << pose->rmsPx << " px"
+            << (pose->ambiguous ? " (AMBIGUOUS: two poses fit almost equally)" : "")
+            << "\ncamera_from_target t = [" << t.transpose() << "] m\n";
   if (!writeJsonOutput(a.json, j)) return 2;
   return 0;
 }
@@ -94,15 +97,20 @@ int runTargetPose(const TargetPoseArgs& a) {
 
 void registerTargetPoseCommand(CLI::App& app, CommandContext& context) {
   auto a = std::make_shared<TargetPoseArgs>();
-  CLI::App* cmd = app.add_subcommand("target-pose", "Detect the target in one image and estimate camera_from_target");
+  CLI::App* cmd = app.add_subcommand(
+      "target-pose", "Detect the target in one image and estimate camera_from_target");
   cmd->add_option("image", a->image, "image file")->required();
   addTargetOptions(cmd, a->target, true);
-  cmd->add_option("--intrinsics", a->intrinsics, "fx,fy,cx,cy[,k1,k2,p1,p2[,k3]] or an intrinsics file")->required();
+  cmd->add_option("--intrinsics", a->intrinsics,
+                  "fx,fy,cx,cy[,k1,k2,p1,p2[,k3]] or an intrinsics file")
+      ->required();
   cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: automatic)");
-  cmd->add_option("--pose-method", a->poseMethod,
-                  "opencv (solvePnP), paraperspective, paraperspective-refined, nonlinear, weak-perspective")
+  cmd->add_option(
+         "--pose-method", a->poseMethod,
+         "opencv (solvePnP), paraperspective, paraperspective-refined, nonlinear, weak-perspective")
       ->capture_default_str();
-  cmd->add_option("--json", a->json, "write camera_from_target, corners, reprojection_px_rms, ambiguous, solutions");
+  cmd->add_option("--json", a->json,
+                  "write camera_from_target, corners, reprojection_px_rms, ambiguous, solutions");
   cmd->callback([a, &context] { context.exitCode = runTargetPose(*a); });
 }
 

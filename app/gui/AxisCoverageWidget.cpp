@@ -6,10 +6,12 @@
 
 namespace hew::gui {
 
-AxisCoverageWidget::AxisCoverageWidget(QWidget* parent) : QWidget(parent) { setMinimumSize(220, 120); }
+AxisCoverageWidget::AxisCoverageWidget(QWidget* parent) : QWidget(parent) {
+  setMinimumSize(220, 120);
+}
 
-void AxisCoverageWidget::setAxes(std::vector<Eigen::Vector3d> axes, std::vector<double> anglesDeg, bool hasSuggestion,
-                                 const Eigen::Vector3d& suggestion) {
+void AxisCoverageWidget::setAxes(std::vector<Eigen::Vector3d> axes, std::vector<double> anglesDeg,
+                                 bool hasSuggestion, const Eigen::Vector3d& suggestion) {
   axes_ = std::move(axes);
   angles_ = std::move(anglesDeg);
   hasSuggestion_ = hasSuggestion;
@@ -22,7 +24,8 @@ void AxisCoverageWidget::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::Antialiasing);
   p.fillRect(rect(), palette().base());
   const double r = std::min(width() / 4.0, height() / 2.0) - 12;
-  const QPointF centres[2] = {QPointF(width() * 0.25, height() / 2.0 + 6), QPointF(width() * 0.75, height() / 2.0 + 6)};
+  const QPointF centres[2] = {QPointF(width() * 0.25, height() / 2.0 + 6),
+                              QPointF(width() * 0.75, height() / 2.0 + 6)};
   const char* names[2] = {"camera +z hemisphere", "camera -z hemisphere"};
   for (int hsph = 0; hsph < 2; ++hsph) {
     p.setPen(QPen(QColor(120, 120, 120), 1));

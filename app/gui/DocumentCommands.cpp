@@ -5,8 +5,8 @@
 
 namespace hew::gui {
 
-SetExcludedCommand::SetExcludedCommand(SessionDocument* doc, std::vector<size_t> indices, bool exclude,
-                                       std::string reason)
+SetExcludedCommand::SetExcludedCommand(SessionDocument* doc, std::vector<size_t> indices,
+                                       bool exclude, std::string reason)
     : doc_(doc), indices_(std::move(indices)), exclude_(exclude), reason_(std::move(reason)) {
   const auto& samples = doc->samples();
   for (size_t i : indices_) {
@@ -30,18 +30,21 @@ void SetExcludedCommand::redo() {
     } else if (before_[k] == session::SampleState::Excluded) {
       // Back to what the pipeline had made of it: usable with a pose, else to detect again.
       const bool hasPose = doc_->samples()[i].pose.has_value();
-      doc_->setSampleStateInternal(i, hasPose ? session::SampleState::Detected : session::SampleState::Pending, "");
+      doc_->setSampleStateInternal(
+          i, hasPose ? session::SampleState::Detected : session::SampleState::Pending, "");
     }
   }
   doc_->setResultInternal(std::nullopt);
 }
 
 void SetExcludedCommand::undo() {
-  for (size_t k = 0; k < indices_.size(); ++k) doc_->setSampleStateInternal(indices_[k], before_[k], reasons_[k]);
+  for (size_t k = 0; k < indices_.size(); ++k)
+    doc_->setSampleStateInternal(indices_[k], before_[k], reasons_[k]);
   doc_->setResultInternal(result_);
 }
 
-SetSamplesCommand::SetSamplesCommand(SessionDocument* doc, std::vector<session::Sample> after, const QString& text)
+SetSamplesCommand::SetSamplesCommand(SessionDocument* doc, std::vector<session::Sample> after,
+                                     const QString& text)
     : doc_(doc), before_(doc->samples()), after_(std::move(after)), result_(doc->result()) {
   setText(text);
 }
@@ -81,8 +84,12 @@ std::optional<session::CalibrationResult> reassessed(const SessionDocument& doc,
 }
 }  // namespace
 
-SetSettingsCommand::SetSettingsCommand(SessionDocument* doc, SolverSettings after, const QString& text)
-    : doc_(doc), before_(doc->settings()), after_(std::move(after)), result_(doc->result()),
+SetSettingsCommand::SetSettingsCommand(SessionDocument* doc, SolverSettings after,
+                                       const QString& text)
+    : doc_(doc),
+      before_(doc->settings()),
+      after_(std::move(after)),
+      result_(doc->result()),
       clearsResult_(!sameSolve(before_, after_)) {
   setText(text);
 }

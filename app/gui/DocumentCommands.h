@@ -12,7 +12,8 @@ namespace hew::gui {
 // Excludes (with a reason) or includes samples by index.
 class SetExcludedCommand : public QUndoCommand {
  public:
-  SetExcludedCommand(SessionDocument* doc, std::vector<size_t> indices, bool exclude, std::string reason);
+  SetExcludedCommand(SessionDocument* doc, std::vector<size_t> indices, bool exclude,
+                     std::string reason);
   void redo() override;
   void undo() override;
 

@@ -67,7 +67,8 @@ int runGui(const std::string& argv0, const std::string& session) {
   MainWindow window;
   window.show();
   if (!session.empty()) window.openPath(QString::fromStdString(session));
-  if (qEnvironmentVariableIsSet("HEW_STARTUP_SOLVE")) QTimer::singleShot(0, &window, &MainWindow::solve);
+  if (qEnvironmentVariableIsSet("HEW_STARTUP_SOLVE"))
+    QTimer::singleShot(0, &window, &MainWindow::solve);
   // Benchmarks: quit as soon as the 3D view has drawn its first frame.
   QTimer firstPaint;
   if (qEnvironmentVariableIsSet("HEW_EXIT_ON_FIRST_PAINT")) {
@@ -86,13 +87,14 @@ void registerGuiCommand(CLI::App& app, cli::CommandContext& context) {
     std::string session;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("gui", "Open the workbench window (on SESSION, or the sample session)");
-  cmd->add_option("session", a->session, "session file, folder with session.json, or folder of pose CSV files");
+  CLI::App* cmd =
+      app.add_subcommand("gui", "Open the workbench window (on SESSION, or the sample session)");
+  cmd->add_option("session", a->session,
+                  "session file, folder with session.json, or folder of pose CSV files");
   cmd->callback([a, &context, argv0 = std::string("handeye-workbench")] {
     context.exitCode = runGui(argv0, a->session);
   });
 }
-
 
 std::vector<std::string> guiArguments(int argc, char** argv) {
   std::vector<std::string> args;
@@ -101,7 +103,8 @@ std::vector<std::string> guiArguments(int argc, char** argv) {
     const std::string sample = findSampleSession(argv[0]);
     if (hasDisplay()) return {"gui", sample};
     if (sample.empty()) {
-      std::cerr << "error: no display and no sample session found; run handeye-workbench report SESSION\n";
+      std::cerr << "error: no display and no sample session found; run handeye-workbench report "
+                   "SESSION\n";
       return {"report"};  // CLI11 then says what is missing
     }
     std::cout << "no display: writing the report of the sample session to ./handeye-report\n";

@@ -8,8 +8,8 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QListWidget>
-#include <QVBoxLayout>
 #include <QPointer>
+#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace hew::gui {
@@ -32,7 +32,8 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   suggestion_->setObjectName("nextPose");
   suggestion_->setWordWrap(true);
   suggestion_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  suggestion_->setStyleSheet("QLabel { background: #fff4e0; border: 1px solid #f0a030; padding: 4px; }");
+  suggestion_->setStyleSheet(
+      "QLabel { background: #fff4e0; border: 1px solid #f0a030; padding: 4px; }");
   cl->addWidget(suggestion_);
   layout->addWidget(collect);
   auto* lim = new QGroupBox(tr("Limits for the suggested pose"));
@@ -61,7 +62,8 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(retake_, 1);
   connect(retake_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) {
     const int row = retake_->row(item);
-    if (row >= 0 && row < static_cast<int>(retakeIndex_.size())) emit retakeSampleActivated(retakeIndex_[static_cast<size_t>(row)]);
+    if (row >= 0 && row < static_cast<int>(retakeIndex_.size()))
+      emit retakeSampleActivated(retakeIndex_[static_cast<size_t>(row)]);
   });
 }
 
@@ -81,7 +83,8 @@ void GuidedPanel::showEvent(QShowEvent* e) {
   if (stale_ && pendingDoc_ != nullptr) setFrom(*pendingDoc_, pendingSnapshot_);
 }
 
-void GuidedPanel::setFrom(const SessionDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> shared) {
+void GuidedPanel::setFrom(const SessionDocument& doc,
+                          std::shared_ptr<const widgets::SceneSnapshot> shared) {
   if (!shared) return;
   const widgets::SceneSnapshot& snap = *shared;
   // The advisor searches hundreds of candidate moves: only while the panel is on screen.
@@ -97,7 +100,9 @@ void GuidedPanel::setFrom(const SessionDocument& doc, std::shared_ptr<const widg
   retakeIndex_.clear();
   for (size_t i = 0; i < snap.samples.size(); ++i) {
     const auto& s = snap.samples[i];
-    if (s.state != widgets::SampleState::OverThreshold && s.state != widgets::SampleState::Inconsistent) continue;
+    if (s.state != widgets::SampleState::OverThreshold &&
+        s.state != widgets::SampleState::Inconsistent)
+      continue;
     ++flagged;
     auto* item = new QListWidgetItem(SampleTableModel::stateIcon(s.state),
                                      QString::fromStdString(s.id + ": " + s.reason));
@@ -113,20 +118,26 @@ void GuidedPanel::setFrom(const SessionDocument& doc, std::shared_ptr<const widg
   c.exported = c.solved && !doc.isModified() && !doc.filePath().isEmpty();
   c.setup = handeye::setupName(doc.session().setup);
   c.hasTarget = doc.session().target.has_value();
-  c.target = c.hasTarget ? tr("%1, %2×%3, %4 mm").arg(QString::fromStdString(snap.target.type)).arg(snap.target.cols)
-                               .arg(snap.target.rows).arg(snap.target.squareM * 1000, 0, 'f', 1)
+  c.target = c.hasTarget ? tr("%1, %2×%3, %4 mm")
+                               .arg(QString::fromStdString(snap.target.type))
+                               .arg(snap.target.cols)
+                               .arg(snap.target.rows)
+                               .arg(snap.target.squareM * 1000, 0, 'f', 1)
                          : tr("none set (a 9×6 / 25 mm chessboard is assumed for the drawings)");
   c.cameraKnown = snap.cameraKnown;
-  c.camera = snap.cameraKnown ? tr("fx %1 px, from %2").arg(snap.camera.fx, 0, 'f', 1)
+  c.camera = snap.cameraKnown ? tr("fx %1 px, from %2")
+                                    .arg(snap.camera.fx, 0, 'f', 1)
                                     .arg(QString::fromStdString(doc.session().camera->source))
                               : tr("none: open a session with images or load intrinsics");
-  if (report != nullptr && report->diagnostics.degenerate) c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);
+  if (report != nullptr && report->diagnostics.degenerate)
+    c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);
   const int generation = ++generation_;
   QPointer<GuidedPanel> self(this);
-  (void)QtConcurrent::run([in = c.in] { return acquisition::adviseNextPose(in); })
-      .then(this, [self, generation, c](const CoverageReport& cov) {
-        if (self && generation == self->generation_) self->apply(c, cov);
-      });
+  (void)QtConcurrent::run([in = c.in] {
+    return acquisition::adviseNextPose(in);
+  }).then(this, [self, generation, c](const CoverageReport& cov) {
+    if (self && generation == self->generation_) self->apply(c, cov);
+  });
 }
 
 void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
@@ -146,7 +157,8 @@ void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
       {tr("Setup"), true, c.setup},
       {tr("Target"), c.hasTarget, c.target},
       {tr("Intrinsics"), c.cameraKnown, c.camera},
-      {tr("Collect samples"), enoughAxes, tr("%1 samples, %2 motions with an axis").arg(in.samples.size()).arg(cov.axes.size())},
+      {tr("Collect samples"), enoughAxes,
+       tr("%1 samples, %2 motions with an axis").arg(in.samples.size()).arg(cov.axes.size())},
       {tr("Solve"), c.solved, c.solved ? tr("done") : tr("F5")},
       {tr("Verify"), verified, c.solved ? tr("%1 sample(s) to re-take").arg(flagged) : QString()},
       {tr("Export"), c.exported, tr("save and export the result")}};
@@ -158,8 +170,10 @@ void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
       break;
     }
   for (int i = 0; i < 7; ++i) {
-    auto* item = new QListWidgetItem(QString("%1 %2. %3 — %4").arg(steps[i].done ? "✔" : (i == currentStep_ ? "➜" : "○"))
-                                         .arg(i + 1).arg(steps[i].name, steps[i].detail));
+    auto* item = new QListWidgetItem(QString("%1 %2. %3 — %4")
+                                         .arg(steps[i].done ? "✔" : (i == currentStep_ ? "➜" : "○"))
+                                         .arg(i + 1)
+                                         .arg(steps[i].name, steps[i].detail));
     QFont f = item->font();
     f.setBold(i == currentStep_);
     item->setFont(f);
@@ -171,13 +185,22 @@ void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
     auto angles = cov.anglesDeg;
     std::sort(angles.begin(), angles.end());
     m += tr("Rotation angles of consecutive motions: min %1°, median %2°, max %3°. ")
-             .arg(angles.front(), 0, 'f', 1).arg(angles[angles.size() / 2], 0, 'f', 1).arg(angles.back(), 0, 'f', 1);
+             .arg(angles.front(), 0, 'f', 1)
+             .arg(angles[angles.size() / 2], 0, 'f', 1)
+             .arg(angles.back(), 0, 'f', 1);
   }
-  m += tr("Singular values of the stacked axes: %1, %2, %3 (the smallest is 0 when all axes are parallel). ")
-           .arg(cov.singularValues(0), 0, 'f', 3).arg(cov.singularValues(1), 0, 'f', 3).arg(cov.singularValues(2), 0, 'f', 3);
-  m += tr("Usable board distance for these intrinsics: %1–%2 m. ").arg(cov.minDistanceM, 0, 'f', 2).arg(cov.maxDistanceM, 0, 'f', 2);
-  if (in.currentRotationSigmaDeg > 0) m += tr("1σ of X now: %1°.").arg(in.currentRotationSigmaDeg, 0, 'f', 4);
-  if (!c.degenerateReason.isEmpty()) m += "<br><b style='color:#c00000'>" + c.degenerateReason.toHtmlEscaped() + "</b>";
+  m += tr("Singular values of the stacked axes: %1, %2, %3 (the smallest is 0 when all axes are "
+          "parallel). ")
+           .arg(cov.singularValues(0), 0, 'f', 3)
+           .arg(cov.singularValues(1), 0, 'f', 3)
+           .arg(cov.singularValues(2), 0, 'f', 3);
+  m += tr("Usable board distance for these intrinsics: %1–%2 m. ")
+           .arg(cov.minDistanceM, 0, 'f', 2)
+           .arg(cov.maxDistanceM, 0, 'f', 2);
+  if (in.currentRotationSigmaDeg > 0)
+    m += tr("1σ of X now: %1°.").arg(in.currentRotationSigmaDeg, 0, 'f', 4);
+  if (!c.degenerateReason.isEmpty())
+    m += "<br><b style='color:#c00000'>" + c.degenerateReason.toHtmlEscaped() + "</b>";
   metrics_->setText(m);
   suggestion_->setText(QString::fromStdString(cov.next.message));
 }

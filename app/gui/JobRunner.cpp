@@ -9,11 +9,16 @@ namespace hew::gui {
 
 const char* jobStateName(JobState s) {
   switch (s) {
-    case JobState::Idle: return "idle";
-    case JobState::Running: return "running";
-    case JobState::Cancelling: return "cancelling";
-    case JobState::Done: return "done";
-    case JobState::Failed: return "failed";
+    case JobState::Idle:
+      return "idle";
+    case JobState::Running:
+      return "running";
+    case JobState::Cancelling:
+      return "cancelling";
+    case JobState::Done:
+      return "done";
+    case JobState::Failed:
+      return "failed";
   }
   return "idle";
 }

@@ -23,8 +23,8 @@ enum class JobState { Idle, Running, Cancelling, Done, Failed };
 const char* jobStateName(JobState s);
 
 struct JobOutput {
-  Status status;  // ok, Cancelled, or the job's error
-  std::any value; // what the job made (its type is the caller's)
+  Status status;   // ok, Cancelled, or the job's error
+  std::any value;  // what the job made (its type is the caller's)
 };
 
 class JobRunner : public QObject {

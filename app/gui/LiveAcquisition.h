@@ -52,7 +52,8 @@ class LiveAcquisition : public QObject {
 
   // "sim" (both) or a camera URI (aravis:, v4l2:, folder:) and a robot URI (tcp://, manual).
   // `target` drives the overlay's detector (the session's target, when it has one).
-  void connectSources(const QString& cameraUri, const QString& robotUri, std::optional<targets::TargetSpec> target);
+  void connectSources(const QString& cameraUri, const QString& robotUri,
+                      std::optional<targets::TargetSpec> target);
   void disconnectSources();
   void reconnect();
   void configureCamera(const acquisition::CameraSettings& settings);
@@ -71,7 +72,8 @@ class LiveAcquisition : public QObject {
   void frame(const hew::gui::LiveFrame& frame);
   void pose(const hew::gui::LivePose& pose);
   void message(const QString& text, bool error);
-  void sampleTaken(std::shared_ptr<hew::session::Session> session, const QString& id, const QString& summary);
+  void sampleTaken(std::shared_ptr<hew::session::Session> session, const QString& id,
+                   const QString& summary);
   void sampleRefused(const QString& why);
 
  private:

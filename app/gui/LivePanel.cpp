@@ -1,15 +1,13 @@
 #include "gui/LivePanel.h"
-#include "geometry/Units.h"
 
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
+#include "geometry/Units.h"
 #include "handeye/HandEye.h"
-#include "targets/TargetLayout.h"
 #include "session/SessionJson.h"
+#include "targets/TargetLayout.h"
 
 #include <QComboBox>
-#include <QPointer>
-#include <QtConcurrent/QtConcurrentRun>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -19,8 +17,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPainter>
+#include <QPointer>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -47,12 +47,14 @@ void LiveImageView::paintEvent(QPaintEvent*) {
   p.fillRect(rect(), QColor(40, 42, 46));
   if (frame_.image.isNull()) {
     p.setPen(QColor(200, 200, 200));
-    p.drawText(rect(), Qt::AlignCenter, tr("No live image: connect a camera (or the simulated cell)"));
+    p.drawText(rect(), Qt::AlignCenter,
+               tr("No live image: connect a camera (or the simulated cell)"));
     return;
   }
   const QSizeF img = frame_.image.size();
   const double scale = std::min(width() / img.width(), (height() - 22) / img.height());
-  const QRectF target(0.5 * (width() - img.width() * scale), 22, img.width() * scale, img.height() * scale);
+  const QRectF target(0.5 * (width() - img.width() * scale), 22, img.width() * scale,
+                      img.height() * scale);
   p.setRenderHint(QPainter::SmoothPixmapTransform);
   p.drawImage(target, frame_.image);
   const bool found = !frame_.corners.empty();
@@ -86,13 +88,15 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   camera_->setObjectName("liveCamera");
   camera_->setEditable(true);
   camera_->addItems({"sim", "aravis:", "v4l2:/dev/video0", "folder:"});
-  camera_->setToolTip(tr("sim (simulated cell), aravis:ID (GenICam, see arv-tool-0.8), v4l2:/dev/videoN, "
-                         "folder:DIR (replay)"));
+  camera_->setToolTip(
+      tr("sim (simulated cell), aravis:ID (GenICam, see arv-tool-0.8), v4l2:/dev/videoN, "
+         "folder:DIR (replay)"));
   robot_ = new QComboBox;
   robot_->setObjectName("liveRobot");
   robot_->setEditable(true);
   robot_->addItems({"sim", "tcp://127.0.0.1:30200", "manual"});
-  robot_->setToolTip(tr("sim, tcp://HOST:PORT (resources/robot-server protocol) or manual (paste poses)"));
+  robot_->setToolTip(
+      tr("sim, tcp://HOST:PORT (resources/robot-server protocol) or manual (paste poses)"));
   sessionDir_ = new QLineEdit;
   sessionDir_->setObjectName("liveSessionDir");
   sessionDir_->setPlaceholderText(tr("folder for a new session (when none is open)"));
@@ -159,7 +163,8 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   connect(reconnect_, &QPushButton::clicked, this, [this] { live_.reconnect(); });
   connect(take_, &QPushButton::clicked, this, &LivePanel::takeSample);
   connect(move_, &QPushButton::clicked, this, &LivePanel::moveSimulatedRobotToSuggestion);
-  connect(setPose_, &QPushButton::clicked, this, [this] { live_.setManualPose(manualPose_->text()); });
+  connect(setPose_, &QPushButton::clicked, this,
+          [this] { live_.setManualPose(manualPose_->text()); });
   connect(apply, &QPushButton::clicked, this, [this] {
     acquisition::CameraSettings s;
     if (exposure_->value() > 0) s.exposureUs = exposure_->value();
@@ -247,10 +252,15 @@ void LivePanel::onPose(const LivePose& p) {
   pose_ = p;
   const Eigen::Vector3d t = p.baseFromGripper.translation() * 1000.0;
   const auto rpy = geometry::rollPitchYawFromRotation(p.baseFromGripper.rotation());
-  poseLabel_->setText(tr("Robot base_from_gripper: (%1, %2, %3) mm, roll/pitch/yaw (%4, %5, %6)° — %7")
-                          .arg(t.x(), 0, 'f', 1).arg(t.y(), 0, 'f', 1).arg(t.z(), 0, 'f', 1)
-                          .arg(rpy.roll * kDegPerRad, 0, 'f', 2).arg(rpy.pitch * kDegPerRad, 0, 'f', 2)
-                          .arg(rpy.yaw * kDegPerRad, 0, 'f', 2).arg(p.status.isEmpty() ? tr("ok") : p.status));
+  poseLabel_->setText(
+      tr("Robot base_from_gripper: (%1, %2, %3) mm, roll/pitch/yaw (%4, %5, %6)° — %7")
+          .arg(t.x(), 0, 'f', 1)
+          .arg(t.y(), 0, 'f', 1)
+          .arg(t.z(), 0, 'f', 1)
+          .arg(rpy.roll * kDegPerRad, 0, 'f', 2)
+          .arg(rpy.pitch * kDegPerRad, 0, 'f', 2)
+          .arg(rpy.yaw * kDegPerRad, 0, 'f', 2)
+          .arg(p.status.isEmpty() ? tr("ok") : p.status));
   updateDistance();
 }
 
@@ -262,12 +272,15 @@ void LivePanel::documentChanged() {
     // The whole print must stay in view (a detector needs the outer squares too), not only
     // the inner corners.
     if (auto layout = targets::makeLayout(*doc_->session().target))
-      for (const auto& c : acquisition::detectableCorners(*layout)) in.boardPoints.emplace_back(c.x(), c.y(), 0.0);
+      for (const auto& c : acquisition::detectableCorners(*layout))
+        in.boardPoints.emplace_back(c.x(), c.y(), 0.0);
   }
-  if (info_.intrinsics && !doc_->session().camera) in.camera = *info_.intrinsics;  // the simulated cell's
+  if (info_.intrinsics && !doc_->session().camera)
+    in.camera = *info_.intrinsics;  // the simulated cell's
   const handeye::HandEyeReport* report = doc_->report();
   nominalMount_ = false;
-  if (report != nullptr && report->selected >= 0 && doc_->session().setup == handeye::Setup::EyeInHand) {
+  if (report != nullptr && report->selected >= 0 &&
+      doc_->session().setup == handeye::Setup::EyeInHand) {
     const auto& r = report->results[static_cast<size_t>(report->selected)];
     if (r.ok) in.gripperFromCamera = r.handEye;
   }
@@ -303,7 +316,8 @@ void LivePanel::documentChanged() {
     if (!in.gripperFromCamera && eyeInHand) {
       // Until a solve: a nominal mount (the camera looking along the flange, 5 cm ahead)
       // turns the suggested camera orbit into a robot pose; the board stays in view regardless.
-      in.gripperFromCamera = geometry::Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.05));
+      in.gripperFromCamera =
+          geometry::Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.05));
       a.nominalMount = true;
     }
     a.cov = acquisition::adviseNextPose(in);
@@ -314,7 +328,8 @@ void LivePanel::documentChanged() {
     self->nominalMount_ = a.nominalMount;
     self->suggestion_.reset();
     if (a.cov.next.found) self->suggestion_ = a.cov.next;
-    self->nextLabel_->setText(a.cov.next.message.empty() ? QString() : QString::fromStdString(a.cov.next.message));
+    self->nextLabel_->setText(
+        a.cov.next.message.empty() ? QString() : QString::fromStdString(a.cov.next.message));
     self->updateDistance();
     emit self->adviceUpdated();
   });
@@ -327,8 +342,12 @@ void LivePanel::updateDistance() {
     const geometry::Rigid3 delta = pose_->baseFromGripper.inverse() * *suggestion_->baseFromGripper;
     const double deg = geometry::axisAngleFromRotation(delta.rotation()).angle * kDegPerRad;
     const double mm = delta.translation().norm() * 1000.0;
-    text = tr("Distance to go: %1° / %2 mm%3\n").arg(deg, 0, 'f', 1).arg(mm, 0, 'f', 1)
-               .arg(nominalMount_ ? tr(" (nominal camera mount until the first solve)") : QString()) + text;
+    text =
+        tr("Distance to go: %1° / %2 mm%3\n")
+            .arg(deg, 0, 'f', 1)
+            .arg(mm, 0, 'f', 1)
+            .arg(nominalMount_ ? tr(" (nominal camera mount until the first solve)") : QString()) +
+        text;
   }
   nextLabel_->setText(text);
 }
@@ -359,11 +378,13 @@ QString LivePanel::ensureSessionFile(QString* why) {
     // The overlay needs a target: a 9×6 chessboard of 25 mm until the session says otherwise.
     targets::TargetSpec chess;
     s.target = chess;
-    emit statusMessage(tr("Live: the new session assumes a 9×6 chessboard of 25 mm squares"), false);
+    emit statusMessage(tr("Live: the new session assumes a 9×6 chessboard of 25 mm squares"),
+                       false);
   }
   if (info_.intrinsics) s.camera = session::CameraInfo{*info_.intrinsics, "ground-truth", 0.0};
-  s.notes = {{"acquired_with", {{"camera", camera_->currentText().toStdString()},
-                                {"robot", robot_->currentText().toStdString()}}}};
+  s.notes = {{"acquired_with",
+              {{"camera", camera_->currentText().toStdString()},
+               {"robot", robot_->currentText().toStdString()}}}};
   if (Status st = session::saveSession(file.toStdString(), s); !st) {
     *why = QString::fromStdString(st.message());
     return {};

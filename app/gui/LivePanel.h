@@ -92,8 +92,9 @@ class LivePanel : public QWidget {
   std::optional<LivePose> pose_;
   std::optional<PoseSuggestion> suggestion_;
   bool nominalMount_ = false;
-  int adviceGeneration_ = 0;    // the newest advice request (older answers are dropped)
-  int adviceApplied_ = 0;       // the request whose answer is on display  // the suggestion assumes a nominal camera mount (not solved yet)
+  int adviceGeneration_ = 0;  // the newest advice request (older answers are dropped)
+  int adviceApplied_ = 0;     // the request whose answer is on display  // the suggestion assumes a
+                              // nominal camera mount (not solved yet)
   bool taking_ = false;
   bool lastFound_ = false;
   long long frames_ = 0;

@@ -44,7 +44,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
   setWindowIcon(QIcon(":/hew/handeye-workbench.svg"));
   setAcceptDrops(true);
-  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks |
+                 QMainWindow::AllowNestedDocks);
   scene_ = new widgets::SceneView;
   setCentralWidget(scene_);
   buildDocks();
@@ -96,7 +97,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks() {
-  auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+  auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                     Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);  // the key of its saved state
     d->setWidget(w);
@@ -119,8 +121,9 @@ void MainWindow::buildDocks() {
   table_->setAlternatingRowColors(true);
   sl->addWidget(table_);
   connect(model_, &SampleTableModel::includeToggled, this, [this](int row, bool include) {
-    doc_.undoStack()->push(new SetExcludedCommand(&doc_, {static_cast<size_t>(row)}, !include,
-                                                  include ? std::string() : "excluded by the user"));
+    doc_.undoStack()->push(
+        new SetExcludedCommand(&doc_, {static_cast<size_t>(row)}, !include,
+                               include ? std::string() : "excluded by the user"));
   });
   connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& current) {
@@ -143,7 +146,8 @@ void MainWindow::buildDocks() {
   magRow->addWidget(magnification_);
   magRow->addStretch(1);
   il->addLayout(magRow);
-  connect(magnification_, &QDoubleSpinBox::valueChanged, image_, &widgets::ImageView::setMagnification);
+  connect(magnification_, &QDoubleSpinBox::valueChanged, image_,
+          &widgets::ImageView::setMagnification);
   auto* imageDock = dock(tr("Image"), "dock_image", imageBox, Qt::RightDockWidgetArea);
 
   // Plots
@@ -163,9 +167,10 @@ void MainWindow::buildDocks() {
 
   solver_ = new SolverPanel;
   auto* solverDock = dock(tr("Solver"), "dock_solver", solver_, Qt::RightDockWidgetArea);
-  connect(solver_, &SolverPanel::settingsEdited, this, [this](const SolverSettings& s, const QString& what) {
-    doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, what));
-  });
+  connect(solver_, &SolverPanel::settingsEdited, this,
+          [this](const SolverSettings& s, const QString& what) {
+            doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, what));
+          });
   connect(solver_, &SolverPanel::solveRequested, this, &MainWindow::solve);
   connect(solver_, &SolverPanel::cancelRequested, this, &MainWindow::cancelSolve);
   connect(solver_, &SolverPanel::methodChosen, this, [this](int i) { doc_.setDisplayedMethod(i); });
@@ -181,11 +186,12 @@ void MainWindow::buildDocks() {
 
   live_ = new LivePanel(&doc_);
   auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea);
-  connect(live_, &LivePanel::statusMessage, this, [this](const QString& t, bool error) { setMessage(t, error); });
-  connect(live_, &LivePanel::sessionCreated, this, [this](const QString& file) { addRecent(file); });
-  connect(live_, &LivePanel::sampleRecorded, this, [this] {
-    selectSample(static_cast<int>(doc_.samples().size()) - 1);
-  });
+  connect(live_, &LivePanel::statusMessage, this,
+          [this](const QString& t, bool error) { setMessage(t, error); });
+  connect(live_, &LivePanel::sessionCreated, this,
+          [this](const QString& file) { addRecent(file); });
+  connect(live_, &LivePanel::sampleRecorded, this,
+          [this] { selectSample(static_cast<int>(doc_.samples().size()) - 1); });
   auto* takeShortcut = new QAction(tr("Take Sample"), this);
   takeShortcut->setShortcut(QKeySequence(Qt::Key_F9));
   takeShortcut->setShortcutContext(Qt::ApplicationShortcut);
@@ -211,34 +217,40 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), QString(),
-                                                   tr("Sessions (session.json *.json);;All files (*)"));
+    const QString p = QFileDialog::getOpenFileName(
+        this, tr("Open session"), QString(), tr("Sessions (session.json *.json);;All files (*)"));
     if (!p.isEmpty()) openPath(p);
   });
   file->addAction(tr("Open &Folder…"), QKeySequence(tr("Ctrl+Shift+O")), this, [this] {
     if (!maybeSave()) return;
-    const QString p = QFileDialog::getExistingDirectory(this, tr("Folder with robot_poses.csv and camera_poses.csv"));
+    const QString p = QFileDialog::getExistingDirectory(
+        this, tr("Folder with robot_poses.csv and camera_poses.csv"));
     if (!p.isEmpty()) openPath(p);
   });
   recentMenu_ = file->addMenu(tr("Open &Recent"));
-  file->addAction(tr("&Import Pose CSV…"), QKeySequence(tr("Ctrl+I")), this, &MainWindow::importCsvDialog);
+  file->addAction(tr("&Import Pose CSV…"), QKeySequence(tr("Ctrl+I")), this,
+                  &MainWindow::importCsvDialog);
   file->addSeparator();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
     if (doc_.filePath().isEmpty()) {
-      const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"));
+      const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json",
+                                                     tr("Sessions (*.json)"));
       if (!p.isEmpty()) saveTo(p);
     } else {
       saveTo(doc_.filePath());
     }
   });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json",
+                                                   tr("Sessions (*.json)"));
     if (!p.isEmpty()) saveTo(p);
   });
   file->addAction(tr("Recover &Autosave"), this, [this] { recoverAutosave(); });
   file->addSeparator();
-  file->addAction(tr("&Export Result JSON…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportResult);
-  file->addAction(tr("Export &Report…"), QKeySequence(tr("Ctrl+Shift+E")), this, &MainWindow::exportReport);
+  file->addAction(tr("&Export Result JSON…"), QKeySequence(tr("Ctrl+E")), this,
+                  &MainWindow::exportResult);
+  file->addAction(tr("Export &Report…"), QKeySequence(tr("Ctrl+Shift+E")), this,
+                  &MainWindow::exportReport);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -250,11 +262,15 @@ void MainWindow::buildMenus() {
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
-  edit->addAction(tr("E&xclude Selected Samples"), QKeySequence(tr("X")), this, [this] { excludeSelected(true); });
-  edit->addAction(tr("I&nclude Selected Samples"), QKeySequence(tr("Shift+X")), this, [this] { excludeSelected(false); });
-  edit->addAction(tr("&Remove Selected Samples"), QKeySequence::Delete, this, &MainWindow::removeSelected);
+  edit->addAction(tr("E&xclude Selected Samples"), QKeySequence(tr("X")), this,
+                  [this] { excludeSelected(true); });
+  edit->addAction(tr("I&nclude Selected Samples"), QKeySequence(tr("Shift+X")), this,
+                  [this] { excludeSelected(false); });
+  edit->addAction(tr("&Remove Selected Samples"), QKeySequence::Delete, this,
+                  &MainWindow::removeSelected);
   edit->addAction(tr("Select &Next Sample"), QKeySequence(tr("J")), this, [this] {
-    if (!snapshot_->samples.empty()) selectSample((selected_ + 1) % static_cast<int>(snapshot_->samples.size()));
+    if (!snapshot_->samples.empty())
+      selectSample((selected_ + 1) % static_cast<int>(snapshot_->samples.size()));
   });
   edit->addAction(tr("Select &Previous Sample"), QKeySequence(tr("K")), this, [this] {
     const int n = static_cast<int>(snapshot_->samples.size());
@@ -264,7 +280,8 @@ void MainWindow::buildMenus() {
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   for (auto* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();
-  viewMenu_->addAction(tr("Reset &Camera"), QKeySequence(tr("Ctrl+R")), this, [this] { scene_->resetCamera(); });
+  viewMenu_->addAction(tr("Reset &Camera"), QKeySequence(tr("Ctrl+R")), this,
+                       [this] { scene_->resetCamera(); });
   viewMenu_->addAction(tr("Reset &Layout"), this, [this] { restoreState(defaultState_); });
 
   QMenu* calib = menuBar()->addMenu(tr("&Calibrate"));
@@ -279,11 +296,14 @@ void MainWindow::buildMenus() {
     }
   });
   help->addAction(tr("&About HandEye Workbench"), this, [this] {
-    QMessageBox::about(this, tr("About HandEye Workbench"),
-                       tr("<b>HandEye Workbench 0.1.0</b><p>Hand-eye and robot-world calibration after F. Dornaika's "
-                          "1995 thesis: AX = XB solvers, screw-invariant diagnostics, uncertainty.</p>"
-                          "<p>Rendering: VTK %1 on Qt %2, software OpenGL (Mesa llvmpipe).</p>")
-                           .arg("9.1").arg(qVersion()));
+    QMessageBox::about(
+        this, tr("About HandEye Workbench"),
+        tr("<b>HandEye Workbench 0.1.0</b><p>Hand-eye and robot-world calibration after F. "
+           "Dornaika's "
+           "1995 thesis: AX = XB solvers, screw-invariant diagnostics, uncertainty.</p>"
+           "<p>Rendering: VTK %1 on Qt %2, software OpenGL (Mesa llvmpipe).</p>")
+            .arg("9.1")
+            .arg(qVersion()));
   });
 }
 
@@ -313,7 +333,8 @@ void MainWindow::refresh() {
   result_->setFrom(doc_);
   guided_->setFrom(doc_, snapshot_);
   if (live_->isVisible()) live_->documentChanged();
-  const widgets::SampleView* s = selected_ >= 0 ? &snapshot_->samples[static_cast<size_t>(selected_)] : nullptr;
+  const widgets::SampleView* s =
+      selected_ >= 0 ? &snapshot_->samples[static_cast<size_t>(selected_)] : nullptr;
   image_->setSample(s, snapshot_->camera, 1.0);
   updateTitle();
   emit refreshed();
@@ -332,17 +353,20 @@ void MainWindow::selectSample(int index) {
   selecting_ = false;
   scene_->setSelectedSample(index);
   for (auto* p : plots_) p->setSelectedSample(index);
-  image_->setSample(index >= 0 ? &snapshot_->samples[static_cast<size_t>(index)] : nullptr, snapshot_->camera, 1.0);
+  image_->setSample(index >= 0 ? &snapshot_->samples[static_cast<size_t>(index)] : nullptr,
+                    snapshot_->camera, 1.0);
   if (index >= 0) {
     const auto& s = snapshot_->samples[static_cast<size_t>(index)];
-    setMessage(QString("%1: %2%3").arg(QString::fromStdString(s.id), widgets::sampleStateName(s.state),
-                                       s.reason.empty() ? QString() : " — " + QString::fromStdString(s.reason)));
+    setMessage(QString("%1: %2%3")
+                   .arg(QString::fromStdString(s.id), widgets::sampleStateName(s.state),
+                        s.reason.empty() ? QString() : " — " + QString::fromStdString(s.reason)));
   }
 }
 
 void MainWindow::updateTitle() {
-  const QString name = doc_.filePath().isEmpty() ? (doc_.title().isEmpty() ? tr("untitled") : doc_.title())
-                                                 : QFileInfo(doc_.filePath()).fileName();
+  const QString name = doc_.filePath().isEmpty()
+                           ? (doc_.title().isEmpty() ? tr("untitled") : doc_.title())
+                           : QFileInfo(doc_.filePath()).fileName();
   setWindowTitle(QString("%1[*] — HandEye Workbench").arg(name));
   setWindowModified(doc_.isModified());
 }

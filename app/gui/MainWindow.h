@@ -78,7 +78,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void startPrepare(session::Session s, const QString& sessionFile, const QString& title);
-  void finishOpen(session::Session s, const QString& sessionFile, const QString& title, const QString& recentPath);
+  void finishOpen(session::Session s, const QString& sessionFile, const QString& title,
+                  const QString& recentPath);
   void onJobFinished(const JobOutput& out);
   void buildMenus();
   void buildDocks();
@@ -103,11 +104,12 @@ class MainWindow : public QMainWindow {
   SessionDocument doc_;
   JobRunner job_;
   // What every view draws; immutable and shared with them (selection is selected_).
-  std::shared_ptr<const widgets::SceneSnapshot> snapshot_ = std::make_shared<const widgets::SceneSnapshot>();
+  std::shared_ptr<const widgets::SceneSnapshot> snapshot_ =
+      std::make_shared<const widgets::SceneSnapshot>();
   int selected_ = -1;
   QTimer* refreshTimer_ = nullptr;
   std::shared_ptr<widgets::SceneSnapshot> precomputed_;  // built by the solve worker
-  int solveStartIndex_ = -1;                           // undo index when the solve started
+  int solveStartIndex_ = -1;                             // undo index when the solve started
   bool selecting_ = false;
   QString lastMessage_;
 

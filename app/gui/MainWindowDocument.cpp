@@ -58,8 +58,12 @@ struct Solved {
 };
 
 QString summaryOf(const session::PipelineReport& r) {
-  QString s = QString("%1 detected, %2 rejected, %3 excluded").arg(r.detected).arg(r.rejected).arg(r.excluded);
-  if (r.intrinsicsCalibrated) s += QString("; intrinsics calibrated (RMS %1 px)").arg(r.intrinsicsRmsPx, 0, 'f', 3);
+  QString s = QString("%1 detected, %2 rejected, %3 excluded")
+                  .arg(r.detected)
+                  .arg(r.rejected)
+                  .arg(r.excluded);
+  if (r.intrinsicsCalibrated)
+    s += QString("; intrinsics calibrated (RMS %1 px)").arg(r.intrinsicsRmsPx, 0, 'f', 3);
   for (const auto& m : r.messages) s += "\n" + QString::fromStdString(m);
   return s;
 }
@@ -69,7 +73,8 @@ QString summaryOf(const session::PipelineReport& r) {
 bool MainWindow::openPath(const QString& path) {
   if (job_.isBusy()) {
     job_.cancel();
-    setMessage(tr("A %1 job was running: it is being cancelled, open the session again when it has stopped")
+    setMessage(tr("A %1 job was running: it is being cancelled, open the session again when it has "
+                  "stopped")
                    .arg(job_.name()),
                true);
     emit sessionOpened(false);
@@ -93,29 +98,32 @@ bool MainWindow::openPath(const QString& path) {
   return true;
 }
 
-void MainWindow::startPrepare(session::Session s, const QString& sessionFile, const QString& title) {
+void MainWindow::startPrepare(session::Session s, const QString& sessionFile,
+                              const QString& title) {
   // Detection, intrinsics and poses take seconds: a worker, with progress and cancel; the
   // current document stays until the prepared session replaces it.
   const std::string file = sessionFile.toStdString();
-  job_.start("open", [s = std::move(s), file, sessionFile, title](ProgressSink& progress,
-                                                                  const StopToken& stop) mutable -> JobOutput {
-    session::PipelineReport report;
-    Status st = jobs::prepareSession(s, file, session::PipelineOptions{}, report, progress, stop);
-    if (!st) return {st, {}};
-    auto out = std::make_shared<Prepared>();
-    out->session = std::move(s);
-    out->file = sessionFile;
-    out->title = title;
-    out->recent = sessionFile;
-    out->summary = summaryOf(report);
-    widgets::SnapshotInput in;
-    in.session = &out->session;
-    in.sessionDir = QFileInfo(sessionFile).absolutePath().toStdString();
-    in.title = title.toStdString();
-    in.result = out->session.result ? &*out->session.result : nullptr;
-    out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
-    return {Status::ok(), out};
-  });
+  job_.start("open",
+             [s = std::move(s), file, sessionFile, title](
+                 ProgressSink& progress, const StopToken& stop) mutable -> JobOutput {
+               session::PipelineReport report;
+               Status st = jobs::prepareSession(s, file, session::PipelineOptions{}, report,
+                                                progress, stop);
+               if (!st) return {st, {}};
+               auto out = std::make_shared<Prepared>();
+               out->session = std::move(s);
+               out->file = sessionFile;
+               out->title = title;
+               out->recent = sessionFile;
+               out->summary = summaryOf(report);
+               widgets::SnapshotInput in;
+               in.session = &out->session;
+               in.sessionDir = QFileInfo(sessionFile).absolutePath().toStdString();
+               in.title = title.toStdString();
+               in.result = out->session.result ? &*out->session.result : nullptr;
+               out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
+               return {Status::ok(), out};
+             });
   progress_->setValue(0);
   progress_->show();
   cancel_->show();
@@ -126,7 +134,8 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
   if (!out.status) {
     const QString why = QString::fromStdString(out.status.message());
     const bool cancelled = out.status.code() == StatusCode::Cancelled;
-    setMessage(cancelled ? tr("Opening cancelled: the current session is unchanged") : tr("Cannot prepare: %1").arg(why),
+    setMessage(cancelled ? tr("Opening cancelled: the current session is unchanged")
+                         : tr("Cannot prepare: %1").arg(why),
                !cancelled);
     if (!cancelled && dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open"), why);
     emit sessionOpened(false);
@@ -136,7 +145,8 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
   precomputed_ = p->snapshot;
   finishOpen(std::move(p->session), p->file, p->title, p->recent);
   // Detections and poses were added: the document differs from the file until saved.
-  if (!p->summary.isEmpty()) setMessage(tr("Opened %1 — %2").arg(p->file, p->summary.section('\n', 0, 0)));
+  if (!p->summary.isEmpty())
+    setMessage(tr("Opened %1 — %2").arg(p->file, p->summary.section('\n', 0, 0)));
 }
 
 void MainWindow::finishOpen(session::Session s, const QString& sessionFile, const QString& title,
@@ -149,11 +159,12 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
                  .arg(doc_.samples().size())
                  .arg(doc_.result() ? tr(", with its saved result") : QString()));
   const QFileInfo autosave(autosavePath());
-  if (!sessionFile.isEmpty() && autosave.exists() && autosave.lastModified() > QFileInfo(sessionFile).lastModified() &&
-      dialogsEnabled()) {
-    if (QMessageBox::question(this, tr("Recover unsaved changes?"),
-                              tr("An autosave of this session is newer than the file (the workbench may have "
-                                 "stopped before saving). Recover it?")) == QMessageBox::Yes)
+  if (!sessionFile.isEmpty() && autosave.exists() &&
+      autosave.lastModified() > QFileInfo(sessionFile).lastModified() && dialogsEnabled()) {
+    if (QMessageBox::question(
+            this, tr("Recover unsaved changes?"),
+            tr("An autosave of this session is newer than the file (the workbench may have "
+               "stopped before saving). Recover it?")) == QMessageBox::Yes)
       recoverAutosave();
     else
       QFile::remove(autosave.absoluteFilePath());
@@ -181,9 +192,12 @@ bool MainWindow::saveTo(const QString& path) {
 }
 
 QString MainWindow::autosavePath() const {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
-  const QString key = doc_.filePath().isEmpty() ? QString("untitled-") + doc_.title() : doc_.filePath();
-  const QString hash = QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex().left(12);
+  const QString dir =
+      QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
+  const QString key =
+      doc_.filePath().isEmpty() ? QString("untitled-") + doc_.title() : doc_.filePath();
+  const QString hash =
+      QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex().left(12);
   return dir + "/" + hash + ".session.json";
 }
 
@@ -197,16 +211,19 @@ bool MainWindow::recoverAutosave() {
   auto recovered = session::loadSession(autosavePath().toStdString());
   if (!recovered) {
     setMessage(QFileInfo::exists(autosavePath())
-                   ? tr("The autosave cannot be read: %1").arg(QString::fromStdString(recovered.status().message()))
+                   ? tr("The autosave cannot be read: %1")
+                         .arg(QString::fromStdString(recovered.status().message()))
                    : tr("No autosave for this session"),
                true);
     return false;
   }
   // The recovered state goes on the undo stack, so it can be undone and saved.
   doc_.undoStack()->beginMacro(tr("Recover autosave"));
-  doc_.undoStack()->push(new SetSamplesCommand(&doc_, recovered->samples, tr("Recover autosave samples")));
+  doc_.undoStack()->push(
+      new SetSamplesCommand(&doc_, recovered->samples, tr("Recover autosave samples")));
   const SolverSettings s{recovered->setup, recovered->settings};
-  if (!(s == doc_.settings())) doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, tr("Recover autosave settings")));
+  if (!(s == doc_.settings()))
+    doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, tr("Recover autosave settings")));
   doc_.undoStack()->endMacro();
   setMessage(tr("Recovered the autosave"));
   return true;
@@ -237,7 +254,8 @@ void MainWindow::rebuildRecentMenu() {
 
 std::vector<size_t> MainWindow::selectedRows() const {
   std::vector<size_t> rows;
-  for (const auto& i : table_->selectionModel()->selectedRows()) rows.push_back(static_cast<size_t>(i.row()));
+  for (const auto& i : table_->selectionModel()->selectedRows())
+    rows.push_back(static_cast<size_t>(i.row()));
   if (rows.empty() && selected_ >= 0) rows.push_back(static_cast<size_t>(selected_));
   std::sort(rows.begin(), rows.end());
   return rows;
@@ -246,7 +264,8 @@ std::vector<size_t> MainWindow::selectedRows() const {
 void MainWindow::excludeSelected(bool exclude) {
   const auto rows = selectedRows();
   if (rows.empty()) return;
-  doc_.undoStack()->push(new SetExcludedCommand(&doc_, rows, exclude, exclude ? "excluded by the user" : ""));
+  doc_.undoStack()->push(
+      new SetExcludedCommand(&doc_, rows, exclude, exclude ? "excluded by the user" : ""));
 }
 
 void MainWindow::removeSelected() {
@@ -255,7 +274,8 @@ void MainWindow::removeSelected() {
   std::vector<session::Sample> kept;
   for (size_t i = 0; i < doc_.samples().size(); ++i)
     if (!std::binary_search(rows.begin(), rows.end(), i)) kept.push_back(doc_.samples()[i]);
-  doc_.undoStack()->push(new SetSamplesCommand(&doc_, kept, tr("Remove %1 sample(s)").arg(rows.size())));
+  doc_.undoStack()->push(
+      new SetSamplesCommand(&doc_, kept, tr("Remove %1 sample(s)").arg(rows.size())));
 }
 
 void MainWindow::solve() {
@@ -267,21 +287,22 @@ void MainWindow::solve() {
   }
   solveStartIndex_ = doc_.undoStack()->index();
   // The job works on its own copy: the document may be edited while it runs.
-  job_.start("solve", [s = doc_.session(), dir = doc_.sessionDir(), title = doc_.title().toStdString(),
-                       selected = selected_](ProgressSink& progress, const StopToken& stop) -> JobOutput {
-    auto r = jobs::solveSession(s, s.settings, progress, stop);
-    if (!r) return {r.status(), {}};
-    auto out = std::make_shared<Solved>();
-    out->result = std::move(*r);
-    widgets::SnapshotInput in;
-    in.session = &s;
-    in.sessionDir = dir;
-    in.title = title;
-    in.result = &out->result;
-    in.selectedSample = selected;
-    out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
-    return {Status::ok(), out};
-  });
+  job_.start("solve",
+             [s = doc_.session(), dir = doc_.sessionDir(), title = doc_.title().toStdString(),
+              selected = selected_](ProgressSink& progress, const StopToken& stop) -> JobOutput {
+               auto r = jobs::solveSession(s, s.settings, progress, stop);
+               if (!r) return {r.status(), {}};
+               auto out = std::make_shared<Solved>();
+               out->result = std::move(*r);
+               widgets::SnapshotInput in;
+               in.session = &s;
+               in.sessionDir = dir;
+               in.title = title;
+               in.result = &out->result;
+               in.selectedSample = selected;
+               out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
+               return {Status::ok(), out};
+             });
   solver_->setRunning(true);
   progress_->setValue(0);
   progress_->show();
@@ -298,8 +319,10 @@ void MainWindow::cancelSolve() {
 void MainWindow::onJobFinished(const JobOutput& out) {
   progress_->hide();
   cancel_->hide();
-  if (job_.name() == "open") onPrepareFinished(out);
-  else if (job_.name() == "solve") onSolveFinished(out);
+  if (job_.name() == "open")
+    onPrepareFinished(out);
+  else if (job_.name() == "solve")
+    onSolveFinished(out);
 }
 
 void MainWindow::onSolveFinished(const JobOutput& out) {
@@ -326,12 +349,14 @@ void MainWindow::onSolveFinished(const JobOutput& out) {
   }
   // What the document with this result shows, built in the worker — unless the document
   // was edited while the solve ran, or another method is on display.
-  if (doc_.undoStack()->index() == solveStartIndex_ && doc_.displayedMethod() < 0) precomputed_ = solved->snapshot;
+  if (doc_.undoStack()->index() == solveStartIndex_ && doc_.displayedMethod() < 0)
+    precomputed_ = solved->snapshot;
   doc_.undoStack()->push(new SetResultCommand(&doc_, r));
   refresh();
   const size_t flagged = r.assessment.verdict.flagged.size();
-  setMessage(flagged == 0 ? tr("Solved: every used sample is within the thresholds")
-                          : tr("Solved: %1 sample(s) flagged — see the red and orange entries").arg(flagged),
+  setMessage(flagged == 0
+                 ? tr("Solved: every used sample is within the thresholds")
+                 : tr("Solved: %1 sample(s) flagged — see the red and orange entries").arg(flagged),
              false);
   emit solveFinished(true);
 }
@@ -341,10 +366,12 @@ void MainWindow::exportResult() {
     setMessage(tr("Nothing to export: solve first"), true);
     return;
   }
-  const QString p = QFileDialog::getSaveFileName(this, tr("Export result"), "result.json", tr("JSON (*.json)"));
+  const QString p =
+      QFileDialog::getSaveFileName(this, tr("Export result"), "result.json", tr("JSON (*.json)"));
   if (p.isEmpty()) return;
   std::string why;
-  if (!session::writeJsonFile(p.toStdString(), session::calibrationResultToJson(*doc_.result(), doc_.session()), &why))
+  if (!session::writeJsonFile(
+          p.toStdString(), session::calibrationResultToJson(*doc_.result(), doc_.session()), &why))
     setMessage(QString::fromStdString(why), true);
   else
     setMessage(tr("Exported %1").arg(p));
@@ -364,7 +391,8 @@ void MainWindow::writeReport(const QString& dir) {
   // on the render thread like every VTK view, the GUI thread told when it is done.
   auto s = std::make_shared<session::Session>(doc_.session());
   const std::string sessionDir = doc_.sessionDir();
-  const std::string label = doc_.filePath().isEmpty() ? doc_.title().toStdString() : doc_.filePath().toStdString();
+  const std::string label =
+      doc_.filePath().isEmpty() ? doc_.title().toStdString() : doc_.filePath().toStdString();
   QPointer<MainWindow> self(this);
   setMessage(tr("Writing the report to %1…").arg(dir));
   widgets::postToRenderThread([s, sessionDir, label, dir = dir.toStdString(), self] {
@@ -379,12 +407,18 @@ void MainWindow::writeReport(const QString& dir) {
     content.figures = figures.written;
     content.generatedBy = "the HandEye Workbench GUI";
     const Status st = jobs::writeReport(dir, *s, *s->result, content);
-    QMetaObject::invokeMethod(qApp, [self, st, dir, n = figures.written.size()] {
-      if (!self) return;
-      if (!st) self->setMessage(QString::fromStdString(st.message()), true);
-      else self->setMessage(tr("Report written to %1 (%2 figures)").arg(QString::fromStdString(dir)).arg(n));
-      emit self->reportWritten(static_cast<bool>(st));
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        qApp,
+        [self, st, dir, n = figures.written.size()] {
+          if (!self) return;
+          if (!st)
+            self->setMessage(QString::fromStdString(st.message()), true);
+          else
+            self->setMessage(
+                tr("Report written to %1 (%2 figures)").arg(QString::fromStdString(dir)).arg(n));
+          emit self->reportWritten(static_cast<bool>(st));
+        },
+        Qt::QueuedConnection);
   });
 }
 
@@ -394,7 +428,8 @@ void MainWindow::appendSamples(session::Session imported, const QString& what) {
   auto all = doc_.samples();
   for (auto& s : imported.samples) {
     if (!ids.insert(s.id).second) {
-      setMessage(tr("Not imported: sample id %1 is already in the session (ids must be unique): rename it in the "
+      setMessage(tr("Not imported: sample id %1 is already in the session (ids must be unique): "
+                    "rename it in the "
                     "file or remove the existing sample")
                      .arg(QString::fromStdString(s.id)),
                  true);
@@ -406,10 +441,12 @@ void MainWindow::appendSamples(session::Session imported, const QString& what) {
 }
 
 void MainWindow::importCsvDialog() {
-  const QString robot = QFileDialog::getOpenFileName(this, tr("Robot poses (base_from_gripper) CSV"), QString(), "CSV (*.csv)");
+  const QString robot = QFileDialog::getOpenFileName(
+      this, tr("Robot poses (base_from_gripper) CSV"), QString(), "CSV (*.csv)");
   if (robot.isEmpty()) return;
-  const QString camera = QFileDialog::getOpenFileName(this, tr("Camera poses (camera_from_target) CSV"),
-                                                      QFileInfo(robot).absolutePath(), "CSV (*.csv)");
+  const QString camera =
+      QFileDialog::getOpenFileName(this, tr("Camera poses (camera_from_target) CSV"),
+                                   QFileInfo(robot).absolutePath(), "CSV (*.csv)");
   if (camera.isEmpty()) return;
   importCsv(robot, camera);
 }
@@ -419,12 +456,16 @@ void MainWindow::importCsv(const QString& robot, const QString& camera) {
   in.robotPoses = robot.toStdString();
   in.cameraPoses = camera.toStdString();
   in.setup = doc_.session().setup;
-  const std::string where = doc_.filePath().isEmpty() ? QDir(QFileInfo(robot).absolutePath()).filePath("session.json").toStdString()
-                                                      : doc_.filePath().toStdString();
+  const std::string where =
+      doc_.filePath().isEmpty()
+          ? QDir(QFileInfo(robot).absolutePath()).filePath("session.json").toStdString()
+          : doc_.filePath().toStdString();
   auto imported = session::importCsv(in, where);
   if (!imported) {
     setMessage(QString::fromStdString(imported.status().message()), true);
-    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot import"), QString::fromStdString(imported.status().message()));
+    if (dialogsEnabled())
+      QMessageBox::warning(this, tr("Cannot import"),
+                           QString::fromStdString(imported.status().message()));
     return;
   }
   appendSamples(std::move(*imported), tr("Import %1 samples"));
@@ -432,12 +473,15 @@ void MainWindow::importCsv(const QString& robot, const QString& camera) {
 
 bool MainWindow::maybeSave() {
   if (!doc_.isModified() || !dialogsEnabled()) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this session?"),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const auto answer =
+      QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this session?"),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
     QString p = doc_.filePath();
-    if (p.isEmpty()) p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"));
+    if (p.isEmpty())
+      p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json",
+                                       tr("Sessions (*.json)"));
     return !p.isEmpty() && saveTo(p);
   }
   QFile::remove(autosavePath());
@@ -470,12 +514,15 @@ void MainWindow::dropEvent(QDropEvent* e) {
       return;
     }
     if (ext == "csv") csv << p;
-    if (ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tif" || ext == "tiff") images << p;
+    if (ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tif" ||
+        ext == "tiff")
+      images << p;
   }
   if (csv.size() == 2) {
     // Which is which: the file naming the robot/gripper holds base_from_gripper.
     QString robot = csv[0], camera = csv[1];
-    if (QFileInfo(csv[1]).fileName().contains(QRegularExpression("robot|gripper|base", QRegularExpression::CaseInsensitiveOption)))
+    if (QFileInfo(csv[1]).fileName().contains(
+            QRegularExpression("robot|gripper|base", QRegularExpression::CaseInsensitiveOption)))
       std::swap(robot, camera);
     importCsv(robot, camera);
   } else if (!csv.isEmpty()) {
@@ -496,8 +543,11 @@ void MainWindow::dropEvent(QDropEvent* e) {
           s.pose.reset();
         }
       }
-    if (k > 0) doc_.undoStack()->push(new SetSamplesCommand(&doc_, all, tr("Attach %1 image(s)").arg(k)));
-    if (k < images.size()) setMessage(tr("%1 image(s) left over: every sample already has one").arg(images.size() - k), true);
+    if (k > 0)
+      doc_.undoStack()->push(new SetSamplesCommand(&doc_, all, tr("Attach %1 image(s)").arg(k)));
+    if (k < images.size())
+      setMessage(tr("%1 image(s) left over: every sample already has one").arg(images.size() - k),
+                 true);
   }
   e->acceptProposedAction();
 }

@@ -12,7 +12,8 @@ AdvisorInput advisorInput(const SessionDocument& doc, const widgets::SceneSnapsh
   in.boardPoints = snapshot.target.points;
   in.limits = limits;
   const handeye::HandEyeReport* report = doc.report();
-  if (report != nullptr && report->selected >= 0 && doc.session().setup == handeye::Setup::EyeInHand) {
+  if (report != nullptr && report->selected >= 0 &&
+      doc.session().setup == handeye::Setup::EyeInHand) {
     const auto& best = report->results[static_cast<size_t>(report->selected)];
     if (best.ok) {
       in.gripperFromCamera = best.handEye;  // eye-in-hand: gripper_from_camera

@@ -29,19 +29,24 @@ cli::FigureOutcome writeReportFigures(const cli::FigureRequest& r) {
       return;
     }
     if (!image->save(dir.filePath(name))) {
-      out.warnings.push_back("cannot write " + dir.filePath(name).toStdString() + ": check the folder is writable");
+      out.warnings.push_back("cannot write " + dir.filePath(name).toStdString() +
+                             ": check the folder is writable");
       return;
     }
     out.written.emplace_back(name);
   };
   save(renderer->renderScene(snap, r.width, r.height), "scene.png");
-  save(renderer->renderPlot(widgets::PlotKind::SampleResiduals, snap, r.width, r.height), "residuals.png");
-  save(renderer->renderPlot(widgets::PlotKind::InvariantMismatch, snap, r.width, r.height), "invariants.png");
-  save(renderer->renderPlot(widgets::PlotKind::SolverComparison, snap, r.width, r.height / 2), "solvers.png");
+  save(renderer->renderPlot(widgets::PlotKind::SampleResiduals, snap, r.width, r.height),
+       "residuals.png");
+  save(renderer->renderPlot(widgets::PlotKind::InvariantMismatch, snap, r.width, r.height),
+       "invariants.png");
+  save(renderer->renderPlot(widgets::PlotKind::SolverComparison, snap, r.width, r.height / 2),
+       "solvers.png");
   bool hasImages = false;
   for (const auto& s : snap.samples) hasImages |= !s.detectedCorners.empty() && !s.cornersFromPose;
   if (hasImages)
-    save(renderer->renderPlot(widgets::PlotKind::Reprojection, snap, r.width, r.height / 2), "reprojection.png");
+    save(renderer->renderPlot(widgets::PlotKind::Reprojection, snap, r.width, r.height / 2),
+         "reprojection.png");
   return out;
 }
 

@@ -20,7 +20,8 @@ class ResultPanel : public QWidget {
   void setMessage(const QString& html);  // an error or a note instead of a result
   QString plainText() const;
   // Text of one transform (also used by the HTML report).
-  static QString transformHtml(const QString& name, const geometry::Rigid3& t, const handeye::Uncertainty* sigma);
+  static QString transformHtml(const QString& name, const geometry::Rigid3& t,
+                               const handeye::Uncertainty* sigma);
 
  signals:
   void exportRequested();

@@ -25,13 +25,17 @@ QIcon SampleTableModel::stateIcon(widgets::SampleState s) {
   // Shapes differ too, for colour-blind users: disc good, triangle over threshold,
   // square inconsistent, ring excluded, cross rejected, dotted ring pending.
   switch (s) {
-    case widgets::SampleState::Good: p.drawEllipse(QRectF(2, 2, 12, 12)); break;
+    case widgets::SampleState::Good:
+      p.drawEllipse(QRectF(2, 2, 12, 12));
+      break;
     case widgets::SampleState::OverThreshold: {
       const QPointF tri[3] = {{8, 1.5}, {14.5, 14}, {1.5, 14}};
       p.drawPolygon(tri, 3);
       break;
     }
-    case widgets::SampleState::Inconsistent: p.drawRect(QRectF(2.5, 2.5, 11, 11)); break;
+    case widgets::SampleState::Inconsistent:
+      p.drawRect(QRectF(2.5, 2.5, 11, 11));
+      break;
     case widgets::SampleState::Excluded:
       p.setBrush(Qt::NoBrush);
       p.setPen(QPen(QColor::fromRgbF(c.r, c.g, c.b), 2));
@@ -62,18 +66,22 @@ void SampleTableModel::setSnapshot(std::shared_ptr<const widgets::SceneSnapshot>
     return;
   }
   snapshot_ = std::move(snapshot);
-  if (!rows().empty()) emit dataChanged(index(0, 0), index(static_cast<int>(rows().size()) - 1, ColumnCount - 1));
+  if (!rows().empty())
+    emit dataChanged(index(0, 0), index(static_cast<int>(rows().size()) - 1, ColumnCount - 1));
 }
 
 int SampleTableModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() ? 0 : static_cast<int>(rows().size());
 }
-int SampleTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+int SampleTableModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
 
 QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= static_cast<int>(rows().size())) return {};
   const auto& s = rows()[static_cast<size_t>(index.row())];
-  const bool used = s.state != widgets::SampleState::Excluded && s.state != widgets::SampleState::Rejected;
+  const bool used =
+      s.state != widgets::SampleState::Excluded && s.state != widgets::SampleState::Rejected;
   switch (index.column()) {
     case Include:
       if (role == Qt::CheckStateRole) return used ? Qt::Checked : Qt::Unchecked;
@@ -87,21 +95,31 @@ QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
       if (role == Qt::DecorationRole) return stateIcon(s.state);
       break;
     case RotationResidual:
-      if (role == Qt::DisplayRole) return std::isfinite(s.rotationResidualDeg) ? QString::number(s.rotationResidualDeg, 'f', 3) : QString("–");
+      if (role == Qt::DisplayRole)
+        return std::isfinite(s.rotationResidualDeg) ? QString::number(s.rotationResidualDeg, 'f', 3)
+                                                    : QString("–");
       if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
       break;
     case TranslationResidual:
-      if (role == Qt::DisplayRole) return std::isfinite(s.translationResidualMm) ? QString::number(s.translationResidualMm, 'f', 2) : QString("–");
+      if (role == Qt::DisplayRole)
+        return std::isfinite(s.translationResidualMm)
+                   ? QString::number(s.translationResidualMm, 'f', 2)
+                   : QString("–");
       if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
       break;
     case Reason:
-      if (role == Qt::DisplayRole || role == Qt::ToolTipRole) return QString::fromStdString(s.reason);
+      if (role == Qt::DisplayRole || role == Qt::ToolTipRole)
+        return QString::fromStdString(s.reason);
       break;
-    default: break;
+    default:
+      break;
   }
   if (role == Qt::ForegroundRole && !used) return QColor(130, 130, 130);
-  if (role == Qt::ForegroundRole && (s.state == widgets::SampleState::Inconsistent || s.state == widgets::SampleState::OverThreshold) &&
-      (index.column() == RotationResidual || index.column() == TranslationResidual || index.column() == State)) {
+  if (role == Qt::ForegroundRole &&
+      (s.state == widgets::SampleState::Inconsistent ||
+       s.state == widgets::SampleState::OverThreshold) &&
+      (index.column() == RotationResidual || index.column() == TranslationResidual ||
+       index.column() == State)) {
     const auto c = widgets::stateColor(s.state);
     return QColor::fromRgbF(c.r * 0.8, c.g * 0.8, c.b * 0.8);
   }
@@ -111,13 +129,20 @@ QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
 QVariant SampleTableModel::headerData(int section, Qt::Orientation o, int role) const {
   if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
-    case Include: return tr("Use");
-    case Id: return tr("Sample");
-    case State: return tr("State");
-    case RotationResidual: return tr("Rot. (°)");
-    case TranslationResidual: return tr("Trans. (mm)");
-    case Reason: return tr("Why");
-    default: return {};
+    case Include:
+      return tr("Use");
+    case Id:
+      return tr("Sample");
+    case State:
+      return tr("State");
+    case RotationResidual:
+      return tr("Rot. (°)");
+    case TranslationResidual:
+      return tr("Trans. (mm)");
+    case Reason:
+      return tr("Why");
+    default:
+      return {};
   }
 }
 

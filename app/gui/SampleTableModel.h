@@ -30,7 +30,8 @@ class SampleTableModel : public QAbstractTableModel {
   void includeToggled(int row, bool include);
 
  private:
-  std::shared_ptr<const widgets::SceneSnapshot> snapshot_ = std::make_shared<const widgets::SceneSnapshot>();
+  std::shared_ptr<const widgets::SceneSnapshot> snapshot_ =
+      std::make_shared<const widgets::SceneSnapshot>();
   const std::vector<widgets::SampleView>& rows() const { return snapshot_->samples; }
 };
 

@@ -6,13 +6,13 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-
 #include <nlohmann/json.hpp>
 
 namespace hew::gui {
 
 SessionDocument::SessionDocument(QObject* parent) : QObject(parent) {
-  connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+  connect(&undo_, &QUndoStack::cleanChanged, this,
+          [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 const handeye::HandEyeReport* SessionDocument::report() const {
@@ -71,7 +71,8 @@ void SessionDocument::adoptRecordedSample(session::Session s, const std::string&
     if (smp.id == sampleId) next.push_back(smp);
   if (s.camera && !session_.camera) session_.camera = s.camera;
   if (s.target && !session_.target) session_.target = s.target;
-  undo_.push(new SetSamplesCommand(this, std::move(next), tr("Take sample %1").arg(QString::fromStdString(sampleId))));
+  undo_.push(new SetSamplesCommand(this, std::move(next),
+                                   tr("Take sample %1").arg(QString::fromStdString(sampleId))));
 }
 
 Status SessionDocument::save(const QString& path) {
@@ -90,7 +91,8 @@ void SessionDocument::setSamplesInternal(std::vector<session::Sample> samples) {
   emit changed();
 }
 
-void SessionDocument::setSampleStateInternal(size_t index, session::SampleState state, const std::string& reason) {
+void SessionDocument::setSampleStateInternal(size_t index, session::SampleState state,
+                                             const std::string& reason) {
   if (index >= session_.samples.size()) return;
   session_.samples[index].state = state;
   session_.samples[index].reason = reason;

@@ -18,7 +18,8 @@ namespace {
 const handeye::Method kMethods[4] = {handeye::Method::TsaiLenz, handeye::Method::Quaternion,
                                      handeye::Method::Nonlinear, handeye::Method::NonlinearReduced};
 const handeye::MotionSet kMotionSets[4] = {handeye::MotionSet::Auto, handeye::MotionSet::First,
-                                           handeye::MotionSet::Consecutive, handeye::MotionSet::AllPairs};
+                                           handeye::MotionSet::Consecutive,
+                                           handeye::MotionSet::AllPairs};
 }  // namespace
 
 SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
@@ -27,14 +28,16 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout;
   setup_ = new QComboBox;
   setup_->setObjectName("setupCombo");
-  setup_->addItems({tr("eye-in-hand (camera on the gripper)"), tr("eye-to-hand (camera fixed, target on the gripper)")});
+  setup_->addItems({tr("eye-in-hand (camera on the gripper)"),
+                    tr("eye-to-hand (camera fixed, target on the gripper)")});
   form->addRow(tr("Setup"), setup_);
   motions_ = new QComboBox;
   motions_->setObjectName("motionSetCombo");
   motions_->addItems({tr("auto"), tr("first (eq. 2.9)"), tr("consecutive"), tr("all pairs")});
   form->addRow(tr("Motions"), motions_);
   auto* methodsBox = new QHBoxLayout;
-  const char* labels[4] = {"Tsai–Lenz (2.40)", "quaternion (2.41)", "nonlinear (2.43)", "nonlinear, exact reduced (2.43)"};
+  const char* labels[4] = {"Tsai–Lenz (2.40)", "quaternion (2.41)", "nonlinear (2.43)",
+                           "nonlinear, exact reduced (2.43)"};
   for (int i = 0; i < 4; ++i) {
     methods_[i] = new QCheckBox(tr(labels[i]));
     methods_[i]->setObjectName(QString("method_%1").arg(handeye::methodName(kMethods[i])));
@@ -61,9 +64,12 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Max translation residual"), maxTrans_);
   layout->addLayout(form);
   connect(setup_, &QComboBox::currentIndexChanged, this, [this] { emitEdit(tr("Change setup")); });
-  connect(motions_, &QComboBox::currentIndexChanged, this, [this] { emitEdit(tr("Change motion set")); });
-  connect(maxRot_, &QDoubleSpinBox::valueChanged, this, [this] { emitEdit(tr("Change thresholds")); });
-  connect(maxTrans_, &QDoubleSpinBox::valueChanged, this, [this] { emitEdit(tr("Change thresholds")); });
+  connect(motions_, &QComboBox::currentIndexChanged, this,
+          [this] { emitEdit(tr("Change motion set")); });
+  connect(maxRot_, &QDoubleSpinBox::valueChanged, this,
+          [this] { emitEdit(tr("Change thresholds")); });
+  connect(maxTrans_, &QDoubleSpinBox::valueChanged, this,
+          [this] { emitEdit(tr("Change thresholds")); });
 
   auto* buttons = new QHBoxLayout;
   solve_ = new QPushButton(tr("Solve (F5)"));
@@ -83,8 +89,9 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(status_);
   table_ = new QTableWidget(0, 7);
   table_->setObjectName("comparisonTable");
-  table_->setHorizontalHeaderLabels({tr("Method"), tr("Status"), tr("Rot. RMS (°)"), tr("Trans. RMS (mm)"),
-                                     tr("1σ rot. (°)"), tr("1σ trans. (mm)"), tr("Time (ms)")});
+  table_->setHorizontalHeaderLabels({tr("Method"), tr("Status"), tr("Rot. RMS (°)"),
+                                     tr("Trans. RMS (mm)"), tr("1σ rot. (°)"), tr("1σ trans. (mm)"),
+                                     tr("Time (ms)")});
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -122,7 +129,9 @@ void SolverPanel::setFrom(const SessionDocument& doc) {
   for (int i = 0; i < 4; ++i)
     if (kMotionSets[i] == current_.calibration.motions) motions_->setCurrentIndex(i);
   for (int i = 0; i < 4; ++i)
-    methods_[i]->setChecked(std::find(current_.calibration.methods.begin(), current_.calibration.methods.end(), kMethods[i]) != current_.calibration.methods.end());
+    methods_[i]->setChecked(std::find(current_.calibration.methods.begin(),
+                                      current_.calibration.methods.end(),
+                                      kMethods[i]) != current_.calibration.methods.end());
   maxRot_->setValue(current_.calibration.maxRotationResidualDeg);
   maxTrans_->setValue(current_.calibration.maxTranslationResidualMm);
   table_->setRowCount(0);
@@ -137,12 +146,14 @@ void SolverPanel::setFrom(const SessionDocument& doc) {
         if (col >= 2) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(row, col, item);
       };
-      set(0, QString(handeye::methodName(m.method)) + (row == r->selected ? tr("  (recommended)") : QString()));
+      set(0, QString(handeye::methodName(m.method)) +
+                 (row == r->selected ? tr("  (recommended)") : QString()));
       set(1, m.ok ? tr("ok") : QString::fromStdString(m.error));
       set(2, m.ok ? QString::number(m.spread.rotationDegRms, 'f', 4) : "–");
       set(3, m.ok ? QString::number(m.spread.translationMRms * 1000, 'f', 3) : "–");
       set(4, m.uncertainty.available ? QString::number(m.uncertainty.rotationDeg, 'f', 4) : "–");
-      set(5, m.uncertainty.available ? QString::number(m.uncertainty.translationM * 1000, 'f', 3) : "–");
+      set(5, m.uncertainty.available ? QString::number(m.uncertainty.translationM * 1000, 'f', 3)
+                                     : "–");
       set(6, QString::number(m.timeUs / 1000.0, 'f', 2));
     }
     if (shown >= 0) table_->selectRow(shown);
@@ -150,10 +161,12 @@ void SolverPanel::setFrom(const SessionDocument& doc) {
                          .arg(r->diagnostics.sampleCount)
                          .arg(r->diagnostics.motionCount)
                          .arg(QString::fromStdString(r->diagnostics.motionSet))
-                         .arg(r->diagnostics.warnings.empty() ? QString()
-                                                              : QString::fromStdString(r->diagnostics.warnings.front())));
+                         .arg(r->diagnostics.warnings.empty()
+                                  ? QString()
+                                  : QString::fromStdString(r->diagnostics.warnings.front())));
   } else {
-    status_->setText(doc.samples().empty() ? tr("Open a session to solve.") : tr("Not solved: press Solve (F5)."));
+    status_->setText(doc.samples().empty() ? tr("Open a session to solve.")
+                                           : tr("Not solved: press Solve (F5)."));
   }
   updating_ = false;
 }

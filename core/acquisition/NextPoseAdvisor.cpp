@@ -1,7 +1,7 @@
 #include "acquisition/NextPoseAdvisor.h"
-#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
+#include "geometry/Units.h"
 
 #include <Eigen/SVD>
 
@@ -208,8 +208,8 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
     std::snprintf(
         b, sizeof b,
         " Robot target base_from_gripper: position %s m, roll/pitch/yaw (%.1f, %.1f, %.1f) deg.",
-        vec(best.baseFromGripper->translation(), 3).c_str(), rpy.roll * kDegPerRad, rpy.pitch * kDegPerRad,
-        rpy.yaw * kDegPerRad);
+        vec(best.baseFromGripper->translation(), 3).c_str(), rpy.roll * kDegPerRad,
+        rpy.pitch * kDegPerRad, rpy.yaw * kDegPerRad);
     best.message += b;
   } else {
     best.message +=

@@ -25,7 +25,8 @@ class NullProgress final : public ProgressSink {
 // step a sub-range of its own sink.
 class ScaledProgress final : public ProgressSink {
  public:
-  ScaledProgress(ProgressSink& parent, double from, double to) : parent_(parent), from_(from), to_(to) {}
+  ScaledProgress(ProgressSink& parent, double from, double to)
+      : parent_(parent), from_(from), to_(to) {}
   void report(double fraction, const std::string& message) override {
     parent_.report(from_ + (to_ - from_) * fraction, message);
   }

@@ -4,13 +4,20 @@ namespace hew {
 
 const char* statusCodeName(StatusCode code) {
   switch (code) {
-    case StatusCode::Ok: return "ok";
-    case StatusCode::InvalidInput: return "invalid input";
-    case StatusCode::Degenerate: return "degenerate data";
-    case StatusCode::NotConverged: return "not converged";
-    case StatusCode::Cancelled: return "cancelled";
-    case StatusCode::IoError: return "i/o error";
-    case StatusCode::Internal: return "internal error";
+    case StatusCode::Ok:
+      return "ok";
+    case StatusCode::InvalidInput:
+      return "invalid input";
+    case StatusCode::Degenerate:
+      return "degenerate data";
+    case StatusCode::NotConverged:
+      return "not converged";
+    case StatusCode::Cancelled:
+      return "cancelled";
+    case StatusCode::IoError:
+      return "i/o error";
+    case StatusCode::Internal:
+      return "internal error";
   }
   return "unknown";
 }

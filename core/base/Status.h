@@ -11,12 +11,12 @@ namespace hew {
 
 enum class StatusCode {
   Ok,
-  InvalidInput,   // malformed or inconsistent input (bad file, NaN, wrong units)
-  Degenerate,     // data that cannot determine the answer (parallel axes, too few samples)
-  NotConverged,   // an iterative method did not converge
-  Cancelled,      // the user or a stop token ended the computation
-  IoError,        // a file could not be read or written
-  Internal        // a bug: should never happen
+  InvalidInput,  // malformed or inconsistent input (bad file, NaN, wrong units)
+  Degenerate,    // data that cannot determine the answer (parallel axes, too few samples)
+  NotConverged,  // an iterative method did not converge
+  Cancelled,     // the user or a stop token ended the computation
+  IoError,       // a file could not be read or written
+  Internal       // a bug: should never happen
 };
 
 const char* statusCodeName(StatusCode code);
@@ -50,8 +50,8 @@ class [[nodiscard]] Status {
 template <typename T>
 class [[nodiscard]] Expected {
  public:
-  Expected(T value) : value_(std::move(value)) {}                       // NOLINT
-  Expected(Status status) : status_(std::move(status)) {}              // NOLINT
+  Expected(T value) : value_(std::move(value)) {}          // NOLINT
+  Expected(Status status) : status_(std::move(status)) {}  // NOLINT
 
   bool hasValue() const { return value_.has_value(); }
   explicit operator bool() const { return hasValue(); }

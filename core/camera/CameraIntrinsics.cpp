@@ -9,10 +9,14 @@ namespace hew::camera {
 
 const char* distortionModelName(DistortionModel m) {
   switch (m) {
-    case DistortionModel::None: return "none";
-    case DistortionModel::RadialTangential: return "plumb-bob";
-    case DistortionModel::Rational: return "rational";
-    case DistortionModel::Fisheye: return "fisheye";
+    case DistortionModel::None:
+      return "none";
+    case DistortionModel::RadialTangential:
+      return "plumb-bob";
+    case DistortionModel::Rational:
+      return "rational";
+    case DistortionModel::Fisheye:
+      return "fisheye";
   }
   return "none";
 }
@@ -28,10 +32,14 @@ std::optional<DistortionModel> distortionModelFromName(const std::string& n) {
 
 size_t distortionCount(DistortionModel m) {
   switch (m) {
-    case DistortionModel::None: return 0;
-    case DistortionModel::RadialTangential: return 5;
-    case DistortionModel::Rational: return 8;
-    case DistortionModel::Fisheye: return 4;
+    case DistortionModel::None:
+      return 0;
+    case DistortionModel::RadialTangential:
+      return 5;
+    case DistortionModel::Rational:
+      return 8;
+    case DistortionModel::Fisheye:
+      return 4;
   }
   return 0;
 }
@@ -43,11 +51,13 @@ bool CameraIntrinsics::check(std::string* why) const {
   };
   if (!(std::isfinite(fx) && std::isfinite(fy) && fx > 0 && fy > 0))
     return fail("focal lengths fx, fy must be positive pixels");
-  if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(skew))) return fail("principal point must be finite");
+  if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(skew)))
+    return fail("principal point must be finite");
   if (width < 0 || height < 0) return fail("image size must be >= 0");
   if (distortion.size() != distortionCount(model))
     return fail(std::string("distortion model ") + distortionModelName(model) + " needs " +
-                std::to_string(distortionCount(model)) + " coefficients, got " + std::to_string(distortion.size()));
+                std::to_string(distortionCount(model)) + " coefficients, got " +
+                std::to_string(distortion.size()));
   for (double d : distortion)
     if (!std::isfinite(d)) return fail("distortion coefficients must be finite");
   return true;
@@ -65,7 +75,8 @@ cv::Mat CameraIntrinsics::cameraMatrix() const {
 
 cv::Mat CameraIntrinsics::distCoeffs() const {
   cv::Mat d(1, static_cast<int>(distortion.size()), CV_64F);
-  for (size_t k = 0; k < distortion.size(); ++k) d.at<double>(0, static_cast<int>(k)) = distortion[k];
+  for (size_t k = 0; k < distortion.size(); ++k)
+    d.at<double>(0, static_cast<int>(k)) = distortion[k];
   return d;
 }
 
@@ -78,7 +89,8 @@ std::vector<cv::Point2d> CameraIntrinsics::project(const std::vector<Eigen::Vect
   if (model == DistortionModel::Fisheye) {
     cv::fisheye::projectPoints(p, out, zero, zero, cameraMatrix(), distCoeffs(), skew / fx);
   } else {
-    cv::projectPoints(p, zero, zero, cameraMatrix(), distortion.empty() ? cv::Mat() : distCoeffs(), out);
+    cv::projectPoints(p, zero, zero, cameraMatrix(), distortion.empty() ? cv::Mat() : distCoeffs(),
+                      out);
   }
   return out;
 }
@@ -96,7 +108,8 @@ std::vector<cv::Point2d> CameraIntrinsics::normalise(const std::vector<cv::Point
 std::string CameraIntrinsics::describe() const {
   std::ostringstream s;
   s.precision(6);
-  s << "fx=" << fx << " fy=" << fy << " cx=" << cx << " cy=" << cy << ' ' << distortionModelName(model);
+  s << "fx=" << fx << " fy=" << fy << " cx=" << cx << " cy=" << cy << ' '
+    << distortionModelName(model);
   if (!distortion.empty()) {
     s << '[';
     for (size_t k = 0; k < distortion.size(); ++k) s << (k ? "," : "") << distortion[k];
@@ -115,12 +128,14 @@ Expected<CameraIntrinsics> intrinsicsFromList(const std::string& list) {
       v.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      return Status::invalidInput("cannot read '" + item + "' in --intrinsics " + list + " (numbers fx,fy,cx,cy[,k1,k2,p1,p2,k3])");
+      return Status::invalidInput("cannot read '" + item + "' in --intrinsics " + list +
+                                  " (numbers fx,fy,cx,cy[,k1,k2,p1,p2,k3])");
     }
   }
   CameraIntrinsics c;
   if (v.size() < 4)
-    return Status::invalidInput("--intrinsics needs at least fx,fy,cx,cy (got " + std::to_string(v.size()) + " numbers)");
+    return Status::invalidInput("--intrinsics needs at least fx,fy,cx,cy (got " +
+                                std::to_string(v.size()) + " numbers)");
   c.fx = v[0];
   c.fy = v[1];
   c.cx = v[2];
@@ -134,7 +149,8 @@ Expected<CameraIntrinsics> intrinsicsFromList(const std::string& list) {
   } else if (d.size() == 8) {
     c.model = DistortionModel::Rational;
   } else {
-    return Status::invalidInput("--intrinsics takes 4, 8, 9 or 12 numbers (fx,fy,cx,cy then k1,k2,p1,p2[,k3[,k4,k5,k6]])");
+    return Status::invalidInput(
+        "--intrinsics takes 4, 8, 9 or 12 numbers (fx,fy,cx,cy then k1,k2,p1,p2[,k3[,k4,k5,k6]])");
   }
   c.distortion = d;
   std::string why;

@@ -32,8 +32,8 @@ struct CameraIntrinsics {
 
   bool check(std::string* why) const;
   Eigen::Matrix3d K() const;
-  cv::Mat cameraMatrix() const;   // CV_64F 3×3
-  cv::Mat distCoeffs() const;     // CV_64F 1×n (n = 0 allowed for None)
+  cv::Mat cameraMatrix() const;  // CV_64F 3×3
+  cv::Mat distCoeffs() const;    // CV_64F 1×n (n = 0 allowed for None)
   // Project camera-frame points (z > 0) to pixels with distortion.
   std::vector<cv::Point2d> project(const std::vector<Eigen::Vector3d>& pointsInCamera) const;
   // Undistort pixels to normalised image coordinates (x/z, y/z).

@@ -22,12 +22,13 @@ bool IntrinsicCalibrationOptions::check(std::string* why) const {
   return true;
 }
 
-Expected<IntrinsicCalibrationResult> calibrateIntrinsics(const std::vector<targets::TargetDetection>& detections,
-                                                         int width, int height,
-                                                         const IntrinsicCalibrationOptions& o) {
+Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
+    const std::vector<targets::TargetDetection>& detections, int width, int height,
+    const IntrinsicCalibrationOptions& o) {
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
-  if (width <= 0 || height <= 0) return Status::invalidInput("image size unknown: cannot calibrate intrinsics");
+  if (width <= 0 || height <= 0)
+    return Status::invalidInput("image size unknown: cannot calibrate intrinsics");
   IntrinsicCalibrationResult res;
   std::vector<std::vector<cv::Point3f>> obj;
   std::vector<std::vector<cv::Point2f>> img;
@@ -38,17 +39,21 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(const std::vector<targe
     std::vector<cv::Point3f> op;
     std::vector<cv::Point2f> ip;
     for (size_t k = 0; k < d.size(); ++k) {
-      op.emplace_back(static_cast<float>(d.objectPoints[k].x()), static_cast<float>(d.objectPoints[k].y()),
+      op.emplace_back(static_cast<float>(d.objectPoints[k].x()),
+                      static_cast<float>(d.objectPoints[k].y()),
                       static_cast<float>(d.objectPoints[k].z()));
-      ip.emplace_back(static_cast<float>(d.imagePoints[k].x()), static_cast<float>(d.imagePoints[k].y()));
+      ip.emplace_back(static_cast<float>(d.imagePoints[k].x()),
+                      static_cast<float>(d.imagePoints[k].y()));
     }
     obj.push_back(op);
     img.push_back(ip);
     res.views.push_back(i);
   }
   if (res.views.size() < 3)
-    return Status::degenerate("intrinsic calibration needs the target detected in at least 3 images of the same size (" +
-                              std::to_string(res.views.size()) + " usable); add views or load the intrinsics from a file");
+    return Status::degenerate(
+        "intrinsic calibration needs the target detected in at least 3 images of the same size (" +
+        std::to_string(res.views.size()) +
+        " usable); add views or load the intrinsics from a file");
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F), dist;
   std::vector<cv::Mat> rvecs, tvecs;
   const cv::TermCriteria term(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12);
@@ -64,21 +69,24 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(const std::vector<targe
       }
       k.at<double>(0, 2) = width / 2.0;
       k.at<double>(1, 2) = height / 2.0;
-      cv::fisheye::calibrate(obj64, img64, cv::Size(width, height), k, dist, rvecs, tvecs, flags, term);
+      cv::fisheye::calibrate(obj64, img64, cv::Size(width, height), k, dist, rvecs, tvecs, flags,
+                             term);
     } else {
       int flags = 0;
       if (o.fixAspectRatio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
       if (o.zeroTangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
       if (o.fixPrincipalPoint) flags |= cv::CALIB_FIX_PRINCIPAL_POINT;
       if (o.model == DistortionModel::None)
-        flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST;
+        flags |=
+            cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST;
       if (o.model == DistortionModel::RadialTangential && o.fixK3) flags |= cv::CALIB_FIX_K3;
       if (o.model == DistortionModel::Rational) flags |= cv::CALIB_RATIONAL_MODEL;
       cv::calibrateCamera(obj, img, cv::Size(width, height), k, dist, rvecs, tvecs, flags, term);
     }
   } catch (const cv::Exception& e) {
-    return Status::degenerate(std::string("OpenCV calibration failed: ") + e.what() +
-                              " (views too similar or too few points: tilt the target in different directions)");
+    return Status::degenerate(
+        std::string("OpenCV calibration failed: ") + e.what() +
+        " (views too similar or too few points: tilt the target in different directions)");
   }
   CameraIntrinsics& c = res.intrinsics;
   c.width = width;
@@ -92,7 +100,8 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(const std::vector<targe
   dist.convertTo(dist, CV_64F);
   dist = dist.reshape(1, 1);
   for (size_t j = 0; j < distortionCount(o.model); ++j)
-    c.distortion.push_back(j < static_cast<size_t>(dist.cols) ? dist.at<double>(0, static_cast<int>(j)) : 0.0);
+    c.distortion.push_back(
+        j < static_cast<size_t>(dist.cols) ? dist.at<double>(0, static_cast<int>(j)) : 0.0);
   if (!c.check(&why)) return Status::degenerate("calibration gave unusable intrinsics: " + why);
   // Per-view RMS with the final intrinsics.
   double sum = 0;
@@ -122,8 +131,10 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(const std::vector<targe
   std::vector<double> sorted = res.viewRmsPx;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
-  for (double e : res.viewRmsPx) res.viewOutlier.push_back(e > std::max(o.outlierFactor * median, o.outlierMinPx));
-  if (!std::isfinite(res.rmsPx)) return Status::degenerate("calibration diverged (non-finite reprojection error)");
+  for (double e : res.viewRmsPx)
+    res.viewOutlier.push_back(e > std::max(o.outlierFactor * median, o.outlierMinPx));
+  if (!std::isfinite(res.rmsPx))
+    return Status::degenerate("calibration diverged (non-finite reprojection error)");
   return res;
 }
 

@@ -28,16 +28,16 @@ struct IntrinsicCalibrationOptions {
 
 struct IntrinsicCalibrationResult {
   CameraIntrinsics intrinsics;
-  double rmsPx = 0.0;                 // over all points of the images used
-  std::vector<size_t> views;          // indices (into the input) of the images used
-  std::vector<double> viewRmsPx;      // per used image
-  std::vector<bool> viewOutlier;      // per used image
+  double rmsPx = 0.0;                              // over all points of the images used
+  std::vector<size_t> views;                       // indices (into the input) of the images used
+  std::vector<double> viewRmsPx;                   // per used image
+  std::vector<bool> viewOutlier;                   // per used image
   std::vector<geometry::Rigid3> cameraFromTarget;  // per used image
 };
 
 // `detections` with found = false or too few points are skipped (not an error).
-Expected<IntrinsicCalibrationResult> calibrateIntrinsics(const std::vector<targets::TargetDetection>& detections,
-                                                         int imageWidth, int imageHeight,
-                                                         const IntrinsicCalibrationOptions& options);
+Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
+    const std::vector<targets::TargetDetection>& detections, int imageWidth, int imageHeight,
+    const IntrinsicCalibrationOptions& options);
 
 }  // namespace hew::camera

@@ -39,10 +39,12 @@ Expected<CameraIntrinsics> loadOpenCv(const std::string& path) {
     cv::Mat k, d;
     for (const char* key : {"camera_matrix", "cameraMatrix", "K", "intrinsics"})
       if (k.empty() && !fs[key].empty()) fs[key] >> k;
-    for (const char* key : {"distortion_coefficients", "dist_coeffs", "distCoeffs", "D", "distortion"})
+    for (const char* key :
+         {"distortion_coefficients", "dist_coeffs", "distCoeffs", "D", "distortion"})
       if (d.empty() && !fs[key].empty()) fs[key] >> d;
     if (k.empty() || k.total() != 9)
-      return Status::invalidInput(path + ": no 3x3 camera_matrix (keys camera_matrix, cameraMatrix or K)");
+      return Status::invalidInput(path +
+                                  ": no 3x3 camera_matrix (keys camera_matrix, cameraMatrix or K)");
     k.convertTo(k, CV_64F);
     c.fx = k.at<double>(0, 0);
     c.skew = k.at<double>(0, 1);
@@ -63,7 +65,8 @@ Expected<CameraIntrinsics> loadOpenCv(const std::string& path) {
     if (c.model == DistortionModel::RadialTangential) c.distortion.resize(5, 0.0);
     if (c.model == DistortionModel::Rational) c.distortion.resize(8, 0.0);
   } catch (const cv::Exception& e) {
-    return Status::invalidInput(path + ": not a readable OpenCV FileStorage file (" + e.what() + ")");
+    return Status::invalidInput(path + ": not a readable OpenCV FileStorage file (" + e.what() +
+                                ")");
   }
   return finish(c, path);
 }
@@ -73,7 +76,9 @@ Expected<CameraIntrinsics> loadRos(const std::string& path) {
   try {
     YAML::Node n = YAML::LoadFile(path);
     auto k = n["camera_matrix"]["data"];
-    if (!k || k.size() != 9) return Status::invalidInput(path + ": no camera_matrix.data with 9 numbers (ROS camera_info)");
+    if (!k || k.size() != 9)
+      return Status::invalidInput(path +
+                                  ": no camera_matrix.data with 9 numbers (ROS camera_info)");
     c.fx = k[0].as<double>();
     c.skew = k[1].as<double>();
     c.cx = k[2].as<double>();
@@ -104,20 +109,23 @@ Expected<CameraIntrinsics> loadVisp(const std::string& path) {
   const std::string text = readAll(path);
   auto tag = [](const std::string& s, const std::string& name) -> std::optional<double> {
     std::smatch m;
-    if (std::regex_search(s, m, std::regex("<" + name + ">\\s*([-+0-9.eE]+)\\s*</" + name + ">"))) return std::stod(m[1]);
+    if (std::regex_search(s, m, std::regex("<" + name + ">\\s*([-+0-9.eE]+)\\s*</" + name + ">")))
+      return std::stod(m[1]);
     return std::nullopt;
   };
   // Take the model with distortion when the file has several.
   std::string model;
   std::regex modelRe("<model>([\\s\\S]*?)</model>");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), modelRe); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), modelRe);
+       it != std::sregex_iterator(); ++it) {
     const std::string body = (*it)[1];
     if (model.empty() || body.find("WithDistortion") != std::string::npos) model = body;
   }
   if (model.empty()) return Status::invalidInput(path + ": no <model> in the ViSP camera XML");
   CameraIntrinsics c;
   auto px = tag(model, "px"), py = tag(model, "py"), u0 = tag(model, "u0"), v0 = tag(model, "v0");
-  if (!px || !py || !u0 || !v0) return Status::invalidInput(path + ": ViSP camera model lacks px, py, u0 or v0");
+  if (!px || !py || !u0 || !v0)
+    return Status::invalidInput(path + ": ViSP camera model lacks px, py, u0 or v0");
   c.fx = *px;
   c.fy = *py;
   c.cx = *u0;
@@ -137,23 +145,29 @@ Expected<CameraIntrinsics> loadVisp(const std::string& path) {
 
 Expected<CameraIntrinsics> loadIntrinsics(const std::string& path, IntrinsicsFormat format) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Status::ioError("intrinsics file not found: " + path);
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Status::ioError("intrinsics file not found: " + path);
   if (format == IntrinsicsFormat::Auto) {
     const std::string head = readAll(path).substr(0, 4096);
     if (head.rfind("%YAML", 0) == 0 || head.find("<opencv_storage>") != std::string::npos)
       format = IntrinsicsFormat::OpenCv;
     else if (head.find("<camera>") != std::string::npos || head.find("<px>") != std::string::npos)
       format = IntrinsicsFormat::VispXml;
-    else if (head.find("camera_matrix") != std::string::npos && head.find("data") != std::string::npos)
+    else if (head.find("camera_matrix") != std::string::npos &&
+             head.find("data") != std::string::npos)
       format = IntrinsicsFormat::RosCameraInfo;
     else
       return Status::invalidInput(path + ": not an OpenCV, ROS camera_info or ViSP camera file");
   }
   switch (format) {
-    case IntrinsicsFormat::OpenCv: return loadOpenCv(path);
-    case IntrinsicsFormat::RosCameraInfo: return loadRos(path);
-    case IntrinsicsFormat::VispXml: return loadVisp(path);
-    default: break;
+    case IntrinsicsFormat::OpenCv:
+      return loadOpenCv(path);
+    case IntrinsicsFormat::RosCameraInfo:
+      return loadRos(path);
+    case IntrinsicsFormat::VispXml:
+      return loadVisp(path);
+    default:
+      break;
   }
   return Status::invalidInput("unknown intrinsics format");
 }
@@ -165,28 +179,31 @@ Status saveIntrinsicsOpenCv(const std::string& path, const CameraIntrinsics& c) 
     fs << "image_width" << c.width << "image_height" << c.height;
     fs << "camera_matrix" << c.cameraMatrix();
     fs << "distortion_model" << distortionModelName(c.model);
-    fs << "distortion_coefficients" << (c.distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c.distCoeffs());
+    fs << "distortion_coefficients"
+       << (c.distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c.distCoeffs());
   } catch (const cv::Exception& e) {
     return Status::ioError("cannot write " + path + ": " + e.what());
   }
   return Status::ok();
 }
 
-Status saveRosCameraInfo(const std::string& path, const CameraIntrinsics& c, const std::string& name) {
+Status saveRosCameraInfo(const std::string& path, const CameraIntrinsics& c,
+                         const std::string& name) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "image_width" << YAML::Value << c.width;
   e << YAML::Key << "image_height" << YAML::Value << c.height;
   e << YAML::Key << "camera_name" << YAML::Value << name;
   auto matrix = [&](const char* key, int rows, int cols, const std::vector<double>& data) {
-    e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value << rows << YAML::Key
-      << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value << YAML::Flow << data << YAML::EndMap;
+    e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value
+      << rows << YAML::Key << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value
+      << YAML::Flow << data << YAML::EndMap;
   };
   e.SetDoublePrecision(17);
   matrix("camera_matrix", 3, 3, {c.fx, c.skew, c.cx, 0, c.fy, c.cy, 0, 0, 1});
-  const char* model = c.model == DistortionModel::Fisheye ? "equidistant"
+  const char* model = c.model == DistortionModel::Fisheye    ? "equidistant"
                       : c.model == DistortionModel::Rational ? "rational_polynomial"
-                                                              : "plumb_bob";
+                                                             : "plumb_bob";
   e << YAML::Key << "distortion_model" << YAML::Value << model;
   std::vector<double> d = c.distortion;
   if (c.model == DistortionModel::None) d.assign(5, 0.0);

@@ -16,9 +16,11 @@ namespace hew::camera {
 
 enum class IntrinsicsFormat { Auto, OpenCv, RosCameraInfo, VispXml };
 
-Expected<CameraIntrinsics> loadIntrinsics(const std::string& path, IntrinsicsFormat format = IntrinsicsFormat::Auto);
+Expected<CameraIntrinsics> loadIntrinsics(const std::string& path,
+                                          IntrinsicsFormat format = IntrinsicsFormat::Auto);
 // OpenCV FileStorage (YAML or XML from the extension), the keys of OpenCV's samples.
 Status saveIntrinsicsOpenCv(const std::string& path, const CameraIntrinsics& intrinsics);
-Status saveRosCameraInfo(const std::string& path, const CameraIntrinsics& intrinsics, const std::string& cameraName = "camera");
+Status saveRosCameraInfo(const std::string& path, const CameraIntrinsics& intrinsics,
+                         const std::string& cameraName = "camera");
 
 }  // namespace hew::camera

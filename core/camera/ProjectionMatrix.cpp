@@ -12,23 +12,29 @@ namespace {
 
 constexpr double kCoplanarThreshold = 1e-3;
 
-Status checkInput(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector2d>& pixels) {
-  if (points.size() != pixels.size()) return Status::invalidInput("as many 3D points as pixels are needed");
+Status checkInput(const std::vector<Eigen::Vector3d>& points,
+                  const std::vector<Eigen::Vector2d>& pixels) {
+  if (points.size() != pixels.size())
+    return Status::invalidInput("as many 3D points as pixels are needed");
   if (points.size() < 6)
-    return Status::degenerate("a projection matrix needs at least 6 points (got " + std::to_string(points.size()) + ")");
+    return Status::degenerate("a projection matrix needs at least 6 points (got " +
+                              std::to_string(points.size()) + ")");
   for (size_t k = 0; k < points.size(); ++k)
-    if (!points[k].allFinite() || !pixels[k].allFinite()) return Status::invalidInput("non-finite point or pixel");
+    if (!points[k].allFinite() || !pixels[k].allFinite())
+      return Status::invalidInput("non-finite point or pixel");
   const double c = nonCoplanarity(points);
   if (c < kCoplanarThreshold)
-    return Status::degenerate(
-        "the points are coplanar (off-plane spread " + std::to_string(c) +
-        "): a linear 3x4 projection matrix is undetermined on one plane; move the target along its normal to "
-        "several depths (as the thesis did) or use M = K[R|t] from the intrinsics and the target pose");
+    return Status::degenerate("the points are coplanar (off-plane spread " + std::to_string(c) +
+                              "): a linear 3x4 projection matrix is undetermined on one plane; "
+                              "move the target along its normal to "
+                              "several depths (as the thesis did) or use M = K[R|t] from the "
+                              "intrinsics and the target pose");
   return Status::ok();
 }
 
 // Rows of the 2n × 12 system for m = (m1, m2, m3) (rows of M).
-Eigen::MatrixXd designMatrix(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector2d>& q) {
+Eigen::MatrixXd designMatrix(const std::vector<Eigen::Vector3d>& p,
+                             const std::vector<Eigen::Vector2d>& q) {
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * p.size(), 12);
   for (size_t k = 0; k < p.size(); ++k) {
     const Eigen::Vector4d ph(p[k].x(), p[k].y(), p[k].z(), 1.0);
@@ -132,7 +138,8 @@ Expected<ProjectionMatrix> projectionNormalisedDlt(const std::vector<Eigen::Vect
   ProjectionMatrix out = tq.inverse() * mn * tp;
   // Same scale as Faugeras–Toscani: ‖m3‖ = 1.
   const double n3 = out.row(2).head<3>().norm();
-  if (!(n3 > 0) || !out.allFinite()) return Status::degenerate("normalised DLT gave a degenerate matrix");
+  if (!(n3 > 0) || !out.allFinite())
+    return Status::degenerate("normalised DLT gave a degenerate matrix");
   out /= n3;
   fixSign(out, points);
   return out;
@@ -148,7 +155,8 @@ ProjectionMatrix projectionFromPose(const Eigen::Matrix3d& K, const geometry::Ri
 Expected<ProjectionDecomposition> decomposeProjection(const ProjectionMatrix& m) {
   if (!m.allFinite()) return Status::invalidInput("projection matrix is not finite");
   const Eigen::Matrix3d a = m.leftCols<3>();
-  if (std::abs(a.determinant()) < 1e-300) return Status::degenerate("the 3x3 block of M is singular");
+  if (std::abs(a.determinant()) < 1e-300)
+    return Status::degenerate("the 3x3 block of M is singular");
   // RQ of A via QR of the row-reversed transpose: A = C R with C upper triangular, R orthogonal.
   Eigen::Matrix3d p;
   p << 0, 0, 1, 0, 1, 0, 1, 0, 0;

@@ -25,12 +25,14 @@ Expected<ProjectionMatrix> projectionFaugerasToscani(const std::vector<Eigen::Ve
                                                      const std::vector<Eigen::Vector2d>& pixels);
 Expected<ProjectionMatrix> projectionNormalisedDlt(const std::vector<Eigen::Vector3d>& points,
                                                    const std::vector<Eigen::Vector2d>& pixels);
-ProjectionMatrix projectionFromPose(const Eigen::Matrix3d& K, const geometry::Rigid3& cameraFromTarget);
+ProjectionMatrix projectionFromPose(const Eigen::Matrix3d& K,
+                                    const geometry::Rigid3& cameraFromTarget);
 
 struct ProjectionDecomposition {
-  Eigen::Matrix3d K = Eigen::Matrix3d::Identity();  // upper triangular, K(2,2) = 1, positive diagonal
-  geometry::Rigid3 cameraFromWorld;                  // [R | t]
-  double scale = 1.0;                                // M = scale · K [R | t]
+  Eigen::Matrix3d K =
+      Eigen::Matrix3d::Identity();   // upper triangular, K(2,2) = 1, positive diagonal
+  geometry::Rigid3 cameraFromWorld;  // [R | t]
+  double scale = 1.0;                // M = scale · K [R | t]
 };
 Expected<ProjectionDecomposition> decomposeProjection(const ProjectionMatrix& m);
 

@@ -35,13 +35,15 @@ void toCv(const geometry::Rigid3& t, cv::Mat& rvec, cv::Mat& tvec) {
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> reprojectionResiduals(const targets::TargetDetection& d, const CameraIntrinsics& c,
+std::vector<Eigen::Vector2d> reprojectionResiduals(const targets::TargetDetection& d,
+                                                   const CameraIntrinsics& c,
                                                    const geometry::Rigid3& cameraFromTarget) {
   std::vector<Eigen::Vector3d> pc;
   for (const auto& p : d.objectPoints) pc.push_back(cameraFromTarget * p);
   auto proj = c.project(pc);
   std::vector<Eigen::Vector2d> r;
-  for (size_t k = 0; k < proj.size(); ++k) r.emplace_back(proj[k].x - d.imagePoints[k].x(), proj[k].y - d.imagePoints[k].y());
+  for (size_t k = 0; k < proj.size(); ++k)
+    r.emplace_back(proj[k].x - d.imagePoints[k].x(), proj[k].y - d.imagePoints[k].y());
   return r;
 }
 
@@ -51,13 +53,17 @@ double rmsOf(const std::vector<Eigen::Vector2d>& r) {
   return r.empty() ? 0.0 : std::sqrt(s / r.size());
 }
 
-Expected<TargetPoseResult> estimateTargetPose(const targets::TargetDetection& d, const CameraIntrinsics& c,
+Expected<TargetPoseResult> estimateTargetPose(const targets::TargetDetection& d,
+                                              const CameraIntrinsics& c,
                                               const TargetPoseOptions& o) {
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
   if (!c.check(&why)) return Status::invalidInput("intrinsics: " + why);
-  if (!d.found) return Status::invalidInput("no target detected" + (d.reason.empty() ? "" : ": " + d.reason));
-  if (d.size() < 4) return Status::degenerate("a target pose needs at least 4 points (got " + std::to_string(d.size()) + ")");
+  if (!d.found)
+    return Status::invalidInput("no target detected" + (d.reason.empty() ? "" : ": " + d.reason));
+  if (d.size() < 4)
+    return Status::degenerate("a target pose needs at least 4 points (got " +
+                              std::to_string(d.size()) + ")");
   bool planar = true;
   for (const auto& p : d.objectPoints) planar = planar && std::abs(p.z()) < 1e-12;
   // PnP on undistorted normalised coordinates so that every distortion model works.
@@ -91,11 +97,13 @@ Expected<TargetPoseResult> estimateTargetPose(const targets::TargetDetection& d,
     if (o.refine) {
       cv::Mat rvec, tvec;
       toCv(res.cameraFromTarget, rvec, tvec);
-      cv::solvePnPRefineLM(obj, norm, eye, cv::noArray(), rvec, tvec,
-                           cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-12));
+      cv::solvePnPRefineLM(
+          obj, norm, eye, cv::noArray(), rvec, tvec,
+          cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-12));
       const geometry::Rigid3 refined = fromCv(rvec, tvec);
       const double e = rmsOf(reprojectionResiduals(d, c, refined));
-      if (refined.allFinite() && e <= res.solutions.front().rmsPx + 1e-9) res.cameraFromTarget = refined;
+      if (refined.allFinite() && e <= res.solutions.front().rmsPx + 1e-9)
+        res.cameraFromTarget = refined;
     }
   } catch (const cv::Exception& e) {
     return Status::degenerate(std::string("PnP failed: ") + e.what());
@@ -103,9 +111,12 @@ Expected<TargetPoseResult> estimateTargetPose(const targets::TargetDetection& d,
   res.residualsPx = reprojectionResiduals(d, c, res.cameraFromTarget);
   res.rmsPx = rmsOf(res.residualsPx);
   if (res.solutions.size() >= 2)
-    res.ambiguous = res.solutions[1].rmsPx < o.ambiguityRatio * res.solutions[0].rmsPx + o.ambiguityMarginPx;
+    res.ambiguous =
+        res.solutions[1].rmsPx < o.ambiguityRatio * res.solutions[0].rmsPx + o.ambiguityMarginPx;
   if (res.cameraFromTarget.translation().z() <= 0)
-    return Status::degenerate("the target pose puts the target behind the camera: wrong intrinsics or target description");
+    return Status::degenerate(
+        "the target pose puts the target behind the camera: wrong intrinsics or target "
+        "description");
   return res;
 }
 

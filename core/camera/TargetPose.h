@@ -28,9 +28,9 @@ struct PoseSolution {
 };
 
 struct TargetPoseResult {
-  geometry::Rigid3 cameraFromTarget;       // the best solution (refined)
+  geometry::Rigid3 cameraFromTarget;  // the best solution (refined)
   double rmsPx = 0.0;
-  std::vector<PoseSolution> solutions;     // IPPE's two (planar), best first
+  std::vector<PoseSolution> solutions;  // IPPE's two (planar), best first
   bool ambiguous = false;
   std::vector<Eigen::Vector2d> residualsPx;  // projected − detected, per point of the detection
 };

@@ -39,7 +39,7 @@ Eigen::Matrix3d rotationFromQuaternion(const Quat& qIn) {
   const double q0 = q(0), x = q(1), y = q(2), z = q(3);
   Eigen::Matrix3d r;
   r << q0 * q0 + x * x - y * y - z * z, 2 * (x * y - q0 * z), 2 * (x * z + q0 * y),  //
-      2 * (x * y + q0 * z), q0 * q0 - x * x + y * y - z * z, 2 * (y * z - q0 * x),    //
+      2 * (x * y + q0 * z), q0 * q0 - x * x + y * y - z * z, 2 * (y * z - q0 * x),   //
       2 * (x * z - q0 * y), 2 * (y * z + q0 * x), q0 * q0 - x * x - y * y + z * z;
   return r;
 }

@@ -55,7 +55,8 @@ Rigid3 Rigid3::operator*(const Rigid3& rhs) const {
 bool isValidRigid(const Eigen::Matrix4d& m, double tolerance, std::string* why) {
   // The common case (valid) builds no message: this runs once per sample per solve.
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
-  if (m.allFinite() && (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() <= tolerance && isRotation(r, tolerance))
+  if (m.allFinite() && (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() <= tolerance &&
+      isRotation(r, tolerance))
     return true;
   if (!why) return false;
   std::ostringstream s;
@@ -65,7 +66,8 @@ bool isValidRigid(const Eigen::Matrix4d& m, double tolerance, std::string* why) 
     s << "the last row is not (0 0 0 1)";
   } else {
     s << "the 3x3 block is not a rotation (|RᵀR − I| = "
-      << (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() << ", det = " << r.determinant() << ")";
+      << (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() << ", det = " << r.determinant()
+      << ")";
   }
   *why = s.str();
   return false;

@@ -1,6 +1,7 @@
 #include "geometry/Rotation.h"
 
 #include <Eigen/SVD>
+
 #include <cmath>
 #include <numbers>
 

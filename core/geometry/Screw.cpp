@@ -20,10 +20,10 @@ Screw screwFromRigid(const Rigid3& motion) {
     return s;
   }
   const Eigen::Vector3d& n = aa.axis;
-  const double along = t.dot(n);                            // eq. (1.11)
+  const double along = t.dot(n);  // eq. (1.11)
   const Eigen::Vector3d tPerp = t - along * n;
   const double cotHalf = std::cos(0.5 * aa.angle) / std::sin(0.5 * aa.angle);
-  s.c = 0.5 * (tPerp + n.cross(tPerp) * cotHalf);          // eq. (1.15)
+  s.c = 0.5 * (tPerp + n.cross(tPerp) * cotHalf);  // eq. (1.15)
   if (along >= 0.0) {
     s.d = along;
     s.phi = aa.angle;
@@ -47,7 +47,8 @@ Rigid3 rigidFromScrew(const Screw& s) {
 
 ScrewInvariants screwInvariants(const Rigid3& motion) {
   const AxisAngle aa = axisAngleFromRotation(motion.rotation());
-  return {aa.angle, aa.angle == 0.0 ? motion.translation().norm() : motion.translation().dot(aa.axis)};
+  return {aa.angle,
+          aa.angle == 0.0 ? motion.translation().norm() : motion.translation().dot(aa.axis)};
 }
 
 }  // namespace hew::geometry

@@ -10,9 +10,9 @@
 namespace hew::geometry {
 
 struct Screw {
-  double d = 0.0;                               // translation along r (thesis: ≥ 0)
-  double phi = 0.0;                             // rotation about r, radians, in [0, 2π)
-  Eigen::Vector3d r = Eigen::Vector3d::UnitX(); // unit direction of the screw axis
+  double d = 0.0;                                // translation along r (thesis: ≥ 0)
+  double phi = 0.0;                              // rotation about r, radians, in [0, 2π)
+  Eigen::Vector3d r = Eigen::Vector3d::UnitX();  // unit direction of the screw axis
   Eigen::Vector3d c = Eigen::Vector3d::Zero();  // point of the axis closest to the origin (c·r = 0)
 };
 

@@ -1,20 +1,21 @@
 #include "handeye/HandEye.h"
-#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
+#include "geometry/Units.h"
 #include "handeye/NonlinearSolver.h"
 #include "handeye/RotationSolvers.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 #include <string_view>
 #include <unordered_set>
-#include <sstream>
 
 namespace hew::handeye {
 
@@ -57,8 +58,9 @@ RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, doub
 }
 
 // The motions (A, B) of the pairs (eq. 2.2–2.3); false when a stop was requested.
-bool buildMotions(const std::vector<PoseSample>& samples, const std::vector<std::pair<size_t, size_t>>& pairs,
-                  const StopToken& stop, std::vector<Motion>* motions) {
+bool buildMotions(const std::vector<PoseSample>& samples,
+                  const std::vector<std::pair<size_t, size_t>>& pairs, const StopToken& stop,
+                  std::vector<Motion>* motions) {
   std::vector<Rigid3> targetFromCamera, gripperFromBase;
   targetFromCamera.reserve(samples.size());
   gripperFromBase.reserve(samples.size());
@@ -73,8 +75,10 @@ bool buildMotions(const std::vector<PoseSample>& samples, const std::vector<std:
     Motion m;
     m.from = i;
     m.to = j;
-    m.camera2FromCamera1 = samples[j].cameraFromTarget * targetFromCamera[i];  // A = A2 A1⁻¹, eq. 2.2
-    m.gripper2FromGripper1 = gripperFromBase[j] * samples[i].baseFromGripper;  // B = B2⁻¹ B1, eq. 2.3
+    m.camera2FromCamera1 =
+        samples[j].cameraFromTarget * targetFromCamera[i];  // A = A2 A1⁻¹, eq. 2.2
+    m.gripper2FromGripper1 =
+        gripperFromBase[j] * samples[i].baseFromGripper;  // B = B2⁻¹ B1, eq. 2.3
     motions->push_back(m);
   }
   return true;
@@ -117,8 +121,10 @@ MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigi
     // that of the difference of the two translations.
     const Eigen::Matrix3d ax = m.camera2FromCamera1.rotation() * x.rotation();
     const Eigen::Matrix3d xb = x.rotation() * m.gripper2FromGripper1.rotation();
-    const Eigen::Vector3d tax = m.camera2FromCamera1.rotation() * x.translation() + m.camera2FromCamera1.translation();
-    const Eigen::Vector3d txb = x.rotation() * m.gripper2FromGripper1.translation() + x.translation();
+    const Eigen::Vector3d tax =
+        m.camera2FromCamera1.rotation() * x.translation() + m.camera2FromCamera1.translation();
+    const Eigen::Vector3d txb =
+        x.rotation() * m.gripper2FromGripper1.translation() + x.translation();
     out.rotationDeg.push_back(geometry::angleBetween(ax, xb) * kDegPerRad);
     out.translationM.push_back((tax - txb).norm());
     out.rotationDegMean += out.rotationDeg.back();
@@ -131,8 +137,10 @@ MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigi
   return out;
 }
 
-std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions, const RotationTranslationProblem& pr,
-                                           const HandEyeOptions& o, const StopToken& stop = StopToken()) {
+std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions,
+                                           const RotationTranslationProblem& pr,
+                                           const HandEyeOptions& o,
+                                           const StopToken& stop = StopToken()) {
   std::vector<MotionInvariants> out;
   out.reserve(pr.size());
   for (size_t i = 0; i < pr.size(); ++i) {
@@ -180,11 +188,13 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
   if (axisCount > 0) {
     // Singular values of the stacked axes (n×3) / sqrt(n) = sqrt(eig(Σ n nᵀ / n)).
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter / axisCount);
-    for (int k = 0; k < 3; ++k) d.axisSingularValues(k) = std::sqrt(std::max(0.0, es.eigenvalues()(2 - k)));
+    for (int k = 0; k < 3; ++k)
+      d.axisSingularValues(k) = std::sqrt(std::max(0.0, es.eigenvalues()(2 - k)));
     const Eigen::Vector3d principal = es.eigenvectors().col(2);
     double spread = 0.0;
     for (size_t i = 0; i < pr.size(); ++i)
-      if (pr.useAxis[i]) spread = std::max(spread, std::acos(std::min(1.0, std::abs(pr.v[i].dot(principal)))));
+      if (pr.useAxis[i])
+        spread = std::max(spread, std::acos(std::min(1.0, std::abs(pr.v[i].dot(principal)))));
     d.largestAxisSpreadDeg = spread * kDegPerRad;
   }
 
@@ -208,30 +218,36 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
   if (samples.size() < 3) {
     d.degenerate = true;
     d.degenerateReason = "only " + std::to_string(samples.size()) +
-                         " samples: hand-eye calibration needs at least 3 poses (2 motions) whose rotation axes differ; "
+                         " samples: hand-eye calibration needs at least 3 poses (2 motions) whose "
+                         "rotation axes differ; "
                          "take 10 or more";
   } else if (bigMotions < 2) {
     d.degenerate = true;
-    d.degenerateReason = "rotation angles too small: the largest motion between samples rotates by " +
-                         fixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
-                         fixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
+    d.degenerateReason =
+        "rotation angles too small: the largest motion between samples rotates by " +
+        fixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
+        fixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
   } else if (d.largestAxisSpreadDeg < o.minAxisSpreadDeg) {
     d.degenerate = true;
-    d.degenerateReason = "rotation axes of all motions are within " + fixed(d.largestAxisSpreadDeg, 2) +
-                         "° of each other (smallest singular values of the stacked axes " +
-                         fixed(d.axisSingularValues(1), 4) + ", " + fixed(d.axisSingularValues(2), 4) +
-                         "): rotate the gripper about a different axis";
+    d.degenerateReason =
+        "rotation axes of all motions are within " + fixed(d.largestAxisSpreadDeg, 2) +
+        "° of each other (smallest singular values of the stacked axes " +
+        fixed(d.axisSingularValues(1), 4) + ", " + fixed(d.axisSingularValues(2), 4) +
+        "): rotate the gripper about a different axis";
   }
   if (!d.degenerate) {
     if (d.largestAxisSpreadDeg < 15.0)
-      d.warnings.push_back("rotation axes span only " + fixed(d.largestAxisSpreadDeg, 1) +
-                           "°: the translation along the common axis is poorly determined; vary the rotation axes");
+      d.warnings.push_back(
+          "rotation axes span only " + fixed(d.largestAxisSpreadDeg, 1) +
+          "°: the translation along the common axis is poorly determined; vary the rotation axes");
     if (d.medianMotionAngleDeg < 10.0)
-      d.warnings.push_back("median motion angle is " + fixed(d.medianMotionAngleDeg, 1) +
-                           "°: larger rotations between poses (30° or more) give a more accurate result");
+      d.warnings.push_back(
+          "median motion angle is " + fixed(d.medianMotionAngleDeg, 1) +
+          "°: larger rotations between poses (30° or more) give a more accurate result");
     for (const auto& id : d.inconsistentSamples)
       d.warnings.push_back("sample " + id +
-                           " is inconsistent with the others (camera and robot motions disagree in rotation angle or "
+                           " is inconsistent with the others (camera and robot motions disagree in "
+                           "rotation angle or "
                            "translation along the axis): check it or exclude it");
   }
 }
@@ -241,32 +257,42 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
 const char* setupName(Setup s) { return s == Setup::EyeInHand ? "eye-in-hand" : "eye-to-hand"; }
 
 FrameNames frameNames(Setup s) {
-  if (s == Setup::EyeInHand) return {"gripper_from_camera", "camera_from_gripper", "base_from_target", "base_from_target"};
+  if (s == Setup::EyeInHand)
+    return {"gripper_from_camera", "camera_from_gripper", "base_from_target", "base_from_target"};
   return {"base_from_camera", "camera_from_base", "gripper_from_target", "base_from_camera"};
 }
 
 const char* motionSetName(MotionSet m) {
   switch (m) {
-    case MotionSet::Auto: return "auto";
-    case MotionSet::First: return "first";
-    case MotionSet::Consecutive: return "consecutive";
-    case MotionSet::AllPairs: return "all-pairs";
+    case MotionSet::Auto:
+      return "auto";
+    case MotionSet::First:
+      return "first";
+    case MotionSet::Consecutive:
+      return "consecutive";
+    case MotionSet::AllPairs:
+      return "all-pairs";
   }
   return "?";
 }
 
 const char* methodName(Method m) {
   switch (m) {
-    case Method::TsaiLenz: return "tsai-lenz";
-    case Method::Quaternion: return "quaternion";
-    case Method::Nonlinear: return "nonlinear";
-    case Method::NonlinearReduced: return "nonlinear-reduced";
+    case Method::TsaiLenz:
+      return "tsai-lenz";
+    case Method::Quaternion:
+      return "quaternion";
+    case Method::Nonlinear:
+      return "nonlinear";
+    case Method::NonlinearReduced:
+      return "nonlinear-reduced";
   }
   return "?";
 }
 
 bool parseMethod(const std::string& name, Method* out) {
-  for (Method m : {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear, Method::NonlinearReduced})
+  for (Method m :
+       {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear, Method::NonlinearReduced})
     if (name == methodName(m)) {
       *out = m;
       return true;
@@ -275,7 +301,8 @@ bool parseMethod(const std::string& name, Method* out) {
 }
 
 bool parseMotionSet(const std::string& name, MotionSet* out) {
-  for (MotionSet m : {MotionSet::Auto, MotionSet::First, MotionSet::Consecutive, MotionSet::AllPairs})
+  for (MotionSet m :
+       {MotionSet::Auto, MotionSet::First, MotionSet::Consecutive, MotionSet::AllPairs})
     if (name == motionSetName(m)) {
       *out = m;
       return true;
@@ -284,9 +311,12 @@ bool parseMotionSet(const std::string& name, MotionSet* out) {
 }
 
 bool parseSetup(const std::string& name, Setup* out) {
-  if (name == "eye-in-hand") *out = Setup::EyeInHand;
-  else if (name == "eye-to-hand") *out = Setup::EyeToHand;
-  else return false;
+  if (name == "eye-in-hand")
+    *out = Setup::EyeInHand;
+  else if (name == "eye-to-hand")
+    *out = Setup::EyeToHand;
+  else
+    return false;
   return true;
 }
 
@@ -296,10 +326,14 @@ bool HandEyeOptions::check(std::string* why) const {
     return false;
   };
   if (methods.empty()) return fail("no solver method selected");
-  if (!(minAxisAngleDeg >= 0.0 && minAxisAngleDeg < 90.0)) return fail("min axis angle must be in [0, 90) degrees");
-  if (!(minMotionAngleDeg >= 0.0 && minMotionAngleDeg < 180.0)) return fail("min motion angle must be in [0, 180) degrees");
-  if (!(minAxisSpreadDeg >= 0.0 && minAxisSpreadDeg < 90.0)) return fail("min axis spread must be in [0, 90) degrees");
-  if (!(nearPiDeg >= 0.0 && nearPiDeg < 90.0)) return fail("near-pi band must be in [0, 90) degrees");
+  if (!(minAxisAngleDeg >= 0.0 && minAxisAngleDeg < 90.0))
+    return fail("min axis angle must be in [0, 90) degrees");
+  if (!(minMotionAngleDeg >= 0.0 && minMotionAngleDeg < 180.0))
+    return fail("min motion angle must be in [0, 180) degrees");
+  if (!(minAxisSpreadDeg >= 0.0 && minAxisSpreadDeg < 90.0))
+    return fail("min axis spread must be in [0, 90) degrees");
+  if (!(nearPiDeg >= 0.0 && nearPiDeg < 90.0))
+    return fail("near-pi band must be in [0, 90) degrees");
   if (!(invariantAngleToleranceDeg > 0.0) || !(invariantPitchToleranceM > 0.0))
     return fail("invariant tolerances must be positive");
   return true;
@@ -350,7 +384,8 @@ std::vector<std::pair<size_t, size_t>> motionPairs(size_t n, MotionSet set) {
   return pairs;
 }
 
-std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samplesIn, const HandEyeOptions& o) {
+std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samplesIn,
+                                               const HandEyeOptions& o) {
   std::vector<PoseSample> samples = samplesIn;
   if (o.setup == Setup::EyeToHand)
     for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
@@ -361,13 +396,15 @@ std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& sa
   return invariantsOf(motions, pr, o);
 }
 
-Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples, const HandEyeOptions& options) {
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
+                                     const HandEyeOptions& options) {
   NullProgress progress;
   return solveHandEye(samples, options, progress, StopToken());
 }
 
-Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, const HandEyeOptions& o,
-                                     ProgressSink& progress, const StopToken& stop) {
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
+                                     const HandEyeOptions& o, ProgressSink& progress,
+                                     const StopToken& stop) {
   const auto start = Clock::now();
   const Status cancelled = Status::cancelled("the solve was cancelled");
   std::string why;
@@ -376,7 +413,8 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     std::unordered_set<std::string_view> ids;
     ids.reserve(samplesIn.size());
     for (const auto& s : samplesIn) {
-      if (!ids.insert(s.id).second) return Status::invalidInput("sample id '" + s.id + "' appears twice");
+      if (!ids.insert(s.id).second)
+        return Status::invalidInput("sample id '" + s.id + "' appears twice");
       std::string w;
       if (!geometry::isValidRigid(s.baseFromGripper.matrix(), 1e-6, &w))
         return Status::invalidInput("sample " + s.id + ": robot pose base_from_gripper: " + w);
@@ -412,7 +450,8 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     if (stop.stopRequested()) return cancelled;
     RotationTranslationProblem reliable;
     for (size_t i = 0; i < pr.size(); ++i) {
-      const bool ambiguousAndUnresolved = pr.angle[i] >= M_PI - nearPi && !screwConventionDecides(pr, i);
+      const bool ambiguousAndUnresolved =
+          pr.angle[i] >= M_PI - nearPi && !screwConventionDecides(pr, i);
       if (!ambiguousAndUnresolved) reliable.appendFrom(pr, i);
     }
     if (stop.stopRequested()) return cancelled;
@@ -421,7 +460,8 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
       orient = orientNearPiAxes(pr, &*first, nearPi);
     } else if (!orient.resolved) {
       report.diagnostics.warnings.push_back(
-          "motions near 180° whose axis direction could not be decided: the result may be wrong; add poses with "
+          "motions near 180° whose axis direction could not be decided: the result may be wrong; "
+          "add poses with "
           "smaller rotations between them");
     }
   }
@@ -474,8 +514,9 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
         no.computeCovariance = o.computeUncertainty;
         no.stop = &stop;
         no.onIteration = [&](int iteration) {
-          progress.report(base + share * std::min(0.9, iteration / 20.0),
-                          std::string(methodName(method)) + ": iteration " + std::to_string(iteration));
+          progress.report(
+              base + share * std::min(0.9, iteration / 20.0),
+              std::string(methodName(method)) + ": iteration " + std::to_string(iteration));
         };
         auto nl = solveNonlinear(pr, *r0, *tt0, no);
         if (stop.stopRequested()) return cancelled;
@@ -518,7 +559,8 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
     r.handEye = x.inverse();
     std::vector<Rigid3> perSample;
     perSample.reserve(samples.size());
-    for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
+    for (const auto& s : samples)
+      perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
     Rigid3 meanConstant;
     if (o.setup == Setup::EyeInHand) {
       r.spread = spreadResiduals(perSample, &meanConstant);
@@ -528,14 +570,16 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn, c
       std::vector<Rigid3> baseFromCameraPerSample;
       baseFromCameraPerSample.reserve(samplesIn.size());
       for (const auto& s : samplesIn)
-        baseFromCameraPerSample.push_back(s.baseFromGripper * r.world * s.cameraFromTarget.inverse());
+        baseFromCameraPerSample.push_back(s.baseFromGripper * r.world *
+                                          s.cameraFromTarget.inverse());
       Rigid3 mean;
       r.spread = spreadResiduals(baseFromCameraPerSample, &mean);
     }
     r.motionResiduals = motionResidualsOf(motions, x);
     if (r.uncertainty.available) {
       const auto& c = r.uncertainty.covariance;
-      r.uncertainty.rotationDeg = std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDegPerRad;
+      r.uncertainty.rotationDeg =
+          std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDegPerRad;
       r.uncertainty.translationM = std::sqrt(std::max(0.0, c.bottomRightCorner<3, 3>().trace()));
       if (!std::isfinite(r.uncertainty.rotationDeg) || !std::isfinite(r.uncertainty.translationM)) {
         r.uncertainty = Uncertainty{};

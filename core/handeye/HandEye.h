@@ -49,13 +49,15 @@ struct HandEyeReport {
 // replicate, and returns a Cancelled status.
 Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
                                      const HandEyeOptions& options);
-Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples, const HandEyeOptions& options,
-                                     ProgressSink& progress, const StopToken& stop);
+Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
+                                     const HandEyeOptions& options, ProgressSink& progress,
+                                     const StopToken& stop);
 
 // The screw invariants (eq. 2.22–2.23) of the motions a solve with `options` would use, with
 // the near-π axes oriented by the screw convention, without solving (the views of an
 // unsolved session show the same motions the solve will use). Indices into `samples`.
-std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samples, const HandEyeOptions& options);
+std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samples,
+                                               const HandEyeOptions& options);
 
 // Spread of per-sample copies of a transform that should be constant: each against their
 // mean (chordal mean rotation, arithmetic mean translation), which is returned in `mean`.

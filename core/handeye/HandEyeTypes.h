@@ -12,6 +12,7 @@
 #include "geometry/Rigid3.h"
 
 #include <Eigen/Core>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,10 +34,10 @@ enum class MotionSet {
 const char* motionSetName(MotionSet m);  // "auto", "first", "consecutive", "all-pairs"
 
 enum class Method {
-  TsaiLenz,          // axis-angle m = tan(θ/2) n, eq. 2.40, then translation 2.6.2
-  Quaternion,        // eigenvector of the 4×4 matrix of eq. 2.41, then translation 2.6.2
-  Nonlinear,         // simultaneous rotation+translation, eq. 2.43, Ceres + quaternion manifold
-  NonlinearReduced   // the same objective summed exactly into 12 residuals (cf. eq. 2.44)
+  TsaiLenz,         // axis-angle m = tan(θ/2) n, eq. 2.40, then translation 2.6.2
+  Quaternion,       // eigenvector of the 4×4 matrix of eq. 2.41, then translation 2.6.2
+  Nonlinear,        // simultaneous rotation+translation, eq. 2.43, Ceres + quaternion manifold
+  NonlinearReduced  // the same objective summed exactly into 12 residuals (cf. eq. 2.44)
 };
 const char* methodName(Method m);  // "tsai-lenz", "quaternion", "nonlinear", "nonlinear-reduced"
 
@@ -58,11 +59,11 @@ struct Motion {
 // (rotation as a rotation vector right-multiplied, translation in metres).
 struct Uncertainty {
   bool available = false;
-  double rotationDeg = 0.0;     // 1σ of the rotation angle error (sqrt of the trace of the
-                                // 3×3 rotation covariance), degrees
-  double translationM = 0.0;    // 1σ of the translation error norm (sqrt of the trace), m
+  double rotationDeg = 0.0;   // 1σ of the rotation angle error (sqrt of the trace of the
+                              // 3×3 rotation covariance), degrees
+  double translationM = 0.0;  // 1σ of the translation error norm (sqrt of the trace), m
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  // [rot rad; t m]
-  std::string note;             // how it was computed, or why it is unavailable
+  std::string note;  // how it was computed, or why it is unavailable
 };
 
 // Spread of the transform that should be constant over the samples (eye-in-hand:
@@ -89,35 +90,35 @@ struct MotionInvariants {
   double angleCameraDeg = 0.0, angleGripperDeg = 0.0;
   double pitchCameraM = 0.0, pitchGripperM = 0.0;  // translation along the axis
   double angleMismatchDeg = 0.0;                   // |θ_A − θ_B|
-  double pitchMismatchM = 0.0;                     // ||d_A| − |d_B|| near π, |d_A − d_B| otherwise
-  bool inconsistent = false;                       // beyond the thresholds of the options
+  double pitchMismatchM = 0.0;  // ||d_A| − |d_B|| near π, |d_A − d_B| otherwise
+  bool inconsistent = false;    // beyond the thresholds of the options
 };
 
 struct Diagnostics {
   size_t sampleCount = 0;
   size_t motionCount = 0;
-  std::string motionSet;                 // the set actually used
+  std::string motionSet;  // the set actually used
   double minMotionAngleDeg = 0.0, maxMotionAngleDeg = 0.0, medianMotionAngleDeg = 0.0;
   // Singular values of the stacked unit rotation axes (n × 3) of the gripper motions,
   // divided by sqrt(n): the smallest is 0 when all axes are parallel.
   Eigen::Vector3d axisSingularValues = Eigen::Vector3d::Zero();
-  double largestAxisSpreadDeg = 0.0;     // the largest angle between two motion axes
+  double largestAxisSpreadDeg = 0.0;  // the largest angle between two motion axes
   std::vector<MotionInvariants> invariants;
   std::vector<std::string> inconsistentSamples;  // ids flagged by the invariants
   std::vector<std::string> warnings;             // worth reading, not blocking
   bool nearPiMotions = false;                    // motions within 10° of π (axis signs fixed)
   bool degenerate = false;
-  std::string degenerateReason;                  // actionable message when degenerate
+  std::string degenerateReason;  // actionable message when degenerate
 };
 
 // The names of the two transforms a hand-eye setup determines (README "Frames"):
 //   eye-in-hand: handEye = gripper_from_camera (X⁻¹ of AX = XB, eq. 2.1), world = base_from_target
 //   eye-to-hand: handEye = base_from_camera,                           world = gripper_from_target
 struct FrameNames {
-  const char* handEye;          // "gripper_from_camera" | "base_from_camera"
-  const char* handEyeInverse;   // "camera_from_gripper" | "camera_from_base"
-  const char* world;            // "base_from_target" | "gripper_from_target"
-  const char* spreadOf;         // the transform whose per-sample spread is reported
+  const char* handEye;         // "gripper_from_camera" | "base_from_camera"
+  const char* handEyeInverse;  // "camera_from_gripper" | "camera_from_base"
+  const char* world;           // "base_from_target" | "gripper_from_target"
+  const char* spreadOf;        // the transform whose per-sample spread is reported
 };
 FrameNames frameNames(Setup s);
 
@@ -125,15 +126,15 @@ struct MethodResult {
   Method method = Method::TsaiLenz;
   Setup setup = Setup::EyeInHand;
   bool ok = false;
-  std::string error;                 // when !ok: why
+  std::string error;  // when !ok: why
   // The outputs, by the frames of `setup` (frameNames(setup)): only what is true is filled.
-  Rigid3 handEye;                    // gripper_from_camera (eye-in-hand) | base_from_camera (eye-to-hand)
-  Rigid3 world;                      // base_from_target (eye-in-hand) | gripper_from_target (eye-to-hand)
-  SpreadResiduals spread;            // of frameNames(setup).spreadOf over the samples
+  Rigid3 handEye;          // gripper_from_camera (eye-in-hand) | base_from_camera (eye-to-hand)
+  Rigid3 world;            // base_from_target (eye-in-hand) | gripper_from_target (eye-to-hand)
+  SpreadResiduals spread;  // of frameNames(setup).spreadOf over the samples
   MotionResiduals motionResiduals;
-  Uncertainty uncertainty;           // of handEye
-  int iterations = 0;                // nonlinear methods
-  double timeUs = 0.0;               // solve time (this method alone)
+  Uncertainty uncertainty;  // of handEye
+  int iterations = 0;       // nonlinear methods
+  double timeUs = 0.0;      // solve time (this method alone)
 };
 
 }  // namespace hew::handeye

@@ -3,11 +3,11 @@
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <cmath>
 #include <memory>
 
@@ -109,11 +109,13 @@ Quadratic buildQuadratic(const RotationTranslationProblem& pr, double w1, double
     c.setZero();
     if (pr.useAxis[i]) {
       // r1 = w1 (v' − R v): R v = (vᵀ ⊗ I) vec R
-      for (int col = 0; col < 3; ++col) j.block<3, 3>(0, 3 * col) = -w1 * pr.v[i](col) * Eigen::Matrix3d::Identity();
+      for (int col = 0; col < 3; ++col)
+        j.block<3, 3>(0, 3 * col) = -w1 * pr.v[i](col) * Eigen::Matrix3d::Identity();
       c.head<3>() = w1 * pr.vPrime[i];
     }
     // r2 = w2 (R p − (K − I) t − p')
-    for (int col = 0; col < 3; ++col) j.block<3, 3>(3, 3 * col) = w2 * pr.p[i](col) * Eigen::Matrix3d::Identity();
+    for (int col = 0; col < 3; ++col)
+      j.block<3, 3>(3, 3 * col) = w2 * pr.p[i](col) * Eigen::Matrix3d::Identity();
     j.block<3, 3>(3, 9) = -w2 * (pr.k[i] - Eigen::Matrix3d::Identity());
     c.tail<3>() = -w2 * pr.pPrime[i];
     qd.h.noalias() += j.transpose() * j;
@@ -179,7 +181,8 @@ void residualSigmas(const RotationTranslationProblem& pr, const Eigen::Matrix3d&
 
 }  // namespace
 
-Eigen::Matrix<double, 6, 6> covarianceOfInverse(const geometry::Rigid3& x, const Eigen::Matrix<double, 6, 6>& c) {
+Eigen::Matrix<double, 6, 6> covarianceOfInverse(const geometry::Rigid3& x,
+                                                const Eigen::Matrix<double, 6, 6>& c) {
   // R⁻¹ = R̂ᵀExp(−ω) = Exp(−R̂ᵀω) R̂ᵀ and t' = −R̂ᵀ(I − [ω]×)(t̂ + δt) ≈ t̂' − R̂ᵀδt − R̂ᵀ[t̂]×ω.
   const Eigen::Matrix3d rt = x.rotation().transpose();
   Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Zero();
@@ -194,7 +197,9 @@ double weightedFullCost(const RotationTranslationProblem& pr, const Eigen::Matri
   double cost = 0.0;
   for (size_t i = 0; i < pr.size(); ++i) {
     if (pr.useAxis[i]) cost += (pr.vPrime[i] - r * pr.v[i]).squaredNorm() / (s1 * s1);
-    cost += (r * pr.p[i] - (pr.k[i] - Eigen::Matrix3d::Identity()) * t - pr.pPrime[i]).squaredNorm() / (s2 * s2);
+    cost +=
+        (r * pr.p[i] - (pr.k[i] - Eigen::Matrix3d::Identity()) * t - pr.pPrime[i]).squaredNorm() /
+        (s2 * s2);
   }
   return cost;
 }
@@ -227,13 +232,14 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   if (viaReduction) {
     const Reduction red = reduce(buildQuadratic(pr, w1, w2));
     auto* cost = new ReducedCost{red.l, red.c};
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<ReducedCost, ceres::DYNAMIC, 4, 3>(cost, static_cast<int>(red.l.rows())),
-        nullptr, q.data(), t.data());
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReducedCost, ceres::DYNAMIC, 4, 3>(
+                                 cost, static_cast<int>(red.l.rows())),
+                             nullptr, q.data(), t.data());
   } else {
     for (size_t i = 0; i < pr.size(); ++i) {
-      auto* cost = new MotionCost{pr.v[i], pr.vPrime[i], pr.p[i], pr.pPrime[i],
-                                  pr.k[i] - Eigen::Matrix3d::Identity(), w1, w2, pr.useAxis[i], options.stop};
+      auto* cost = new MotionCost{
+          pr.v[i], pr.vPrime[i], pr.p[i],       pr.pPrime[i], pr.k[i] - Eigen::Matrix3d::Identity(),
+          w1,      w2,           pr.useAxis[i], options.stop};
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<MotionCost, 6, 4, 3>(cost), nullptr,
                                q.data(), t.data());
     }
@@ -252,15 +258,18 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   if (options.stop != nullptr || options.onIteration) solverOptions.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(solverOptions, &problem, &summary);
-  if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
+  if (options.stop != nullptr && options.stop->stopRequested())
+    return Status::cancelled("the solve was cancelled");
   if (!summary.IsSolutionUsable() || !q.allFinite() || !t.allFinite())
     return Status::notConverged("nonlinear: the optimisation failed (" + summary.message + ")");
   out.iterations = static_cast<int>(summary.iterations.size());
   out.rotation = geometry::rotationFromQuaternion(q);
   out.translation = t;
-  out.weightedCost = weightedFullCost(pr, out.rotation, out.translation, out.sigmaRotation, out.sigmaTranslation);
+  out.weightedCost =
+      weightedFullCost(pr, out.rotation, out.translation, out.sigmaRotation, out.sigmaTranslation);
   if (!options.computeCovariance) return out;
-  if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
+  if (options.stop != nullptr && options.stop->stopRequested())
+    return Status::cancelled("the solve was cancelled");
 
   // Bread: (JᵀJ)⁻¹ from Ceres, in the manifold's tangent space. QuaternionManifold
   // perturbs q ← [cos|δ|, sin|δ| δ/|δ|] * q, a rotation by 2|δ| on the left, so ω = 2δ.
@@ -273,7 +282,8 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
       {q.data(), q.data()}, {q.data(), t.data()}, {t.data(), t.data()}};
   Eigen::Matrix<double, 6, 6> bread = Eigen::Matrix<double, 6, 6>::Zero();
   if (!covariance.Compute(blocks, &problem)) {
-    out.covarianceNote = "the information matrix is singular: the data do not determine every parameter";
+    out.covarianceNote =
+        "the information matrix is singular: the data do not determine every parameter";
     return out;
   }
   Eigen::Matrix<double, 3, 3, Eigen::RowMajor> cqq, cqt, ctt;
@@ -299,8 +309,9 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
     }
     j.bottomLeftCorner<3, 3>() = -w2 * geometry::skew(out.rotation * pr.p[i]);
     j.bottomRightCorner<3, 3>() = -w2 * (pr.k[i] - Eigen::Matrix3d::Identity());
-    rss += (w2 * (out.rotation * pr.p[i] - (pr.k[i] - Eigen::Matrix3d::Identity()) * out.translation -
-                  pr.pPrime[i])).squaredNorm();
+    rss += (w2 * (out.rotation * pr.p[i] -
+                  (pr.k[i] - Eigen::Matrix3d::Identity()) * out.translation - pr.pPrime[i]))
+               .squaredNorm();
   }
   const double rows = 6.0 * static_cast<double>(pr.size());
   size_t samples = 0;
@@ -315,7 +326,8 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
     // where the errors are independent.
     std::vector<Eigen::Matrix<double, 6, 1>> reps;
     for (size_t drop = 0; drop < samples; ++drop) {
-      if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
+      if (options.stop != nullptr && options.stop->stopRequested())
+        return Status::cancelled("the solve was cancelled");
       RotationTranslationProblem sub;
       for (size_t m = 0; m < pr.size(); ++m) {
         const auto& [a, b] = (*options.motionSamples)[m];
@@ -343,13 +355,15 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
       for (const auto& d : reps) c += (d - mean) * (d - mean).transpose();
       const double k = static_cast<double>(reps.size());
       out.covariance = ((k - 1.0) / k) * c;
-      out.covarianceNote = "delete-one-sample jackknife over " + std::to_string(reps.size()) + " samples";
+      out.covarianceNote =
+          "delete-one-sample jackknife over " + std::to_string(reps.size()) + " samples";
       out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
       out.covarianceOk = out.covariance.allFinite();
       return out;
     }
   }
-  if (options.stop != nullptr && options.stop->stopRequested()) return Status::cancelled("the solve was cancelled");
+  if (options.stop != nullptr && options.stop->stopRequested())
+    return Status::cancelled("the solve was cancelled");
   if (options.motionSamples && options.motionSamples->size() == pr.size()) {
     // Motions are built from absolute samples, so motion (i, j) carries the errors of both.
     // Model: r_m ≈ e_j − e_i with e_s independent, Cov(e_s) = σ² I in whitened units. Then
@@ -357,7 +371,8 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
     // has Cov = σ² B (JᵀCJ) B with B = (JᵀJ)⁻¹ (a sandwich), JᵀCJ = Σ_s h_sᵀh_s with
     // h_s = Σ_{m ∋ s} ±J_m, and E[RSS] = σ² (tr C − tr(B JᵀCJ)) gives σ².
     size_t sampleCount = 0;
-    for (const auto& [a, b] : *options.motionSamples) sampleCount = std::max({sampleCount, a + 1, b + 1});
+    for (const auto& [a, b] : *options.motionSamples)
+      sampleCount = std::max({sampleCount, a + 1, b + 1});
     std::vector<Eigen::Matrix<double, 6, 6>> h(sampleCount, Eigen::Matrix<double, 6, 6>::Zero());
     for (size_t m = 0; m < pr.size(); ++m) {
       h[(*options.motionSamples)[m].second] += jac[m];
@@ -372,7 +387,8 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
     }
     const double sigma2 = rss / dof;
     out.covariance = sigma2 * bread * meat * bread;
-    out.covarianceNote = "sandwich covariance for motions sharing samples, scaled by the residual variance";
+    out.covarianceNote =
+        "sandwich covariance for motions sharing samples, scaled by the residual variance";
   } else {
     if (rows - 6.0 <= 0.0) {
       out.covarianceNote = "too few motions to estimate the residual variance";

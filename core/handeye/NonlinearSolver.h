@@ -18,6 +18,7 @@
 #include "handeye/RotationTranslationProblem.h"
 
 #include <Eigen/Core>
+
 #include <functional>
 #include <utility>
 #include <vector>
@@ -55,7 +56,8 @@ struct NonlinearResult {
 
 // Carries a covariance of (ω, δt) of T (R = Exp(ω) R̂, t = t̂ + δt) to the same
 // parametrisation of T⁻¹.
-Eigen::Matrix<double, 6, 6> covarianceOfInverse(const geometry::Rigid3& t, const Eigen::Matrix<double, 6, 6>& c);
+Eigen::Matrix<double, 6, 6> covarianceOfInverse(const geometry::Rigid3& t,
+                                                const Eigen::Matrix<double, 6, 6>& c);
 
 // The weighted full cost of eq. (2.43) at (R, t), for tests of the reduced form.
 double weightedFullCost(const RotationTranslationProblem& problem, const Eigen::Matrix3d& r,

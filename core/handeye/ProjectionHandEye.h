@@ -16,13 +16,13 @@ namespace hew::handeye {
 
 struct ProjectionSample {
   std::string id;
-  Rigid3 baseFromGripper;                // B_i
+  Rigid3 baseFromGripper;                  // B_i
   Eigen::Matrix<double, 3, 4> projection;  // M_i, any scale and sign
 };
 
 struct ProjectionHandEyeReport {
-  HandEyeReport handEye;          // results: cameraFromGripper holds Y⁻¹... see below
-  std::string firstSampleId;      // the sample whose target frame Y refers to
+  HandEyeReport handEye;      // results: cameraFromGripper holds Y⁻¹... see below
+  std::string firstSampleId;  // the sample whose target frame Y refers to
   // Per result (same order as handEye.results): Y = targetFromGripper at the first sample.
   std::vector<Rigid3> targetFromGripper;
   // Largest deviation of N_1⁻¹N_i from a rotation (‖NᵀN − I‖): large when the intrinsics
@@ -36,8 +36,8 @@ Expected<Eigen::Matrix<double, 3, 4>> normalizeProjection(const Eigen::Matrix<do
 // MY = M'YB for eye-in-hand (the camera rides on the gripper). The reported results have
 // cameraFromGripper = Y (the "camera" being the target frame at the first sample), and
 // baseFromTarget, spread and diagnostics as for AX = XB.
-Expected<ProjectionHandEyeReport> solveProjectionHandEye(const std::vector<ProjectionSample>& samples,
-                                                         const HandEyeOptions& options);
+Expected<ProjectionHandEyeReport> solveProjectionHandEye(
+    const std::vector<ProjectionSample>& samples, const HandEyeOptions& options);
 
 // A line of sight: all points point + s·direction (direction unit).
 struct Line3 {
@@ -47,7 +47,7 @@ struct Line3 {
 
 // The line of sight of image point (u, v) of the first image (eq. 2.14–2.15 define it in the
 // calibration frame), expressed in the gripper frame with Y = targetFromGripper.
-Line3 lineOfSightInGripper(const Eigen::Matrix<double, 3, 4>& firstProjection, const Rigid3& targetFromGripper,
-                           double u, double v);
+Line3 lineOfSightInGripper(const Eigen::Matrix<double, 3, 4>& firstProjection,
+                           const Rigid3& targetFromGripper, double u, double v);
 
 }  // namespace hew::handeye

@@ -1,16 +1,16 @@
 #include "handeye/RobotWorld.h"
-#include "geometry/Units.h"
 
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
+#include "geometry/Units.h"
 #include "handeye/NonlinearSolver.h"
-
-#include <ceres/ceres.h>
-#include <ceres/rotation.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -49,8 +49,8 @@ Expected<std::pair<Eigen::Vector3d, Eigen::Vector3d>> translationsAxzb(const std
   return std::make_pair(Eigen::Vector3d(t.head<3>()), Eigen::Vector3d(t.tail<3>()));
 }
 
-AxzbResiduals axzbResiduals(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b, const Rigid3& x,
-                            const Rigid3& z) {
+AxzbResiduals axzbResiduals(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
+                            const Rigid3& x, const Rigid3& z) {
   AxzbResiduals r;
   for (size_t i = 0; i < a.size(); ++i) {
     const Rigid3 e = (a[i] * x).inverse() * (z * b[i]);
@@ -80,7 +80,7 @@ struct AxzbCost {
     const T q0 = q[0], x = q[1], y = q[2], z = q[3];
     Eigen::Matrix<T, 3, 3> r;
     r << q0 * q0 + x * x - y * y - z * z, T(2) * (x * y - q0 * z), T(2) * (x * z + q0 * y),  //
-        T(2) * (x * y + q0 * z), q0 * q0 - x * x + y * y - z * z, T(2) * (y * z - q0 * x),    //
+        T(2) * (x * y + q0 * z), q0 * q0 - x * x + y * y - z * z, T(2) * (y * z - q0 * x),   //
         T(2) * (x * z - q0 * y), T(2) * (y * z + q0 * x), q0 * q0 - x * x - y * y + z * z;
     return r;
   }
@@ -102,8 +102,8 @@ struct AxzbCost {
   }
 };
 
-void weightsFrom(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b, const Rigid3& x, const Rigid3& z,
-                 double* w1, double* w2) {
+void weightsFrom(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b, const Rigid3& x,
+                 const Rigid3& z, double* w1, double* w2) {
   double r2 = 0.0, t2 = 0.0, scale = 0.0;
   for (size_t i = 0; i < a.size(); ++i) {
     const Rigid3 ax = a[i] * x, zb = z * b[i];
@@ -118,8 +118,8 @@ void weightsFrom(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b, con
   *w2 = 1.0 / s2;
 }
 
-double axzbCost(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b, const Rigid3& x, const Rigid3& z,
-                double w1, double w2) {
+double axzbCost(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b, const Rigid3& x,
+                const Rigid3& z, double w1, double w2) {
   double c = 0.0;
   for (size_t i = 0; i < a.size(); ++i) {
     const Rigid3 ax = a[i] * x, zb = z * b[i];
@@ -133,21 +133,25 @@ struct NonlinearAxzb {
   Rigid3 x, z;
   int iterations = 0;
   bool covarianceOk = false;
-  Eigen::Matrix<double, 12, 12> covariance = Eigen::Matrix<double, 12, 12>::Zero();  // (ωX, tX, ωZ, tZ)
+  Eigen::Matrix<double, 12, 12> covariance =
+      Eigen::Matrix<double, 12, 12>::Zero();  // (ωX, tX, ωZ, tZ)
   std::string note;
 };
 
-Expected<NonlinearAxzb> solveNonlinearAxzb(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
-                                           const Rigid3& x0, const Rigid3& z0, bool covarianceWanted) {
+Expected<NonlinearAxzb> solveNonlinearAxzb(const std::vector<Rigid3>& a,
+                                           const std::vector<Rigid3>& b, const Rigid3& x0,
+                                           const Rigid3& z0, bool covarianceWanted) {
   double w1, w2;
   weightsFrom(a, b, x0, z0, &w1, &w2);
-  Quat qx = geometry::quaternionFromRotation(x0.rotation()), qz = geometry::quaternionFromRotation(z0.rotation());
+  Quat qx = geometry::quaternionFromRotation(x0.rotation()),
+       qz = geometry::quaternionFromRotation(z0.rotation());
   Eigen::Vector3d tx = x0.translation(), tz = z0.translation();
   ceres::Problem problem;
   for (size_t i = 0; i < a.size(); ++i)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AxzbCost, 6, 4, 3, 4, 3>(
-                                 new AxzbCost{a[i].rotation(), b[i].rotation(), a[i].translation(), b[i].translation(), w1, w2}),
-                             nullptr, qx.data(), tx.data(), qz.data(), tz.data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<AxzbCost, 6, 4, 3, 4, 3>(new AxzbCost{
+            a[i].rotation(), b[i].rotation(), a[i].translation(), b[i].translation(), w1, w2}),
+        nullptr, qx.data(), tx.data(), qz.data(), tz.data());
   problem.SetManifold(qx.data(), new ceres::QuaternionManifold);
   problem.SetManifold(qz.data(), new ceres::QuaternionManifold);
   ceres::Solver::Options so;
@@ -159,8 +163,10 @@ Expected<NonlinearAxzb> solveNonlinearAxzb(const std::vector<Rigid3>& a, const s
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  if (!summary.IsSolutionUsable() || !qx.allFinite() || !qz.allFinite() || !tx.allFinite() || !tz.allFinite())
-    return Status::notConverged("AX = ZB nonlinear: the optimisation failed (" + summary.message + ")");
+  if (!summary.IsSolutionUsable() || !qx.allFinite() || !qz.allFinite() || !tx.allFinite() ||
+      !tz.allFinite())
+    return Status::notConverged("AX = ZB nonlinear: the optimisation failed (" + summary.message +
+                                ")");
   NonlinearAxzb out;
   out.x = Rigid3(geometry::rotationFromQuaternion(qx), tx);
   out.z = Rigid3(geometry::rotationFromQuaternion(qz), tz);
@@ -219,9 +225,12 @@ const char* robotWorldMethodName(RobotWorldMethod m) {
 }
 
 bool parseRobotWorldMethod(const std::string& name, RobotWorldMethod* out) {
-  if (name == "zhuang-linear" || name == "linear") *out = RobotWorldMethod::Linear;
-  else if (name == "nonlinear") *out = RobotWorldMethod::Nonlinear;
-  else return false;
+  if (name == "zhuang-linear" || name == "linear")
+    *out = RobotWorldMethod::Linear;
+  else if (name == "nonlinear")
+    *out = RobotWorldMethod::Nonlinear;
+  else
+    return false;
   return true;
 }
 
@@ -233,24 +242,29 @@ bool RobotWorldOptions::check(std::string* why) const {
   return handEye.check(why);
 }
 
-Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
+Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid3>& a,
+                                                         const std::vector<Rigid3>& b,
                                                          const Rigid3& x0, const Rigid3& z0) {
-  if (a.size() != b.size() || a.size() < 3) return Status::degenerate("AX = ZB needs at least 3 samples");
+  if (a.size() != b.size() || a.size() < 3)
+    return Status::degenerate("AX = ZB needs at least 3 samples");
   ZhuangResult out;
   // Pre-rotations (not in the thesis): A' = R1 A and B' = R0 B give A'X = Z''B' with
   // Z'' = R1 Z R0ᵀ. R1 keeps every a0 = cos(θ_A'/2) away from 0 (the method divides by a0);
   // R0 = R1 R_Z0 makes Z'' ≈ I, so z0 ≈ 1 and u = (x/z0, z/z0) stays bounded even when Z
   // itself rotates by π (the ViSP set's base_from_target rotates by 179.9°).
   std::vector<Eigen::Matrix3d> candidates = {Eigen::Matrix3d::Identity()};
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1),
-                                      Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, 1), Eigen::Vector3d(-1, 1, 1),
-                                      Eigen::Vector3d(1, 1, -1)})
-    for (double angle : {0.5 * M_PI, 2.0 * M_PI / 3.0}) candidates.push_back(geometry::rotationFromAxisAngle(axis, angle));
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1),
+        Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, 1), Eigen::Vector3d(-1, 1, 1),
+        Eigen::Vector3d(1, 1, -1)})
+    for (double angle : {0.5 * M_PI, 2.0 * M_PI / 3.0})
+      candidates.push_back(geometry::rotationFromAxisAngle(axis, angle));
   Eigen::Matrix3d r1 = Eigen::Matrix3d::Identity();
   double bestMinA0 = -1.0;
   for (const auto& c : candidates) {
     double minA0 = 1.0;
-    for (const auto& ai : a) minA0 = std::min(minA0, std::abs(geometry::quaternionFromRotation(c * ai.rotation())(0)));
+    for (const auto& ai : a)
+      minA0 = std::min(minA0, std::abs(geometry::quaternionFromRotation(c * ai.rotation())(0)));
     if (minA0 > bestMinA0 + 1e-12) {
       bestMinA0 = minA0;
       r1 = c;
@@ -259,7 +273,9 @@ Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid
   const Eigen::Matrix3d r0 = r1 * z0.rotation();
   const Quat qx0 = geometry::quaternionFromRotation(x0.rotation());
   const Quat qz0 = geometry::quaternionFromRotation(r1 * z0.rotation() * r0.transpose());
-  if (bestMinA0 < 0.05) out.notes.push_back("some camera rotations are close to π whatever the pre-rotation: a0 ≥ " + std::to_string(bestMinA0));
+  if (bestMinA0 < 0.05)
+    out.notes.push_back("some camera rotations are close to π whatever the pre-rotation: a0 ≥ " +
+                        std::to_string(bestMinA0));
   if (!r1.isIdentity(1e-12)) out.notes.push_back("target frame pre-rotated to keep a0 away from 0");
 
   Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
@@ -271,12 +287,15 @@ Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid
     qb[i] = geometry::quaternionFromRotation(r0 * b[i].rotation());
     // q_A q_X = ±q_Z q_B: choose each sample's sign against the first estimate (normalising
     // every quaternion to q0 ≥ 0 picks the wrong sign for many real samples).
-    if (geometry::quaternionProduct(qa[i], qx0).dot(geometry::quaternionProduct(qz0, qb[i])) < 0.0) qb[i] = -qb[i];
+    if (geometry::quaternionProduct(qa[i], qx0).dot(geometry::quaternionProduct(qz0, qb[i])) < 0.0)
+      qb[i] = -qb[i];
     const double a0 = qa[i](0), b0 = qb[i](0);
     const Eigen::Vector3d av = qa[i].tail<3>(), bv = qb[i].tail<3>();
     Eigen::Matrix<double, 3, 6> j;  // J_i of eq. (2.53)
-    j.leftCols<3>() = a0 * Eigen::Matrix3d::Identity() + av * av.transpose() / a0 + geometry::skew(av);
-    j.rightCols<3>() = -b0 * Eigen::Matrix3d::Identity() - av * bv.transpose() / a0 + geometry::skew(bv);
+    j.leftCols<3>() =
+        a0 * Eigen::Matrix3d::Identity() + av * av.transpose() / a0 + geometry::skew(av);
+    j.rightCols<3>() =
+        -b0 * Eigen::Matrix3d::Identity() - av * bv.transpose() / a0 + geometry::skew(bv);
     const Eigen::Vector3d y = bv - (b0 / a0) * av;
     normal.noalias() += j.transpose() * j;
     rhs.noalias() += j.transpose() * y;
@@ -287,7 +306,9 @@ Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid
   if (!(out.conditionNumber < 1e10))
     return Status::degenerate("AX = ZB linear: the 3n×6 system is singular (condition number " +
                               std::to_string(out.conditionNumber) + "): vary the rotation axes");
-  if (out.conditionNumber > 1e6) out.notes.push_back("the linear system is ill-conditioned (condition number " + std::to_string(out.conditionNumber) + ")");
+  if (out.conditionNumber > 1e6)
+    out.notes.push_back("the linear system is ill-conditioned (condition number " +
+                        std::to_string(out.conditionNumber) + ")");
   const Eigen::Matrix<double, 6, 1> u = normal.ldlt().solve(rhs);
   const double zScalar = 1.0 / std::sqrt(1.0 + u.tail<3>().squaredNorm());
   const Eigen::Vector3d zv = zScalar * u.tail<3>(), xv = zScalar * u.head<3>();
@@ -302,16 +323,19 @@ Expected<detail::ZhuangResult> detail::solveZhuangLinear(const std::vector<Rigid
   const Quat qx(num / den, xv.x(), xv.y(), xv.z());
   const Quat qz(zScalar, zv.x(), zv.y(), zv.z());
   const Eigen::Matrix3d rx = geometry::rotationFromQuaternion(qx.normalized());
-  const Eigen::Matrix3d rz = r1.transpose() * geometry::rotationFromQuaternion(qz.normalized()) * r0;
+  const Eigen::Matrix3d rz =
+      r1.transpose() * geometry::rotationFromQuaternion(qz.normalized()) * r0;
   auto t = translationsAxzb(a, b, rz);
   if (!t) return t.status();
   out.x = Rigid3(rx, t->first);
   out.z = Rigid3(rz, t->second);
-  if (!out.x.allFinite() || !out.z.allFinite()) return Status::degenerate("AX = ZB linear: non-finite solution");
+  if (!out.x.allFinite() || !out.z.allFinite())
+    return Status::degenerate("AX = ZB linear: non-finite solution");
   return out;
 }
 
-Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& samples, const RobotWorldOptions& o) {
+Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& samples,
+                                           const RobotWorldOptions& o) {
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
   const auto start = Clock::now();
@@ -327,17 +351,18 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
   report.diagnostics = handEye->diagnostics;
   report.sampleIds = handEye->sampleIds;
   if (handEye->results.empty() || !handEye->results[0].ok)
-    return Status::degenerate("AX = XB first estimate failed: " +
-                              (handEye->results.empty() ? std::string("no result") : handEye->results[0].error));
+    return Status::degenerate(
+        "AX = XB first estimate failed: " +
+        (handEye->results.empty() ? std::string("no result") : handEye->results[0].error));
   const auto& first = handEye->results[0];
   const bool inHand = o.setup == Setup::EyeInHand;
   std::vector<Rigid3> a, b;
   for (const auto& s : samples) {
-    a.push_back(s.cameraFromTarget.inverse());                            // A_i = targetFromCamera
+    a.push_back(s.cameraFromTarget.inverse());  // A_i = targetFromCamera
     b.push_back(inHand ? s.baseFromGripper : s.baseFromGripper.inverse());  // B_i
   }
   const Rigid3 x0 = first.handEye.inverse();  // camera_from_gripper | camera_from_base
-  const Rigid3 z0 = first.world.inverse();     // target_from_base | target_from_gripper
+  const Rigid3 z0 = first.world.inverse();    // target_from_base | target_from_gripper
   const double prepareUs = microsecondsSince(start);
 
   Expected<detail::ZhuangResult> linear = Status::internal("not run");
@@ -361,7 +386,8 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
       // Start from the linear solution or the AX = XB one, whichever fits better (the thesis
       // starts from AX = XB when camera rotations reach π, where the linear method fails).
       Rigid3 xs = x0, zs = z0;
-      if (!linear && linear.status().code() == StatusCode::Internal) linear = detail::solveZhuangLinear(a, b, x0, z0);
+      if (!linear && linear.status().code() == StatusCode::Internal)
+        linear = detail::solveZhuangLinear(a, b, x0, z0);
       const auto& lin = linear;
       double w1, w2;
       weightsFrom(a, b, x0, z0, &w1, &w2);
@@ -377,8 +403,10 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
         ok = true;
         if (nl->covarianceOk) {
           // (ωX, tX) of X = cameraFrom..., carried to its inverse; likewise Z.
-          fillUncertainty(covarianceOfInverse(x, nl->covariance.topLeftCorner<6, 6>()), &r.uncertaintyHandEye);
-          fillUncertainty(covarianceOfInverse(z, nl->covariance.bottomRightCorner<6, 6>()), &r.uncertaintyWorld);
+          fillUncertainty(covarianceOfInverse(x, nl->covariance.topLeftCorner<6, 6>()),
+                          &r.uncertaintyHandEye);
+          fillUncertainty(covarianceOfInverse(z, nl->covariance.bottomRightCorner<6, 6>()),
+                          &r.uncertaintyWorld);
         }
         r.uncertaintyHandEye.note = r.uncertaintyWorld.note = nl->note;
       } else {
@@ -398,9 +426,11 @@ Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& sample
     std::vector<Rigid3> perSample;
     Rigid3 mean;
     if (inHand) {
-      for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
+      for (const auto& s : samples)
+        perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
     } else {
-      for (const auto& s : samples) perSample.push_back(s.baseFromGripper * r.world * s.cameraFromTarget.inverse());
+      for (const auto& s : samples)
+        perSample.push_back(s.baseFromGripper * r.world * s.cameraFromTarget.inverse());
     }
     r.spread = spreadResiduals(perSample, &mean);
     report.results.push_back(r);

@@ -64,7 +64,8 @@ struct RobotWorldReport {
   std::vector<std::string> sampleIds;
 };
 
-Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& samples, const RobotWorldOptions& options);
+Expected<RobotWorldReport> solveRobotWorld(const std::vector<PoseSample>& samples,
+                                           const RobotWorldOptions& options);
 
 namespace detail {
 // The linear method alone on the AX = ZB form, in the thesis' letters (A_i, B_i, X, Z of

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <sstream>
 
@@ -77,7 +78,8 @@ Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem
   // orthogonal to its axis). Start from the first of these pre-rotations that is well
   // conditioned, then re-solve about the estimate while it still rotates by more than 90°.
   const Eigen::Matrix3d starts[] = {
-      Eigen::Matrix3d::Identity(), geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.5 * M_PI),
+      Eigen::Matrix3d::Identity(),
+      geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.5 * M_PI),
       geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitY(), 0.5 * M_PI),
       geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.5 * M_PI)};
   Expected<Eigen::Matrix3d> residual = Status::internal("no pass");
@@ -105,12 +107,14 @@ Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProbl
   for (size_t i = 0; i < problem.size(); ++i) {
     if (!problem.useAxis[i]) continue;
     // ‖v' * q − q * v‖² = qᵀ (Q(v') − W(v))ᵀ (Q(v') − W(v)) q, eq. (2.41)
-    const Eigen::Matrix4d d = geometry::quaternionLeftMatrix(geometry::pureQuaternion(problem.vPrime[i])) -
-                              geometry::quaternionRightMatrix(geometry::pureQuaternion(problem.v[i]));
+    const Eigen::Matrix4d d =
+        geometry::quaternionLeftMatrix(geometry::pureQuaternion(problem.vPrime[i])) -
+        geometry::quaternionRightMatrix(geometry::pureQuaternion(problem.v[i]));
     a.noalias() += d.transpose() * d;
     ++used;
   }
-  if (used < 2) return Status::degenerate("quaternion: fewer than two motions with a usable rotation axis");
+  if (used < 2)
+    return Status::degenerate("quaternion: fewer than two motions with a usable rotation axis");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(a);
   const Eigen::Vector4d& ev = es.eigenvalues();
   // A unique minimiser needs a gap between the two smallest eigenvalues.
@@ -129,8 +133,9 @@ Expected<Eigen::Vector3d> solveTranslationLinear(const RotationTranslationProble
     rhs.noalias() += g.transpose() * (rotation * problem.p[i] - problem.pPrime[i]);
   }
   if (conditionRatio(normal) < 1e-12)
-    return Status::degenerate("translation: the motions' rotation axes are parallel, so the translation "
-                              "along them is undetermined");
+    return Status::degenerate(
+        "translation: the motions' rotation axes are parallel, so the translation "
+        "along them is undetermined");
   const Eigen::Vector3d t = normal.ldlt().solve(rhs);
   if (!t.allFinite()) return Status::degenerate("translation: singular system");
   return t;

@@ -31,7 +31,6 @@ bool screwConventionDecides(const RotationTranslationProblem& problem, size_t i)
 
 // Orients near-π axes (see AxisOrientationReport). `firstEstimate` is optional.
 AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
-                                       const Eigen::Matrix3d* firstEstimate,
-                                       double nearPiRad);
+                                       const Eigen::Matrix3d* firstEstimate, double nearPiRad);
 
 }  // namespace hew::handeye

@@ -6,16 +6,18 @@
 // MY = M'YB:  v = n_B, v' = n_N, K = N,   p = t_B, p' = t_N, (R, t) = Y   (eq. 2.29–2.30)
 
 #include <Eigen/Core>
+
 #include <vector>
 
 namespace hew::handeye {
 
 struct RotationTranslationProblem {
-  std::vector<Eigen::Vector3d> v, vPrime;   // unit rotation axes, oriented consistently
-  std::vector<Eigen::Matrix3d> k;           // K_i
-  std::vector<Eigen::Vector3d> p, pPrime;   // translations
-  std::vector<double> angle;                // max of the two motions' rotation angles, rad
-  std::vector<double> angleK, angleV;       // rotation angle of the K (camera) and v (gripper) motion, rad
+  std::vector<Eigen::Vector3d> v, vPrime;  // unit rotation axes, oriented consistently
+  std::vector<Eigen::Matrix3d> k;          // K_i
+  std::vector<Eigen::Vector3d> p, pPrime;  // translations
+  std::vector<double> angle;               // max of the two motions' rotation angles, rad
+  std::vector<double> angleK,
+      angleV;  // rotation angle of the K (camera) and v (gripper) motion, rad
   // Whether the axis of motion i carries information (angle well above 0); axes of
   // motions below the minimum angle are not used for the rotation.
   std::vector<bool> useAxis;

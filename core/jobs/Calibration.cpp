@@ -19,8 +19,9 @@ bool needsPreparation(const session::Session& s) {
   return false;
 }
 
-Status prepareSession(session::Session& s, const std::string& sessionPath, const session::PipelineOptions& o,
-                      session::PipelineReport& report, ProgressSink& progress, const StopToken& stop) {
+Status prepareSession(session::Session& s, const std::string& sessionPath,
+                      const session::PipelineOptions& o, session::PipelineReport& report,
+                      ProgressSink& progress, const StopToken& stop) {
   bool needDetect = false, needPoses = false;
   for (const auto& x : s.samples) {
     needDetect = needDetect || (!x.image.empty() && x.state != session::SampleState::Excluded &&
@@ -28,13 +29,16 @@ Status prepareSession(session::Session& s, const std::string& sessionPath, const
   }
   if (needDetect) {
     if (!s.target)
-      return Status::invalidInput("the session has images to detect but no target: set the target "
-                                  "(handeye-workbench detect SESSION --target ...) and run again");
+      return Status::invalidInput(
+          "the session has images to detect but no target: set the target "
+          "(handeye-workbench detect SESSION --target ...) and run again");
     ScaledProgress detectProgress(progress, 0.0, 0.8);
-    if (Status st = session::detectSession(s, sessionPath, o, report, detectProgress, stop); !st) return st;
+    if (Status st = session::detectSession(s, sessionPath, o, report, detectProgress, stop); !st)
+      return st;
     if (stop.stopRequested()) return Status::cancelled("cancelled");
   }
-  for (const auto& x : s.samples) needPoses = needPoses || (x.state == session::SampleState::Detected && !x.pose);
+  for (const auto& x : s.samples)
+    needPoses = needPoses || (x.state == session::SampleState::Detected && !x.pose);
   if (needPoses) {
     progress.report(0.8, "intrinsics");
     if (Status st = session::ensureIntrinsics(s, o, report); !st) return st;
@@ -52,13 +56,15 @@ namespace {
 
 bool hasDetections(const session::Session& s) {
   for (const auto& x : s.samples)
-    if (x.state == session::SampleState::Detected && x.detection && x.detection->found && x.pose) return true;
+    if (x.state == session::SampleState::Detected && x.detection && x.detection->found && x.pose)
+      return true;
   return false;
 }
 
 }  // namespace
 
-Expected<session::CalibrationResult> solveSession(const session::Session& s, const session::CalibrationSettings& settings,
+Expected<session::CalibrationResult> solveSession(const session::Session& s,
+                                                  const session::CalibrationSettings& settings,
                                                   ProgressSink& progress, const StopToken& stop) {
   std::string why;
   if (!settings.check(&why)) return Status::invalidInput(why);
@@ -88,8 +94,10 @@ Expected<session::CalibrationResult> solveSession(const session::Session& s, con
     const auto& best = out.report->results[static_cast<size_t>(out.report->selected)];
     auto ref = session::refineReprojection(s, best.handEye, best.world, ro);
     if (stop.stopRequested()) return Status::cancelled("cancelled");
-    if (ref) out.refinement = std::move(*ref);
-    else out.refinementError = ref.status().message();
+    if (ref)
+      out.refinement = std::move(*ref);
+    else
+      out.refinementError = ref.status().message();
   }
   progress.report(0.97, "assessment");
   out.assessment = session::assessSamples(s, out.report ? &*out.report : nullptr, settings);
@@ -99,19 +107,22 @@ Expected<session::CalibrationResult> solveSession(const session::Session& s, con
 }
 
 Expected<CalibrationOutcome> runCalibration(session::Session& s, const std::string& sessionPath,
-                                            const CalibrationOptions& options, ProgressSink& progress,
-                                            const StopToken& stop) {
+                                            const CalibrationOptions& options,
+                                            ProgressSink& progress, const StopToken& stop) {
   std::string why;
   if (!options.check(&why)) return Status::invalidInput(why);
   CalibrationOutcome out;
   if (options.prepare) {
     ScaledProgress prepareProgress(progress, 0.0, 0.5);
-    if (Status st = prepareSession(s, sessionPath, options.pipeline, out.pipeline, prepareProgress, stop); !st)
+    if (Status st =
+            prepareSession(s, sessionPath, options.pipeline, out.pipeline, prepareProgress, stop);
+        !st)
       return st;
   }
   out.usedSamples = session::poseSamples(s).size();
   ScaledProgress solveProgress(progress, options.prepare ? 0.5 : 0.0, 1.0);
-  auto result = solveSession(s, options.settings ? *options.settings : s.settings, solveProgress, stop);
+  auto result =
+      solveSession(s, options.settings ? *options.settings : s.settings, solveProgress, stop);
   if (!result) return result.status();
   out.result = std::move(*result);
   return out;

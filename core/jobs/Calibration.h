@@ -42,19 +42,21 @@ bool needsPreparation(const session::Session& s);
 
 // The prepare step alone, in place on `s` (the GUI runs it when a session is opened).
 // `sessionPath` locates the images. Samples are never reordered or dropped.
-Status prepareSession(session::Session& s, const std::string& sessionPath, const session::PipelineOptions& options,
-                      session::PipelineReport& report, ProgressSink& progress, const StopToken& stop);
+Status prepareSession(session::Session& s, const std::string& sessionPath,
+                      const session::PipelineOptions& options, session::PipelineReport& report,
+                      ProgressSink& progress, const StopToken& stop);
 
 // Solve, refine and assess a prepared session with `settings` (the GUI's Solve). Degenerate
 // data and failed solves are results (their verdict says why), not errors; errors are bad
 // settings and a stop (Cancelled).
-Expected<session::CalibrationResult> solveSession(const session::Session& s, const session::CalibrationSettings& settings,
+Expected<session::CalibrationResult> solveSession(const session::Session& s,
+                                                  const session::CalibrationSettings& settings,
                                                   ProgressSink& progress, const StopToken& stop);
 
 // The whole pipeline: prepare in place on `s`, then solveSession. The result is returned,
 // not stored in `s` (the caller decides whether to keep it and save).
 Expected<CalibrationOutcome> runCalibration(session::Session& s, const std::string& sessionPath,
-                                            const CalibrationOptions& options, ProgressSink& progress,
-                                            const StopToken& stop);
+                                            const CalibrationOptions& options,
+                                            ProgressSink& progress, const StopToken& stop);
 
 }  // namespace hew::jobs

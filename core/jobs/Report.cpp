@@ -22,12 +22,23 @@ std::string esc(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -41,7 +52,8 @@ std::string num(double v, int digits) {
 
 }  // namespace
 
-std::string transformHtml(const std::string& name, const geometry::Rigid3& t, const handeye::Uncertainty* sigma) {
+std::string transformHtml(const std::string& name, const geometry::Rigid3& t,
+                          const handeye::Uncertainty* sigma) {
   const Eigen::Matrix4d m = t.matrix();
   std::string h = "<h3>" + esc(name) + "</h3><pre>";
   for (int r = 0; r < 4; ++r) {
@@ -58,15 +70,18 @@ std::string transformHtml(const std::string& name, const geometry::Rigid3& t, co
   const auto aa = geometry::axisAngleFromRotation(t.rotation());
   const auto rpy = geometry::rollPitchYawFromRotation(t.rotation());
   const bool hasSigma = sigma != nullptr && sigma->available;
-  h += "<tr><td>translation</td><td><tt>" + num(tr.x(), 3) + ", " + num(tr.y(), 3) + ", " + num(tr.z(), 3) + " mm" +
-       (hasSigma ? " ± " + num(sigma->translationM * 1000.0, 3) + " mm (1σ)" : "") + "</tt></td></tr>";
-  h += "<tr><td>quaternion x y z w</td><td><tt>" + num(q(0), 7) + ", " + num(q(1), 7) + ", " + num(q(2), 7) + ", " +
-       num(q(3), 7) + "</tt></td></tr>";
-  h += "<tr><td>axis-angle</td><td><tt>(" + num(aa.axis.x(), 5) + ", " + num(aa.axis.y(), 5) + ", " +
-       num(aa.axis.z(), 5) + ") " + num(aa.angle * kDegPerRad, 4) + "°" +
+  h += "<tr><td>translation</td><td><tt>" + num(tr.x(), 3) + ", " + num(tr.y(), 3) + ", " +
+       num(tr.z(), 3) + " mm" +
+       (hasSigma ? " ± " + num(sigma->translationM * 1000.0, 3) + " mm (1σ)" : "") +
+       "</tt></td></tr>";
+  h += "<tr><td>quaternion x y z w</td><td><tt>" + num(q(0), 7) + ", " + num(q(1), 7) + ", " +
+       num(q(2), 7) + ", " + num(q(3), 7) + "</tt></td></tr>";
+  h += "<tr><td>axis-angle</td><td><tt>(" + num(aa.axis.x(), 5) + ", " + num(aa.axis.y(), 5) +
+       ", " + num(aa.axis.z(), 5) + ") " + num(aa.angle * kDegPerRad, 4) + "°" +
        (hasSigma ? " ± " + num(sigma->rotationDeg, 4) + "° (1σ)" : "") + "</tt></td></tr>";
   h += "<tr><td>roll x, pitch y, yaw z</td><td><tt>" + num(rpy.roll * kDegPerRad, 4) + "°, " +
-       num(rpy.pitch * kDegPerRad, 4) + "°, " + num(rpy.yaw * kDegPerRad, 4) + "°</tt></td></tr></table>";
+       num(rpy.pitch * kDegPerRad, 4) + "°, " + num(rpy.yaw * kDegPerRad, 4) +
+       "°</tt></td></tr></table>";
   return h;
 }
 
@@ -83,107 +98,129 @@ std::string utcNow() {
 
 const char* verdictColour(session::SampleVerdict v) {
   switch (v) {
-    case session::SampleVerdict::Good: return "#2ea84d";
-    case session::SampleVerdict::OverThreshold: return "#f58f14";
-    case session::SampleVerdict::Inconsistent: return "#db1f24";
-    case session::SampleVerdict::Excluded: return "#9e9e9e";
-    case session::SampleVerdict::Rejected: return "#5c4d6b";
-    case session::SampleVerdict::Pending: return "#737387";
+    case session::SampleVerdict::Good:
+      return "#2ea84d";
+    case session::SampleVerdict::OverThreshold:
+      return "#f58f14";
+    case session::SampleVerdict::Inconsistent:
+      return "#db1f24";
+    case session::SampleVerdict::Excluded:
+      return "#9e9e9e";
+    case session::SampleVerdict::Rejected:
+      return "#5c4d6b";
+    case session::SampleVerdict::Pending:
+      return "#737387";
   }
   return "#000";
 }
 
 }  // namespace
 
-std::string reportText(const session::Session& s, const session::CalibrationResult& r, size_t usedSamples) {
+std::string reportText(const session::Session& s, const session::CalibrationResult& r,
+                       size_t usedSamples) {
   std::ostringstream out;
   out << s.samples.size() << " samples, " << usedSamples << " used\n";
   if (r.report) out << session::handEyeReportToText(*r.report);
   if (r.refinement)
-    out << "reprojection refinement over " << r.refinement->sampleCount << " images: RMS " << r.refinement->rmsBeforePx
-        << " -> " << r.refinement->rmsAfterPx << " px\n";
+    out << "reprojection refinement over " << r.refinement->sampleCount << " images: RMS "
+        << r.refinement->rmsBeforePx << " -> " << r.refinement->rmsAfterPx << " px\n";
   for (const auto& f : r.assessment.verdict.flagged) out << "  flagged " << f << "\n";
   return out.str();
 }
 
-std::string reportHtml(const session::Session& s, const session::CalibrationResult& r, const ReportContent& c) {
+std::string reportHtml(const session::Session& s, const session::CalibrationResult& r,
+                       const ReportContent& c) {
   const session::Verdict& v = r.assessment.verdict;
   const handeye::FrameNames names = handeye::frameNames(s.setup);
   std::string h =
-      "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Hand-eye calibration report</title><style>"
+      "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Hand-eye calibration "
+      "report</title><style>"
       "body{font-family:sans-serif;max-width:1300px;margin:auto;padding:1em;color:#222}"
       "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
       ".pass{background:#e3f6e6;border:2px solid #2ea84d;padding:8px}"
       ".fail{background:#fde6e6;border:2px solid #d02030;padding:8px}"
-      "img{max-width:100%;border:1px solid #ccc}pre{background:#f6f6f6;padding:6px}</style></head><body>"
+      "img{max-width:100%;border:1px solid "
+      "#ccc}pre{background:#f6f6f6;padding:6px}</style></head><body>"
       "<h1>Hand-eye calibration report</h1>";
   size_t used = 0;
   for (const auto& a : r.assessment.samples)
-    used += a.verdict == session::SampleVerdict::Good || a.verdict == session::SampleVerdict::OverThreshold ||
+    used += a.verdict == session::SampleVerdict::Good ||
+            a.verdict == session::SampleVerdict::OverThreshold ||
             a.verdict == session::SampleVerdict::Inconsistent;
-  h += "<p>Session <code>" + esc(c.sessionLabel) + "</code>, " + std::to_string(s.samples.size()) + " samples (" +
-       std::to_string(used) + " used), setup " + handeye::setupName(s.setup) + ". Generated " + utcNow() + " by " +
-       esc(c.generatedBy) + ".</p>";
-  h += std::string("<p class='") + (v.passed ? "pass" : "fail") + "'><b>" + (v.passed ? "PASS" : "FAIL") + "</b> " +
-       esc(v.text) + " (thresholds: rotation " + num(r.assessment.maxRotationResidualDeg, 3) + "°, translation " +
+  h += "<p>Session <code>" + esc(c.sessionLabel) + "</code>, " + std::to_string(s.samples.size()) +
+       " samples (" + std::to_string(used) + " used), setup " + handeye::setupName(s.setup) +
+       ". Generated " + utcNow() + " by " + esc(c.generatedBy) + ".</p>";
+  h += std::string("<p class='") + (v.passed ? "pass" : "fail") + "'><b>" +
+       (v.passed ? "PASS" : "FAIL") + "</b> " + esc(v.text) + " (thresholds: rotation " +
+       num(r.assessment.maxRotationResidualDeg, 3) + "°, translation " +
        num(r.assessment.maxTranslationResidualMm, 3) + " mm per sample)</p>";
   if (r.report && r.report->selected >= 0) {
     const auto& best = r.report->results[static_cast<size_t>(r.report->selected)];
-    h += transformHtml(std::string(names.handEye) + " (" + handeye::methodName(best.method) + ", recommended)",
-                       best.handEye, &best.uncertainty);
+    h += transformHtml(
+        std::string(names.handEye) + " (" + handeye::methodName(best.method) + ", recommended)",
+        best.handEye, &best.uncertainty);
     h += transformHtml(names.world, best.world, nullptr);
     h += "<h2>Methods</h2><table><tr><th>method</th><th>status</th><th>rotation RMS (°)</th>"
-         "<th>translation RMS (mm)</th><th>1σ rotation (°)</th><th>1σ translation (mm)</th><th>time (ms)</th></tr>";
+         "<th>translation RMS (mm)</th><th>1σ rotation (°)</th><th>1σ translation "
+         "(mm)</th><th>time (ms)</th></tr>";
     for (size_t i = 0; i < r.report->results.size(); ++i) {
       const auto& m = r.report->results[i];
       h += std::string("<tr><td>") + handeye::methodName(m.method) +
            (static_cast<int>(i) == r.report->selected ? " (recommended)" : "") + "</td><td>" +
-           (m.ok ? "ok" : esc(m.error)) + "</td><td>" + num(m.spread.rotationDegRms, 4) + "</td><td>" +
-           num(m.spread.translationMRms * 1000.0, 3) + "</td><td>" +
+           (m.ok ? "ok" : esc(m.error)) + "</td><td>" + num(m.spread.rotationDegRms, 4) +
+           "</td><td>" + num(m.spread.translationMRms * 1000.0, 3) + "</td><td>" +
            (m.uncertainty.available ? num(m.uncertainty.rotationDeg, 4) : "–") + "</td><td>" +
-           (m.uncertainty.available ? num(m.uncertainty.translationM * 1000.0, 3) : "–") + "</td><td>" +
-           num(m.timeUs / 1000.0, 2) + "</td></tr>";
+           (m.uncertainty.available ? num(m.uncertainty.translationM * 1000.0, 3) : "–") +
+           "</td><td>" + num(m.timeUs / 1000.0, 2) + "</td></tr>";
     }
     h += "</table>";
     for (const auto& w : r.report->diagnostics.warnings) h += "<p>⚠ " + esc(w) + "</p>";
   } else if (!r.solveError.empty()) {
-    h += "<p><b>" + std::string(r.degenerate ? "The samples cannot determine the calibration" : "The solve failed") +
+    h += "<p><b>" +
+         std::string(r.degenerate ? "The samples cannot determine the calibration"
+                                  : "The solve failed") +
          ":</b> " + esc(r.solveError) + "</p>";
   }
   if (r.refinement) {
-    h += "<h2>Image-space refinement</h2><p>Reprojection RMS " + num(r.refinement->rmsBeforePx, 3) + " → " +
-         num(r.refinement->rmsAfterPx, 3) + " px over " + std::to_string(r.refinement->sampleCount) + " images (" +
+    h += "<h2>Image-space refinement</h2><p>Reprojection RMS " + num(r.refinement->rmsBeforePx, 3) +
+         " → " + num(r.refinement->rmsAfterPx, 3) + " px over " +
+         std::to_string(r.refinement->sampleCount) + " images (" +
          std::to_string(r.refinement->pointCount) + " points).</p>";
-    h += transformHtml(std::string(names.handEye) + " (refined in image space)", r.refinement->handEye, nullptr);
+    h += transformHtml(std::string(names.handEye) + " (refined in image space)",
+                       r.refinement->handEye, nullptr);
   } else if (!r.refinementError.empty()) {
     h += "<p>Image-space refinement: " + esc(r.refinementError) + "</p>";
   }
-  for (const auto& f : c.figures) h += "<h2>" + esc(f) + "</h2><img src='" + esc(f) + "' alt='" + esc(f) + "'>";
-  h += "<h2>Samples</h2><table><tr><th>sample</th><th>state</th><th>rotation (°)</th><th>translation (mm)</th>"
+  for (const auto& f : c.figures)
+    h += "<h2>" + esc(f) + "</h2><img src='" + esc(f) + "' alt='" + esc(f) + "'>";
+  h += "<h2>Samples</h2><table><tr><th>sample</th><th>state</th><th>rotation "
+       "(°)</th><th>translation (mm)</th>"
        "<th>why</th></tr>";
   for (const auto& a : r.assessment.samples)
     h += "<tr><td>" + esc(a.id) + "</td><td style='color:" + verdictColour(a.verdict) + "'><b>" +
          session::sampleVerdictName(a.verdict) + "</b></td><td>" +
          (a.rotationResidualDeg ? num(*a.rotationResidualDeg, 3) : "–") + "</td><td>" +
-         (a.translationResidualMm ? num(*a.translationResidualMm, 2) : "–") + "</td><td>" + esc(a.reason) +
-         "</td></tr>";
+         (a.translationResidualMm ? num(*a.translationResidualMm, 2) : "–") + "</td><td>" +
+         esc(a.reason) + "</td></tr>";
   h += "</table></body></html>\n";
   return h;
 }
 
-Status writeReport(const std::string& dir, const session::Session& s, const session::CalibrationResult& r,
-                   const ReportContent& content) {
+Status writeReport(const std::string& dir, const session::Session& s,
+                   const session::CalibrationResult& r, const ReportContent& content) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
-    return Status::ioError("cannot create the report folder " + dir + (ec ? ": " + ec.message() : std::string()) +
+    return Status::ioError("cannot create the report folder " + dir +
+                           (ec ? ": " + ec.message() : std::string()) +
                            ": choose a writable folder");
   nlohmann::json j = session::calibrationResultToJson(r, s);
   j["session"] = content.sessionLabel;
   j["passed"] = r.assessment.verdict.passed;
   j["figures"] = content.figures;
   const std::filesystem::path d(dir);
-  if (Status st = session::writeFileAtomically((d / "result.json").string(), j.dump(2) + "\n"); !st) return st;
+  if (Status st = session::writeFileAtomically((d / "result.json").string(), j.dump(2) + "\n"); !st)
+    return st;
   return session::writeFileAtomically((d / "report.html").string(), reportHtml(s, r, content));
 }
 

@@ -15,23 +15,26 @@
 namespace hew::jobs {
 
 struct ReportContent {
-  std::string sessionLabel;           // shown in the report ("projects/sample/session.json")
-  std::vector<std::string> figures;   // file names in the report folder, in display order
+  std::string sessionLabel;          // shown in the report ("projects/sample/session.json")
+  std::vector<std::string> figures;  // file names in the report folder, in display order
   std::string generatedBy = "handeye-workbench report";
 };
 
 // One transform as HTML: the 4×4 matrix, translation in mm, quaternion, axis-angle and
 // roll-pitch-yaw (REP-103), with the 1σ when given (the report and the GUI's result panel).
-std::string transformHtml(const std::string& name, const geometry::Rigid3& t, const handeye::Uncertainty* sigma);
+std::string transformHtml(const std::string& name, const geometry::Rigid3& t,
+                          const handeye::Uncertainty* sigma);
 
 // The verdict and results as a short terminal text (PASS/FAIL line last).
-std::string reportText(const session::Session& s, const session::CalibrationResult& r, size_t usedSamples);
+std::string reportText(const session::Session& s, const session::CalibrationResult& r,
+                       size_t usedSamples);
 
 // Writes result.json and report.html atomically into `dir` (created when missing).
-Status writeReport(const std::string& dir, const session::Session& s, const session::CalibrationResult& r,
-                   const ReportContent& content);
+Status writeReport(const std::string& dir, const session::Session& s,
+                   const session::CalibrationResult& r, const ReportContent& content);
 
 // The HTML alone (a pure function of its inputs, for tests).
-std::string reportHtml(const session::Session& s, const session::CalibrationResult& r, const ReportContent& content);
+std::string reportHtml(const session::Session& s, const session::CalibrationResult& r,
+                       const ReportContent& content);
 
 }  // namespace hew::jobs

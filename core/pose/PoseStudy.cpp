@@ -1,7 +1,7 @@
 #include "pose/PoseStudy.h"
-#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
+#include "geometry/Units.h"
 #include "pose/PoseSolver.h"
 
 #include <Eigen/Geometry>
@@ -27,7 +27,8 @@ struct Stat {
       ++failures;
       return;
     }
-    orientation += geometry::angleBetween(r->cameraFromObject.rotation(), truth.rotation()) / kRadPerDeg;
+    orientation +=
+        geometry::angleBetween(r->cameraFromObject.rotation(), truth.rotation()) / kRadPerDeg;
     position += (r->cameraFromObject.translation() - truth.translation()).norm() /
                 truth.translation().norm();
     iterations += r->iterations;

@@ -1,8 +1,7 @@
 #include "selfcalib/Collineation.h"
 
-#include <ceres/ceres.h>
-
 #include <Eigen/SVD>
+#include <ceres/ceres.h>
 
 #include <cmath>
 
@@ -38,10 +37,12 @@ std::vector<Matrix34> normalised(const std::vector<Matrix34>& cameras, const Eig
   return out;
 }
 
-Status checkInputs(const std::vector<Matrix34>& cameras, const std::vector<geometry::Rigid3>& motions) {
+Status checkInputs(const std::vector<Matrix34>& cameras,
+                   const std::vector<geometry::Rigid3>& motions) {
   if (cameras.size() != motions.size())
     return Status::invalidInput("eq. 3.6 needs one robot motion per projective camera");
-  if (cameras.size() < 3) return Status::degenerate("eq. 3.6 needs at least 3 robot positions (thesis §3.3)");
+  if (cameras.size() < 3)
+    return Status::degenerate("eq. 3.6 needs at least 3 robot positions (thesis §3.3)");
   for (const auto& n : cameras)
     if (!n.allFinite()) return Status::invalidInput("a projective camera N_i is not finite");
   return Status::ok();
@@ -52,14 +53,18 @@ Status checkInputs(const std::vector<Matrix34>& cameras, const std::vector<geome
 bool CollineationOptions::check(std::string* why) const {
   if (maxIterations < 0 || !(functionTolerance > 0.0) || !pixelNormalisation.allFinite() ||
       std::abs(pixelNormalisation.determinant()) < 1e-300) {
-    if (why) *why = "collineation options: maxIterations >= 0, functionTolerance > 0, invertible normalisation";
+    if (why)
+      *why =
+          "collineation options: maxIterations >= 0, functionTolerance > 0, invertible "
+          "normalisation";
     return false;
   }
   return true;
 }
 
 Expected<Eigen::Matrix4d> linearCollineation(const std::vector<Matrix34>& cameras,
-                                             const std::vector<geometry::Rigid3>& motions, const Matrix34& mApprox,
+                                             const std::vector<geometry::Rigid3>& motions,
+                                             const Matrix34& mApprox,
                                              const CollineationOptions& o) {
   if (Status st = checkInputs(cameras, motions); !st) return st;
   const std::vector<Matrix34> n = normalised(cameras, o.pixelNormalisation);
@@ -72,7 +77,8 @@ Expected<Eigen::Matrix4d> linearCollineation(const std::vector<Matrix34>& camera
     for (int k = 0; k < 3; ++k)
       for (int l = 0; l < 4; ++l) {
         const int row = 12 * i + 4 * k + l;
-        for (int m = 0; m < 4; ++m) a(row, 4 * m + l) = n[static_cast<size_t>(i)](k, m);  // (N Y)_kl = Σ_m N_km Y_ml
+        for (int m = 0; m < 4; ++m)
+          a(row, 4 * m + l) = n[static_cast<size_t>(i)](k, m);  // (N Y)_kl = Σ_m N_km Y_ml
         a(row, 16 + i) = -target(k, l);
       }
   }
@@ -81,12 +87,14 @@ Expected<Eigen::Matrix4d> linearCollineation(const std::vector<Matrix34>& camera
   Eigen::Matrix4d y;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) y(r, c) = x(4 * r + c);
-  if (!y.allFinite() || y.norm() < 1e-12) return Status::degenerate("the linear step of eq. 3.6 has no solution");
+  if (!y.allFinite() || y.norm() < 1e-12)
+    return Status::degenerate("the linear step of eq. 3.6 has no solution");
   return Eigen::Matrix4d(y / y.norm());
 }
 
-double collineationResidual(const std::vector<Matrix34>& cameras, const std::vector<geometry::Rigid3>& motions,
-                            const Eigen::Matrix4d& y, const Eigen::Matrix3d& normalisation) {
+double collineationResidual(const std::vector<Matrix34>& cameras,
+                            const std::vector<geometry::Rigid3>& motions, const Eigen::Matrix4d& y,
+                            const Eigen::Matrix3d& normalisation) {
   const std::vector<Matrix34> n = normalised(cameras, normalisation);
   Eigen::Matrix<double, 4, 4, Eigen::RowMajor> yr = y;
   double sum = 0.0;
@@ -102,7 +110,8 @@ double collineationResidual(const std::vector<Matrix34>& cameras, const std::vec
 }
 
 Expected<CollineationResult> solveCollineation(const std::vector<Matrix34>& cameras,
-                                               const std::vector<geometry::Rigid3>& motions, const Matrix34& mApprox,
+                                               const std::vector<geometry::Rigid3>& motions,
+                                               const Matrix34& mApprox,
                                                const CollineationOptions& o) {
   if (std::string why; !o.check(&why)) return Status::invalidInput(why);
   auto linear = linearCollineation(cameras, motions, mApprox, o);
@@ -128,7 +137,8 @@ Expected<CollineationResult> solveCollineation(const std::vector<Matrix34>& came
   ceres::Solve(so, &problem, &summary);
   if (!y.allFinite()) return Status::notConverged("the nonlinear step of eq. 3.6 diverged");
   out.projectiveFromGripper1 = Eigen::Matrix4d(y) / y.norm();
-  out.finalResidual = collineationResidual(cameras, motions, out.projectiveFromGripper1, o.pixelNormalisation);
+  out.finalResidual =
+      collineationResidual(cameras, motions, out.projectiveFromGripper1, o.pixelNormalisation);
   out.iterations = static_cast<int>(summary.iterations.size());
   return out;
 }

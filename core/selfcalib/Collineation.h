@@ -39,14 +39,18 @@ struct CollineationResult {
 // `cameras` N_1..N_n, `gripperMotions` B_11..B_1n (B_11 = I), `approximateProjection` M̃ = C̃ X̃.
 Expected<Eigen::Matrix4d> linearCollineation(const std::vector<Matrix34>& cameras,
                                              const std::vector<geometry::Rigid3>& gripperMotions,
-                                             const Matrix34& approximateProjection, const CollineationOptions& options);
+                                             const Matrix34& approximateProjection,
+                                             const CollineationOptions& options);
 
 Expected<CollineationResult> solveCollineation(const std::vector<Matrix34>& cameras,
                                                const std::vector<geometry::Rigid3>& gripperMotions,
-                                               const Matrix34& approximateProjection, const CollineationOptions& options);
+                                               const Matrix34& approximateProjection,
+                                               const CollineationOptions& options);
 
 // RMS over i = 2..n of V/‖V‖ − sgn T/‖T‖ (0 for the exact Y₁).
-double collineationResidual(const std::vector<Matrix34>& cameras, const std::vector<geometry::Rigid3>& gripperMotions,
-                            const Eigen::Matrix4d& projectiveFromGripper1, const Eigen::Matrix3d& pixelNormalisation);
+double collineationResidual(const std::vector<Matrix34>& cameras,
+                            const std::vector<geometry::Rigid3>& gripperMotions,
+                            const Eigen::Matrix4d& projectiveFromGripper1,
+                            const Eigen::Matrix3d& pixelNormalisation);
 
 }  // namespace hew::selfcalib

@@ -1,14 +1,12 @@
 #include "selfcalib/EuclideanBundle.h"
 
-#include <ceres/ceres.h>
-#include <ceres/rotation.h>
-
 #include "geometry/Rotation.h"
 
 #include <Eigen/Geometry>
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
 
 #include <array>
-
 #include <cmath>
 
 namespace hew::selfcalib {
@@ -25,15 +23,16 @@ struct Reprojection {
 
   template <typename T>
   bool operator()(const T* k, const T* q, const T* t, const T* p, const T* d, T* r) const {
-    const Eigen::Matrix<T, 3, 1> pg = rB.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p) + tB.cast<T>();
+    const Eigen::Matrix<T, 3, 1> pg =
+        rB.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p) + tB.cast<T>();
     // Δ⁻¹ p = R_ωᵀ (p − τ)
     const T minusOmega[3] = {-d[0], -d[1], -d[2]};
     const T shifted[3] = {pg(0) - d[3], pg(1) - d[4], pg(2) - d[5]};
     T corrected[3];
     ceres::AngleAxisRotatePoint(minusOmega, shifted, corrected);
     const Eigen::Quaternion<T> quat(q[3], q[0], q[1], q[2]);
-    const Eigen::Matrix<T, 3, 1> pc =
-        quat * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(corrected) + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(t);
+    const Eigen::Matrix<T, 3, 1> pc = quat * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(corrected) +
+                                      Eigen::Map<const Eigen::Matrix<T, 3, 1>>(t);
     const T x = pc(0) / pc(2), y = pc(1) / pc(2);
     r[0] = (k[0] * x + k[2] * y + k[3] - T(pixel.x())) / sigma;  // eq. 3.2
     r[1] = (k[1] * y + k[4] - T(pixel.y())) / sigma;
@@ -55,22 +54,27 @@ struct RobotPrior {
 
 bool BundleOptions::check(std::string* why) const {
   if (maxIterations < 0 || huberPx < 0.0 || !(pixelSigma > 0.0) || robotRotationSigmaDeg < 0.0 ||
-      robotTranslationSigmaM < 0.0 || ((robotRotationSigmaDeg > 0.0) != (robotTranslationSigmaM > 0.0))) {
-    if (why) *why = "bundle options: maxIterations >= 0, huberPx >= 0, pixelSigma > 0, both robot sigmas 0 or both > 0";
+      robotTranslationSigmaM < 0.0 ||
+      ((robotRotationSigmaDeg > 0.0) != (robotTranslationSigmaM > 0.0))) {
+    if (why)
+      *why =
+          "bundle options: maxIterations >= 0, huberPx >= 0, pixelSigma > 0, both robot sigmas 0 "
+          "or both > 0";
     return false;
   }
   return true;
 }
 
-Eigen::Vector2d projectGripperPoint(const Intrinsics5& c, const geometry::Rigid3& x, const geometry::Rigid3& b,
-                                    const Eigen::Vector3d& p) {
+Eigen::Vector2d projectGripperPoint(const Intrinsics5& c, const geometry::Rigid3& x,
+                                    const geometry::Rigid3& b, const Eigen::Vector3d& p) {
   const Eigen::Vector3d h = c.matrix() * (x * (b * p));
   return h.head<2>() / h.z();
 }
 
-std::vector<double> perImageRms(const TrackSet& tracks, const std::vector<geometry::Rigid3>& motions,
-                                const Intrinsics5& c, const geometry::Rigid3& x, const std::vector<Eigen::Vector3d>& points,
-                                double* overall) {
+std::vector<double> perImageRms(const TrackSet& tracks,
+                                const std::vector<geometry::Rigid3>& motions, const Intrinsics5& c,
+                                const geometry::Rigid3& x,
+                                const std::vector<Eigen::Vector3d>& points, double* overall) {
   std::vector<double> sum(static_cast<size_t>(tracks.imageCount), 0.0);
   std::vector<int> count(sum.size(), 0);
   for (size_t j = 0; j < tracks.tracks.size(); ++j) {
@@ -93,11 +97,14 @@ std::vector<double> perImageRms(const TrackSet& tracks, const std::vector<geomet
   return out;
 }
 
-Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector<geometry::Rigid3>& motions,
+Expected<BundleResult> euclideanBundle(const TrackSet& tracks,
+                                       const std::vector<geometry::Rigid3>& motions,
                                        const Intrinsics5& c0, const geometry::Rigid3& x0,
-                                       const std::vector<Eigen::Vector3d>& points0, const BundleOptions& o) {
+                                       const std::vector<Eigen::Vector3d>& points0,
+                                       const BundleOptions& o) {
   if (std::string why; !o.check(&why)) return Status::invalidInput(why);
-  if (points0.size() != tracks.tracks.size() || motions.size() != static_cast<size_t>(tracks.imageCount))
+  if (points0.size() != tracks.tracks.size() ||
+      motions.size() != static_cast<size_t>(tracks.imageCount))
     return Status::invalidInput("bundle: one point per track and one motion per image are needed");
   BundleResult out;
   perImageRms(tracks, motions, c0, x0, points0, &out.rmsBeforePx);
@@ -106,7 +113,8 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
   double q[4] = {q0.x(), q0.y(), q0.z(), q0.w()};
   Eigen::Vector3d t = x0.translation();
   std::vector<Eigen::Vector3d> points = points0;
-  std::vector<std::array<double, 6>> corrections(motions.size(), std::array<double, 6>{0, 0, 0, 0, 0, 0});
+  std::vector<std::array<double, 6>> corrections(motions.size(),
+                                                 std::array<double, 6>{0, 0, 0, 0, 0, 0});
   const bool robotNoise = o.robotRotationSigmaDeg > 0.0;
   ceres::Problem problem;
   int observations = 0;
@@ -116,8 +124,9 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
       const geometry::Rigid3& b = motions[static_cast<size_t>(tr.images[oi])];
       auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 5, 4, 3, 3, 6>(
           new Reprojection{tr.pixels[oi], b.rotation(), b.translation(), o.pixelSigma});
-      problem.AddResidualBlock(cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx / o.pixelSigma) : nullptr, k, q,
-                               t.data(), points[j].data(), corrections[static_cast<size_t>(tr.images[oi])].data());
+      problem.AddResidualBlock(
+          cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx / o.pixelSigma) : nullptr, k, q,
+          t.data(), points[j].data(), corrections[static_cast<size_t>(tr.images[oi])].data());
       ++observations;
     }
   }
@@ -128,9 +137,10 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
       problem.SetParameterBlockConstant(corrections[i].data());  // Δ_1 = I: absorbed by the points
       continue;
     }
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RobotPrior, 6, 6>(new RobotPrior{
-                                 o.robotRotationSigmaDeg * 3.14159265358979323846 / 180.0, o.robotTranslationSigmaM}),
-                             nullptr, corrections[i].data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<RobotPrior, 6, 6>(new RobotPrior{
+            o.robotRotationSigmaDeg * 3.14159265358979323846 / 180.0, o.robotTranslationSigmaM}),
+        nullptr, corrections[i].data());
   }
   if (!o.refineSkew) problem.SetManifold(k, new ceres::SubsetManifold(5, {2}));
   ceres::Solver::Options so;
@@ -141,18 +151,22 @@ Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector
   so.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  if (!summary.IsSolutionUsable()) return Status::notConverged("the Euclidean bundle failed: " + summary.message);
+  if (!summary.IsSolutionUsable())
+    return Status::notConverged("the Euclidean bundle failed: " + summary.message);
   out.intrinsics = {k[0], k[1], k[2], k[3], k[4]};
-  out.cameraFromGripper = geometry::Rigid3(Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix(), t);
+  out.cameraFromGripper = geometry::Rigid3(
+      Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix(), t);
   out.pointsInGripper = points;
   std::vector<geometry::Rigid3> corrected;
   for (size_t i = 0; i < motions.size(); ++i) {
     const auto& d = corrections[i];
-    const geometry::Rigid3 delta(geometry::rotationFromRotationVector({d[0], d[1], d[2]}), {d[3], d[4], d[5]});
+    const geometry::Rigid3 delta(geometry::rotationFromRotationVector({d[0], d[1], d[2]}),
+                                 {d[3], d[4], d[5]});
     out.robotCorrections.push_back(delta);
     corrected.push_back(delta.inverse() * motions[i]);
   }
-  out.perImageRmsPx = perImageRms(tracks, corrected, out.intrinsics, out.cameraFromGripper, points, &out.rmsAfterPx);
+  out.perImageRmsPx = perImageRms(tracks, corrected, out.intrinsics, out.cameraFromGripper, points,
+                                  &out.rmsAfterPx);
   out.iterations = static_cast<int>(summary.iterations.size());
   if (o.computeCovariance) {
     ceres::Covariance::Options co;

@@ -24,9 +24,9 @@ struct BundleOptions {
   int maxIterations = 200;
   bool refineSkew = true;
   bool computeCovariance = true;
-  double huberPx = 0.0;  // > 0: Huber loss of this scale (real data with mismatches)
-  double pixelSigma = 0.5;              // px, weights the image residuals against the robot prior
-  double robotRotationSigmaDeg = 0.0;   // 0: robot poses exact
+  double huberPx = 0.0;                // > 0: Huber loss of this scale (real data with mismatches)
+  double pixelSigma = 0.5;             // px, weights the image residuals against the robot prior
+  double robotRotationSigmaDeg = 0.0;  // 0: robot poses exact
   double robotTranslationSigmaM = 0.0;
 
   bool check(std::string* why) const;
@@ -48,15 +48,21 @@ struct BundleResult {
 
 // Pixel reprojection of one gripper-1 point in image i (B_1i = gripperMotions[i]).
 Eigen::Vector2d projectGripperPoint(const Intrinsics5& c, const geometry::Rigid3& cameraFromGripper,
-                                    const geometry::Rigid3& gripperMotion, const Eigen::Vector3d& pointInGripper1);
+                                    const geometry::Rigid3& gripperMotion,
+                                    const Eigen::Vector3d& pointInGripper1);
 
 // Per-image RMS (px) of the tracks under (C, X, points).
-std::vector<double> perImageRms(const TrackSet& tracks, const std::vector<geometry::Rigid3>& gripperMotions,
+std::vector<double> perImageRms(const TrackSet& tracks,
+                                const std::vector<geometry::Rigid3>& gripperMotions,
                                 const Intrinsics5& c, const geometry::Rigid3& cameraFromGripper,
-                                const std::vector<Eigen::Vector3d>& pointsInGripper, double* overallRms = nullptr);
+                                const std::vector<Eigen::Vector3d>& pointsInGripper,
+                                double* overallRms = nullptr);
 
-Expected<BundleResult> euclideanBundle(const TrackSet& tracks, const std::vector<geometry::Rigid3>& gripperMotions,
-                                       const Intrinsics5& intrinsics, const geometry::Rigid3& cameraFromGripper,
-                                       const std::vector<Eigen::Vector3d>& pointsInGripper, const BundleOptions& options);
+Expected<BundleResult> euclideanBundle(const TrackSet& tracks,
+                                       const std::vector<geometry::Rigid3>& gripperMotions,
+                                       const Intrinsics5& intrinsics,
+                                       const geometry::Rigid3& cameraFromGripper,
+                                       const std::vector<Eigen::Vector3d>& pointsInGripper,
+                                       const BundleOptions& options);
 
 }  // namespace hew::selfcalib

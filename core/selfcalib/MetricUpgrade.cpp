@@ -8,8 +8,8 @@
 
 namespace hew::selfcalib {
 
-Expected<CameraDecomposition> decomposeGripperProjection(const Matrix34& mIn,
-                                                         const std::vector<Eigen::Vector3d>& points) {
+Expected<CameraDecomposition> decomposeGripperProjection(
+    const Matrix34& mIn, const std::vector<Eigen::Vector3d>& points) {
   Matrix34 m = mIn;
   int inFront = 0;
   for (const auto& p : points) inFront += (m.row(2).head<3>().dot(p) + m(2, 3)) > 0.0 ? 1 : -1;
@@ -18,14 +18,15 @@ Expected<CameraDecomposition> decomposeGripperProjection(const Matrix34& mIn,
   out.leftHandedImage = m.leftCols<3>().determinant() < 0.0;  // det C = α_u α_v with α_v > 0
   Matrix34 f = m;
   if (out.leftHandedImage) f.row(0) *= -1.0;  // F M = (F C) [R | t], F C with positive diagonal
-  auto d = camera::decomposeProjection(f);     // RQ, eq. 3.16
+  auto d = camera::decomposeProjection(f);    // RQ, eq. 3.16
   if (!d) return d.status();
   Eigen::Matrix3d c = d->K;
   geometry::Rigid3 x = d->cameraFromWorld;
   if (d->scale < 0.0) {
     // decomposeProjection made det R = +1 by flipping M: with depths fixed that cannot
     // happen for a true camera; report it rather than return a mirrored X.
-    return Status::degenerate("M = N1 Y1 does not decompose into a camera with the points in front (eq. 3.16)");
+    return Status::degenerate(
+        "M = N1 Y1 does not decompose into a camera with the points in front (eq. 3.16)");
   }
   if (out.leftHandedImage) c.row(0) *= -1.0;
   out.intrinsics = Intrinsics5::fromMatrix(c);
@@ -33,7 +34,8 @@ Expected<CameraDecomposition> decomposeGripperProjection(const Matrix34& mIn,
   return out;
 }
 
-Expected<MetricUpgrade> upgradeToMetric(const ProjectiveReconstruction& r, const Eigen::Matrix4d& y) {
+Expected<MetricUpgrade> upgradeToMetric(const ProjectiveReconstruction& r,
+                                        const Eigen::Matrix4d& y) {
   if (r.cameras.empty()) return Status::invalidInput("empty projective reconstruction");
   Eigen::FullPivLU<Eigen::Matrix4d> lu(y);
   if (!lu.isInvertible()) return Status::degenerate("Y1 of eq. 3.6 is singular");

@@ -20,8 +20,8 @@ struct CameraDecomposition {
 };
 
 // M ≅ C X with the sign of M chosen so that `pointsInGripper` lie in front of the camera.
-Expected<CameraDecomposition> decomposeGripperProjection(const Matrix34& m,
-                                                         const std::vector<Eigen::Vector3d>& pointsInGripper);
+Expected<CameraDecomposition> decomposeGripperProjection(
+    const Matrix34& m, const std::vector<Eigen::Vector3d>& pointsInGripper);
 
 struct MetricUpgrade {
   Matrix34 projection = Matrix34::Zero();  // M = N₁ Y₁ (eq. 3.5 for i = 1)

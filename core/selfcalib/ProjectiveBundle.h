@@ -32,10 +32,14 @@ Eigen::Matrix3d hartleyNormalisation(const TrackSet& tracks);
 // Reprojection RMS (px) of the tracks by (N_i, S_j).
 double projectiveRmsPx(const TrackSet& tracks, const ProjectiveReconstruction& r);
 
-Expected<ProjectiveReconstruction> factoriseProjective(const TrackSet& tracks, const ProjectiveOptions& options);
-Expected<ProjectiveReconstruction> projectiveBundle(const TrackSet& tracks, const ProjectiveReconstruction& start,
+Expected<ProjectiveReconstruction> factoriseProjective(const TrackSet& tracks,
+                                                       const ProjectiveOptions& options);
+Expected<ProjectiveReconstruction> projectiveBundle(const TrackSet& tracks,
+                                                    const ProjectiveReconstruction& start,
                                                     const ProjectiveOptions& options);
-Expected<ProjectiveReconstruction> reconstructProjective(const TrackSet& tracks, const ProjectiveOptions& options,
-                                                         ProgressSink& progress, const StopToken& stop);
+Expected<ProjectiveReconstruction> reconstructProjective(const TrackSet& tracks,
+                                                         const ProjectiveOptions& options,
+                                                         ProgressSink& progress,
+                                                         const StopToken& stop);
 
 }  // namespace hew::selfcalib

@@ -2,10 +2,9 @@
 
 #include "geometry/Rotation.h"
 
+#include <Eigen/SVD>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
-
-#include <Eigen/SVD>
 
 #include <cmath>
 
@@ -24,8 +23,10 @@ void shared(const TrackSet& tracks, int i, const Eigen::Matrix3d& kInv, std::vec
       if (t.images[o] == i) oi = static_cast<int>(o);
     }
     if (o0 < 0 || oi < 0) continue;
-    const Eigen::Vector2d p = (kInv * t.pixels[static_cast<size_t>(o0)].homogeneous()).hnormalized();
-    const Eigen::Vector2d q = (kInv * t.pixels[static_cast<size_t>(oi)].homogeneous()).hnormalized();
+    const Eigen::Vector2d p =
+        (kInv * t.pixels[static_cast<size_t>(o0)].homogeneous()).hnormalized();
+    const Eigen::Vector2d q =
+        (kInv * t.pixels[static_cast<size_t>(oi)].homogeneous()).hnormalized();
     a->emplace_back(p.x(), p.y());
     b->emplace_back(q.x(), q.y());
     if (trackIds) trackIds->push_back(static_cast<int>(j));
@@ -39,8 +40,9 @@ Eigen::Matrix3d toEigen(const cv::Mat& m) {
 }
 
 // One camera motion from the plane: the decomposition whose angle is nearest the robot's.
-bool planarMotion(const cv::Mat& h, const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b,
-                  double robotAngle, Eigen::Matrix3d* r, Eigen::Vector3d* tOverD, Eigen::Vector3d* n) {
+bool planarMotion(const cv::Mat& h, const std::vector<cv::Point2d>& a,
+                  const std::vector<cv::Point2d>& b, double robotAngle, Eigen::Matrix3d* r,
+                  Eigen::Vector3d* tOverD, Eigen::Vector3d* n) {
   std::vector<cv::Mat> rs, ts, ns;
   cv::decomposeHomographyMat(h, cv::Mat::eye(3, 3, CV_64F), rs, ts, ns);
   std::vector<cv::Point2f> af(a.begin(), a.end()), bf(b.begin(), b.end());
@@ -62,7 +64,8 @@ bool planarMotion(const cv::Mat& h, const std::vector<cv::Point2d>& a, const std
 }
 
 // R_X from a_i = R_X b_i (rotation vectors of A_1i and B_1i), Procrustes.
-Eigen::Matrix3d rotationFromAxes(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+Eigen::Matrix3d rotationFromAxes(const std::vector<Eigen::Vector3d>& a,
+                                 const std::vector<Eigen::Vector3d>& b) {
   Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
   for (size_t i = 0; i < a.size(); ++i) h += a[i] * b[i].transpose();
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -84,13 +87,16 @@ double planarityRmsPx(const TrackSet& tracks) {
     const Eigen::Matrix3d he = toEigen(h);
     double sum = 0.0;
     for (size_t k = 0; k < a.size(); ++k)
-      sum += ((he * Eigen::Vector3d(a[k].x, a[k].y, 1.0)).hnormalized() - Eigen::Vector2d(b[k].x, b[k].y)).squaredNorm();
+      sum += ((he * Eigen::Vector3d(a[k].x, a[k].y, 1.0)).hnormalized() -
+              Eigen::Vector2d(b[k].x, b[k].y))
+                 .squaredNorm();
     worst = std::max(worst, std::sqrt(sum / static_cast<double>(a.size())));
   }
   return worst;
 }
 
-Expected<RoughStart> roughStart(const TrackSet& tracks, const std::vector<geometry::Rigid3>& motions,
+Expected<RoughStart> roughStart(const TrackSet& tracks,
+                                const std::vector<geometry::Rigid3>& motions,
                                 const Intrinsics5& approx, bool planar) {
   const Eigen::Matrix3d kInv = approx.matrix().inverse();
   const double pxScale = std::abs(approx.alphaV);
@@ -106,23 +112,29 @@ Expected<RoughStart> roughStart(const TrackSet& tracks, const std::vector<geomet
     if (planar) {
       const cv::Mat h = cv::findHomography(a, b, cv::RANSAC, 3.0 / pxScale);
       Eigen::Vector3d n;
-      if (h.empty() || !planarMotion(h, a, b, geometry::rotationAngle(motions[static_cast<size_t>(i)].rotation()), &r, &t, &n))
+      if (h.empty() ||
+          !planarMotion(h, a, b,
+                        geometry::rotationAngle(motions[static_cast<size_t>(i)].rotation()), &r, &t,
+                        &n))
         continue;
       if (used.empty()) out.planeNormalInCamera1 = n;
     } else {
       cv::Mat mask, rc, tc;
-      const cv::Mat e = cv::findEssentialMat(a, b, 1.0, cv::Point2d(0, 0), cv::RANSAC, 0.999, 2.0 / pxScale, mask);
+      const cv::Mat e = cv::findEssentialMat(a, b, 1.0, cv::Point2d(0, 0), cv::RANSAC, 0.999,
+                                             2.0 / pxScale, mask);
       if (e.rows != 3 || e.cols != 3) continue;
       cv::recoverPose(e, a, b, rc, tc, 1.0, cv::Point2d(0, 0), mask);
       r = toEigen(rc);
       cv::cv2eigen(tc, t);
     }
     axesA.push_back(geometry::rotationVectorFromRotation(r));
-    axesB.push_back(geometry::rotationVectorFromRotation(motions[static_cast<size_t>(i)].rotation()));
+    axesB.push_back(
+        geometry::rotationVectorFromRotation(motions[static_cast<size_t>(i)].rotation()));
     tUnit.push_back(t);
     used.push_back(i);
   }
-  if (used.size() < 2) return Status::degenerate("too few images share enough tracks with image 1 for a rough start");
+  if (used.size() < 2)
+    return Status::degenerate("too few images share enough tracks with image 1 for a rough start");
   const Eigen::Matrix3d rX = rotationFromAxes(axesA, axesB);
   // (R_A − I) t_X + s_i t̂_A = R_X t_B; planar: one scale s = d for all (t/d from the homography).
   const int scales = planar ? 1 : static_cast<int>(used.size());
@@ -139,12 +151,14 @@ Expected<RoughStart> roughStart(const TrackSet& tracks, const std::vector<geomet
   out.cameraFromGripper = geometry::Rigid3(rX, x.head<3>());
   if (planar) {
     out.planeDistanceM = x(3);
-    if (!(out.planeDistanceM > 0.0)) return Status::degenerate("the planar rough start put the plane behind the camera");
+    if (!(out.planeDistanceM > 0.0))
+      return Status::degenerate("the planar rough start put the plane behind the camera");
     // Points: each track's first observation back-projected onto the plane (in that camera).
     const geometry::Rigid3 gripperFromCamera = out.cameraFromGripper.inverse();
     for (const auto& t : tracks.tracks) {
       const auto k = static_cast<size_t>(t.images.front());
-      const geometry::Rigid3 a = out.cameraFromGripper * motions[k] * gripperFromCamera;  // camera_k_from_camera_1
+      const geometry::Rigid3 a =
+          out.cameraFromGripper * motions[k] * gripperFromCamera;  // camera_k_from_camera_1
       const Eigen::Vector3d nk = a.rotation() * out.planeNormalInCamera1;
       const double dk = out.planeDistanceM + nk.dot(a.translation());
       const Eigen::Vector3d ray = kInv * t.pixels.front().homogeneous();

@@ -29,7 +29,8 @@ struct RoughStart {
 // Largest RMS (px) of a homography fitted to the tracks shared by image 1 and image i.
 double planarityRmsPx(const TrackSet& tracks);
 
-Expected<RoughStart> roughStart(const TrackSet& tracks, const std::vector<geometry::Rigid3>& gripperMotions,
+Expected<RoughStart> roughStart(const TrackSet& tracks,
+                                const std::vector<geometry::Rigid3>& gripperMotions,
                                 const Intrinsics5& approximate, bool planar);
 
 }  // namespace hew::selfcalib

@@ -33,7 +33,7 @@ struct StudyOutputs {
 };
 
 // Ok when both degenerate sets were refused; Degenerate otherwise (the CSVs are complete).
-Status runSelfCalibStudy(const StudyOptions& options, const StudyOutputs& out, ProgressSink& progress,
-                         const StopToken& stop);
+Status runSelfCalibStudy(const StudyOptions& options, const StudyOutputs& out,
+                         ProgressSink& progress, const StopToken& stop);
 
 }  // namespace hew::selfcalib

@@ -13,10 +13,12 @@ Intrinsics5 Intrinsics5::fromMatrix(const Eigen::Matrix3d& c) {
   return {n(0, 0), n(1, 1), n(0, 1), n(0, 2), n(1, 2)};
 }
 
-std::vector<geometry::Rigid3> gripperMotionsFromFirst(const std::vector<geometry::Rigid3>& baseFromGripper) {
+std::vector<geometry::Rigid3> gripperMotionsFromFirst(
+    const std::vector<geometry::Rigid3>& baseFromGripper) {
   std::vector<geometry::Rigid3> out;
   out.reserve(baseFromGripper.size());
-  for (const auto& b : baseFromGripper) out.push_back(b.inverse() * baseFromGripper.front());  // B_1i = B_i⁻¹ B_1
+  for (const auto& b : baseFromGripper)
+    out.push_back(b.inverse() * baseFromGripper.front());  // B_1i = B_i⁻¹ B_1
   return out;
 }
 

@@ -40,10 +40,13 @@ struct Intrinsics5 {
 
   Eigen::Matrix3d matrix() const;
   static Intrinsics5 fromMatrix(const Eigen::Matrix3d& c);  // c normalised so that c(2,2) = 1
-  Eigen::Matrix<double, 5, 1> vector() const { return (Eigen::Matrix<double, 5, 1>() << alphaU, alphaV, skew, uc, vc).finished(); }
+  Eigen::Matrix<double, 5, 1> vector() const {
+    return (Eigen::Matrix<double, 5, 1>() << alphaU, alphaV, skew, uc, vc).finished();
+  }
 };
 
 // The gripper motions B_1i, i = 1..n (B_11 = I), from the recorded base_from_gripper.
-std::vector<geometry::Rigid3> gripperMotionsFromFirst(const std::vector<geometry::Rigid3>& baseFromGripper);
+std::vector<geometry::Rigid3> gripperMotionsFromFirst(
+    const std::vector<geometry::Rigid3>& baseFromGripper);
 
 }  // namespace hew::selfcalib

@@ -59,14 +59,16 @@ struct SelfCalibResult {
 };
 
 // `baseFromGripper[i]` is the robot pose of image i; `tracks.imageCount` must match.
-Expected<SelfCalibResult> runSelfCalibration(const SelfCalibOptions& options, const TrackSet& tracks,
+Expected<SelfCalibResult> runSelfCalibration(const SelfCalibOptions& options,
+                                             const TrackSet& tracks,
                                              const std::vector<geometry::Rigid3>& baseFromGripper,
                                              ProgressSink& progress, const StopToken& stop);
 
 // The same from a given projective reconstruction (the study's case a, isolating eq. 3.6).
-Expected<SelfCalibResult> runSelfCalibrationFromProjective(const SelfCalibOptions& options, const TrackSet& tracks,
-                                                           const ProjectiveReconstruction& projective,
-                                                           const std::vector<geometry::Rigid3>& baseFromGripper,
-                                                           ProgressSink& progress, const StopToken& stop);
+Expected<SelfCalibResult> runSelfCalibrationFromProjective(
+    const SelfCalibOptions& options, const TrackSet& tracks,
+    const ProjectiveReconstruction& projective,
+    const std::vector<geometry::Rigid3>& baseFromGripper, ProgressSink& progress,
+    const StopToken& stop);
 
 }  // namespace hew::selfcalib

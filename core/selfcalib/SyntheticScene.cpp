@@ -20,7 +20,8 @@ std::vector<Eigen::Vector3d> gridInBase(int depths) {
         if ((r * 5 + c) % 2 != 0) continue;  // 23 black squares of a 5 × 9 checker
         const double cx = 0.6 - 0.1 + (c + 0.5) * cellX, cy = -0.15 + (r + 0.5) * cellY;
         for (int k = 0; k < 4; ++k)
-          out.emplace_back(cx + ((k & 1) ? 0.5 : -0.5) * sqX, cy + ((k & 2) ? 0.5 : -0.5) * sqY, 0.0125 * depth);
+          out.emplace_back(cx + ((k & 1) ? 0.5 : -0.5) * sqX, cy + ((k & 2) ? 0.5 : -0.5) * sqY,
+                           0.0125 * depth);
       }
   return out;
 }
@@ -50,9 +51,12 @@ std::vector<geometry::Rigid3> cameraPoses(const SceneOptions& o, std::mt19937& r
       continue;
     }
     // Tilt 8–25° from the vertical in a direction that turns with i, roll ±35°.
-    const double tilt = (8.0 + 17.0 * std::abs(u(rng))) * kDeg, azimuth = (360.0 * a + 20.0 * u(rng)) * kDeg;
-    const double distance = o.motions == SceneMotions::Spherical ? 1.0 : 0.9 + 0.2 * a + 0.03 * u(rng);
-    const Eigen::Vector3d dir(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
+    const double tilt = (8.0 + 17.0 * std::abs(u(rng))) * kDeg,
+                 azimuth = (360.0 * a + 20.0 * u(rng)) * kDeg;
+    const double distance =
+        o.motions == SceneMotions::Spherical ? 1.0 : 0.9 + 0.2 * a + 0.03 * u(rng);
+    const Eigen::Vector3d dir(std::sin(tilt) * std::cos(azimuth),
+                              std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
     const double roll = (o.motions == SceneMotions::Spherical ? 25.0 : 35.0) * u(rng) * kDeg;
     out.push_back(lookAt(centre + distance * dir, centre, roll));
   }
@@ -86,7 +90,9 @@ SyntheticScene makeScene(const SceneOptions& o) {
     Track t;
     const Eigen::Vector3d p1 = gripper1FromBase * pBase;
     for (int i = 0; i < o.positions; ++i) {
-      const Eigen::Vector3d h = s.intrinsics.matrix() * (s.cameraFromGripper * (s.gripperMotions[static_cast<size_t>(i)] * p1));
+      const Eigen::Vector3d h =
+          s.intrinsics.matrix() *
+          (s.cameraFromGripper * (s.gripperMotions[static_cast<size_t>(i)] * p1));
       if (h.z() <= 0) continue;
       Eigen::Vector2d px = h.head<2>() / h.z();
       if (px.x() < 0 || px.y() < 0 || px.x() > s.width - 1 || px.y() > s.height - 1) continue;
@@ -109,17 +115,21 @@ ProjectiveReconstruction exactProjective(const SyntheticScene& s, unsigned seed)
     for (int c = 0; c < 4; ++c) h(r, c) = u(rng) + (r == c ? 2.0 : 0.0);
   ProjectiveReconstruction out;
   Matrix34 m = s.intrinsics.matrix() * s.cameraFromGripper.matrix().topRows<3>();
-  for (const auto& b : s.gripperMotions) out.cameras.push_back(m * b.matrix() * h);  // N_i = M B_1i H
+  for (const auto& b : s.gripperMotions)
+    out.cameras.push_back(m * b.matrix() * h);  // N_i = M B_1i H
   const Eigen::Matrix4d hInv = h.inverse();
-  for (const auto& p : s.pointsInGripper1) out.points.push_back(hInv * p.homogeneous());  // S_j = H⁻¹ P_j
+  for (const auto& p : s.pointsInGripper1)
+    out.points.push_back(hInv * p.homogeneous());  // S_j = H⁻¹ P_j
   return out;
 }
 
-geometry::Rigid3 perturb(const geometry::Rigid3& x, double angleDeg, double translationM, std::mt19937& rng) {
+geometry::Rigid3 perturb(const geometry::Rigid3& x, double angleDeg, double translationM,
+                         std::mt19937& rng) {
   std::normal_distribution<double> g;
   const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
   const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-  return {geometry::rotationFromAxisAngle(axis, angleDeg * kDeg) * x.rotation(), x.translation() + translationM * dir};
+  return {geometry::rotationFromAxisAngle(axis, angleDeg * kDeg) * x.rotation(),
+          x.translation() + translationM * dir};
 }
 
 }  // namespace hew::selfcalib

@@ -28,17 +28,17 @@ struct SceneOptions {
 
 struct SyntheticScene {
   int width = 512, height = 512;
-  Intrinsics5 intrinsics;               // truth
-  geometry::Rigid3 cameraFromGripper;   // truth X
+  Intrinsics5 intrinsics;              // truth
+  geometry::Rigid3 cameraFromGripper;  // truth X
   std::vector<geometry::Rigid3> baseFromGripper;
-  std::vector<geometry::Rigid3> gripperMotions;     // B_1i
-  std::vector<Eigen::Vector3d> pointsInGripper1;    // truth, one per track
-  TrackSet tracks;                                  // noisy pixels, points outside the image dropped
+  std::vector<geometry::Rigid3> gripperMotions;   // B_1i
+  std::vector<Eigen::Vector3d> pointsInGripper1;  // truth, one per track
+  TrackSet tracks;                                // noisy pixels, points outside the image dropped
 };
 
-Intrinsics5 tab31Intrinsics();                 // the truth above
-Intrinsics5 tab31Initialisation();             // Tab. 3.1's: −1700, 1000, 0, 256, 256
-geometry::Rigid3 tab31CameraFromGripper();     // the thesis' offline X (rotation re-orthogonalised)
+Intrinsics5 tab31Intrinsics();              // the truth above
+Intrinsics5 tab31Initialisation();          // Tab. 3.1's: −1700, 1000, 0, 256, 256
+geometry::Rigid3 tab31CameraFromGripper();  // the thesis' offline X (rotation re-orthogonalised)
 
 SyntheticScene makeScene(const SceneOptions& options);
 
@@ -46,6 +46,7 @@ SyntheticScene makeScene(const SceneOptions& options);
 ProjectiveReconstruction exactProjective(const SyntheticScene& scene, unsigned seed);
 
 // X̃ off the truth by `angleDeg` about a random axis and `translationM` in a random direction.
-geometry::Rigid3 perturb(const geometry::Rigid3& x, double angleDeg, double translationM, std::mt19937& rng);
+geometry::Rigid3 perturb(const geometry::Rigid3& x, double angleDeg, double translationM,
+                         std::mt19937& rng);
 
 }  // namespace hew::selfcalib

@@ -17,20 +17,26 @@ struct Features {
 
 cv::Ptr<cv::Feature2D> makeDetector(const FeatureTrackOptions& o) {
   switch (o.kind) {
-    case FeatureKind::Orb: return cv::ORB::create(o.maxFeatures);
-    case FeatureKind::Akaze: return cv::AKAZE::create();
-    case FeatureKind::Sift: break;
+    case FeatureKind::Orb:
+      return cv::ORB::create(o.maxFeatures);
+    case FeatureKind::Akaze:
+      return cv::AKAZE::create();
+    case FeatureKind::Sift:
+      break;
   }
   return cv::SIFT::create(o.maxFeatures);
 }
 
 int findRoot(std::vector<int>& parent, int a) {
-  while (parent[static_cast<size_t>(a)] != a) a = parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
+  while (parent[static_cast<size_t>(a)] != a)
+    a = parent[static_cast<size_t>(a)] =
+        parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
   return a;
 }
 
 // Ratio-tested, F-verified matches between two images (indices into their keypoints).
-std::vector<cv::DMatch> verifiedMatches(const Features& a, const Features& b, const FeatureTrackOptions& o) {
+std::vector<cv::DMatch> verifiedMatches(const Features& a, const Features& b,
+                                        const FeatureTrackOptions& o) {
   if (a.descriptors.empty() || b.descriptors.empty()) return {};
   const bool binary = a.descriptors.type() == CV_8U;
   cv::BFMatcher matcher(binary ? cv::NORM_HAMMING : cv::NORM_L2);
@@ -57,16 +63,24 @@ std::vector<cv::DMatch> verifiedMatches(const Features& a, const Features& b, co
 }  // namespace
 
 bool parseFeatureKind(const std::string& name, FeatureKind* kind) {
-  if (name == "orb") *kind = FeatureKind::Orb;
-  else if (name == "sift") *kind = FeatureKind::Sift;
-  else if (name == "akaze") *kind = FeatureKind::Akaze;
-  else return false;
+  if (name == "orb")
+    *kind = FeatureKind::Orb;
+  else if (name == "sift")
+    *kind = FeatureKind::Sift;
+  else if (name == "akaze")
+    *kind = FeatureKind::Akaze;
+  else
+    return false;
   return true;
 }
 
 bool FeatureTrackOptions::check(std::string* why) const {
-  if (maxFeatures < 10 || !(ratio > 0.0 && ratio < 1.0) || !(ransacPx > 0.0) || minMatches < 8 || minTrackLength < 2) {
-    if (why) *why = "feature options: maxFeatures >= 10, ratio in (0, 1), ransacPx > 0, minMatches >= 8, minTrackLength >= 2";
+  if (maxFeatures < 10 || !(ratio > 0.0 && ratio < 1.0) || !(ransacPx > 0.0) || minMatches < 8 ||
+      minTrackLength < 2) {
+    if (why)
+      *why =
+          "feature options: maxFeatures >= 10, ratio in (0, 1), ransacPx > 0, minMatches >= 8, "
+          "minTrackLength >= 2";
     return false;
   }
   return true;
@@ -80,8 +94,10 @@ Expected<TrackSet> featureTracks(const std::vector<cv::Mat>& images, const Featu
   std::vector<int> offset(images.size() + 1, 0);
   for (size_t i = 0; i < images.size(); ++i) {
     if (stop.stopRequested()) return Status::cancelled("stopped while detecting features");
-    progress.report(0.5 * i / images.size(), "features " + std::to_string(i + 1) + "/" + std::to_string(images.size()));
-    if (images[i].empty()) return Status::invalidInput("image " + std::to_string(i + 1) + " is empty");
+    progress.report(0.5 * i / images.size(),
+                    "features " + std::to_string(i + 1) + "/" + std::to_string(images.size()));
+    if (images[i].empty())
+      return Status::invalidInput("image " + std::to_string(i + 1) + " is empty");
     detector->detectAndCompute(images[i], cv::noArray(), f[i].keypoints, f[i].descriptors);
     offset[i + 1] = offset[i] + static_cast<int>(f[i].keypoints.size());
   }
@@ -91,7 +107,8 @@ Expected<TrackSet> featureTracks(const std::vector<cv::Mat>& images, const Featu
     for (size_t k = i + 1; k < images.size(); ++k) {
       if (stop.stopRequested()) return Status::cancelled("stopped while matching features");
       for (const auto& m : verifiedMatches(f[i], f[k], o)) {
-        const int a = findRoot(parent, offset[i] + m.queryIdx), b = findRoot(parent, offset[k] + m.trainIdx);
+        const int a = findRoot(parent, offset[i] + m.queryIdx),
+                  b = findRoot(parent, offset[k] + m.trainIdx);
         if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
       }
     }
@@ -101,20 +118,25 @@ Expected<TrackSet> featureTracks(const std::vector<cv::Mat>& images, const Featu
     for (size_t k = 0; k < f[i].keypoints.size(); ++k) {
       const int root = findRoot(parent, offset[i] + static_cast<int>(k));
       Track& t = byRoot[root];
-      if (!t.images.empty() && t.images.back() == static_cast<int>(i)) conflicted[root] = true;  // two features, one image
+      if (!t.images.empty() && t.images.back() == static_cast<int>(i))
+        conflicted[root] = true;  // two features, one image
       t.images.push_back(static_cast<int>(i));
       t.pixels.emplace_back(f[i].keypoints[k].pt.x, f[i].keypoints[k].pt.y);
     }
   TrackSet out;
   out.imageCount = static_cast<int>(images.size());
   for (auto& [root, t] : byRoot)
-    if (!conflicted.count(root) && static_cast<int>(t.images.size()) >= o.minTrackLength) out.tracks.push_back(std::move(t));
+    if (!conflicted.count(root) && static_cast<int>(t.images.size()) >= o.minTrackLength)
+      out.tracks.push_back(std::move(t));
   progress.report(1.0, std::to_string(out.tracks.size()) + " tracks");
-  if (out.tracks.empty()) return Status::degenerate("no feature track spans " + std::to_string(o.minTrackLength) + " images");
+  if (out.tracks.empty())
+    return Status::degenerate("no feature track spans " + std::to_string(o.minTrackLength) +
+                              " images");
   return out;
 }
 
-TrackSet cornerTracks(const std::vector<std::optional<targets::TargetDetection>>& detections, int minTrackLength) {
+TrackSet cornerTracks(const std::vector<std::optional<targets::TargetDetection>>& detections,
+                      int minTrackLength) {
   std::map<int, Track> byId;
   for (size_t i = 0; i < detections.size(); ++i) {
     if (!detections[i] || !detections[i]->found) continue;

@@ -26,18 +26,20 @@ bool parseFeatureKind(const std::string& name, FeatureKind* kind);  // "orb", "s
 struct FeatureTrackOptions {
   FeatureKind kind = FeatureKind::Sift;
   int maxFeatures = 4000;
-  double ratio = 0.8;            // Lowe's ratio test
-  double ransacPx = 1.5;         // fundamental-matrix inlier threshold
-  int minMatches = 20;           // a pair with fewer verified matches is ignored
+  double ratio = 0.8;     // Lowe's ratio test
+  double ransacPx = 1.5;  // fundamental-matrix inlier threshold
+  int minMatches = 20;    // a pair with fewer verified matches is ignored
   int minTrackLength = 3;
 
   bool check(std::string* why) const;
 };
 
-Expected<TrackSet> featureTracks(const std::vector<cv::Mat>& images, const FeatureTrackOptions& options,
-                                 ProgressSink& progress, const StopToken& stop);
+Expected<TrackSet> featureTracks(const std::vector<cv::Mat>& images,
+                                 const FeatureTrackOptions& options, ProgressSink& progress,
+                                 const StopToken& stop);
 
 // One entry per image (std::nullopt or !found: no observations in that image).
-TrackSet cornerTracks(const std::vector<std::optional<targets::TargetDetection>>& detections, int minTrackLength = 3);
+TrackSet cornerTracks(const std::vector<std::optional<targets::TargetDetection>>& detections,
+                      int minTrackLength = 3);
 
 }  // namespace hew::selfcalib

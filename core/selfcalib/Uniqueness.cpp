@@ -34,7 +34,8 @@ bool UniquenessOptions::check(std::string* why) const {
   return true;
 }
 
-UniquenessReport analyseMotions(const std::vector<geometry::Rigid3>& motions, const UniquenessOptions& o) {
+UniquenessReport analyseMotions(const std::vector<geometry::Rigid3>& motions,
+                                const UniquenessOptions& o) {
   UniquenessReport r;
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const auto& m : motions) {
@@ -47,7 +48,8 @@ UniquenessReport analyseMotions(const std::vector<geometry::Rigid3>& motions, co
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);  // ascending eigenvalues
   const Eigen::Vector3d ev = eig.eigenvalues();
-  if (ev(2) > 0.0) r.axisSpreadDeg = 2.0 * std::atan(std::sqrt(std::max(ev(1), 0.0) / ev(2))) / kDeg;
+  if (ev(2) > 0.0)
+    r.axisSpreadDeg = 2.0 * std::atan(std::sqrt(std::max(ev(1), 0.0) / ev(2))) / kDeg;
   r.dominantAxis = eig.eigenvectors().col(2);
   r.missingAxis = eig.eigenvectors().col(0);
   r.axesDiffer = r.axisSpreadDeg >= o.minAxisSpreadDeg && ev(2) > 0.0;
@@ -63,28 +65,34 @@ UniquenessReport analyseMotions(const std::vector<geometry::Rigid3>& motions, co
   return r;
 }
 
-Status checkUniqueness(const std::vector<geometry::Rigid3>& motions, const UniquenessOptions& o, UniquenessReport* out) {
+Status checkUniqueness(const std::vector<geometry::Rigid3>& motions, const UniquenessOptions& o,
+                       UniquenessReport* out) {
   const UniquenessReport r = analyseMotions(motions, o);
   if (out) *out = r;
   std::ostringstream s;
   s.precision(3);
   if (r.largestRotationDeg < o.minRotationDeg) {
-    s << "uniqueness (thesis §3.4.1): no motion rotates the gripper more than " << r.largestRotationDeg
-      << " deg: add at least two motions that rotate the gripper by 10 deg or more about different axes";
+    s << "uniqueness (thesis §3.4.1): no motion rotates the gripper more than "
+      << r.largestRotationDeg
+      << " deg: add at least two motions that rotate the gripper by 10 deg or more about different "
+         "axes";
     return Status::degenerate(s.str());
   }
   if (!r.axesDiffer) {
-    s << "uniqueness (thesis §3.4.1, condition i): the rotation axes of all motions are within " << r.axisSpreadDeg
-      << " deg of each other (about " << vec(r.dominantAxis)
-      << " in the gripper frame; parallel axes, planar or SCARA motions): add a motion that rotates the gripper about "
+    s << "uniqueness (thesis §3.4.1, condition i): the rotation axes of all motions are within "
+      << r.axisSpreadDeg << " deg of each other (about " << vec(r.dominantAxis)
+      << " in the gripper frame; parallel axes, planar or SCARA motions): add a motion that "
+         "rotates the gripper about "
       << vec(r.missingAxis) << " by 10 deg or more";
     return Status::degenerate(s.str());
   }
   if (!r.pitchNonZero) {
-    s << "uniqueness (thesis §3.4.1, condition ii): every motion's translation is orthogonal to its rotation axis "
+    s << "uniqueness (thesis §3.4.1, condition ii): every motion's translation is orthogonal to "
+         "its rotation axis "
          "(largest screw pitch |t·n| = "
       << r.largestPitchM * 1000.0 << " mm < " << o.minPitchM * 1000.0
-      << " mm: planar motions, or rotations about one fixed point): add a motion that rotates about "
+      << " mm: planar motions, or rotations about one fixed point): add a motion that rotates "
+         "about "
       << vec(r.dominantAxis) << " while translating the gripper along that axis by 5 cm or more";
     return Status::degenerate(s.str());
   }

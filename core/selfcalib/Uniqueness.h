@@ -23,19 +23,21 @@ struct UniquenessOptions {
 };
 
 struct UniquenessReport {
-  double axisSpreadDeg = 0.0;   // 2 atan √(σ₂/σ₁) of Σ w n nᵀ, w = (2 sin θ/2)²: two equal motions → their angle
-  double largestPitchM = 0.0;   // max |t·n| over B_1i and B_ij
+  double axisSpreadDeg =
+      0.0;  // 2 atan √(σ₂/σ₁) of Σ w n nᵀ, w = (2 sin θ/2)²: two equal motions → their angle
+  double largestPitchM = 0.0;  // max |t·n| over B_1i and B_ij
   double largestRotationDeg = 0.0;
   Eigen::Vector3d dominantAxis = Eigen::Vector3d::UnitZ();  // gripper frame
   Eigen::Vector3d missingAxis = Eigen::Vector3d::UnitX();   // the direction least rotated about
   bool axesDiffer = false, pitchNonZero = false;
 };
 
-UniquenessReport analyseMotions(const std::vector<geometry::Rigid3>& gripperMotions, const UniquenessOptions& options);
+UniquenessReport analyseMotions(const std::vector<geometry::Rigid3>& gripperMotions,
+                                const UniquenessOptions& options);
 
 // Ok, or Degenerate with a message that names the motion to add. `gripperMotions` are B_1i
 // (the identity B_11 may be included).
-Status checkUniqueness(const std::vector<geometry::Rigid3>& gripperMotions, const UniquenessOptions& options,
-                       UniquenessReport* report = nullptr);
+Status checkUniqueness(const std::vector<geometry::Rigid3>& gripperMotions,
+                       const UniquenessOptions& options, UniquenessReport* report = nullptr);
 
 }  // namespace hew::selfcalib

@@ -24,21 +24,22 @@ void judgeUsedSample(SampleAssessment& a, bool inconsistent, const CalibrationSe
   }
   if (a.rotationResidualDeg && *a.rotationResidualDeg > settings.maxRotationResidualDeg) {
     if (a.verdict == SampleVerdict::Good) a.verdict = SampleVerdict::OverThreshold;
-    why += (why.empty() ? "" : "; ") + std::string("rotation residual ") + fixed(*a.rotationResidualDeg, 3) +
-           " deg > " + fixed(settings.maxRotationResidualDeg, 3);
+    why += (why.empty() ? "" : "; ") + std::string("rotation residual ") +
+           fixed(*a.rotationResidualDeg, 3) + " deg > " + fixed(settings.maxRotationResidualDeg, 3);
   }
   if (a.translationResidualMm && *a.translationResidualMm > settings.maxTranslationResidualMm) {
     if (a.verdict == SampleVerdict::Good) a.verdict = SampleVerdict::OverThreshold;
-    why += (why.empty() ? "" : "; ") + std::string("translation residual ") + fixed(*a.translationResidualMm, 2) +
-           " mm > " + fixed(settings.maxTranslationResidualMm, 2);
+    why += (why.empty() ? "" : "; ") + std::string("translation residual ") +
+           fixed(*a.translationResidualMm, 2) + " mm > " +
+           fixed(settings.maxTranslationResidualMm, 2);
   }
   a.reason = why;
 }
 
 }  // namespace
 
-Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report, const CalibrationSettings& settings,
-                         int method) {
+Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
+                         const CalibrationSettings& settings, int method) {
   Assessment out;
   out.maxRotationResidualDeg = settings.maxRotationResidualDeg;
   out.maxTranslationResidualMm = settings.maxTranslationResidualMm;
@@ -53,7 +54,8 @@ Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
   std::set<std::string> inconsistent;
   if (report != nullptr) {
     for (size_t k = 0; k < report->sampleIds.size(); ++k) reportIndex[report->sampleIds[k]] = k;
-    inconsistent.insert(report->diagnostics.inconsistentSamples.begin(), report->diagnostics.inconsistentSamples.end());
+    inconsistent.insert(report->diagnostics.inconsistentSamples.begin(),
+                        report->diagnostics.inconsistentSamples.end());
   }
   for (const auto& smp : s.samples) {
     SampleAssessment a;
@@ -96,7 +98,8 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
   Verdict& v = r.assessment.verdict;
   v = Verdict{};
   for (const auto& a : r.assessment.samples) {
-    if (a.verdict != SampleVerdict::OverThreshold && a.verdict != SampleVerdict::Inconsistent) continue;
+    if (a.verdict != SampleVerdict::OverThreshold && a.verdict != SampleVerdict::Inconsistent)
+      continue;
     v.flagged.push_back(a.id + ": " + a.reason);
     v.retakes.push_back(a.id);
   }

@@ -11,8 +11,8 @@ namespace hew::session {
 
 // Assesses every sample of `s` under result `method` of `report` (−1: the recommended one).
 // `report` may be null (unsolved): used samples are then Good with no residual.
-Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report, const CalibrationSettings& settings,
-                         int method = -1);
+Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
+                         const CalibrationSettings& settings, int method = -1);
 
 // The verdict of a finished calibration: degenerate or failed solves fail with the solver's
 // message (exit 1 for degenerate data or no result, 2 for bad input), flagged samples fail

@@ -22,7 +22,8 @@ struct RefinementResult {
   bool refinedIntrinsics = false;
   double rmsBeforePx = 0.0, rmsAfterPx = 0.0;  // over all points, with the initial / refined values
   std::vector<double> perSampleRmsPx;          // after
-  handeye::SpreadResiduals spread;             // of the constant transform from the PnP poses and the refined hand-eye
+  handeye::SpreadResiduals
+      spread;  // of the constant transform from the PnP poses and the refined hand-eye
   int iterations = 0;
   size_t sampleCount = 0, pointCount = 0;
 };
@@ -52,8 +53,8 @@ struct SampleAssessment {
 
 struct Verdict {
   bool passed = false;
-  int exitCode = 1;                  // 0 passed, 1 a threshold exceeded / degenerate / no result, 2 bad input
-  std::string text;                  // "all 12 used samples within the thresholds", ...
+  int exitCode = 1;  // 0 passed, 1 a threshold exceeded / degenerate / no result, 2 bad input
+  std::string text;  // "all 12 used samples within the thresholds", ...
   std::vector<std::string> flagged;  // "id: reason" of every used sample that is not Good
   std::vector<std::string> retakes;  // ids to take again (over threshold or inconsistent)
 };

@@ -18,7 +18,8 @@ std::vector<double> numbers(const json& j, const char* key) {
   std::vector<double> out;
   if (!j.contains(key)) return out;
   const json& a = j.at(key);
-  if (!a.is_array()) throw json::type_error::create(302, std::string(key) + " must be an array of numbers", &a);
+  if (!a.is_array())
+    throw json::type_error::create(302, std::string(key) + " must be an array of numbers", &a);
   out.reserve(a.size());
   for (const auto& v : a) out.push_back(v.is_number() ? v.get<double>() : 0.0);
   return out;
@@ -52,7 +53,10 @@ handeye::Uncertainty uncertaintyFromJson(const json& j) {
 }
 
 json verdictToJson(const Verdict& v) {
-  return {{"passed", v.passed}, {"exit_code", v.exitCode}, {"text", v.text}, {"flagged", v.flagged},
+  return {{"passed", v.passed},
+          {"exit_code", v.exitCode},
+          {"text", v.text},
+          {"flagged", v.flagged},
           {"retakes", v.retakes}};
 }
 
@@ -68,9 +72,12 @@ Verdict verdictFromJson(const json& j) {
 
 }  // namespace
 
-Expected<geometry::Rigid3> rigidFromJson(const json& j, const std::string& what) { return rigidFromJson16(j, what); }
+Expected<geometry::Rigid3> rigidFromJson(const json& j, const std::string& what) {
+  return rigidFromJson16(j, what);
+}
 
-Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j, handeye::HandEyeOptions* options) {
+Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
+                                                       handeye::HandEyeOptions* options) {
   using namespace handeye;
   try {
     HandEyeReport report;
@@ -78,12 +85,15 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j, handeye::H
       return Status::invalidInput("result: setup must be eye-in-hand or eye-to-hand");
     report.sampleIds = j.value("sample_ids", std::vector<std::string>{});
     const FrameNames names = frameNames(report.setup);
-    const std::string selected = j.value("selected_method", json()).is_string() ? j["selected_method"].get<std::string>() : "";
+    const std::string selected = j.value("selected_method", json()).is_string()
+                                     ? j["selected_method"].get<std::string>()
+                                     : "";
     for (const auto& e : j.value("results", json::array())) {
       MethodResult r;
       r.setup = report.setup;
       if (!parseMethod(e.at("method").get<std::string>(), &r.method))
-        return Status::invalidInput("result: unknown method '" + e.at("method").get<std::string>() + "'");
+        return Status::invalidInput("result: unknown method '" + e.at("method").get<std::string>() +
+                                    "'");
       r.ok = e.value("ok", false);
       r.error = e.value("error", std::string());
       r.timeUs = e.value("time_us", 0.0);
@@ -104,7 +114,8 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j, handeye::H
         r.uncertainty = uncertaintyFromJson(e.value("uncertainty", json::object()));
         r.iterations = e.value("iterations", 0);
       }
-      if (r.ok && selected == methodName(r.method)) report.selected = static_cast<int>(report.results.size());
+      if (r.ok && selected == methodName(r.method))
+        report.selected = static_cast<int>(report.results.size());
       report.results.push_back(std::move(r));
     }
     const json d = j.value("diagnostics", json::object());
@@ -128,7 +139,8 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j, handeye::H
       auto from = index.find(m.at("from").get<std::string>());
       auto to = index.find(m.at("to").get<std::string>());
       if (from == index.end() || to == index.end())
-        return Status::invalidInput("result: a screw invariant names a sample that is not in sample_ids");
+        return Status::invalidInput(
+            "result: a screw invariant names a sample that is not in sample_ids");
       inv.from = from->second;
       inv.to = to->second;
       inv.angleCameraDeg = m.value("angle_camera_deg", 0.0);
@@ -143,8 +155,10 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j, handeye::H
     if (options != nullptr) {
       const json t = d.value("thresholds", json::object());
       options->setup = report.setup;
-      options->invariantAngleToleranceDeg = t.value("invariant_angle_deg", options->invariantAngleToleranceDeg);
-      options->invariantPitchToleranceM = t.value("invariant_pitch_m", options->invariantPitchToleranceM);
+      options->invariantAngleToleranceDeg =
+          t.value("invariant_angle_deg", options->invariantAngleToleranceDeg);
+      options->invariantPitchToleranceM =
+          t.value("invariant_pitch_m", options->invariantPitchToleranceM);
       options->minMotionAngleDeg = t.value("min_motion_angle_deg", options->minMotionAngleDeg);
       options->minAxisSpreadDeg = t.value("min_axis_spread_deg", options->minAxisSpreadDeg);
     }
@@ -166,7 +180,8 @@ json refinementToJson(const RefinementResult& r, handeye::Setup setup) {
             {"samples", r.sampleCount},
             {"points", r.pointCount}};
   j["transforms"] = {{names.handEye, rigidToJson(r.handEye)}, {names.world, rigidToJson(r.world)}};
-  j["details"] = {{names.handEye, rigidDetailsToJson(r.handEye)}, {names.world, rigidDetailsToJson(r.world)}};
+  j["details"] = {{names.handEye, rigidDetailsToJson(r.handEye)},
+                  {names.world, rigidDetailsToJson(r.world)}};
   j["residuals"] = {{"of", names.spreadOf},
                     {"rotation_deg_mean", finite(r.spread.rotationDegMean)},
                     {"rotation_deg_rms", finite(r.spread.rotationDegRms)},
@@ -255,8 +270,10 @@ json calibrationResultToJson(const CalibrationResult& r, const Session& s) {
     per.push_back(e);
   }
   j["samples"] = per;
-  if (r.refinement) j["refinement"] = refinementToJson(*r.refinement, s.setup);
-  else if (!r.refinementError.empty()) j["refinement"] = {{"ok", false}, {"error", r.refinementError}};
+  if (r.refinement)
+    j["refinement"] = refinementToJson(*r.refinement, s.setup);
+  else if (!r.refinementError.empty())
+    j["refinement"] = {{"ok", false}, {"error", r.refinementError}};
   j["assessment"] = {{"method_index", r.assessment.method},
                      {"max_rotation_residual_deg", r.assessment.maxRotationResidualDeg},
                      {"max_translation_residual_mm", r.assessment.maxTranslationResidualMm}};
@@ -275,7 +292,8 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
       handeye::HandEyeOptions options;
       auto report = handEyeReportFromJson(j, &options);
       if (!report) return report.status();
-      if (report->setup != setup) return Status::invalidInput("result: its setup differs from the session's");
+      if (report->setup != setup)
+        return Status::invalidInput("result: its setup differs from the session's");
       r.report = std::move(*report);
       r.invariantAngleToleranceDeg = options.invariantAngleToleranceDeg;
       r.invariantPitchToleranceM = options.invariantPitchToleranceM;
@@ -304,8 +322,10 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
       if (!v) return Status::invalidInput("result: sample " + s.id + ": unknown verdict");
       s.verdict = *v;
       s.reason = e.value("verdict_reason", std::string());
-      if (e.contains("rotation_residual_deg")) s.rotationResidualDeg = e["rotation_residual_deg"].get<double>();
-      if (e.contains("translation_residual_mm")) s.translationResidualMm = e["translation_residual_mm"].get<double>();
+      if (e.contains("rotation_residual_deg"))
+        s.rotationResidualDeg = e["rotation_residual_deg"].get<double>();
+      if (e.contains("translation_residual_mm"))
+        s.translationResidualMm = e["translation_residual_mm"].get<double>();
       r.assessment.samples.push_back(std::move(s));
     }
     if (j.contains("verdict")) r.assessment.verdict = verdictFromJson(j["verdict"]);

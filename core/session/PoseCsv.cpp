@@ -42,7 +42,8 @@ bool parseNumber(const std::string& s, double* out) {
 
 // Reads the rows of a CSV with `columns` fields (id + numbers) after a header.
 Expected<std::vector<std::pair<std::string, std::vector<double>>>> readNumericCsv(
-    const std::string& path, size_t columns, const std::string& what, const std::string& expectedHeader) {
+    const std::string& path, size_t columns, const std::string& what,
+    const std::string& expectedHeader) {
   std::ifstream in(path);
   if (!in) return Status::ioError("cannot open " + what + " file '" + path + "'");
   std::string line;
@@ -52,42 +53,50 @@ Expected<std::vector<std::pair<std::string, std::vector<double>>>> readNumericCs
   std::vector<std::pair<std::string, std::vector<double>>> rows;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if (line.find_first_not_of(" \t\r") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
+      continue;
     const auto fields = splitCsv(line);
     if (!header) {
       header = true;
       double dummy;
       if (fields.size() > 1 && parseNumber(fields[1], &dummy))
         return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) +
-                                    ": expected a header line (" + expectedHeader + ") before the data");
+                                    ": expected a header line (" + expectedHeader +
+                                    ") before the data");
       if (fields.size() != columns)
-        return Status::invalidInput(what + " file '" + path + "': the header has " + std::to_string(fields.size()) +
-                                    " columns, expected " + std::to_string(columns) + " (" + expectedHeader + ")");
+        return Status::invalidInput(what + " file '" + path + "': the header has " +
+                                    std::to_string(fields.size()) + " columns, expected " +
+                                    std::to_string(columns) + " (" + expectedHeader + ")");
       continue;
     }
     if (fields.size() != columns)
-      return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) + ": " +
-                                  std::to_string(fields.size()) + " fields, expected " + std::to_string(columns) +
-                                  " (" + expectedHeader + ")");
+      return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) +
+                                  ": " + std::to_string(fields.size()) + " fields, expected " +
+                                  std::to_string(columns) + " (" + expectedHeader + ")");
     if (fields[0].empty())
-      return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) + ": empty id");
+      return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) +
+                                  ": empty id");
     if (!ids.insert(fields[0]).second)
-      return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) + ": id '" +
-                                  fields[0] + "' appears twice");
+      return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) +
+                                  ": id '" + fields[0] + "' appears twice");
     std::vector<double> values(columns - 1);
     for (size_t c = 1; c < columns; ++c)
       if (!parseNumber(fields[c], &values[c - 1]))
-        return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) + " column " +
-                                    std::to_string(c + 1) + ": '" + fields[c] + "' is not a finite number");
+        return Status::invalidInput(what + " file '" + path + "' line " + std::to_string(lineNo) +
+                                    " column " + std::to_string(c + 1) + ": '" + fields[c] +
+                                    "' is not a finite number");
     rows.emplace_back(fields[0], std::move(values));
   }
-  if (!header || rows.empty()) return Status::invalidInput(what + " file '" + path + "' has no data rows");
+  if (!header || rows.empty())
+    return Status::invalidInput(what + " file '" + path + "' has no data rows");
   return rows;
 }
 
 }  // namespace
 
-Expected<std::vector<IdentifiedPose>> readPoseCsv(const std::string& path, const std::string& what) {
+Expected<std::vector<IdentifiedPose>> readPoseCsv(const std::string& path,
+                                                  const std::string& what) {
   auto rows = readNumericCsv(path, 8, what, "id,tx,ty,tz,qx,qy,qz,qw");
   if (!rows) return rows.status();
   std::vector<IdentifiedPose> out;
@@ -98,11 +107,13 @@ Expected<std::vector<IdentifiedPose>> readPoseCsv(const std::string& path, const
     const double norm = q.norm();
     if (std::abs(norm - 1.0) > 1e-3) {
       std::ostringstream s;
-      s << what << " file '" << path << "', id " << id << ": the quaternion (qx,qy,qz,qw) has norm " << norm
+      s << what << " file '" << path << "', id " << id << ": the quaternion (qx,qy,qz,qw) has norm "
+        << norm
         << ", not 1: check the column order (x y z w) and that the rotation is a quaternion";
       return Status::invalidInput(s.str());
     }
-    out.push_back({id, geometry::Rigid3(geometry::rotationFromQuaternion(q / norm), Eigen::Vector3d(v[0], v[1], v[2]))});
+    out.push_back({id, geometry::Rigid3(geometry::rotationFromQuaternion(q / norm),
+                                        Eigen::Vector3d(v[0], v[1], v[2]))});
   }
   return out;
 }
@@ -127,7 +138,8 @@ Status writeFileAtomically(const std::string& path, const std::string& content) 
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::ioError("cannot write '" + tmp.string() + "' (is the folder writable?)");
+    if (!out)
+      return Status::ioError("cannot write '" + tmp.string() + "' (is the folder writable?)");
     out << content;
     out.flush();
     if (!out) {
@@ -151,13 +163,14 @@ Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& 
   for (const auto& p : poses) {
     const Eigen::Vector4d q = p.pose.quaternionXyzw();
     const auto& t = p.pose.translation();
-    s << p.id << ',' << t.x() << ',' << t.y() << ',' << t.z() << ',' << q(0) << ',' << q(1) << ',' << q(2) << ','
-      << q(3) << '\n';
+    s << p.id << ',' << t.x() << ',' << t.y() << ',' << t.z() << ',' << q(0) << ',' << q(1) << ','
+      << q(2) << ',' << q(3) << '\n';
   }
   return writeFileAtomically(path, s.str());
 }
 
-Status writeProjectionCsv(const std::string& path, const std::vector<IdentifiedProjection>& projections) {
+Status writeProjectionCsv(const std::string& path,
+                          const std::vector<IdentifiedProjection>& projections) {
   std::ostringstream s;
   s << "id,m11,m12,m13,m14,m21,m22,m23,m24,m31,m32,m33,m34\n" << std::setprecision(17);
   for (const auto& p : projections) {

@@ -8,6 +8,7 @@
 #include "geometry/Rigid3.h"
 
 #include <Eigen/Core>
+
 #include <string>
 #include <vector>
 
@@ -30,7 +31,8 @@ Expected<std::vector<IdentifiedProjection>> readProjectionCsv(const std::string&
 
 // Writes atomically (temporary file renamed over the target).
 Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& poses);
-Status writeProjectionCsv(const std::string& path, const std::vector<IdentifiedProjection>& projections);
+Status writeProjectionCsv(const std::string& path,
+                          const std::vector<IdentifiedProjection>& projections);
 
 // Writes `content` to `path` through a temporary file in the same folder and a rename, so
 // that a crash never leaves a half-written file.

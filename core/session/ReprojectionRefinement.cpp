@@ -16,7 +16,8 @@ class StopOnRequest final : public ceres::IterationCallback {
  public:
   explicit StopOnRequest(const StopToken* stop) : stop_(stop) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    return stop_ != nullptr && stop_->stopRequested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    return stop_ != nullptr && stop_->stopRequested() ? ceres::SOLVER_ABORT
+                                                      : ceres::SOLVER_CONTINUE;
   }
 
  private:
@@ -53,7 +54,8 @@ void projectPoint(const T* intr, bool rational, const T p[3], T out[2]) {
 template <typename T>
 void applyRigid(const T* q, const T* t, const T in[3], T out[3]) {
   const Eigen::Quaternion<T> quat(q[3], q[0], q[1], q[2]);
-  const Eigen::Matrix<T, 3, 1> v = quat * Eigen::Matrix<T, 3, 1>(in[0], in[1], in[2]) + Eigen::Matrix<T, 3, 1>(t[0], t[1], t[2]);
+  const Eigen::Matrix<T, 3, 1> v =
+      quat * Eigen::Matrix<T, 3, 1>(in[0], in[1], in[2]) + Eigen::Matrix<T, 3, 1>(t[0], t[1], t[2]);
   out[0] = v[0];
   out[1] = v[1];
   out[2] = v[2];
@@ -62,16 +64,17 @@ void applyRigid(const T* q, const T* t, const T in[3], T out[3]) {
 template <typename T>
 void applyInverseRigid(const T* q, const T* t, const T in[3], T out[3]) {
   const Eigen::Quaternion<T> quat(q[3], q[0], q[1], q[2]);
-  const Eigen::Matrix<T, 3, 1> v = quat.conjugate() * (Eigen::Matrix<T, 3, 1>(in[0], in[1], in[2]) - Eigen::Matrix<T, 3, 1>(t[0], t[1], t[2]));
+  const Eigen::Matrix<T, 3, 1> v = quat.conjugate() * (Eigen::Matrix<T, 3, 1>(in[0], in[1], in[2]) -
+                                                       Eigen::Matrix<T, 3, 1>(t[0], t[1], t[2]));
   out[0] = v[0];
   out[1] = v[1];
   out[2] = v[2];
 }
 
 struct PointResidual {
-  Eigen::Vector3d point;     // target frame
+  Eigen::Vector3d point;  // target frame
   Eigen::Vector2d pixel;
-  geometry::Rigid3 robot;    // eye-in-hand: gripper_from_base (B_i⁻¹); eye-to-hand: base_from_gripper
+  geometry::Rigid3 robot;  // eye-in-hand: gripper_from_base (B_i⁻¹); eye-to-hand: base_from_gripper
   bool rational;
 
   template <typename T>
@@ -80,7 +83,9 @@ struct PointResidual {
     T p[3] = {T(point.x()), T(point.y()), T(point.z())}, a[3], b[3], c[3];
     applyRigid(wq, wt, p, a);
     // robot transform (constant)
-    const Eigen::Matrix<T, 3, 1> rb = robot.rotation().cast<T>() * Eigen::Matrix<T, 3, 1>(a[0], a[1], a[2]) + robot.translation().cast<T>();
+    const Eigen::Matrix<T, 3, 1> rb =
+        robot.rotation().cast<T>() * Eigen::Matrix<T, 3, 1>(a[0], a[1], a[2]) +
+        robot.translation().cast<T>();
     b[0] = rb[0];
     b[1] = rb[1];
     b[2] = rb[2];
@@ -102,14 +107,17 @@ struct PointResidual {
 }  // namespace
 
 Expected<RefinementResult> refineReprojection(const Session& s, const geometry::Rigid3& handEye,
-                                              const geometry::Rigid3& world, const RefinementOptions& o) {
+                                              const geometry::Rigid3& world,
+                                              const RefinementOptions& o) {
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
   if (!s.camera) return Status::invalidInput("refinement needs the intrinsics");
   const camera::CameraIntrinsics& c0 = s.camera->intrinsics;
   if (c0.model == camera::DistortionModel::Fisheye)
-    return Status::invalidInput("the reprojection refinement does not support the fisheye model yet");
-  if (!handEye.allFinite() || !world.allFinite()) return Status::invalidInput("refinement: non-finite initial values");
+    return Status::invalidInput(
+        "the reprojection refinement does not support the fisheye model yet");
+  if (!handEye.allFinite() || !world.allFinite())
+    return Status::invalidInput("refinement: non-finite initial values");
   const bool inHand = s.setup == handeye::Setup::EyeInHand;
   double intr[kIntr] = {c0.fx, c0.fy, c0.cx, c0.cy, 0, 0, 0, 0, 0, 0, 0, 0};
   for (size_t k = 0; k < c0.distortion.size() && k < 8; ++k) intr[4 + k] = c0.distortion[k];
@@ -133,10 +141,13 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
     }
     used.push_back({&x, x.detection->size()});
   }
-  if (used.size() < 2) return Status::degenerate("refinement needs at least 2 samples with detections");
+  if (used.size() < 2)
+    return Status::degenerate("refinement needs at least 2 samples with detections");
   for (const auto& r : all) {
-    auto* cost = new ceres::AutoDiffCostFunction<PointResidual, 2, 4, 3, 4, 3, kIntr>(new PointResidual(r));
-    problem.AddResidualBlock(cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx) : nullptr, hQ, hT, wQ, wT, intr);
+    auto* cost =
+        new ceres::AutoDiffCostFunction<PointResidual, 2, 4, 3, 4, 3, kIntr>(new PointResidual(r));
+    problem.AddResidualBlock(cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx) : nullptr, hQ,
+                             hT, wQ, wT, intr);
   }
   problem.SetManifold(hQ, new ceres::EigenQuaternionManifold());
   problem.SetManifold(wQ, new ceres::EigenQuaternionManifold());
@@ -162,7 +173,8 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
     }
     if (perSample) {
       perSample->clear();
-      for (size_t i = 0; i < used.size(); ++i) perSample->push_back(std::sqrt(ss[i] / used[i].second));
+      for (size_t i = 0; i < used.size(); ++i)
+        perSample->push_back(std::sqrt(ss[i] / used[i].second));
     }
     return std::sqrt(sum / all.size());
   };
@@ -176,16 +188,20 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
   if (o.stop != nullptr) so.callbacks.push_back(&stopCallback);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  if (o.stop != nullptr && o.stop->stopRequested()) return Status::cancelled("the refinement was cancelled");
-  if (!summary.IsSolutionUsable()) return Status::notConverged("refinement did not converge: " + summary.BriefReport());
+  if (o.stop != nullptr && o.stop->stopRequested())
+    return Status::cancelled("the refinement was cancelled");
+  if (!summary.IsSolutionUsable())
+    return Status::notConverged("refinement did not converge: " + summary.BriefReport());
   out.rmsAfterPx = rms(&out.perSampleRmsPx);
   out.iterations = static_cast<int>(summary.iterations.size());
   out.sampleCount = used.size();
   out.pointCount = all.size();
-  out.handEye = geometry::Rigid3(Eigen::Quaterniond(hQ[3], hQ[0], hQ[1], hQ[2]).normalized().toRotationMatrix(),
-                                 Eigen::Vector3d(hT[0], hT[1], hT[2]));
-  out.world = geometry::Rigid3(Eigen::Quaterniond(wQ[3], wQ[0], wQ[1], wQ[2]).normalized().toRotationMatrix(),
-                               Eigen::Vector3d(wT[0], wT[1], wT[2]));
+  out.handEye = geometry::Rigid3(
+      Eigen::Quaterniond(hQ[3], hQ[0], hQ[1], hQ[2]).normalized().toRotationMatrix(),
+      Eigen::Vector3d(hT[0], hT[1], hT[2]));
+  out.world = geometry::Rigid3(
+      Eigen::Quaterniond(wQ[3], wQ[0], wQ[1], wQ[2]).normalized().toRotationMatrix(),
+      Eigen::Vector3d(wT[0], wT[1], wT[2]));
   out.intrinsics = c0;
   out.refinedIntrinsics = o.refineIntrinsics;
   if (o.refineIntrinsics) {
@@ -193,7 +209,8 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
     out.intrinsics.fy = intr[1];
     out.intrinsics.cx = intr[2];
     out.intrinsics.cy = intr[3];
-    for (size_t k = 0; k < out.intrinsics.distortion.size(); ++k) out.intrinsics.distortion[k] = intr[4 + k];
+    for (size_t k = 0; k < out.intrinsics.distortion.size(); ++k)
+      out.intrinsics.distortion[k] = intr[4 + k];
   }
   if (!out.handEye.allFinite() || !out.world.allFinite() || !std::isfinite(out.rmsAfterPx))
     return Status::notConverged("refinement produced non-finite values");
@@ -201,8 +218,9 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
   std::vector<geometry::Rigid3> consts;
   for (const auto& [x, n] : used) {
     if (!x->pose) continue;
-    consts.push_back(inHand ? x->baseFromGripper * out.handEye * x->pose->cameraFromTarget
-                            : x->baseFromGripper.inverse() * out.handEye * x->pose->cameraFromTarget);
+    consts.push_back(inHand
+                         ? x->baseFromGripper * out.handEye * x->pose->cameraFromTarget
+                         : x->baseFromGripper.inverse() * out.handEye * x->pose->cameraFromTarget);
   }
   if (!consts.empty()) {
     const geometry::Rigid3 mean = geometry::meanTransform(consts);

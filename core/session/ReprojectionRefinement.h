@@ -2,8 +2,9 @@
 // Refinement of a hand-eye result in image space: minimise the reprojection error of every
 // detected target point in every image jointly over the hand-eye transform, the constant
 // transform of the other side and, optionally, the intrinsics (Ceres, quaternion manifold).
-//   eye-in-hand: camera_from_target_i = (gripper_from_camera)⁻¹ · (base_from_gripper_i)⁻¹ · base_from_target
-//   eye-to-hand: camera_from_target_i = (base_from_camera)⁻¹ · base_from_gripper_i · gripper_from_target
+//   eye-in-hand: camera_from_target_i = (gripper_from_camera)⁻¹ · (base_from_gripper_i)⁻¹ ·
+//   base_from_target eye-to-hand: camera_from_target_i = (base_from_camera)⁻¹ · base_from_gripper_i
+//   · gripper_from_target
 // The pose-based solvers minimise errors of the per-image PnP poses; this minimises what the
 // camera measured, the pixels, so the target's depth error no longer dominates.
 
@@ -25,9 +26,9 @@ struct RefinementOptions {
   bool check(std::string* why) const;
 };
 
-
 // Uses the session's detected samples with detections and its intrinsics.
 Expected<RefinementResult> refineReprojection(const Session& s, const geometry::Rigid3& handEye,
-                                              const geometry::Rigid3& world, const RefinementOptions& options);
+                                              const geometry::Rigid3& world,
+                                              const RefinementOptions& options);
 
 }  // namespace hew::session

@@ -1,7 +1,7 @@
 #include "session/ResultJson.h"
-#include "geometry/Units.h"
 
 #include "geometry/Rotation.h"
+#include "geometry/Units.h"
 #include "session/PoseCsv.h"
 
 #include <cmath>
@@ -31,7 +31,10 @@ nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t) {
           {"quaternion_xyzw", {q(0), q(1), q(2), q(3)}},
           {"axis", {aa.axis.x(), aa.axis.y(), aa.axis.z()}},
           {"angle_deg", aa.angle * kDegPerRad},
-          {"rpy_deg", {{"roll_x", rpy.roll * kDegPerRad}, {"pitch_y", rpy.pitch * kDegPerRad}, {"yaw_z", rpy.yaw * kDegPerRad}}}};
+          {"rpy_deg",
+           {{"roll_x", rpy.roll * kDegPerRad},
+            {"pitch_y", rpy.pitch * kDegPerRad},
+            {"yaw_z", rpy.yaw * kDegPerRad}}}};
 }
 
 namespace {
@@ -57,16 +60,18 @@ nlohmann::json uncertaintyToJson(const handeye::Uncertainty& u, const char* of) 
   for (int a = 0; a < 6; ++a)
     for (int b = 0; b < 6; ++b) cov.push_back(finite(u.covariance(a, b)));
   j["covariance_rad_m_row_major"] = cov;
-  j["per_axis_rotation_deg_1sigma"] = {std::sqrt(u.covariance(0, 0)) * kDegPerRad, std::sqrt(u.covariance(1, 1)) * kDegPerRad,
+  j["per_axis_rotation_deg_1sigma"] = {std::sqrt(u.covariance(0, 0)) * kDegPerRad,
+                                       std::sqrt(u.covariance(1, 1)) * kDegPerRad,
                                        std::sqrt(u.covariance(2, 2)) * kDegPerRad};
-  j["per_axis_translation_m_1sigma"] = {std::sqrt(u.covariance(3, 3)), std::sqrt(u.covariance(4, 4)),
-                                        std::sqrt(u.covariance(5, 5))};
+  j["per_axis_translation_m_1sigma"] = {
+      std::sqrt(u.covariance(3, 3)), std::sqrt(u.covariance(4, 4)), std::sqrt(u.covariance(5, 5))};
   return j;
 }
 
 }  // namespace
 
-nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, const handeye::RobotWorldOptions& options) {
+nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report,
+                                      const handeye::RobotWorldOptions& options) {
   using namespace handeye;
   const bool inHand = report.setup == Setup::EyeInHand;
   HandEyeReport shell;
@@ -75,13 +80,16 @@ nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, c
   shell.sampleIds = report.sampleIds;
   nlohmann::json j = handEyeReportToJson(shell, options.handEye);
   j["problem"] = "robot-world";
-  j["frames"] = inHand ? nlohmann::json{{"X", "camera_from_gripper"}, {"Z", "target_from_base"},
+  j["frames"] = inHand ? nlohmann::json{{"X", "camera_from_gripper"},
+                                        {"Z", "target_from_base"},
                                         {"reported", {"gripper_from_camera", "base_from_target"}}}
-                       : nlohmann::json{{"X", "camera_from_base"}, {"Z", "target_from_gripper"},
+                       : nlohmann::json{{"X", "camera_from_base"},
+                                        {"Z", "target_from_gripper"},
                                         {"reported", {"base_from_camera", "gripper_from_target"}}};
   j["results"] = nlohmann::json::array();
   for (const auto& r : report.results) {
-    nlohmann::json e = {{"method", robotWorldMethodName(r.method)}, {"ok", r.ok}, {"time_us", finite(r.timeUs)}};
+    nlohmann::json e = {
+        {"method", robotWorldMethodName(r.method)}, {"ok", r.ok}, {"time_us", finite(r.timeUs)}};
     if (!r.ok) {
       e["error"] = r.error;
       j["results"].push_back(e);
@@ -91,9 +99,11 @@ nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, c
     const geometry::Rigid3& w = r.world;
     const char* heName = inHand ? "gripper_from_camera" : "base_from_camera";
     const char* wName = inHand ? "base_from_target" : "gripper_from_target";
-    e["transforms"] = {{heName, rigidToJson(he)}, {wName, rigidToJson(w)},
-                       {inHand ? "camera_from_gripper" : "camera_from_base", rigidToJson(he.inverse())},
-                       {inHand ? "target_from_base" : "target_from_gripper", rigidToJson(w.inverse())}};
+    e["transforms"] = {
+        {heName, rigidToJson(he)},
+        {wName, rigidToJson(w)},
+        {inHand ? "camera_from_gripper" : "camera_from_base", rigidToJson(he.inverse())},
+        {inHand ? "target_from_base" : "target_from_gripper", rigidToJson(w.inverse())}};
     e["details"] = {{heName, rigidDetailsToJson(he)}, {wName, rigidDetailsToJson(w)}};
     e["residuals"] = spreadToJson(r.spread, inHand ? "base_from_target" : "base_from_camera");
     e["residuals_axzb"] = {{"rotation_deg_mean", finite(r.axzb.rotationDegMean)},
@@ -109,7 +119,8 @@ nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, c
     j["results"].push_back(e);
   }
   j["selected_method"] = report.selected >= 0
-                             ? nlohmann::json(robotWorldMethodName(report.results[static_cast<size_t>(report.selected)].method))
+                             ? nlohmann::json(robotWorldMethodName(
+                                   report.results[static_cast<size_t>(report.selected)].method))
                              : nlohmann::json(nullptr);
   return j;
 }
@@ -118,25 +129,33 @@ std::string robotWorldReportToText(const handeye::RobotWorldReport& report) {
   using namespace handeye;
   const bool inHand = report.setup == Setup::EyeInHand;
   std::ostringstream s;
-  s << "robot-world AX = ZB, setup " << setupName(report.setup) << ", " << report.sampleIds.size() << " samples\n";
-  s << (inHand ? "X = camera_from_gripper, Z = target_from_base (reported: gripper_from_camera, base_from_target)\n"
-               : "X = camera_from_base, Z = target_from_gripper (reported: base_from_camera, gripper_from_target)\n");
-  s << std::left << std::setw(16) << "method" << std::right << std::setw(11) << "spread°" << std::setw(11) << "spread mm"
-    << std::setw(11) << "AX-ZB°" << std::setw(11) << "AX-ZB mm" << std::setw(10) << "1σ° X" << std::setw(10) << "1σ mm X"
-    << std::setw(10) << "time µs" << "\n";
+  s << "robot-world AX = ZB, setup " << setupName(report.setup) << ", " << report.sampleIds.size()
+    << " samples\n";
+  s << (inHand ? "X = camera_from_gripper, Z = target_from_base (reported: gripper_from_camera, "
+                 "base_from_target)\n"
+               : "X = camera_from_base, Z = target_from_gripper (reported: base_from_camera, "
+                 "gripper_from_target)\n");
+  s << std::left << std::setw(16) << "method" << std::right << std::setw(11) << "spread°"
+    << std::setw(11) << "spread mm" << std::setw(11) << "AX-ZB°" << std::setw(11) << "AX-ZB mm"
+    << std::setw(10) << "1σ° X" << std::setw(10) << "1σ mm X" << std::setw(10) << "time µs"
+    << "\n";
   for (size_t i = 0; i < report.results.size(); ++i) {
     const auto& r = report.results[i];
-    s << std::left << std::setw(16) << (std::string(robotWorldMethodName(r.method)) + (static_cast<int>(i) == report.selected ? " *" : ""));
+    s << std::left << std::setw(16)
+      << (std::string(robotWorldMethodName(r.method)) +
+          (static_cast<int>(i) == report.selected ? " *" : ""));
     if (!r.ok) {
       s << "failed: " << r.error << "\n";
       continue;
     }
-    s << std::right << std::fixed << std::setprecision(4) << std::setw(11) << r.spread.rotationDegMean << std::setw(11)
-      << std::setprecision(3) << r.spread.translationMMean * 1e3 << std::setw(11) << std::setprecision(4)
-      << r.axzb.rotationDegMean << std::setw(11) << std::setprecision(3) << r.axzb.translationMMean * 1e3;
+    s << std::right << std::fixed << std::setprecision(4) << std::setw(11)
+      << r.spread.rotationDegMean << std::setw(11) << std::setprecision(3)
+      << r.spread.translationMMean * 1e3 << std::setw(11) << std::setprecision(4)
+      << r.axzb.rotationDegMean << std::setw(11) << std::setprecision(3)
+      << r.axzb.translationMMean * 1e3;
     if (r.uncertaintyHandEye.available)
-      s << std::setw(10) << std::setprecision(4) << r.uncertaintyHandEye.rotationDeg << std::setw(10) << std::setprecision(3)
-        << r.uncertaintyHandEye.translationM * 1e3;
+      s << std::setw(10) << std::setprecision(4) << r.uncertaintyHandEye.rotationDeg
+        << std::setw(10) << std::setprecision(3) << r.uncertaintyHandEye.translationM * 1e3;
     else
       s << std::setw(10) << "-" << std::setw(10) << "-";
     s << std::setw(10) << std::setprecision(0) << r.timeUs << "\n";
@@ -145,16 +164,19 @@ std::string robotWorldReportToText(const handeye::RobotWorldReport& report) {
     const auto& r = report.results[static_cast<size_t>(report.selected)];
     const geometry::Rigid3& he = r.handEye;
     const geometry::Rigid3& w = r.world;
-    s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << ": t = [" << he.translation().transpose()
-      << "] m, q_xyzw = [" << he.quaternionXyzw().transpose() << "]\n";
-    s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = [" << w.translation().transpose() << "] m, q_xyzw = ["
-      << w.quaternionXyzw().transpose() << "]\n";
+    s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << ": t = ["
+      << he.translation().transpose() << "] m, q_xyzw = [" << he.quaternionXyzw().transpose()
+      << "]\n";
+    s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = ["
+      << w.translation().transpose() << "] m, q_xyzw = [" << w.quaternionXyzw().transpose()
+      << "]\n";
   }
   for (const auto& w : report.diagnostics.warnings) s << "warning: " << w << "\n";
   return s.str();
 }
 
-nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const handeye::HandEyeOptions& options) {
+nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
+                                   const handeye::HandEyeOptions& options) {
   using namespace handeye;
   nlohmann::json j;
   j["setup"] = setupName(report.setup);
@@ -190,8 +212,10 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const h
     e["time_us"] = finite(r.timeUs);
     j["results"].push_back(e);
   }
-  j["selected_method"] = report.selected >= 0 ? nlohmann::json(methodName(report.results[static_cast<size_t>(report.selected)].method))
-                                              : nlohmann::json(nullptr);
+  j["selected_method"] =
+      report.selected >= 0
+          ? nlohmann::json(methodName(report.results[static_cast<size_t>(report.selected)].method))
+          : nlohmann::json(nullptr);
   const auto& d = report.diagnostics;
   nlohmann::json inv = nlohmann::json::array();
   for (const auto& m : d.invariants)
@@ -209,7 +233,8 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const h
                       {"motion_angle_deg_min", d.minMotionAngleDeg},
                       {"motion_angle_deg_median", d.medianMotionAngleDeg},
                       {"motion_angle_deg_max", d.maxMotionAngleDeg},
-                      {"axis_singular_values", {d.axisSingularValues(0), d.axisSingularValues(1), d.axisSingularValues(2)}},
+                      {"axis_singular_values",
+                       {d.axisSingularValues(0), d.axisSingularValues(1), d.axisSingularValues(2)}},
                       {"axis_spread_deg", d.largestAxisSpreadDeg},
                       {"near_pi_motions", d.nearPiMotions},
                       {"inconsistent_samples", d.inconsistentSamples},
@@ -229,20 +254,24 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report) {
   const bool inHand = report.setup == Setup::EyeInHand;
   s << "setup " << setupName(report.setup) << ", " << report.diagnostics.sampleCount << " samples, "
     << report.diagnostics.motionCount << " motions (" << report.diagnostics.motionSet << ")\n";
-  s << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "rot mean°" << std::setw(13)
-    << "trans mean mm" << std::setw(12) << "1σ rot°" << std::setw(11) << "1σ mm" << std::setw(11) << "time µs" << "\n";
+  s << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "rot mean°"
+    << std::setw(13) << "trans mean mm" << std::setw(12) << "1σ rot°" << std::setw(11) << "1σ mm"
+    << std::setw(11) << "time µs"
+    << "\n";
   for (size_t i = 0; i < report.results.size(); ++i) {
     const auto& r = report.results[i];
-    s << std::left << std::setw(19) << (std::string(methodName(r.method)) + (static_cast<int>(i) == report.selected ? " *" : ""));
+    s << std::left << std::setw(19)
+      << (std::string(methodName(r.method)) + (static_cast<int>(i) == report.selected ? " *" : ""));
     if (!r.ok) {
       s << "failed: " << r.error << "\n";
       continue;
     }
-    s << std::right << std::fixed << std::setprecision(4) << std::setw(12) << r.spread.rotationDegMean
-      << std::setw(13) << std::setprecision(3) << r.spread.translationMMean * 1000.0;
+    s << std::right << std::fixed << std::setprecision(4) << std::setw(12)
+      << r.spread.rotationDegMean << std::setw(13) << std::setprecision(3)
+      << r.spread.translationMMean * 1000.0;
     if (r.uncertainty.available)
-      s << std::setw(12) << std::setprecision(4) << r.uncertainty.rotationDeg << std::setw(11) << std::setprecision(3)
-        << r.uncertainty.translationM * 1000.0;
+      s << std::setw(12) << std::setprecision(4) << r.uncertainty.rotationDeg << std::setw(11)
+        << std::setprecision(3) << r.uncertainty.translationM * 1000.0;
     else
       s << std::setw(12) << "-" << std::setw(11) << "-";
     s << std::setw(11) << std::setprecision(0) << r.timeUs << "\n";
@@ -252,10 +281,11 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report) {
     const geometry::Rigid3& x = r.handEye;
     const geometry::Rigid3& z = r.world;
     const Eigen::Vector4d q = x.quaternionXyzw(), qz = z.quaternionXyzw();
-    s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << " (" << methodName(r.method)
-      << "): t = [" << x.translation().transpose() << "] m, q_xyzw = [" << q.transpose() << "]\n";
-    s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = [" << z.translation().transpose()
-      << "] m, q_xyzw = [" << qz.transpose() << "]\n";
+    s << std::setprecision(6) << (inHand ? "gripper_from_camera" : "base_from_camera") << " ("
+      << methodName(r.method) << "): t = [" << x.translation().transpose() << "] m, q_xyzw = ["
+      << q.transpose() << "]\n";
+    s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = ["
+      << z.translation().transpose() << "] m, q_xyzw = [" << qz.transpose() << "]\n";
   }
   for (const auto& w : report.diagnostics.warnings) s << "warning: " << w << "\n";
   return s.str();

@@ -18,10 +18,12 @@ nlohmann::json rigidToJson(const geometry::Rigid3& t);  // 16 numbers, row-major
 nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t);
 
 // {"setup", "motion_set", "results": [...], "selected_method", "diagnostics": {...}}
-nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report, const handeye::HandEyeOptions& options);
+nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
+                                   const handeye::HandEyeOptions& options);
 
 // The same structure for AX = ZB (`residuals_axzb` beside the spread `residuals`).
-nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report, const handeye::RobotWorldOptions& options);
+nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report,
+                                      const handeye::RobotWorldOptions& options);
 std::string robotWorldReportToText(const handeye::RobotWorldReport& report);
 
 // A short table for the terminal.
@@ -31,7 +33,8 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report);
 bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string* why);
 
 // Reads back what handEyeReportToJson wrote (thresholds into `options` when given).
-Expected<handeye::HandEyeReport> handEyeReportFromJson(const nlohmann::json& j, handeye::HandEyeOptions* options);
+Expected<handeye::HandEyeReport> handEyeReportFromJson(const nlohmann::json& j,
+                                                       handeye::HandEyeOptions* options);
 Expected<geometry::Rigid3> rigidFromJson(const nlohmann::json& j, const std::string& what);
 
 nlohmann::json refinementToJson(const RefinementResult& r, handeye::Setup setup);
@@ -42,6 +45,7 @@ Expected<RefinementResult> refinementFromJson(const nlohmann::json& j, handeye::
 // refinement and the verdict.
 nlohmann::json calibrationResultToJson(const CalibrationResult& r, const Session& s);
 // Reads it back; `setup` is the session's.
-Expected<CalibrationResult> calibrationResultFromJson(const nlohmann::json& j, handeye::Setup setup);
+Expected<CalibrationResult> calibrationResultFromJson(const nlohmann::json& j,
+                                                      handeye::Setup setup);
 
 }  // namespace hew::session

@@ -1,8 +1,8 @@
 #include "session/RobotPoseFormat.h"
-#include "geometry/Units.h"
 
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
+#include "geometry/Units.h"
 
 #include <cerrno>
 #include <cmath>
@@ -54,31 +54,42 @@ Expected<RobotPoseFormat> RobotPoseFormat::preset(const std::string& name) {
     f.units = LengthUnit::Metre;
     f.rotation = RotationFormat::Matrix4ColumnMajor;  // O_T_EE, 16 numbers column-major
   } else {
-    return Status::invalidInput("unknown robot preset '" + name + "' (ur, kuka, fanuc, abb, franka)");
+    return Status::invalidInput("unknown robot preset '" + name +
+                                "' (ur, kuka, fanuc, abb, franka)");
   }
   return f;
 }
 
 bool RobotPoseFormat::parseDirection(const std::string& s, PoseDirection* out) {
-  if (s == "base_from_gripper") *out = PoseDirection::BaseFromGripper;
-  else if (s == "gripper_from_base") *out = PoseDirection::GripperFromBase;
-  else return false;
+  if (s == "base_from_gripper")
+    *out = PoseDirection::BaseFromGripper;
+  else if (s == "gripper_from_base")
+    *out = PoseDirection::GripperFromBase;
+  else
+    return false;
   return true;
 }
 
 bool RobotPoseFormat::parseUnits(const std::string& s, LengthUnit* out) {
-  if (s == "m") *out = LengthUnit::Metre;
-  else if (s == "mm") *out = LengthUnit::Millimetre;
-  else return false;
+  if (s == "m")
+    *out = LengthUnit::Metre;
+  else if (s == "mm")
+    *out = LengthUnit::Millimetre;
+  else
+    return false;
   return true;
 }
 
 bool RobotPoseFormat::parseRotation(const std::string& s, RotationFormat* out) {
   static const std::pair<const char*, RotationFormat> names[] = {
-      {"quaternion-xyzw", RotationFormat::QuaternionXyzw}, {"quaternion-wxyz", RotationFormat::QuaternionWxyz},
-      {"rotvec", RotationFormat::RotationVector},          {"euler-xyz-deg", RotationFormat::EulerXyzDeg},
-      {"euler-zyx-deg", RotationFormat::EulerZyxDeg},      {"euler-intrinsic-xyz-deg", RotationFormat::EulerIntrinsicXyzDeg},
-      {"matrix-row-major", RotationFormat::MatrixRowMajor}, {"matrix4-row-major", RotationFormat::Matrix4RowMajor},
+      {"quaternion-xyzw", RotationFormat::QuaternionXyzw},
+      {"quaternion-wxyz", RotationFormat::QuaternionWxyz},
+      {"rotvec", RotationFormat::RotationVector},
+      {"euler-xyz-deg", RotationFormat::EulerXyzDeg},
+      {"euler-zyx-deg", RotationFormat::EulerZyxDeg},
+      {"euler-intrinsic-xyz-deg", RotationFormat::EulerIntrinsicXyzDeg},
+      {"matrix-row-major", RotationFormat::MatrixRowMajor},
+      {"matrix4-row-major", RotationFormat::Matrix4RowMajor},
       {"matrix4-column-major", RotationFormat::Matrix4ColumnMajor}};
   for (const auto& [n, f] : names)
     if (s == n) {
@@ -91,36 +102,49 @@ bool RobotPoseFormat::parseRotation(const std::string& s, RotationFormat* out) {
 int RobotPoseFormat::columns() const {
   switch (rotation) {
     case RotationFormat::QuaternionXyzw:
-    case RotationFormat::QuaternionWxyz: return 8;
+    case RotationFormat::QuaternionWxyz:
+      return 8;
     case RotationFormat::RotationVector:
     case RotationFormat::EulerXyzDeg:
     case RotationFormat::EulerZyxDeg:
-    case RotationFormat::EulerIntrinsicXyzDeg: return 7;
-    case RotationFormat::MatrixRowMajor: return 13;
+    case RotationFormat::EulerIntrinsicXyzDeg:
+      return 7;
+    case RotationFormat::MatrixRowMajor:
+      return 13;
     case RotationFormat::Matrix4RowMajor:
-    case RotationFormat::Matrix4ColumnMajor: return 17;
+    case RotationFormat::Matrix4ColumnMajor:
+      return 17;
   }
   return 0;
 }
 
 std::string RobotPoseFormat::expectedColumns() const {
   switch (rotation) {
-    case RotationFormat::QuaternionXyzw: return "id,tx,ty,tz,qx,qy,qz,qw";
-    case RotationFormat::QuaternionWxyz: return "id,tx,ty,tz,qw,qx,qy,qz";
-    case RotationFormat::RotationVector: return "id,tx,ty,tz,rx,ry,rz (radians)";
+    case RotationFormat::QuaternionXyzw:
+      return "id,tx,ty,tz,qx,qy,qz,qw";
+    case RotationFormat::QuaternionWxyz:
+      return "id,tx,ty,tz,qw,qx,qy,qz";
+    case RotationFormat::RotationVector:
+      return "id,tx,ty,tz,rx,ry,rz (radians)";
     case RotationFormat::EulerXyzDeg:
     case RotationFormat::EulerZyxDeg:
-    case RotationFormat::EulerIntrinsicXyzDeg: return "id,tx,ty,tz,a,b,c (degrees)";
-    case RotationFormat::MatrixRowMajor: return "id,tx,ty,tz,r11,r12,r13,r21,r22,r23,r31,r32,r33";
-    case RotationFormat::Matrix4RowMajor: return "id,m11,m12,m13,m14,...,m44";
-    case RotationFormat::Matrix4ColumnMajor: return "id,m11,m21,m31,m41,m12,...,m44";
+    case RotationFormat::EulerIntrinsicXyzDeg:
+      return "id,tx,ty,tz,a,b,c (degrees)";
+    case RotationFormat::MatrixRowMajor:
+      return "id,tx,ty,tz,r11,r12,r13,r21,r22,r23,r31,r32,r33";
+    case RotationFormat::Matrix4RowMajor:
+      return "id,m11,m12,m13,m14,...,m44";
+    case RotationFormat::Matrix4ColumnMajor:
+      return "id,m11,m21,m31,m41,m12,...,m44";
   }
   return "";
 }
 
-Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v, const RobotPoseFormat& f) {
+Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v,
+                                                const RobotPoseFormat& f) {
   if (static_cast<int>(v.size()) + 1 != f.columns())
-    return Status::invalidInput(std::to_string(v.size() + 1) + " columns, expected " + f.expectedColumns());
+    return Status::invalidInput(std::to_string(v.size() + 1) + " columns, expected " +
+                                f.expectedColumns());
   Eigen::Matrix3d r;
   Eigen::Vector3d t(v[0], v[1], v[2]);
   switch (f.rotation) {
@@ -131,7 +155,8 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v, co
                                    : geometry::Quat(v[3], v[4], v[5], v[6]);
       if (std::abs(q.norm() - 1.0) > 1e-3) {
         std::ostringstream s;
-        s << "the quaternion has norm " << q.norm() << ", not 1: check the order (" << f.expectedColumns() << ")";
+        s << "the quaternion has norm " << q.norm() << ", not 1: check the order ("
+          << f.expectedColumns() << ")";
         return Status::invalidInput(s.str());
       }
       r = geometry::rotationFromQuaternion(q.normalized());
@@ -141,13 +166,16 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v, co
       r = geometry::rotationFromRotationVector(Eigen::Vector3d(v[3], v[4], v[5]));
       break;
     case RotationFormat::EulerXyzDeg:
-      r = axisRotation(2, v[5] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) * axisRotation(0, v[3] * kRadPerDeg);
+      r = axisRotation(2, v[5] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) *
+          axisRotation(0, v[3] * kRadPerDeg);
       break;
     case RotationFormat::EulerZyxDeg:
-      r = axisRotation(2, v[3] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) * axisRotation(0, v[5] * kRadPerDeg);
+      r = axisRotation(2, v[3] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) *
+          axisRotation(0, v[5] * kRadPerDeg);
       break;
     case RotationFormat::EulerIntrinsicXyzDeg:
-      r = axisRotation(0, v[3] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) * axisRotation(2, v[5] * kRadPerDeg);
+      r = axisRotation(0, v[3] * kRadPerDeg) * axisRotation(1, v[4] * kRadPerDeg) *
+          axisRotation(2, v[5] * kRadPerDeg);
       break;
     case RotationFormat::MatrixRowMajor:
       r << v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11];
@@ -157,17 +185,21 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v, co
       Eigen::Matrix4d m;
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
-          m(i, j) = f.rotation == RotationFormat::Matrix4RowMajor ? v[static_cast<size_t>(4 * i + j)]
-                                                                  : v[static_cast<size_t>(4 * j + i)];
+          m(i, j) = f.rotation == RotationFormat::Matrix4RowMajor
+                        ? v[static_cast<size_t>(4 * i + j)]
+                        : v[static_cast<size_t>(4 * j + i)];
       std::string why;
-      if (!geometry::isValidRigid(m, 1e-4, &why)) return Status::invalidInput("the 4x4 matrix is not a rigid transform: " + why +
-                                                                              " (is it " + (f.rotation == RotationFormat::Matrix4RowMajor ? "column" : "row") + "-major?)");
+      if (!geometry::isValidRigid(m, 1e-4, &why))
+        return Status::invalidInput(
+            "the 4x4 matrix is not a rigid transform: " + why + " (is it " +
+            (f.rotation == RotationFormat::Matrix4RowMajor ? "column" : "row") + "-major?)");
       r = m.topLeftCorner<3, 3>();
       t = m.topRightCorner<3, 1>();
       break;
     }
   }
-  if (!geometry::isRotation(r, 1e-4)) return Status::invalidInput("the rotation is not a rotation matrix (orthonormal, det +1)");
+  if (!geometry::isRotation(r, 1e-4))
+    return Status::invalidInput("the rotation is not a rotation matrix (orthonormal, det +1)");
   r = geometry::projectToRotation(r);
   if (f.units == LengthUnit::Millimetre) t *= 1e-3;
   geometry::Rigid3 pose(r, t);
@@ -175,7 +207,8 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v, co
   return pose;
 }
 
-Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path, const RobotPoseFormat& format) {
+Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path,
+                                                     const RobotPoseFormat& format) {
   std::ifstream in(path);
   if (!in) return Status::ioError("cannot open robot poses file '" + path + "'");
   std::vector<IdentifiedPose> out;
@@ -185,31 +218,38 @@ Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path, co
   bool header = false;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if (line.find_first_not_of(" \t\r") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
+      continue;
     const auto f = fields(line);
     if (!header) {
       header = true;
       char* end = nullptr;
       if (f.size() > 1 && (std::strtod(f[1].c_str(), &end), end && *end == '\0' && !f[1].empty()))
-        return Status::invalidInput("robot poses file '" + path + "' line " + std::to_string(lineNo) +
-                                    ": expected a header line (" + format.expectedColumns() + ")");
+        return Status::invalidInput("robot poses file '" + path + "' line " +
+                                    std::to_string(lineNo) + ": expected a header line (" +
+                                    format.expectedColumns() + ")");
       continue;
     }
     const std::string where = "robot poses file '" + path + "' line " + std::to_string(lineNo);
     if (static_cast<int>(f.size()) != format.columns())
-      return Status::invalidInput(where + ": " + std::to_string(f.size()) + " fields, expected " + format.expectedColumns());
-    if (f[0].empty() || !ids.insert(f[0]).second) return Status::invalidInput(where + ": empty or repeated id '" + f[0] + "'");
+      return Status::invalidInput(where + ": " + std::to_string(f.size()) + " fields, expected " +
+                                  format.expectedColumns());
+    if (f[0].empty() || !ids.insert(f[0]).second)
+      return Status::invalidInput(where + ": empty or repeated id '" + f[0] + "'");
     std::vector<double> v;
     for (size_t c = 1; c < f.size(); ++c) {
       char* end = nullptr;
       errno = 0;
       const double x = std::strtod(f[c].c_str(), &end);
       if (f[c].empty() || *end != '\0' || errno != 0 || !std::isfinite(x))
-        return Status::invalidInput(where + " column " + std::to_string(c + 1) + ": '" + f[c] + "' is not a finite number");
+        return Status::invalidInput(where + " column " + std::to_string(c + 1) + ": '" + f[c] +
+                                    "' is not a finite number");
       v.push_back(x);
     }
     auto pose = robotPoseFromNumbers(v, format);
-    if (!pose) return Status::invalidInput(where + " (id " + f[0] + "): " + pose.status().message());
+    if (!pose)
+      return Status::invalidInput(where + " (id " + f[0] + "): " + pose.status().message());
     out.push_back({f[0], *pose});
   }
   if (out.empty()) return Status::invalidInput("robot poses file '" + path + "' has no data rows");

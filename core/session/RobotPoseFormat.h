@@ -14,11 +14,12 @@ namespace hew::session {
 enum class PoseDirection { BaseFromGripper, GripperFromBase };
 enum class LengthUnit { Metre, Millimetre };
 enum class RotationFormat {
-  QuaternionXyzw,        // qx qy qz qw (Hamilton)
-  QuaternionWxyz,        // qw qx qy qz (ABB, Eigen's constructor order)
-  RotationVector,        // rx ry rz = θ·n in radians (UR)
-  EulerXyzDeg,           // a b c: extrinsic x, y, z (fixed axes): R = Rz(c)·Ry(b)·Rx(a) (FANUC W P R; REP-103 roll pitch yaw)
-  EulerZyxDeg,           // a b c: intrinsic z, y', x'': R = Rz(a)·Ry(b)·Rx(c) (KUKA A B C)
+  QuaternionXyzw,  // qx qy qz qw (Hamilton)
+  QuaternionWxyz,  // qw qx qy qz (ABB, Eigen's constructor order)
+  RotationVector,  // rx ry rz = θ·n in radians (UR)
+  EulerXyzDeg,     // a b c: extrinsic x, y, z (fixed axes): R = Rz(c)·Ry(b)·Rx(a) (FANUC W P R;
+                   // REP-103 roll pitch yaw)
+  EulerZyxDeg,     // a b c: intrinsic z, y', x'': R = Rz(a)·Ry(b)·Rx(c) (KUKA A B C)
   EulerIntrinsicXyzDeg,  // a b c: intrinsic x, y', z'': R = Rx(a)·Ry(b)·Rz(c)
   MatrixRowMajor,        // r11 r12 r13 r21 ... r33 after the translation
   Matrix4RowMajor,       // 16 numbers, row-major homogeneous matrix (translation inside)
@@ -41,9 +42,11 @@ struct RobotPoseFormat {
 };
 
 // Reads a robot pose file and returns base_from_gripper in metres whatever the format.
-Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path, const RobotPoseFormat& format);
+Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path,
+                                                     const RobotPoseFormat& format);
 
 // Converts one row's numbers (without the id) to base_from_gripper.
-Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& values, const RobotPoseFormat& format);
+Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& values,
+                                                const RobotPoseFormat& format);
 
 }  // namespace hew::session

@@ -16,9 +16,10 @@ namespace {
 // The thesis method on ideal (undistorted, skew-free) pixels u = fx x + cx, v = fy y + cy:
 // every distortion model of CameraIntrinsics is removed by its own undistortion, and the
 // pose of the normalised points is unchanged (eq. 4.3–4.4).
-Expected<camera::TargetPoseResult> thesisPose(const targets::TargetDetection& d, const camera::CameraIntrinsics& k,
-                                              const camera::TargetPoseOptions& o, pose::PoseMethod m,
-                                              const pose::PoseOptions& po) {
+Expected<camera::TargetPoseResult> thesisPose(const targets::TargetDetection& d,
+                                              const camera::CameraIntrinsics& k,
+                                              const camera::TargetPoseOptions& o,
+                                              pose::PoseMethod m, const pose::PoseOptions& po) {
   std::vector<cv::Point2d> px;
   px.reserve(d.size());
   for (const auto& p : d.imagePoints) px.emplace_back(p.x(), p.y());
@@ -33,21 +34,26 @@ Expected<camera::TargetPoseResult> thesisPose(const targets::TargetDetection& d,
   pk.cy = k.cy;
   auto r = pose::estimatePose(m, d.objectPoints, ideal, pk, po);
   if (!r) return r.status();
-  if (!r->converged) return Status::degenerate(std::string(pose::poseMethodName(m)) + " did not converge");
+  if (!r->converged)
+    return Status::degenerate(std::string(pose::poseMethodName(m)) + " did not converge");
   camera::TargetPoseResult out;
   std::vector<geometry::Rigid3> poses;
   if (r->solutions.empty()) poses.push_back(r->cameraFromObject);
   for (const auto& s : r->solutions) poses.push_back(s.cameraFromObject);
   // Errors on the detected (distorted) pixels, as OpenCV's path reports them.
-  for (const auto& p : poses) out.solutions.push_back({p, camera::rmsOf(camera::reprojectionResiduals(d, k, p))});
+  for (const auto& p : poses)
+    out.solutions.push_back({p, camera::rmsOf(camera::reprojectionResiduals(d, k, p))});
   std::stable_sort(out.solutions.begin(), out.solutions.end(),
-                   [](const camera::PoseSolution& a, const camera::PoseSolution& b) { return a.rmsPx < b.rmsPx; });
+                   [](const camera::PoseSolution& a, const camera::PoseSolution& b) {
+                     return a.rmsPx < b.rmsPx;
+                   });
   out.cameraFromTarget = out.solutions[0].cameraFromTarget;
   out.rmsPx = out.solutions[0].rmsPx;
   out.residualsPx = camera::reprojectionResiduals(d, k, out.cameraFromTarget);
   // The same ambiguity rule as the OpenCV path, on the two coplanar solutions (fig. 4.8).
-  out.ambiguous = out.solutions.size() > 1 &&
-                  out.solutions[1].rmsPx < o.ambiguityRatio * out.solutions[0].rmsPx + o.ambiguityMarginPx;
+  out.ambiguous =
+      out.solutions.size() > 1 &&
+      out.solutions[1].rmsPx < o.ambiguityRatio * out.solutions[0].rmsPx + o.ambiguityMarginPx;
   if (!std::isfinite(out.rmsPx)) return Status::degenerate("non-finite reprojection error");
   return out;
 }

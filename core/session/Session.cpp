@@ -4,10 +4,14 @@ namespace hew::session {
 
 const char* sampleStateName(SampleState s) {
   switch (s) {
-    case SampleState::Pending: return "pending";
-    case SampleState::Detected: return "detected";
-    case SampleState::Rejected: return "rejected";
-    case SampleState::Excluded: return "excluded";
+    case SampleState::Pending:
+      return "pending";
+    case SampleState::Detected:
+      return "detected";
+    case SampleState::Rejected:
+      return "rejected";
+    case SampleState::Excluded:
+      return "excluded";
   }
   return "pending";
 }
@@ -22,19 +26,26 @@ std::optional<SampleState> sampleStateFromName(const std::string& n) {
 
 const char* sampleVerdictName(SampleVerdict v) {
   switch (v) {
-    case SampleVerdict::Good: return "good";
-    case SampleVerdict::OverThreshold: return "over-threshold";
-    case SampleVerdict::Inconsistent: return "inconsistent";
-    case SampleVerdict::Excluded: return "excluded";
-    case SampleVerdict::Rejected: return "rejected";
-    case SampleVerdict::Pending: return "pending";
+    case SampleVerdict::Good:
+      return "good";
+    case SampleVerdict::OverThreshold:
+      return "over-threshold";
+    case SampleVerdict::Inconsistent:
+      return "inconsistent";
+    case SampleVerdict::Excluded:
+      return "excluded";
+    case SampleVerdict::Rejected:
+      return "rejected";
+    case SampleVerdict::Pending:
+      return "pending";
   }
   return "pending";
 }
 
 std::optional<SampleVerdict> sampleVerdictFromName(const std::string& n) {
-  for (SampleVerdict v : {SampleVerdict::Good, SampleVerdict::OverThreshold, SampleVerdict::Inconsistent,
-                          SampleVerdict::Excluded, SampleVerdict::Rejected, SampleVerdict::Pending})
+  for (SampleVerdict v :
+       {SampleVerdict::Good, SampleVerdict::OverThreshold, SampleVerdict::Inconsistent,
+        SampleVerdict::Excluded, SampleVerdict::Rejected, SampleVerdict::Pending})
     if (n == sampleVerdictName(v)) return v;
   return std::nullopt;
 }

@@ -34,27 +34,27 @@ std::optional<SampleState> sampleStateFromName(const std::string& name);
 struct SamplePose {
   geometry::Rigid3 cameraFromTarget;
   std::string source = "estimated";  // "estimated" (PnP on the detection) or "given" (imported)
-  std::string method;                // estimated: "opencv" or the core/pose method that gave the pose
-  std::string fallback;              // why the chosen pose method was not used ("" when it was)
+  std::string method;    // estimated: "opencv" or the core/pose method that gave the pose
+  std::string fallback;  // why the chosen pose method was not used ("" when it was)
   double reprojectionRmsPx = 0.0;
   bool ambiguous = false;
-  double secondSolutionRmsPx = 0.0;           // the other IPPE solution (planar targets)
-  std::vector<Eigen::Vector2d> residualsPx;   // per detected point, projected − detected
+  double secondSolutionRmsPx = 0.0;          // the other IPPE solution (planar targets)
+  std::vector<Eigen::Vector2d> residualsPx;  // per detected point, projected − detected
 };
 
 struct Sample {
-  std::string id;                  // stable, unique in the session
-  std::string image;               // relative to the session file's folder ("" when none)
+  std::string id;     // stable, unique in the session
+  std::string image;  // relative to the session file's folder ("" when none)
   geometry::Rigid3 baseFromGripper;
   SampleState state = SampleState::Pending;
-  std::string reason;              // for rejected / excluded
+  std::string reason;  // for rejected / excluded
   std::optional<targets::TargetDetection> detection;
   std::optional<SamplePose> pose;
 };
 
 struct CameraInfo {
   camera::CameraIntrinsics intrinsics;
-  std::string source;  // "file:<path>", "calibrated", "given", "ground-truth"
+  std::string source;             // "file:<path>", "calibrated", "given", "ground-truth"
   double calibrationRmsPx = 0.0;  // when calibrated
 };
 
@@ -63,12 +63,13 @@ struct CameraInfo {
 struct CalibrationSettings {
   handeye::MotionSet motions = handeye::MotionSet::Auto;
   std::vector<handeye::Method> methods = {handeye::Method::TsaiLenz, handeye::Method::Quaternion,
-                                          handeye::Method::Nonlinear, handeye::Method::NonlinearReduced};
-  double maxRotationResidualDeg = 0.5;     // a used sample beyond is flagged (verdict: fail)
+                                          handeye::Method::Nonlinear,
+                                          handeye::Method::NonlinearReduced};
+  double maxRotationResidualDeg = 0.5;  // a used sample beyond is flagged (verdict: fail)
   double maxTranslationResidualMm = 2.0;
-  double invariantAngleToleranceDeg = 1.0; // screw invariants, eq. 2.22–2.23
+  double invariantAngleToleranceDeg = 1.0;  // screw invariants, eq. 2.22–2.23
   double invariantPitchToleranceMm = 10.0;
-  bool refine = true;                      // image-space refinement when the session has images
+  bool refine = true;  // image-space refinement when the session has images
   bool refineIntrinsics = false;
 
   bool check(std::string* why) const;
@@ -83,8 +84,9 @@ struct Session {
   std::optional<CameraInfo> camera;
   std::vector<Sample> samples;
   CalibrationSettings settings;
-  std::optional<CalibrationResult> result;  // the last calibration (saved as `calibrate --json` writes it)
-  nlohmann::json notes;   // free user data kept as is (sim: the ground-truth file name)
+  std::optional<CalibrationResult>
+      result;            // the last calibration (saved as `calibrate --json` writes it)
+  nlohmann::json notes;  // free user data kept as is (sim: the ground-truth file name)
 
   const Sample* find(const std::string& id) const;
   size_t count(SampleState s) const;

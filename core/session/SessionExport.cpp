@@ -24,8 +24,10 @@ Status exportOpenCvYaml(const std::string& path, const std::string& name, const 
       for (int k = 0; k < 4; ++k) m.at<double>(r, k) = e(r, k);
     fs << name << m;
     if (c) {
-      fs << "image_width" << c->width << "image_height" << c->height << "camera_matrix" << c->cameraMatrix();
-      fs << "distortion_coefficients" << (c->distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c->distCoeffs());
+      fs << "image_width" << c->width << "image_height" << c->height << "camera_matrix"
+         << c->cameraMatrix();
+      fs << "distortion_coefficients"
+         << (c->distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c->distCoeffs());
     }
   } catch (const cv::Exception& e) {
     return Status::ioError("cannot write " + path + ": " + e.what());
@@ -33,13 +35,15 @@ Status exportOpenCvYaml(const std::string& path, const std::string& name, const 
   return Status::ok();
 }
 
-Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path, const std::string& name) {
+Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
+                                                   const std::string& name) {
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) return Status::ioError("cannot open " + path);
     cv::Mat m;
     fs[name] >> m;
-    if (m.rows != 4 || m.cols != 4) return Status::invalidInput(path + ": no 4x4 matrix '" + name + "'");
+    if (m.rows != 4 || m.cols != 4)
+      return Status::invalidInput(path + ": no 4x4 matrix '" + name + "'");
     m.convertTo(m, CV_64F);
     Eigen::Matrix4d e;
     for (int r = 0; r < 4; ++r)
@@ -57,13 +61,16 @@ std::string rosStaticTransformLaunch(const geometry::Rigid3& t, const FramePair&
   std::ostringstream s;
   s << std::setprecision(12);
   s << "<launch>\n  <!-- " << f.parent << "_from_" << f.child << " (HandEye Workbench) -->\n"
-    << "  <node pkg=\"tf2_ros\" type=\"static_transform_publisher\" name=\"" << f.child << "_broadcaster\"\n"
-    << "        args=\"" << t.translation().x() << ' ' << t.translation().y() << ' ' << t.translation().z() << ' '
-    << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << ' ' << f.parent << ' ' << f.child << "\" />\n</launch>\n";
+    << "  <node pkg=\"tf2_ros\" type=\"static_transform_publisher\" name=\"" << f.child
+    << "_broadcaster\"\n"
+    << "        args=\"" << t.translation().x() << ' ' << t.translation().y() << ' '
+    << t.translation().z() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << ' '
+    << f.parent << ' ' << f.child << "\" />\n</launch>\n";
   return s.str();
 }
 
-Expected<geometry::Rigid3> parseRosStaticTransformLaunch(const std::string& text, FramePair* frames) {
+Expected<geometry::Rigid3> parseRosStaticTransformLaunch(const std::string& text,
+                                                         FramePair* frames) {
   std::smatch m;
   if (!std::regex_search(text, m, std::regex(R"re(args\s*=\s*"([^"]*)")re")))
     return Status::invalidInput("no static_transform_publisher args in the launch file");
@@ -71,19 +78,24 @@ Expected<geometry::Rigid3> parseRosStaticTransformLaunch(const std::string& text
   double v[7];
   FramePair f;
   for (double& x : v)
-    if (!(s >> x)) return Status::invalidInput("static_transform_publisher args need x y z qx qy qz qw parent child");
-  if (!(s >> f.parent >> f.child)) return Status::invalidInput("static_transform_publisher args lack the frame names");
+    if (!(s >> x))
+      return Status::invalidInput(
+          "static_transform_publisher args need x y z qx qy qz qw parent child");
+  if (!(s >> f.parent >> f.child))
+    return Status::invalidInput("static_transform_publisher args lack the frame names");
   if (frames) *frames = f;
-  return geometry::Rigid3::fromTranslationQuaternionXyzw({v[0], v[1], v[2]}, v[3], v[4], v[5], v[6]);
+  return geometry::Rigid3::fromTranslationQuaternionXyzw({v[0], v[1], v[2]}, v[3], v[4], v[5],
+                                                         v[6]);
 }
 
 std::string urdfJoint(const geometry::Rigid3& t, const FramePair& f, const std::string& jointName) {
   const auto rpy = geometry::rollPitchYawFromRotation(t.rotation());
   std::ostringstream s;
   s << std::setprecision(12);
-  s << "<joint name=\"" << jointName << "\" type=\"fixed\">\n  <parent link=\"" << f.parent << "\"/>\n  <child link=\""
-    << f.child << "\"/>\n  <origin xyz=\"" << t.translation().x() << ' ' << t.translation().y() << ' '
-    << t.translation().z() << "\" rpy=\"" << rpy.roll << ' ' << rpy.pitch << ' ' << rpy.yaw << "\"/>\n</joint>\n";
+  s << "<joint name=\"" << jointName << "\" type=\"fixed\">\n  <parent link=\"" << f.parent
+    << "\"/>\n  <child link=\"" << f.child << "\"/>\n  <origin xyz=\"" << t.translation().x() << ' '
+    << t.translation().y() << ' ' << t.translation().z() << "\" rpy=\"" << rpy.roll << ' '
+    << rpy.pitch << ' ' << rpy.yaw << "\"/>\n</joint>\n";
   return s.str();
 }
 

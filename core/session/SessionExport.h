@@ -26,12 +26,16 @@ struct FramePair {
 
 Status exportOpenCvYaml(const std::string& path, const std::string& name, const geometry::Rigid3& t,
                         const camera::CameraIntrinsics* intrinsics = nullptr);
-Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path, const std::string& name);
+Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
+                                                   const std::string& name);
 
-std::string rosStaticTransformLaunch(const geometry::Rigid3& parentFromChild, const FramePair& frames);
-Expected<geometry::Rigid3> parseRosStaticTransformLaunch(const std::string& text, FramePair* frames = nullptr);
+std::string rosStaticTransformLaunch(const geometry::Rigid3& parentFromChild,
+                                     const FramePair& frames);
+Expected<geometry::Rigid3> parseRosStaticTransformLaunch(const std::string& text,
+                                                         FramePair* frames = nullptr);
 
-std::string urdfJoint(const geometry::Rigid3& parentFromChild, const FramePair& frames, const std::string& jointName = "camera_joint");
+std::string urdfJoint(const geometry::Rigid3& parentFromChild, const FramePair& frames,
+                      const std::string& jointName = "camera_joint");
 Expected<geometry::Rigid3> parseUrdfJoint(const std::string& text, FramePair* frames = nullptr);
 
 Status exportMoveItSamples(const std::string& path, const Session& s);

@@ -1,9 +1,9 @@
 #include "session/SessionImport.h"
-#include "session/SessionJson.h"
 
 #include "camera/IntrinsicsIo.h"
 #include "geometry/Rotation.h"
 #include "session/PoseCsv.h"
+#include "session/SessionJson.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -44,8 +44,11 @@ std::vector<double> yamlNumbers(const YAML::Node& n) {
   return out;
 }
 
-Expected<geometry::Rigid3> matrixFromNumbers(const std::vector<double>& v, const std::string& what) {
-  if (v.size() != 16) return Status::invalidInput(what + ": expected a 4x4 matrix (16 numbers), got " + std::to_string(v.size()));
+Expected<geometry::Rigid3> matrixFromNumbers(const std::vector<double>& v,
+                                             const std::string& what) {
+  if (v.size() != 16)
+    return Status::invalidInput(what + ": expected a 4x4 matrix (16 numbers), got " +
+                                std::to_string(v.size()));
   Eigen::Matrix4d m;
   for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = v[k];
   std::string why;
@@ -57,22 +60,25 @@ Expected<geometry::Rigid3> matrixFromNumbers(const std::vector<double>& v, const
 
 }  // namespace
 
-Expected<Session> importVispFolder(const std::string& dir, const std::string& sessionPath, handeye::Setup setup,
-                                   const targets::TargetSpec& target) {
+Expected<Session> importVispFolder(const std::string& dir, const std::string& sessionPath,
+                                   handeye::Setup setup, const targets::TargetSpec& target) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Status::ioError("ViSP folder not found: " + dir);
   std::string why;
   if (!target.check(&why)) return Status::invalidInput("target: " + why);
-  const std::regex poseRe(R"(^(.*)pose_rPe_(\d+)\.yaml$)"), imageRe(R"(^(.*)image[-_](\d+)\.(png|jpg|jpeg|bmp|pgm)$)",
-                                                                   std::regex::icase);
+  const std::regex poseRe(R"(^(.*)pose_rPe_(\d+)\.yaml$)"),
+      imageRe(R"(^(.*)image[-_](\d+)\.(png|jpg|jpeg|bmp|pgm)$)", std::regex::icase);
   std::map<int, fs::path> poses, images;
   std::vector<fs::path> xmls;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     std::smatch m;
-    if (std::regex_match(name, m, poseRe)) poses[std::stoi(m[2])] = e.path();
-    else if (std::regex_match(name, m, imageRe)) images[std::stoi(m[2])] = e.path();
-    else if (e.path().extension() == ".xml") xmls.push_back(e.path());
+    if (std::regex_match(name, m, poseRe))
+      poses[std::stoi(m[2])] = e.path();
+    else if (std::regex_match(name, m, imageRe))
+      images[std::stoi(m[2])] = e.path();
+    else if (e.path().extension() == ".xml")
+      xmls.push_back(e.path());
   }
   if (poses.empty()) return Status::invalidInput("no ViSP pose files (*pose_rPe_N.yaml) in " + dir);
   Session s;
@@ -93,12 +99,14 @@ Expected<Session> importVispFolder(const std::string& dir, const std::string& se
       YAML::Node y = YAML::LoadFile(path.string());
       const auto v = yamlNumbers(y["data"]);
       if (v.size() != 6)
-        return Status::invalidInput(path.string() + ": expected data with 6 numbers [tx ty tz θux θuy θuz], got " +
+        return Status::invalidInput(path.string() +
+                                    ": expected data with 6 numbers [tx ty tz θux θuy θuz], got " +
                                     std::to_string(v.size()));
       for (double d : v)
         if (!std::isfinite(d)) return Status::invalidInput(path.string() + ": non-finite number");
       // rPe: robot base from end-effector, translation in metres and θu in radians.
-      x.baseFromGripper = geometry::Rigid3(geometry::rotationFromRotationVector({v[3], v[4], v[5]}), {v[0], v[1], v[2]});
+      x.baseFromGripper = geometry::Rigid3(geometry::rotationFromRotationVector({v[3], v[4], v[5]}),
+                                           {v[0], v[1], v[2]});
     } catch (const YAML::Exception& e) {
       return Status::invalidInput("cannot read ViSP pose file " + path.string() + ": " + e.what());
     }
@@ -162,7 +170,8 @@ Expected<Session> importCsv(const CsvImport& in, const std::string& sessionPath)
 
 Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup setup) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return Status::ioError("MoveIt samples file not found: " + path);
+  if (!fs::is_regular_file(path, ec))
+    return Status::ioError("MoveIt samples file not found: " + path);
   Session s;
   s.setup = setup;
   try {
@@ -173,10 +182,13 @@ Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup se
     for (const auto& e : y) {
       ++k;
       if (!e["effector_wrt_world"] || !e["object_wrt_sensor"])
-        return Status::invalidInput(path + ": sample " + std::to_string(k) + " lacks effector_wrt_world or object_wrt_sensor");
-      auto b = matrixFromNumbers(yamlNumbers(e["effector_wrt_world"]), "sample " + std::to_string(k) + " effector_wrt_world");
+        return Status::invalidInput(path + ": sample " + std::to_string(k) +
+                                    " lacks effector_wrt_world or object_wrt_sensor");
+      auto b = matrixFromNumbers(yamlNumbers(e["effector_wrt_world"]),
+                                 "sample " + std::to_string(k) + " effector_wrt_world");
       if (!b) return Status::invalidInput(path + ": " + b.status().message());
-      auto c = matrixFromNumbers(yamlNumbers(e["object_wrt_sensor"]), "sample " + std::to_string(k) + " object_wrt_sensor");
+      auto c = matrixFromNumbers(yamlNumbers(e["object_wrt_sensor"]),
+                                 "sample " + std::to_string(k) + " object_wrt_sensor");
       if (!c) return Status::invalidInput(path + ": " + c.status().message());
       Sample x;
       x.id = std::to_string(k);
@@ -207,7 +219,8 @@ Expected<OpenedSession> openSession(const std::string& path) {
     const fs::path file = p / "session.json";
     if (fs::is_regular_file(file, ec)) {
       out.file = file.string();
-    } else if (fs::is_regular_file(p / "robot_poses.csv", ec) && fs::is_regular_file(p / "camera_poses.csv", ec)) {
+    } else if (fs::is_regular_file(p / "robot_poses.csv", ec) &&
+               fs::is_regular_file(p / "camera_poses.csv", ec)) {
       CsvImport in;
       in.robotPoses = (p / "robot_poses.csv").string();
       in.cameraPoses = (p / "camera_poses.csv").string();
@@ -218,9 +231,10 @@ Expected<OpenedSession> openSession(const std::string& path) {
       out.imported = true;
       return out;
     } else {
-      return Status::invalidInput("the folder " + path +
-                                  " holds neither a session.json nor robot_poses.csv and camera_poses.csv: give a "
-                                  "session file, or import pose files (handeye-workbench import)");
+      return Status::invalidInput(
+          "the folder " + path +
+          " holds neither a session.json nor robot_poses.csv and camera_poses.csv: give a "
+          "session file, or import pose files (handeye-workbench import)");
     }
   } else {
     out.file = path;

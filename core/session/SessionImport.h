@@ -16,8 +16,8 @@
 
 namespace hew::session {
 
-Expected<Session> importVispFolder(const std::string& dir, const std::string& sessionPath, handeye::Setup setup,
-                                   const targets::TargetSpec& target);
+Expected<Session> importVispFolder(const std::string& dir, const std::string& sessionPath,
+                                   handeye::Setup setup, const targets::TargetSpec& target);
 
 struct CsvImport {
   std::string robotPoses;   // required
@@ -35,8 +35,8 @@ Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup se
 // (imported into a new session whose file would be <folder>/session.json, not written).
 struct OpenedSession {
   Session session;
-  std::string file;     // the session file (to be created when imported)
-  std::string title;    // the folder's name
+  std::string file;   // the session file (to be created when imported)
+  std::string title;  // the folder's name
   bool imported = false;
 };
 Expected<OpenedSession> openSession(const std::string& path);

@@ -33,7 +33,8 @@ Expected<targets::TargetSpec> targetFromJson(const json& j) {
   try {
     targets::TargetSpec t;
     auto type = targets::targetTypeFromName(j.at("type").get<std::string>());
-    if (!type) return Status::invalidInput("unknown target type '" + j.at("type").get<std::string>() + "'");
+    if (!type)
+      return Status::invalidInput("unknown target type '" + j.at("type").get<std::string>() + "'");
     t.type = *type;
     t.rows = j.at("rows").get<int>();
     t.cols = j.at("cols").get<int>();
@@ -43,7 +44,8 @@ Expected<targets::TargetSpec> targetFromJson(const json& j) {
     t.dictionary = j.value("dictionary", std::string());
     t.firstId = j.value("first_id", 0);
     t.legacyCharuco = j.value("legacy_charuco", false);
-    auto det = targets::chessboardDetectorFromName(j.value("chessboard_detector", std::string("classic")));
+    auto det =
+        targets::chessboardDetectorFromName(j.value("chessboard_detector", std::string("classic")));
     if (!det) return Status::invalidInput("chessboard_detector must be classic or sb");
     t.chessboardDetector = *det;
     std::string why;
@@ -55,9 +57,14 @@ Expected<targets::TargetSpec> targetFromJson(const json& j) {
 }
 
 nlohmann::json intrinsicsToJson(const camera::CameraIntrinsics& c) {
-  return {{"width", c.width},   {"height", c.height}, {"fx", c.fx},
-          {"fy", c.fy},         {"cx", c.cx},         {"cy", c.cy},
-          {"skew", c.skew},     {"distortion_model", camera::distortionModelName(c.model)},
+  return {{"width", c.width},
+          {"height", c.height},
+          {"fx", c.fx},
+          {"fy", c.fy},
+          {"cx", c.cx},
+          {"cy", c.cy},
+          {"skew", c.skew},
+          {"distortion_model", camera::distortionModelName(c.model)},
           {"distortion", c.distortion}};
 }
 
@@ -89,10 +96,12 @@ nlohmann::json rigidToJson16(const geometry::Rigid3& t) {
 }
 
 Expected<geometry::Rigid3> rigidFromJson16(const json& j, const std::string& what) {
-  if (!j.is_array() || j.size() != 16) return Status::invalidInput(what + ": expected 16 numbers (row-major 4x4)");
+  if (!j.is_array() || j.size() != 16)
+    return Status::invalidInput(what + ": expected 16 numbers (row-major 4x4)");
   Eigen::Matrix4d m;
   for (int k = 0; k < 16; ++k) {
-    if (!j[k].is_number()) return Status::invalidInput(what + ": entry " + std::to_string(k) + " is not a number");
+    if (!j[k].is_number())
+      return Status::invalidInput(what + ": entry " + std::to_string(k) + " is not a number");
     m(k / 4, k % 4) = j[k].get<double>();
   }
   std::string why;
@@ -100,7 +109,8 @@ Expected<geometry::Rigid3> rigidFromJson16(const json& j, const std::string& wha
   geometry::Rigid3 t = geometry::Rigid3::fromMatrix(m);
   // Keep the numbers as written when they are a rotation to rounding (files re-save
   // byte-identical); re-orthonormalise hand-edited ones.
-  if (!geometry::isRotation(t.rotation(), 1e-12)) t.rotation() = geometry::projectToRotation(t.rotation());
+  if (!geometry::isRotation(t.rotation(), 1e-12))
+    t.rotation() = geometry::projectToRotation(t.rotation());
   return t;
 }
 
@@ -109,14 +119,19 @@ namespace {
 json detectionToJson(const targets::TargetDetection& d) {
   json pts = json::array();
   for (const auto& p : d.imagePoints) pts.push_back({p.x(), p.y()});
-  json j = {{"found", d.found},           {"detector", d.detector},       {"image_size", {d.imageWidth, d.imageHeight}},
-            {"point_ids", d.pointIds},    {"image_points_px", pts},       {"marker_count", d.markerCount},
+  json j = {{"found", d.found},
+            {"detector", d.detector},
+            {"image_size", {d.imageWidth, d.imageHeight}},
+            {"point_ids", d.pointIds},
+            {"image_points_px", pts},
+            {"marker_count", d.markerCount},
             {"rejected_corners", d.rejectedCorners}};
   if (!d.reason.empty()) j["reason"] = d.reason;
   return j;
 }
 
-Expected<targets::TargetDetection> detectionFromJson(const json& j, const targets::TargetLayout* layout) {
+Expected<targets::TargetDetection> detectionFromJson(const json& j,
+                                                     const targets::TargetLayout* layout) {
   targets::TargetDetection d;
   d.found = j.value("found", false);
   d.detector = j.value("detector", std::string());
@@ -129,10 +144,13 @@ Expected<targets::TargetDetection> detectionFromJson(const json& j, const target
   d.rejectedCorners = j.value("rejected_corners", 0);
   const auto ids = j.value("point_ids", std::vector<int>{});
   const json& pts = j.contains("image_points_px") ? j["image_points_px"] : json::array();
-  if (ids.size() != pts.size()) return Status::invalidInput("detection: point_ids and image_points_px differ in length");
+  if (ids.size() != pts.size())
+    return Status::invalidInput("detection: point_ids and image_points_px differ in length");
   for (size_t k = 0; k < ids.size(); ++k) {
     const Eigen::Vector3d* p = layout ? layout->point(ids[k]) : nullptr;
-    if (!p) return Status::invalidInput("detection: point id " + std::to_string(ids[k]) + " is not on the target");
+    if (!p)
+      return Status::invalidInput("detection: point id " + std::to_string(ids[k]) +
+                                  " is not on the target");
     d.pointIds.push_back(ids[k]);
     d.imagePoints.emplace_back(pts[k].at(0).get<double>(), pts[k].at(1).get<double>());
     d.objectPoints.push_back(*p);
@@ -160,22 +178,27 @@ Expected<CalibrationSettings> settingsFromJson(const json& j) {
   CalibrationSettings c;
   auto number = [&](const char* key, double* out) -> Status {
     if (!j.contains(key)) return Status::ok();
-    if (!j[key].is_number()) return Status::invalidInput(std::string("settings: ") + key + " must be a number");
+    if (!j[key].is_number())
+      return Status::invalidInput(std::string("settings: ") + key + " must be a number");
     *out = j[key].get<double>();
     return Status::ok();
   };
   auto flag = [&](const char* key, bool* out) -> Status {
     if (!j.contains(key)) return Status::ok();
-    if (!j[key].is_boolean()) return Status::invalidInput(std::string("settings: ") + key + " must be true or false");
+    if (!j[key].is_boolean())
+      return Status::invalidInput(std::string("settings: ") + key + " must be true or false");
     *out = j[key].get<bool>();
     return Status::ok();
   };
   if (j.contains("motion_set")) {
-    if (!j["motion_set"].is_string() || !handeye::parseMotionSet(j["motion_set"].get<std::string>(), &c.motions))
-      return Status::invalidInput("settings: motion_set must be auto, first, consecutive or all-pairs");
+    if (!j["motion_set"].is_string() ||
+        !handeye::parseMotionSet(j["motion_set"].get<std::string>(), &c.motions))
+      return Status::invalidInput(
+          "settings: motion_set must be auto, first, consecutive or all-pairs");
   }
   if (j.contains("methods")) {
-    if (!j["methods"].is_array()) return Status::invalidInput("settings: methods must be a list of method names");
+    if (!j["methods"].is_array())
+      return Status::invalidInput("settings: methods must be a list of method names");
     c.methods.clear();
     for (const auto& m : j["methods"]) {
       handeye::Method method;
@@ -210,7 +233,9 @@ nlohmann::json sessionToJson(const Session& s) {
   }
   json samples = json::array();
   for (const auto& x : s.samples) {
-    json e = {{"id", x.id}, {"image", x.image}, {"base_from_gripper", rigidToJson16(x.baseFromGripper)},
+    json e = {{"id", x.id},
+              {"image", x.image},
+              {"base_from_gripper", rigidToJson16(x.baseFromGripper)},
               {"state", sampleStateName(x.state)}};
     if (!x.reason.empty()) e["reason"] = x.reason;
     if (x.detection) e["detection"] = detectionToJson(*x.detection);
@@ -238,14 +263,18 @@ nlohmann::json sessionToJson(const Session& s) {
 Status migrateSessionJson(json& j) {
   if (!j.is_object()) return Status::invalidInput("a session file is a JSON object");
   if (j.value("format", std::string("handeye-workbench-session")) != "handeye-workbench-session")
-    return Status::invalidInput("not a HandEye Workbench session (format is '" + j.value("format", std::string()) + "')");
+    return Status::invalidInput("not a HandEye Workbench session (format is '" +
+                                j.value("format", std::string()) + "')");
   if (j.contains("schema_version") && !j["schema_version"].is_number_integer())
-    return Status::invalidInput("schema_version must be a whole number, got " + j["schema_version"].dump());
+    return Status::invalidInput("schema_version must be a whole number, got " +
+                                j["schema_version"].dump());
   int version = j.contains("schema_version") ? j["schema_version"].get<int>() : 0;
-  if (version < 0) return Status::invalidInput("schema_version must be 0 or more, got " + std::to_string(version));
+  if (version < 0)
+    return Status::invalidInput("schema_version must be 0 or more, got " + std::to_string(version));
   if (version > kSessionSchemaVersion)
     return Status::invalidInput("session schema version " + std::to_string(version) +
-                                " is newer than this program reads (" + std::to_string(kSessionSchemaVersion) +
+                                " is newer than this program reads (" +
+                                std::to_string(kSessionSchemaVersion) +
                                 "): update HandEye Workbench");
   if (version == 0) {
     if (j.contains("mode")) {
@@ -256,9 +285,10 @@ Status migrateSessionJson(json& j) {
       for (auto& s : j["samples"]) {
         if (!s.contains("robot_pose")) continue;
         const auto v = s["robot_pose"].get<std::vector<double>>();
-        if (v.size() != 7) return Status::invalidInput("schema 0 robot_pose needs 7 numbers tx ty tz qx qy qz qw");
-        s["base_from_gripper"] =
-            rigidToJson16(geometry::Rigid3::fromTranslationQuaternionXyzw({v[0], v[1], v[2]}, v[3], v[4], v[5], v[6]));
+        if (v.size() != 7)
+          return Status::invalidInput("schema 0 robot_pose needs 7 numbers tx ty tz qx qy qz qw");
+        s["base_from_gripper"] = rigidToJson16(geometry::Rigid3::fromTranslationQuaternionXyzw(
+            {v[0], v[1], v[2]}, v[3], v[4], v[5], v[6]));
         s.erase("robot_pose");
       }
     version = 1;
@@ -271,7 +301,8 @@ Status migrateSessionJson(json& j) {
       if (j["notes"].empty()) j.erase("notes");
       if (w.is_object()) {
         json settings = json::object();
-        for (const char* key : {"max_rotation_residual_deg", "max_translation_residual_mm", "motion_set"})
+        for (const char* key :
+             {"max_rotation_residual_deg", "max_translation_residual_mm", "motion_set"})
           if (w.contains(key)) settings[key] = w[key];
         j["settings"] = settings;
       }
@@ -290,7 +321,8 @@ Expected<Session> sessionFromJson(const json& in) {
     Session s;
     s.schemaVersion = kSessionSchemaVersion;
     const std::string setup = j.value("setup", std::string("eye-in-hand"));
-    if (!handeye::parseSetup(setup, &s.setup)) return Status::invalidInput("setup must be eye-in-hand or eye-to-hand");
+    if (!handeye::parseSetup(setup, &s.setup))
+      return Status::invalidInput("setup must be eye-in-hand or eye-to-hand");
     std::optional<targets::TargetLayout> layout;
     if (j.contains("target")) {
       auto t = targetFromJson(j["target"]);
@@ -303,13 +335,15 @@ Expected<Session> sessionFromJson(const json& in) {
     if (j.contains("camera")) {
       auto c = intrinsicsFromJson(j["camera"]);
       if (!c) return c.status();
-      s.camera = CameraInfo{*c, j["camera"].value("source", std::string("given")), j["camera"].value("calibration_rms_px", 0.0)};
+      s.camera = CameraInfo{*c, j["camera"].value("source", std::string("given")),
+                            j["camera"].value("calibration_rms_px", 0.0)};
     }
     std::set<std::string> ids;
     for (const auto& e : j.value("samples", json::array())) {
       Sample x;
       x.id = e.at("id").is_string() ? e["id"].get<std::string>() : e["id"].dump();
-      if (!ids.insert(x.id).second) return Status::invalidInput("duplicate sample id '" + x.id + "'");
+      if (!ids.insert(x.id).second)
+        return Status::invalidInput("duplicate sample id '" + x.id + "'");
       x.image = e.value("image", std::string());
       auto b = rigidFromJson16(e.at("base_from_gripper"), "sample " + x.id + " base_from_gripper");
       if (!b) return b.status();
@@ -335,7 +369,8 @@ Expected<Session> sessionFromJson(const json& in) {
         p.method = pj.value("method", std::string());
         p.fallback = pj.value("fallback", std::string());
         p.secondSolutionRmsPx = pj.value("second_solution_px_rms", 0.0);
-        for (const auto& r : pj.value("residuals_px", json::array())) p.residualsPx.emplace_back(r.at(0).get<double>(), r.at(1).get<double>());
+        for (const auto& r : pj.value("residuals_px", json::array()))
+          p.residualsPx.emplace_back(r.at(0).get<double>(), r.at(1).get<double>());
         x.pose = p;
       }
       s.samples.push_back(std::move(x));

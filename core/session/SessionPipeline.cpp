@@ -11,8 +11,9 @@ namespace hew::session {
 bool PipelineOptions::check(std::string* why) const {
   if (!detect.check(why) || !intrinsics.check(why) || !pose.check(why)) return false;
   if (!isTargetPoseMethod(poseMethod)) {
-    if (why) *why = "unknown pose method '" + poseMethod +
-                    "' (opencv, paraperspective, paraperspective-refined, nonlinear, weak-perspective)";
+    if (why)
+      *why = "unknown pose method '" + poseMethod +
+             "' (opencv, paraperspective, paraperspective-refined, nonlinear, weak-perspective)";
     return false;
   }
   if (!(maxReprojectionRmsPx > 0)) {
@@ -29,11 +30,12 @@ void countStates(const Session& s, PipelineReport& r) {
   r.pending = s.count(SampleState::Pending);
 }
 
-Status detectSession(Session& s, const std::string& sessionPath, const PipelineOptions& o, PipelineReport& report,
-                     ProgressSink& progress, const StopToken& stop) {
+Status detectSession(Session& s, const std::string& sessionPath, const PipelineOptions& o,
+                     PipelineReport& report, ProgressSink& progress, const StopToken& stop) {
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
-  if (!s.target) return Status::invalidInput("the session has no target description: import with --target ...");
+  if (!s.target)
+    return Status::invalidInput("the session has no target description: import with --target ...");
   std::vector<size_t> which;
   std::vector<std::string> paths;
   for (size_t i = 0; i < s.samples.size(); ++i) {
@@ -81,20 +83,23 @@ Status ensureIntrinsics(Session& s, const PipelineOptions& o, PipelineReport& re
     if (x.state == SampleState::Detected && x.detection) dets.push_back(*x.detection);
   auto r = camera::calibrateIntrinsics(dets, w, h, o.intrinsics);
   if (!r)
-    return Status(r.status().code(), "the session has no intrinsics and they cannot be calibrated from its images: " +
-                                         r.status().message() + " (give --intrinsics FILE)");
+    return Status(r.status().code(),
+                  "the session has no intrinsics and they cannot be calibrated from its images: " +
+                      r.status().message() + " (give --intrinsics FILE)");
   s.camera = CameraInfo{r->intrinsics, "calibrated", r->rmsPx};
   report.intrinsicsCalibrated = true;
   report.intrinsicsRmsPx = r->rmsPx;
   for (size_t k = 0; k < r->views.size(); ++k)
-    if (r->viewOutlier[k]) report.messages.push_back("intrinsics: image of a sample reprojects at " +
-                                                     std::to_string(r->viewRmsPx[k]) + " px (outlier)");
+    if (r->viewOutlier[k])
+      report.messages.push_back("intrinsics: image of a sample reprojects at " +
+                                std::to_string(r->viewRmsPx[k]) + " px (outlier)");
   return Status::ok();
 }
 
 Status estimatePoses(Session& s, const PipelineOptions& o, PipelineReport& report) {
   if (!s.camera) return Status::invalidInput("the session has no intrinsics");
-  if (!isTargetPoseMethod(o.poseMethod)) return Status::invalidInput("unknown pose method '" + o.poseMethod + "'");
+  if (!isTargetPoseMethod(o.poseMethod))
+    return Status::invalidInput("unknown pose method '" + o.poseMethod + "'");
   for (auto& x : s.samples) {
     if (x.state != SampleState::Detected) continue;
     if (x.pose && x.pose->source == "given") continue;
@@ -126,12 +131,14 @@ Status estimatePoses(Session& s, const PipelineOptions& o, PipelineReport& repor
     if (p->rmsPx > o.maxReprojectionRmsPx) {
       x.state = SampleState::Rejected;
       x.reason = "target pose reprojects at " + std::to_string(p->rmsPx) + " px (limit " +
-                 std::to_string(o.maxReprojectionRmsPx) + " px): wrong intrinsics or a bad detection";
+                 std::to_string(o.maxReprojectionRmsPx) +
+                 " px): wrong intrinsics or a bad detection";
       report.messages.push_back("sample " + x.id + ": " + x.reason);
     } else if (p->ambiguous) {
-      report.messages.push_back("sample " + x.id + ": the target pose is ambiguous (two solutions at " +
-                                std::to_string(p->solutions[0].rmsPx) + " and " + std::to_string(p->solutions[1].rmsPx) +
-                                " px): tilt the target more or move closer");
+      report.messages.push_back(
+          "sample " + x.id + ": the target pose is ambiguous (two solutions at " +
+          std::to_string(p->solutions[0].rmsPx) + " and " + std::to_string(p->solutions[1].rmsPx) +
+          " px): tilt the target more or move closer");
       if (o.rejectAmbiguous) {
         x.state = SampleState::Rejected;
         x.reason = "ambiguous target pose";
@@ -145,7 +152,8 @@ Status estimatePoses(Session& s, const PipelineOptions& o, PipelineReport& repor
 std::vector<handeye::PoseSample> poseSamples(const Session& s) {
   std::vector<handeye::PoseSample> out;
   for (const auto& x : s.samples)
-    if (x.state == SampleState::Detected && x.pose) out.push_back({x.id, x.baseFromGripper, x.pose->cameraFromTarget});
+    if (x.state == SampleState::Detected && x.pose)
+      out.push_back({x.id, x.baseFromGripper, x.pose->cameraFromTarget});
   return out;
 }
 

@@ -20,10 +20,10 @@ struct PipelineOptions {
   targets::DetectOptions detect;
   camera::IntrinsicCalibrationOptions intrinsics;
   camera::TargetPoseOptions pose;
-  int threads = 0;                   // detection threads (0: all cores)
-  bool redetect = false;             // detect again samples that already have a detection
-  double maxReprojectionRmsPx = 2.0; // reject a sample whose target pose reprojects worse
-  bool rejectAmbiguous = false;      // reject samples flagged ambiguous (default: keep, warn)
+  int threads = 0;                    // detection threads (0: all cores)
+  bool redetect = false;              // detect again samples that already have a detection
+  double maxReprojectionRmsPx = 2.0;  // reject a sample whose target pose reprojects worse
+  bool rejectAmbiguous = false;       // reject samples flagged ambiguous (default: keep, warn)
   // camera_from_target method: "opencv" (solvePnP, IPPE for planar targets) or a core/pose
   // thesis method ("paraperspective", "paraperspective-refined", "nonlinear", "weak-perspective").
   std::string poseMethod = "opencv";
@@ -35,12 +35,13 @@ struct PipelineReport {
   size_t detected = 0, rejected = 0, excluded = 0, pending = 0;
   bool intrinsicsCalibrated = false;
   double intrinsicsRmsPx = 0.0;
-  std::vector<std::string> messages;  // one line per notable event ("sample 3: no chessboard found")
+  std::vector<std::string>
+      messages;  // one line per notable event ("sample 3: no chessboard found")
 };
 
 // Detection of every non-excluded sample with an image (in parallel).
-Status detectSession(Session& s, const std::string& sessionPath, const PipelineOptions& o, PipelineReport& report,
-                     ProgressSink& progress, const StopToken& stop);
+Status detectSession(Session& s, const std::string& sessionPath, const PipelineOptions& o,
+                     PipelineReport& report, ProgressSink& progress, const StopToken& stop);
 // Calibrates the intrinsics from the detections when s.camera is empty.
 Status ensureIntrinsics(Session& s, const PipelineOptions& o, PipelineReport& report);
 // camera_from_target for every detected sample (given poses are kept).

@@ -30,7 +30,8 @@ struct SyntheticSessionOptions {
   unsigned seed = 1;
   // Views: camera at `minDistanceM`..`maxDistanceM` from the print's centre, its axis
   // tilted from the print's normal by `minTiltDeg`..`maxTiltDeg`, rolled by up to `maxRollDeg`.
-  double minDistanceM = 0.0, maxDistanceM = 0.0;  // 0: from the target size (fills ~60 % of the image)
+  double minDistanceM = 0.0,
+         maxDistanceM = 0.0;  // 0: from the target size (fills ~60 % of the image)
   double minTiltDeg = 15.0, maxTiltDeg = 40.0, maxRollDeg = 60.0;
   // Robot repeatability: each recorded base_from_gripper is the true one perturbed by a
   // rotation of σ = robotNoiseDeg (per axis) and a translation of σ = robotNoiseM (per axis).
@@ -53,8 +54,8 @@ struct SyntheticSession {
 };
 
 // Generates the views and renders the images (no files).
-Expected<SyntheticSession> generateSyntheticSession(const SyntheticSessionOptions& options, ProgressSink& progress,
-                                                    const StopToken& stop);
+Expected<SyntheticSession> generateSyntheticSession(const SyntheticSessionOptions& options,
+                                                    ProgressSink& progress, const StopToken& stop);
 
 // Writes DIR/session.json, DIR/ground_truth.json and DIR/images/<id>.png.
 Status writeSyntheticSession(const SyntheticSession& s, const std::string& dir);

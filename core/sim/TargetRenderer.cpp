@@ -18,9 +18,9 @@ bool RenderOptions::check(std::string* why) const {
   return true;
 }
 
-Expected<std::unique_ptr<TargetRenderer>> TargetRenderer::create(const targets::TargetLayout& layout,
-                                                                 const camera::CameraIntrinsics& camera,
-                                                                 const RenderOptions& options) {
+Expected<std::unique_ptr<TargetRenderer>> TargetRenderer::create(
+    const targets::TargetLayout& layout, const camera::CameraIntrinsics& camera,
+    const RenderOptions& options) {
   std::string why;
   if (!options.check(&why)) return Status::invalidInput(why);
   if (!camera.check(&why)) return Status::invalidInput(why);
@@ -32,7 +32,8 @@ Expected<std::unique_ptr<TargetRenderer>> TargetRenderer::create(const targets::
   r->options_ = options;
   // Texture resolution: about 4 texels per image pixel at the print's nearest useful
   // distance (0.15 m at fx), capped in size.
-  const double extent = std::max(layout.printMax.x() - layout.printMin.x(), layout.printMax.y() - layout.printMin.y());
+  const double extent = std::max(layout.printMax.x() - layout.printMin.x(),
+                                 layout.printMax.y() - layout.printMin.y());
   const double ppm = std::min(4.0 * camera.fx / 0.15, 6000.0 / extent);
   auto tex = targets::renderTargetTexture(layout, ppm);
   if (!tex) return tex.status();
@@ -42,11 +43,13 @@ Expected<std::unique_ptr<TargetRenderer>> TargetRenderer::create(const targets::
   std::vector<cv::Point2d> px;
   px.reserve(static_cast<size_t>(camera.width) * camera.height * s * s);
   for (int v = 0; v < camera.height * s; ++v)
-    for (int u = 0; u < camera.width * s; ++u) px.emplace_back((u + 0.5) / s - 0.5, (v + 0.5) / s - 0.5);
+    for (int u = 0; u < camera.width * s; ++u)
+      px.emplace_back((u + 0.5) / s - 0.5, (v + 0.5) / s - 0.5);
   const auto norm = camera.normalise(px);
   r->rays_ = cv::Mat(camera.height * s, camera.width * s, CV_64FC2);
   for (int v = 0, k = 0; v < camera.height * s; ++v)
-    for (int u = 0; u < camera.width * s; ++u, ++k) r->rays_.at<cv::Vec2d>(v, u) = cv::Vec2d(norm[k].x, norm[k].y);
+    for (int u = 0; u < camera.width * s; ++u, ++k)
+      r->rays_.at<cv::Vec2d>(v, u) = cv::Vec2d(norm[k].x, norm[k].y);
   return r;
 }
 
@@ -77,13 +80,14 @@ cv::Mat TargetRenderer::render(const geometry::Rigid3& cameraFromTarget, std::mt
       mapY.at<float>(v, u) = ty;
     }
   cv::Mat sampled;
-  cv::remap(texture_.image, sampled, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(-1));
+  cv::remap(texture_.image, sampled, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar(-1));
   // Light: ink/paper levels with exposure; the background where the print is absent.
   cv::Mat f;
   sampled.convertTo(f, CV_32F, 1.0 / 255.0);
   cv::Mat outside;
-  cv::remap(cv::Mat(texture_.image.size(), CV_8U, cv::Scalar(255)), outside, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
-            cv::Scalar(0));
+  cv::remap(cv::Mat(texture_.image.size(), CV_8U, cv::Scalar(255)), outside, mapX, mapY,
+            cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat inside;
   outside.convertTo(inside, CV_32F, 1.0 / 255.0);
   cv::Mat light = (options_.black + (options_.white - options_.black) * f) * options_.exposure;

@@ -16,12 +16,12 @@
 namespace hew::sim {
 
 struct RenderOptions {
-  double blurSigmaPx = 0.8;     // Gaussian blur (optics, motion) in pixels
-  double noiseSigma = 2.0;      // additive Gaussian noise, grey levels (0..255)
-  double exposure = 1.0;        // gain on the light: 1 maps white paper to `white`
+  double blurSigmaPx = 0.8;            // Gaussian blur (optics, motion) in pixels
+  double noiseSigma = 2.0;             // additive Gaussian noise, grey levels (0..255)
+  double exposure = 1.0;               // gain on the light: 1 maps white paper to `white`
   double black = 25.0, white = 225.0;  // grey levels of ink and paper at exposure 1
-  double background = 110.0;    // grey level where the ray misses the print
-  int supersampling = 2;        // samples per pixel side
+  double background = 110.0;           // grey level where the ray misses the print
+  int supersampling = 2;               // samples per pixel side
   bool check(std::string* why) const;
 };
 

@@ -15,8 +15,8 @@ extern "C" {
 
 namespace hew::targets::detail {
 
-TargetDetection detectAprilTags(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o,
-                                apriltag_detector* detector) {
+TargetDetection detectAprilTags(const cv::Mat& gray, const TargetLayout& layout,
+                                const DetectOptions& o, apriltag_detector* detector) {
   const TargetSpec& spec = layout.spec;
   TargetDetection d;
   d.detector = spec.type == TargetType::AprilGrid ? "aprilgrid" : "apriltag";
@@ -31,7 +31,8 @@ TargetDetection detectAprilTags(const cv::Mat& gray, const TargetLayout& layout,
   cv::Mat lightened;
   {
     cv::Mat lut(1, 256, CV_8U);
-    for (int i = 0; i < 256; ++i) lut.at<unsigned char>(i) = cv::saturate_cast<unsigned char>(255.0 * std::sqrt(i / 255.0));
+    for (int i = 0; i < 256; ++i)
+      lut.at<unsigned char>(i) = cv::saturate_cast<unsigned char>(255.0 * std::sqrt(i / 255.0));
     cv::LUT(gray, lut, lightened);
   }
   const bool grid = spec.type == TargetType::AprilGrid;
@@ -54,36 +55,44 @@ TargetDetection detectAprilTags(const cv::Mat& gray, const TargetLayout& layout,
         if (spec.firstId >= 0 && det->id != spec.firstId) continue;
         base = 0;
       }
-      if (std::find(seen.begin(), seen.end(), det->id) != seen.end()) continue;  // duplicate id: keep first
+      if (std::find(seen.begin(), seen.end(), det->id) != seen.end())
+        continue;  // duplicate id: keep first
       seen.push_back(det->id);
       ++d.markerCount;
       // apriltag puts the centre of the first pixel at (0.5, 0.5); OpenCV at (0, 0).
       for (int c = 0; c < 4; ++c) {
         ids.push_back(base + c);
-        pixels.emplace_back(static_cast<float>(det->p[c][0] - 0.5), static_cast<float>(det->p[c][1] - 0.5));
+        pixels.emplace_back(static_cast<float>(det->p[c][0] - 0.5),
+                            static_cast<float>(det->p[c][1] - 0.5));
       }
     }
     apriltag_detections_destroy(detections);
   }
   if (spec.type == TargetType::AprilTag) {
     if (d.markerCount == 0) {
-      d.reason = spec.firstId >= 0 ? "tag " + std::to_string(spec.firstId) + " of family " + spec.dictionary + " not found"
+      d.reason = spec.firstId >= 0 ? "tag " + std::to_string(spec.firstId) + " of family " +
+                                         spec.dictionary + " not found"
                                    : "no tag of family " + spec.dictionary + " found";
       return d;
     }
     if (spec.firstId < 0 && d.markerCount > 1) {
-      d.reason = std::to_string(d.markerCount) + " tags found; give the tag id (--tag-id) or use --target aprilgrid";
+      d.reason = std::to_string(d.markerCount) +
+                 " tags found; give the tag id (--tag-id) or use --target aprilgrid";
       return d;
     }
   } else if (static_cast<int>(pixels.size()) < std::max(4, o.minPoints)) {
-    d.reason = "only " + std::to_string(d.markerCount) + " tags of the AprilGrid (" + spec.dictionary + ") decoded";
+    d.reason = "only " + std::to_string(d.markerCount) + " tags of the AprilGrid (" +
+               spec.dictionary + ") decoded";
     return d;
   }
   if (spec.type == TargetType::AprilGrid && spec.spacing > 0 && !pixels.empty()) {
     // Window: a third of the gap between tags in pixels (from the tag side in pixels).
     double sidePx = 1e9;
-    for (size_t k = 0; k + 3 < pixels.size(); k += 4) sidePx = std::min<double>(sidePx, cv::norm(pixels[k + 1] - pixels[k]));
-    const int w = o.subPixHalfWindow > 0 ? o.subPixHalfWindow : std::clamp(static_cast<int>(sidePx * spec.spacing / 3.0), 2, 8);
+    for (size_t k = 0; k + 3 < pixels.size(); k += 4)
+      sidePx = std::min<double>(sidePx, cv::norm(pixels[k + 1] - pixels[k]));
+    const int w = o.subPixHalfWindow > 0
+                      ? o.subPixHalfWindow
+                      : std::clamp(static_cast<int>(sidePx * spec.spacing / 3.0), 2, 8);
     std::vector<cv::Point2f> refined = pixels;
     cv::cornerSubPix(gray, refined, cv::Size(w, w), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));

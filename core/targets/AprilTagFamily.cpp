@@ -2,6 +2,7 @@
 
 extern "C" {
 #include <apriltag.h>
+
 #include <tag16h5.h>
 #include <tag25h9.h>
 #include <tag36h10.h>

@@ -40,7 +40,8 @@ cv::Point2f apply(const cv::Mat& h, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o) {
+TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout,
+                              const DetectOptions& o) {
   const TargetSpec& spec = layout.spec;
   TargetDetection d;
   d.detector = spec.legacyCharuco ? "charuco-legacy" : "charuco";
@@ -53,7 +54,8 @@ TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, c
     auto it = layoutIndex.find(m.ids[k]);
     if (it == layoutIndex.end()) continue;
     std::vector<cv::Point2f> src;
-    for (const auto& c : layout.markers[it->second].corners) src.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
+    for (const auto& c : layout.markers[it->second].corners)
+      src.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
     cv::Mat h = cv::getPerspectiveTransform(src, m.corners[k]);
     if (!h.empty()) homography[m.ids[k]] = h;
   }
@@ -66,7 +68,8 @@ TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, c
   // Markers touching inner corner (r, c): the squares (r, c), (r, c+1), (r+1, c), (r+1, c+1).
   std::map<std::pair<int, int>, int> markerAtSquare;
   for (const auto& mk : layout.markers) {
-    const int col = static_cast<int>(std::floor(mk.corners[0].x() / s)), row = static_cast<int>(std::floor(mk.corners[0].y() / s));
+    const int col = static_cast<int>(std::floor(mk.corners[0].x() / s)),
+              row = static_cast<int>(std::floor(mk.corners[0].y() / s));
     markerAtSquare[{row, col}] = mk.id;
   }
   std::vector<int> ids;
@@ -88,10 +91,12 @@ TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, c
         // Nearest marker corner to this chessboard corner, at distance off·√2 on the board.
         const auto& mk = layout.markers[layoutIndex[sq->second]];
         for (const auto& mc : mk.corners) {
-          if ((mc - p).norm() < off * 1.5 + 1e-9) nearestPx = std::min<double>(nearestPx, cv::norm(apply(h->second, mc) - q));
+          if ((mc - p).norm() < off * 1.5 + 1e-9)
+            nearestPx = std::min<double>(nearestPx, cv::norm(apply(h->second, mc) - q));
         }
       }
-      if (static_cast<int>(predictions.size()) < o.charucoMinMarkers || predictions.empty()) continue;
+      if (static_cast<int>(predictions.size()) < o.charucoMinMarkers || predictions.empty())
+        continue;
       const double tol = o.charucoMaxDisagreement * nearestPx;
       if (predictions.size() == 2 && cv::norm(predictions[0] - predictions[1]) > tol) {
         ++d.rejectedCorners;
@@ -109,7 +114,8 @@ TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, c
     // The window must stay clear of the marker corners: half the distance to them.
     double nearest = 1e9;
     for (double t : tolerances) nearest = std::min(nearest, t / o.charucoMaxDisagreement);
-    const int w = o.subPixHalfWindow > 0 ? o.subPixHalfWindow : std::clamp(static_cast<int>(nearest * 0.5), 2, 11);
+    const int w = o.subPixHalfWindow > 0 ? o.subPixHalfWindow
+                                         : std::clamp(static_cast<int>(nearest * 0.5), 2, 11);
     std::vector<cv::Point2f> refined = pixels;
     cv::cornerSubPix(gray, refined, cv::Size(w, w), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
@@ -127,8 +133,10 @@ TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, c
     pixels = kept;
   }
   if (static_cast<int>(pixels.size()) < std::max(4, o.minPoints)) {
-    d.reason = "only " + std::to_string(pixels.size()) + " ChArUco corners could be checked against their markers (" +
-               std::to_string(d.markerCount) + " markers decoded); move the board closer or check --legacy/--dictionary";
+    d.reason = "only " + std::to_string(pixels.size()) +
+               " ChArUco corners could be checked against their markers (" +
+               std::to_string(d.markerCount) +
+               " markers decoded); move the board closer or check --legacy/--dictionary";
     return d;
   }
   setPoints(d, layout, ids, pixels);
@@ -136,7 +144,8 @@ TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, c
   return d;
 }
 
-TargetDetection detectArucoGrid(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o) {
+TargetDetection detectArucoGrid(const cv::Mat& gray, const TargetLayout& layout,
+                                const DetectOptions& o) {
   const TargetSpec& spec = layout.spec;
   TargetDetection d;
   d.detector = "aruco-grid";
@@ -153,7 +162,8 @@ TargetDetection detectArucoGrid(const cv::Mat& gray, const TargetLayout& layout,
     }
   }
   if (static_cast<int>(pixels.size()) < std::max(4, o.minPoints)) {
-    d.reason = "only " + std::to_string(d.markerCount) + " markers of the ArUco grid (" + spec.dictionary + ") decoded";
+    d.reason = "only " + std::to_string(d.markerCount) + " markers of the ArUco grid (" +
+               spec.dictionary + ") decoded";
     return d;
   }
   setPoints(d, layout, ids, pixels);

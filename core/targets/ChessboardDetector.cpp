@@ -36,8 +36,8 @@ void setPoints(TargetDetection& d, const TargetLayout& layout, const std::vector
 
 namespace {
 
-double meanInQuad(const cv::Mat& gray, const cv::Point2f& a, const cv::Point2f& b, const cv::Point2f& c,
-                  const cv::Point2f& e) {
+double meanInQuad(const cv::Mat& gray, const cv::Point2f& a, const cv::Point2f& b,
+                  const cv::Point2f& c, const cv::Point2f& e) {
   // Mean intensity of the central half of the quad a b c e (samples on a 5 × 5 grid).
   const cv::Point2f centre = (a + b + c + e) * 0.25f;
   double sum = 0;
@@ -55,7 +55,8 @@ double meanInQuad(const cv::Mat& gray, const cv::Point2f& a, const cv::Point2f& 
 
 }  // namespace
 
-TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o) {
+TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout,
+                                 const DetectOptions& o) {
   const TargetSpec& spec = layout.spec;
   TargetDetection d;
   const cv::Size pattern(spec.cols, spec.rows);
@@ -64,10 +65,12 @@ TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout
   try {
     if (spec.chessboardDetector == ChessboardDetector::SectorBased) {
       d.detector = "chessboard-sb";
-      found = cv::findChessboardCornersSB(gray, pattern, corners, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
+      found = cv::findChessboardCornersSB(gray, pattern, corners,
+                                          cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
     } else {
       d.detector = "chessboard-classic";
-      found = cv::findChessboardCorners(gray, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+      found = cv::findChessboardCorners(
+          gray, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
     }
   } catch (const cv::Exception& e) {
     d.reason = std::string("OpenCV chessboard detector failed: ") + e.what();
@@ -75,16 +78,19 @@ TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout
   }
   if (!found || corners.size() != static_cast<size_t>(spec.rows) * static_cast<size_t>(spec.cols)) {
     d.reason = "no " + std::to_string(spec.cols) + " x " + std::to_string(spec.rows) +
-               " chessboard found (the whole board must be visible; check --cols/--rows count inner corners)";
+               " chessboard found (the whole board must be visible; check --cols/--rows count "
+               "inner corners)";
     return d;
   }
   auto at = [&](int r, int c) -> cv::Point2f& { return corners[r * spec.cols + c]; };
   // Spacing for the sub-pixel window.
   double minSpacing = 1e9;
   for (int r = 0; r < spec.rows; ++r)
-    for (int c = 0; c + 1 < spec.cols; ++c) minSpacing = std::min<double>(minSpacing, cv::norm(at(r, c + 1) - at(r, c)));
+    for (int c = 0; c + 1 < spec.cols; ++c)
+      minSpacing = std::min<double>(minSpacing, cv::norm(at(r, c + 1) - at(r, c)));
   for (int r = 0; r + 1 < spec.rows; ++r)
-    for (int c = 0; c < spec.cols; ++c) minSpacing = std::min<double>(minSpacing, cv::norm(at(r + 1, c) - at(r, c)));
+    for (int c = 0; c < spec.cols; ++c)
+      minSpacing = std::min<double>(minSpacing, cv::norm(at(r + 1, c) - at(r, c)));
   if (spec.chessboardDetector == ChessboardDetector::Classic) {
     const int w = autoHalfWindow(minSpacing, o.subPixHalfWindow);
     cv::cornerSubPix(gray, corners, cv::Size(w, w), cv::Size(-1, -1),

@@ -8,7 +8,8 @@
 
 namespace hew::targets::detail {
 
-TargetDetection detectCircles(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions&) {
+TargetDetection detectCircles(const cv::Mat& gray, const TargetLayout& layout,
+                              const DetectOptions&) {
   const TargetSpec& spec = layout.spec;
   const bool asym = spec.type == TargetType::AsymmetricCircleGrid;
   TargetDetection d;
@@ -21,13 +22,15 @@ TargetDetection detectCircles(const cv::Mat& gray, const TargetLayout& layout, c
   bool found = false;
   try {
     found = cv::findCirclesGrid(gray, cv::Size(spec.cols, spec.rows), centres,
-                                asym ? cv::CALIB_CB_ASYMMETRIC_GRID : cv::CALIB_CB_SYMMETRIC_GRID, blobs);
+                                asym ? cv::CALIB_CB_ASYMMETRIC_GRID : cv::CALIB_CB_SYMMETRIC_GRID,
+                                blobs);
   } catch (const cv::Exception& e) {
     d.reason = std::string("OpenCV circle grid detector failed: ") + e.what();
     return d;
   }
   if (!found || centres.size() != static_cast<size_t>(spec.rows * spec.cols)) {
-    d.reason = "no " + std::to_string(spec.cols) + " x " + std::to_string(spec.rows) + " circle grid found";
+    d.reason = "no " + std::to_string(spec.cols) + " x " + std::to_string(spec.rows) +
+               " circle grid found";
     return d;
   }
   if (!asym) {

@@ -11,12 +11,16 @@ struct apriltag_detector;
 
 namespace hew::targets::detail {
 
-TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o);
-TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o);
-TargetDetection detectArucoGrid(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o);
-TargetDetection detectAprilTags(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o,
-                                apriltag_detector* detector);
-TargetDetection detectCircles(const cv::Mat& gray, const TargetLayout& layout, const DetectOptions& o);
+TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout,
+                                 const DetectOptions& o);
+TargetDetection detectCharuco(const cv::Mat& gray, const TargetLayout& layout,
+                              const DetectOptions& o);
+TargetDetection detectArucoGrid(const cv::Mat& gray, const TargetLayout& layout,
+                                const DetectOptions& o);
+TargetDetection detectAprilTags(const cv::Mat& gray, const TargetLayout& layout,
+                                const DetectOptions& o, apriltag_detector* detector);
+TargetDetection detectCircles(const cv::Mat& gray, const TargetLayout& layout,
+                              const DetectOptions& o);
 
 // Shared helpers.
 int autoHalfWindow(double spacingPx, int requested);

@@ -21,11 +21,16 @@ bool DetectOptions::check(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (subPixHalfWindow < 0 || subPixHalfWindow > 50) return fail("sub-pixel half window must be in 0..50 px");
-  if (charucoMinMarkers < 1 || charucoMinMarkers > 2) return fail("ChArUco minimum markers per corner is 1 or 2");
-  if (!(charucoMaxDisagreement > 0.0) || charucoMaxDisagreement > 2.0) return fail("ChArUco disagreement must be in (0, 2]");
-  if (!(aprilQuadDecimate >= 1.0) || aprilQuadDecimate > 8.0) return fail("AprilTag quad decimate must be in [1, 8]");
-  if (!(aprilQuadSigma >= 0.0) || aprilQuadSigma > 5.0) return fail("AprilTag quad sigma must be in [0, 5]");
+  if (subPixHalfWindow < 0 || subPixHalfWindow > 50)
+    return fail("sub-pixel half window must be in 0..50 px");
+  if (charucoMinMarkers < 1 || charucoMinMarkers > 2)
+    return fail("ChArUco minimum markers per corner is 1 or 2");
+  if (!(charucoMaxDisagreement > 0.0) || charucoMaxDisagreement > 2.0)
+    return fail("ChArUco disagreement must be in (0, 2]");
+  if (!(aprilQuadDecimate >= 1.0) || aprilQuadDecimate > 8.0)
+    return fail("AprilTag quad decimate must be in [1, 8]");
+  if (!(aprilQuadSigma >= 0.0) || aprilQuadSigma > 5.0)
+    return fail("AprilTag quad sigma must be in [0, 5]");
   if (minPoints < 4) return fail("minimum points per detection must be >= 4");
   return true;
 }
@@ -40,7 +45,8 @@ struct TargetDetector::AprilState {
 
 TargetDetector::~TargetDetector() = default;
 
-Expected<std::unique_ptr<TargetDetector>> TargetDetector::create(const TargetSpec& spec, const DetectOptions& options) {
+Expected<std::unique_ptr<TargetDetector>> TargetDetector::create(const TargetSpec& spec,
+                                                                 const DetectOptions& options) {
   std::string why;
   if (!options.check(&why)) return Status::invalidInput(why);
   auto layout = makeLayout(spec);
@@ -51,10 +57,13 @@ Expected<std::unique_ptr<TargetDetector>> TargetDetector::create(const TargetSpe
   if (spec.type == TargetType::AprilGrid || spec.type == TargetType::AprilTag) {
     d->april_ = std::make_unique<AprilState>();
     d->april_->family = std::make_unique<AprilTagFamily>(spec.dictionary);
-    if (!d->april_->family->valid()) return Status::invalidInput("unknown AprilTag family " + spec.dictionary);
-    const int last = spec.type == TargetType::AprilGrid ? spec.firstId + spec.rows * spec.cols - 1 : spec.firstId;
+    if (!d->april_->family->valid())
+      return Status::invalidInput("unknown AprilTag family " + spec.dictionary);
+    const int last = spec.type == TargetType::AprilGrid ? spec.firstId + spec.rows * spec.cols - 1
+                                                        : spec.firstId;
     if (last >= d->april_->family->tagCount())
-      return Status::invalidInput("family " + spec.dictionary + " has " + std::to_string(d->april_->family->tagCount()) +
+      return Status::invalidInput("family " + spec.dictionary + " has " +
+                                  std::to_string(d->april_->family->tagCount()) +
                                   " tags; the target needs ids up to " + std::to_string(last));
     d->april_->detector = apriltag_detector_create();
     apriltag_detector_add_family_bits(d->april_->detector, d->april_->family->get(), 2);
@@ -84,13 +93,23 @@ TargetDetection TargetDetector::detect(const cv::Mat& image) const {
   else
     gray = image;
   switch (layout_.spec.type) {
-    case TargetType::Chessboard: d = detail::detectChessboard(gray, layout_, options_); break;
-    case TargetType::Charuco: d = detail::detectCharuco(gray, layout_, options_); break;
-    case TargetType::ArucoGrid: d = detail::detectArucoGrid(gray, layout_, options_); break;
+    case TargetType::Chessboard:
+      d = detail::detectChessboard(gray, layout_, options_);
+      break;
+    case TargetType::Charuco:
+      d = detail::detectCharuco(gray, layout_, options_);
+      break;
+    case TargetType::ArucoGrid:
+      d = detail::detectArucoGrid(gray, layout_, options_);
+      break;
     case TargetType::AprilGrid:
-    case TargetType::AprilTag: d = detail::detectAprilTags(gray, layout_, options_, april_->detector); break;
+    case TargetType::AprilTag:
+      d = detail::detectAprilTags(gray, layout_, options_, april_->detector);
+      break;
     case TargetType::CircleGrid:
-    case TargetType::AsymmetricCircleGrid: d = detail::detectCircles(gray, layout_, options_); break;
+    case TargetType::AsymmetricCircleGrid:
+      d = detail::detectCircles(gray, layout_, options_);
+      break;
   }
   d.imageWidth = gray.cols;
   d.imageHeight = gray.rows;
@@ -118,9 +137,11 @@ TargetDetection TargetDetector::detectFile(const std::string& path) const {
   return detect(img);
 }
 
-Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string>& paths, const TargetSpec& spec,
-                                                   const DetectOptions& options, ProgressSink& progress,
-                                                   const StopToken& stop, int threads) {
+Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string>& paths,
+                                                   const TargetSpec& spec,
+                                                   const DetectOptions& options,
+                                                   ProgressSink& progress, const StopToken& stop,
+                                                   int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min<int>(threads, std::max<size_t>(1, paths.size()));
   std::vector<std::unique_ptr<TargetDetector>> detectors;

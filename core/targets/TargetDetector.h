@@ -18,7 +18,8 @@ namespace hew::targets {
 
 class TargetDetector {
  public:
-  static Expected<std::unique_ptr<TargetDetector>> create(const TargetSpec& spec, const DetectOptions& options = {});
+  static Expected<std::unique_ptr<TargetDetector>> create(const TargetSpec& spec,
+                                                          const DetectOptions& options = {});
   ~TargetDetector();
 
   const TargetLayout& layout() const { return layout_; }
@@ -37,8 +38,10 @@ class TargetDetector {
 
 // Detects every image on `threads` worker threads (0: hardware concurrency), results in the
 // order of `paths`. Stops early (remaining results found = false, "cancelled") on stop.
-Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string>& paths, const TargetSpec& spec,
-                                                   const DetectOptions& options, ProgressSink& progress,
-                                                   const StopToken& stop, int threads = 0);
+Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string>& paths,
+                                                   const TargetSpec& spec,
+                                                   const DetectOptions& options,
+                                                   ProgressSink& progress, const StopToken& stop,
+                                                   int threads = 0);
 
 }  // namespace hew::targets

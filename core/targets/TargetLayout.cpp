@@ -62,7 +62,8 @@ Expected<TargetLayout> makeLayout(const TargetSpec& spec) {
           MarkerPlacement mp;
           mp.id = id++;
           const Eigen::Vector3d tl(c * s + off, r * s + off, 0.0);
-          mp.corners = {tl, tl + Eigen::Vector3d(m, 0, 0), tl + Eigen::Vector3d(m, m, 0), tl + Eigen::Vector3d(0, m, 0)};
+          mp.corners = {tl, tl + Eigen::Vector3d(m, 0, 0), tl + Eigen::Vector3d(m, m, 0),
+                        tl + Eigen::Vector3d(0, m, 0)};
           l.markers.push_back(mp);
         }
       l.printMin = {-0.5 * s, -0.5 * s};
@@ -76,13 +77,15 @@ Expected<TargetLayout> makeLayout(const TargetSpec& spec) {
           MarkerPlacement mp;
           mp.id = spec.firstId + r * spec.cols + c;
           const Eigen::Vector3d tl(c * step, r * step, 0.0);
-          mp.corners = {tl, tl + Eigen::Vector3d(m, 0, 0), tl + Eigen::Vector3d(m, m, 0), tl + Eigen::Vector3d(0, m, 0)};
+          mp.corners = {tl, tl + Eigen::Vector3d(m, 0, 0), tl + Eigen::Vector3d(m, m, 0),
+                        tl + Eigen::Vector3d(0, m, 0)};
           for (int k = 0; k < 4; ++k) addPoint(l, 4 * mp.id + k, mp.corners[k]);
           l.markers.push_back(mp);
         }
       const double margin = std::max(spec.spacing, 0.25 * m);
       l.printMin = {-margin, -margin};
-      l.printMax = {spec.cols * step - spec.spacing + margin, spec.rows * step - spec.spacing + margin};
+      l.printMax = {spec.cols * step - spec.spacing + margin,
+                    spec.rows * step - spec.spacing + margin};
       break;
     }
     case TargetType::AprilGrid: {
@@ -92,21 +95,24 @@ Expected<TargetLayout> makeLayout(const TargetSpec& spec) {
           MarkerPlacement mp;
           mp.id = spec.firstId + r * spec.cols + c;
           const Eigen::Vector3d bl(c * step, r * step, 0.0);  // y up (Kalibr)
-          mp.corners = {bl, bl + Eigen::Vector3d(t, 0, 0), bl + Eigen::Vector3d(t, t, 0), bl + Eigen::Vector3d(0, t, 0)};
+          mp.corners = {bl, bl + Eigen::Vector3d(t, 0, 0), bl + Eigen::Vector3d(t, t, 0),
+                        bl + Eigen::Vector3d(0, t, 0)};
           for (int k = 0; k < 4; ++k) addPoint(l, 4 * (mp.id - spec.firstId) + k, mp.corners[k]);
           l.markers.push_back(mp);
         }
       const double margin = std::max(t * spec.spacing * 2.0, 0.3 * t);
       l.printMin = {-margin, -margin};
-      l.printMax = {spec.cols * step - t * spec.spacing + margin, spec.rows * step - t * spec.spacing + margin};
+      l.printMax = {spec.cols * step - t * spec.spacing + margin,
+                    spec.rows * step - t * spec.spacing + margin};
       break;
     }
     case TargetType::AprilTag: {
       const double h = spec.markerSize / 2.0;
       MarkerPlacement mp;
       mp.id = spec.firstId < 0 ? 0 : spec.firstId;
-      mp.corners = {Eigen::Vector3d(-h, -h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(h, h, 0),
-                    Eigen::Vector3d(-h, h, 0)};  // y up: bottom-left, bottom-right, top-right, top-left
+      mp.corners = {
+          Eigen::Vector3d(-h, -h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(h, h, 0),
+          Eigen::Vector3d(-h, h, 0)};  // y up: bottom-left, bottom-right, top-right, top-left
       for (int k = 0; k < 4; ++k) addPoint(l, k, mp.corners[k]);
       l.markers.push_back(mp);
       l.printMin = {-1.6 * h, -1.6 * h};
@@ -128,7 +134,8 @@ Expected<TargetLayout> makeLayout(const TargetSpec& spec) {
       break;
     }
   }
-  if (spec.type == TargetType::AprilGrid || spec.type == TargetType::AprilTag) l.faceNormal = Eigen::Vector3d(0, 0, 1);
+  if (spec.type == TargetType::AprilGrid || spec.type == TargetType::AprilTag)
+    l.faceNormal = Eigen::Vector3d(0, 0, 1);
   return l;
 }
 
@@ -137,8 +144,8 @@ namespace {
 // Board-axis orientation of the print: for y-up frames the first image row is the largest y.
 bool yUp(TargetType t) { return t == TargetType::AprilGrid || t == TargetType::AprilTag; }
 
-void fillQuad(cv::Mat& img, const TargetTexture& tex, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-              unsigned char value) {
+void fillQuad(cv::Mat& img, const TargetTexture& tex, const Eigen::Vector2d& a,
+              const Eigen::Vector2d& b, unsigned char value) {
   // Axis-aligned rectangle with corners a, b in board coordinates (pixel edges exact).
   const Eigen::Vector2d pa = tex.pixelFromBoard * Eigen::Vector3d(a.x(), a.y(), 1.0);
   const Eigen::Vector2d pb = tex.pixelFromBoard * Eigen::Vector3d(b.x(), b.y(), 1.0);
@@ -153,8 +160,8 @@ void fillQuad(cv::Mat& img, const TargetTexture& tex, const Eigen::Vector2d& a, 
 
 // Paste a square marker image (cells × cells, 0/255) over the axis-aligned square whose board
 // corners are `lo`..`hi`, the marker's top row at the printed top.
-void pasteMarker(cv::Mat& img, const TargetTexture& tex, const cv::Mat& marker, const Eigen::Vector2d& lo,
-                 const Eigen::Vector2d& hi) {
+void pasteMarker(cv::Mat& img, const TargetTexture& tex, const cv::Mat& marker,
+                 const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   const Eigen::Vector2d pa = tex.pixelFromBoard * Eigen::Vector3d(lo.x(), lo.y(), 1.0);
   const Eigen::Vector2d pb = tex.pixelFromBoard * Eigen::Vector3d(hi.x(), hi.y(), 1.0);
   const int x0 = static_cast<int>(std::lround(std::min(pa.x(), pb.x())));
@@ -174,9 +181,12 @@ Expected<TargetTexture> renderTargetTexture(const TargetLayout& l, double ppm) {
   const TargetSpec& spec = l.spec;
   if (!(ppm > 0)) return Status::invalidInput("texture resolution must be > 0 pixels per metre");
   TargetTexture tex;
-  const double w = (l.printMax.x() - l.printMin.x()) * ppm, h = (l.printMax.y() - l.printMin.y()) * ppm;
-  if (w * h > 64e6) return Status::invalidInput("target texture would be too large; lower the resolution");
-  tex.image = cv::Mat(static_cast<int>(std::ceil(h)), static_cast<int>(std::ceil(w)), CV_8UC1, cv::Scalar(255));
+  const double w = (l.printMax.x() - l.printMin.x()) * ppm,
+               h = (l.printMax.y() - l.printMin.y()) * ppm;
+  if (w * h > 64e6)
+    return Status::invalidInput("target texture would be too large; lower the resolution");
+  tex.image = cv::Mat(static_cast<int>(std::ceil(h)), static_cast<int>(std::ceil(w)), CV_8UC1,
+                      cv::Scalar(255));
   if (yUp(spec.type))
     tex.pixelFromBoard << ppm, 0, -l.printMin.x() * ppm, 0, -ppm, l.printMax.y() * ppm;
   else
@@ -193,7 +203,8 @@ Expected<TargetTexture> renderTargetTexture(const TargetLayout& l, double ppm) {
     case TargetType::Charuco: {
       for (int r = 0; r < spec.rows; ++r)
         for (int c = 0; c < spec.cols; ++c) {
-          const bool marker = (spec.legacyCharuco && spec.rows % 2 == 0) ? (r + c) % 2 == 0 : (r + c) % 2 == 1;
+          const bool marker =
+              (spec.legacyCharuco && spec.rows % 2 == 0) ? (r + c) % 2 == 0 : (r + c) % 2 == 1;
           if (!marker) fillQuad(img, tex, {c * s, r * s}, {(c + 1) * s, (r + 1) * s}, 0);
         }
       auto dict = arucoDictionary(spec.dictionary);
@@ -221,7 +232,9 @@ Expected<TargetTexture> renderTargetTexture(const TargetLayout& l, double ppm) {
       const double cell = t / fam.borderWidth();
       const double pad = cell * (fam.totalWidth() - fam.borderWidth()) / 2.0;
       for (const auto& m : l.markers) {
-        if (m.id >= fam.tagCount()) return Status::invalidInput("tag id " + std::to_string(m.id) + " is not in family " + spec.dictionary);
+        if (m.id >= fam.tagCount())
+          return Status::invalidInput("tag id " + std::to_string(m.id) + " is not in family " +
+                                      spec.dictionary);
         image_u8_t* tag = apriltag_to_image(fam.get(), m.id);
         cv::Mat mk(tag->height, tag->width, CV_8UC1, tag->buf, tag->stride);
         // corners[0] is bottom-left, corners[2] top-right (y up): the marker's lo/hi in x and y.
@@ -248,8 +261,11 @@ Expected<TargetTexture> renderTargetTexture(const TargetLayout& l, double ppm) {
       for (const auto& p : l.points) {
         const Eigen::Vector2d c = tex.pixelFromBoard * Eigen::Vector3d(p.x(), p.y(), 1.0);
         // Sub-pixel centre with 4 fractional bits so the ideal print is exact.
-        cv::circle(img, cv::Point(static_cast<int>(std::lround(c.x() * 16 - 8)), static_cast<int>(std::lround(c.y() * 16 - 8))),
-                   static_cast<int>(std::lround(d / 2 * ppm * 16)), cv::Scalar(0), cv::FILLED, cv::LINE_AA, 4);
+        cv::circle(img,
+                   cv::Point(static_cast<int>(std::lround(c.x() * 16 - 8)),
+                             static_cast<int>(std::lround(c.y() * 16 - 8))),
+                   static_cast<int>(std::lround(d / 2 * ppm * 16)), cv::Scalar(0), cv::FILLED,
+                   cv::LINE_AA, 4);
       }
       break;
     }

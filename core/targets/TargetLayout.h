@@ -37,15 +37,15 @@
 namespace hew::targets {
 
 struct MarkerPlacement {
-  int id = 0;  // dictionary / family id
+  int id = 0;                              // dictionary / family id
   std::array<Eigen::Vector3d, 4> corners;  // board frame, in the detector's corner order
 };
 
 struct TargetLayout {
   TargetSpec spec;
-  std::vector<int> pointIds;              // every point the detector can report
-  std::vector<Eigen::Vector3d> points;    // board frame, metres, z = 0
-  std::vector<MarkerPlacement> markers;   // charuco, aruco-grid, aprilgrid, apriltag
+  std::vector<int> pointIds;             // every point the detector can report
+  std::vector<Eigen::Vector3d> points;   // board frame, metres, z = 0
+  std::vector<MarkerPlacement> markers;  // charuco, aruco-grid, aprilgrid, apriltag
   std::map<int, size_t> indexOfId;
   // For a grid of squares (chessboard, charuco): whether square (row, col) is black, with
   // rows/cols counted over the printed squares.

@@ -20,7 +20,7 @@ enum class TargetType {
   ArucoGrid,
   AprilGrid,
   AprilTag,
-  CircleGrid,            // symmetric
+  CircleGrid,  // symmetric
   AsymmetricCircleGrid
 };
 // "chessboard", "charuco", "aruco-grid", "aprilgrid", "apriltag", "circles", "acircles"
@@ -28,8 +28,8 @@ const char* targetTypeName(TargetType type);
 std::optional<TargetType> targetTypeFromName(const std::string& name);
 
 enum class ChessboardDetector {
-  Classic,      // findChessboardCorners + cornerSubPix
-  SectorBased   // findChessboardCornersSB
+  Classic,     // findChessboardCorners + cornerSubPix
+  SectorBased  // findChessboardCornersSB
 };
 const char* chessboardDetectorName(ChessboardDetector d);  // "classic", "sb"
 std::optional<ChessboardDetector> chessboardDetectorFromName(const std::string& name);

@@ -5,8 +5,8 @@
 #ifndef HEW_PYTHON3
 #define HEW_PYTHON3 "/usr/bin/python3"
 #endif
-#include "CliTestSupport.h"
 #include "../core/acquisition/RobotServerProcess.h"
+#include "CliTestSupport.h"
 #include "geometry/Rotation.h"
 #include "session/SessionJson.h"
 #include "targets/TargetLayout.h"

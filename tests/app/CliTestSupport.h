@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iterator>
 #include <string>
-
 #include <sys/wait.h>
 
 namespace hew::testcli {
@@ -17,7 +16,8 @@ namespace fs = std::filesystem;
 
 // Runs `handeye-workbench ARGS` with stdout and stderr to `log`; returns its exit code.
 inline int run(const std::string& args, const std::string& log = "/dev/null") {
-  const int rc = std::system((std::string(HEW_CLI_EXE) + " " + args + " >" + log + " 2>&1").c_str());
+  const int rc =
+      std::system((std::string(HEW_CLI_EXE) + " " + args + " >" + log + " 2>&1").c_str());
   return WEXITSTATUS(rc);
 }
 

@@ -28,7 +28,8 @@ hew::geometry::Rigid3 from16(const json& j) { return *hew::session::rigidFromJso
 // The ViSP set's per-sample spread (0.4° / 5 mm mean, measured) is beyond the default
 // thresholds of 0.5° / 2 mm, which flag all 8 of its good samples (issue 12 makes the
 // thresholds statistical); these tests check the pipeline, so they judge with wider ones.
-const std::string kVispThresholds = " --max-rotation-residual-deg 1 --max-translation-residual-mm 10";
+const std::string kVispThresholds =
+    " --max-rotation-residual-deg 1 --max-translation-residual-mm 10";
 
 }  // namespace
 
@@ -37,20 +38,27 @@ TEST(PoseMethodPipeline, ParaperspectiveRefinedAgreesWithOpenCv) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string cv = (dir / "cv.json").string(), pp = (dir / "pp.json").string();
-  ASSERT_EQ(run("import visp " + kData + "/visp-franka-eye-in-hand --setup eye-in-hand --target chessboard --cols 9 "
-                "--rows 6 --square 0.0236 -o " + cv),
+  ASSERT_EQ(run("import visp " + kData +
+                "/visp-franka-eye-in-hand --setup eye-in-hand --target chessboard --cols 9 "
+                "--rows 6 --square 0.0236 -o " +
+                cv),
             0);
-  ASSERT_EQ(run("calibrate " + cv + kVispThresholds + " --json " + (dir / "cv_out.json").string(), (dir / "cv_log.txt").string()), 0)
+  ASSERT_EQ(run("calibrate " + cv + kVispThresholds + " --json " + (dir / "cv_out.json").string(),
+                (dir / "cv_log.txt").string()),
+            0)
       << readText(dir / "cv_log.txt");
   fs::copy_file(cv, pp);  // the same detections: only the pose method differs
-  ASSERT_EQ(run("calibrate " + pp + kVispThresholds + " --pose-method paraperspective-refined --json " + (dir / "pp_out.json").string(),
-                (dir / "pp_log.txt").string()),
-            0)
+  ASSERT_EQ(
+      run("calibrate " + pp + kVispThresholds + " --pose-method paraperspective-refined --json " +
+              (dir / "pp_out.json").string(),
+          (dir / "pp_log.txt").string()),
+      0)
       << readText(dir / "pp_log.txt");
   const json a = readJson(dir / "cv_out.json"), b = readJson(dir / "pp_out.json");
   std::map<std::string, hew::geometry::Rigid3> xa;
   for (const auto& r : a["results"])
-    if (r["ok"].get<bool>()) xa[r["method"].get<std::string>()] = from16(r["transforms"]["gripper_from_camera"]);
+    if (r["ok"].get<bool>())
+      xa[r["method"].get<std::string>()] = from16(r["transforms"]["gripper_from_camera"]);
   int compared = 0;
   for (const auto& r : b["results"]) {
     if (!r["ok"].get<bool>() || !xa.count(r["method"].get<std::string>())) continue;
@@ -58,8 +66,8 @@ TEST(PoseMethodPipeline, ParaperspectiveRefinedAgreesWithOpenCv) {
     const auto& y = xa[r["method"].get<std::string>()];
     const double deg = hew::geometry::angleBetween(x.rotation(), y.rotation()) * 180 / M_PI;
     const double mm = (x.translation() - y.translation()).norm() * 1e3;
-    std::printf("%-18s paraperspective-refined vs opencv: %.6f deg %.6f mm\n", r["method"].get<std::string>().c_str(), deg,
-                mm);
+    std::printf("%-18s paraperspective-refined vs opencv: %.6f deg %.6f mm\n",
+                r["method"].get<std::string>().c_str(), deg, mm);
     EXPECT_LT(deg, 0.1);
     EXPECT_LT(mm, 1.0);
     ++compared;
@@ -85,8 +93,8 @@ TEST(PoseMethodPipeline, ParaperspectiveRefinedAgreesWithOpenCv) {
     ASSERT_EQ(p.has_value(), q.has_value());
     if (!p) continue;
     EXPECT_EQ(p->method, "opencv");
-    std::printf("sample %s: opencv %.5f px, paraperspective-refined %.5f px\n", sa->samples[i].id.c_str(),
-                p->reprojectionRmsPx, q->reprojectionRmsPx);
+    std::printf("sample %s: opencv %.5f px, paraperspective-refined %.5f px\n",
+                sa->samples[i].id.c_str(), p->reprojectionRmsPx, q->reprojectionRmsPx);
     EXPECT_NEAR(p->reprojectionRmsPx, q->reprojectionRmsPx, 1e-3);
   }
   for (const auto& e : b["samples"])

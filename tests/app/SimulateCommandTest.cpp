@@ -31,7 +31,8 @@ void checkAgainstTruth(const fs::path& dir, const std::string& key, double maxDe
   for (const auto& r : out["results"]) {
     ASSERT_TRUE(r["ok"].get<bool>());
     const auto x = *hew::session::rigidFromJson16(r["transforms"][key], key);
-    EXPECT_LT(hew::geometry::angleBetween(x.rotation(), t.rotation()) * 180 / M_PI, maxDeg) << r["method"];
+    EXPECT_LT(hew::geometry::angleBetween(x.rotation(), t.rotation()) * 180 / M_PI, maxDeg)
+        << r["method"];
     EXPECT_LT((x.translation() - t.translation()).norm(), maxM) << r["method"];
   }
 }
@@ -43,19 +44,27 @@ TEST(SimulateCommand, BothSetupsCalibrateToTheTruth) {
     const fs::path dir = fs::temp_directory_path() / ("hew_app_sim_" + setup);
     fs::remove_all(dir);
     ASSERT_EQ(run("simulate -o " + dir.string() + " --setup " + setup +
-                  " --samples 12 --blur 1.0 --noise 4 --robot-noise-mm 0.1 --robot-noise-deg 0.01 --seed 3"),
+                  " --samples 12 --blur 1.0 --noise 4 --robot-noise-mm 0.1 --robot-noise-deg 0.01 "
+                  "--seed 3"),
               0);
     EXPECT_TRUE(fs::exists(dir / "images" / "001.png"));
-    ASSERT_EQ(run("calibrate " + (dir / "session.json").string() + " --json " + (dir / "out.json").string()), 0);
-    checkAgainstTruth(dir, setup == "eye-in-hand" ? "gripper_from_camera" : "base_from_camera", 0.1, 0.001);
+    ASSERT_EQ(run("calibrate " + (dir / "session.json").string() + " --json " +
+                  (dir / "out.json").string()),
+              0);
+    checkAgainstTruth(dir, setup == "eye-in-hand" ? "gripper_from_camera" : "base_from_camera", 0.1,
+                      0.001);
   }
 }
 
 TEST(SimulateCommand, IntrinsicsFromTheSessionImages) {
   const fs::path dir = fs::temp_directory_path() / "hew_app_sim_nointr";
   fs::remove_all(dir);
-  ASSERT_EQ(run("simulate -o " + dir.string() + " --samples 15 --blur 0.8 --noise 2 --no-intrinsics --seed 5"), 0);
-  ASSERT_EQ(run("calibrate " + (dir / "session.json").string() + " --json " + (dir / "out.json").string()), 0);
+  ASSERT_EQ(run("simulate -o " + dir.string() +
+                " --samples 15 --blur 0.8 --noise 2 --no-intrinsics --seed 5"),
+            0);
+  ASSERT_EQ(run("calibrate " + (dir / "session.json").string() + " --json " +
+                (dir / "out.json").string()),
+            0);
   const json out = readJson(dir / "out.json"), truth = readJson(dir / "ground_truth.json");
   EXPECT_EQ(out["camera"]["source"], "calibrated");
   EXPECT_NEAR(out["camera"]["fx"].get<double>(), truth["camera"]["fx"].get<double>(), 3.0);
@@ -71,7 +80,10 @@ TEST(SimulateCommand, ProjectsSamplesCalibrate) {
     const fs::path dir = fs::temp_directory_path() / ("hew_app_project_" + setup);
     fs::remove_all(dir);
     fs::copy(src, dir, fs::copy_options::recursive);
-    ASSERT_EQ(run("calibrate " + (dir / "session.json").string() + " --json " + (dir / "out.json").string()), 0);
-    checkAgainstTruth(dir, setup == "eye-in-hand" ? "gripper_from_camera" : "base_from_camera", 0.1, 0.001);
+    ASSERT_EQ(run("calibrate " + (dir / "session.json").string() + " --json " +
+                  (dir / "out.json").string()),
+              0);
+    checkAgainstTruth(dir, setup == "eye-in-hand" ? "gripper_from_camera" : "base_from_camera", 0.1,
+                      0.001);
   }
 }

@@ -46,8 +46,8 @@ void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 
 TEST(SolveCommand, SampleSessionJsonContract) {
   const fs::path out = tempDir() / "result.json";
-  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
-                     "camera_poses.csv --json " + out.string());
+  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " +
+                     kSample + "camera_poses.csv --json " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
@@ -62,7 +62,10 @@ TEST(SolveCommand, SampleSessionJsonContract) {
     ASSERT_EQ(m.size(), 16u);
     // Within 1 mm of the truth used to generate the sample (noise 0.5 mm per pose).
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(m[static_cast<size_t>(4 * k + 3)].get<double>(), truth["gripper_from_camera"]["translation_m"][static_cast<size_t>(k)].get<double>(), 1e-3);
+      EXPECT_NEAR(
+          m[static_cast<size_t>(4 * k + 3)].get<double>(),
+          truth["gripper_from_camera"]["translation_m"][static_cast<size_t>(k)].get<double>(),
+          1e-3);
     EXPECT_LT(res["residuals"]["rotation_deg_mean"].get<double>(), 0.2);
     EXPECT_LT(res["residuals"]["translation_m_mean"].get<double>(), 0.002);
     EXPECT_TRUE(res.contains("time_us"));
@@ -73,8 +76,9 @@ TEST(SolveCommand, SampleSessionJsonContract) {
 }
 
 TEST(SolveCommand, MethodAndMotionSetSelection) {
-  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
-                     "camera_poses.csv --method quaternion --motions consecutive --setup eye-in-hand");
+  const auto r =
+      run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+          "camera_poses.csv --method quaternion --motions consecutive --setup eye-in-hand");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("consecutive"), std::string::npos);
   EXPECT_EQ(r.output.find("tsai-lenz"), std::string::npos);
@@ -82,26 +86,32 @@ TEST(SolveCommand, MethodAndMotionSetSelection) {
 
 TEST(SolveCommand, BadInputGivesAClearMessageAndExitCode) {
   const fs::path d = tempDir();
-  auto r = run("solve --robot-poses /nonexistent.csv --camera-poses " + kSample + "camera_poses.csv");
+  auto r =
+      run("solve --robot-poses /nonexistent.csv --camera-poses " + kSample + "camera_poses.csv");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("cannot open robot poses"), std::string::npos) << r.output;
 
   write(d / "bad.csv", "id,tx,ty,tz,qx,qy,qz,qw\na,0,0,0,0,0,0,1\nb,0,0,zero,0,0,0,1\n");
-  r = run("solve --robot-poses " + (d / "bad.csv").string() + " --camera-poses " + kSample + "camera_poses.csv");
+  r = run("solve --robot-poses " + (d / "bad.csv").string() + " --camera-poses " + kSample +
+          "camera_poses.csv");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("line 3 column 4"), std::string::npos) << r.output;
 
   write(d / "wxyz.csv", "id,tx,ty,tz,qx,qy,qz,qw\na,0,0,0,1,0,0,0.5\n");
-  r = run("solve --robot-poses " + (d / "wxyz.csv").string() + " --camera-poses " + kSample + "camera_poses.csv");
+  r = run("solve --robot-poses " + (d / "wxyz.csv").string() + " --camera-poses " + kSample +
+          "camera_poses.csv");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("norm"), std::string::npos) << r.output;
 
-  r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample + "camera_poses.csv --method magic");
+  r = run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+          "camera_poses.csv --method magic");
   EXPECT_EQ(r.exitCode, 2);
 
   // Degenerate: two matched samples only.
-  write(d / "two.csv", "id,tx,ty,tz,qx,qy,qz,qw\npose01,0,0,0,0,0,0,1\npose02,0.1,0,0,0,0,0.1,0.99498743710662\n");
-  r = run("solve --robot-poses " + (d / "two.csv").string() + " --camera-poses " + kSample + "camera_poses.csv");
+  write(d / "two.csv",
+        "id,tx,ty,tz,qx,qy,qz,qw\npose01,0,0,0,0,0,0,1\npose02,0.1,0,0,0,0,0.1,0.99498743710662\n");
+  r = run("solve --robot-poses " + (d / "two.csv").string() + " --camera-poses " + kSample +
+          "camera_poses.csv");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("at least 3"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "never-written.json"));
@@ -141,8 +151,9 @@ TEST(SolveCommand, ProjectionMatricesAndLinesOfSight) {
   out.close();
   std::ofstream(d / "uv.csv") << "id,u,v\nc,320,240\n";
   const fs::path json = d / "proj.json";
-  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --projection-matrices " + (d / "proj.csv").string() +
-                     " --image-points " + (d / "uv.csv").string() + " --json " + json.string());
+  const auto r = run("solve --robot-poses " + kSample + "robot_poses.csv --projection-matrices " +
+                     (d / "proj.csv").string() + " --image-points " + (d / "uv.csv").string() +
+                     " --json " + json.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream jin(json);
   const auto j = nlohmann::json::parse(jin);
@@ -161,7 +172,9 @@ TEST(StudyCommand, QuickRunWritesTheCsv) {
   std::ifstream in(d / "handeye-study.csv");
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(header, "protocol,noise,parts,x_rotation,level_pct,n,method,e_rot,e_tr_rel,failures,coverage_1sigma");
+  EXPECT_EQ(
+      header,
+      "protocol,noise,parts,x_rotation,level_pct,n,method,e_rot,e_tr_rel,failures,coverage_1sigma");
   int rows = 0;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, (4 * 12 + 8) * 3 + (12 + 3) * 8);
@@ -169,8 +182,9 @@ TEST(StudyCommand, QuickRunWritesTheCsv) {
 
 TEST(SolveCommand, RobotWorldNamesBothFrames) {
   const fs::path json = tempDir() / "rw.json";
-  const auto r = run("solve --problem robot-world --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
-                     "camera_poses.csv --json " + json.string());
+  const auto r =
+      run("solve --problem robot-world --robot-poses " + kSample +
+          "robot_poses.csv --camera-poses " + kSample + "camera_poses.csv --json " + json.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("target_from_base"), std::string::npos);
   std::ifstream in(json);
@@ -203,23 +217,32 @@ TEST(SolveCommand, KukaPresetReadsMillimetresAndAbc) {
       std::getline(s, f, ',');
       x = std::stod(f);
     }
-    const Eigen::Matrix3d r = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized().toRotationMatrix();
+    const Eigen::Matrix3d r =
+        Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized().toRotationMatrix();
     const Eigen::Vector3d zyx = r.eulerAngles(2, 1, 0) * 180.0 / M_PI;  // R = Rz(A) Ry(B) Rx(C)
-    out << id << ',' << 1000 * v[0] << ',' << 1000 * v[1] << ',' << 1000 * v[2] << ',' << zyx(0) << ',' << zyx(1) << ',' << zyx(2) << "\n";
+    out << id << ',' << 1000 * v[0] << ',' << 1000 * v[1] << ',' << 1000 * v[2] << ',' << zyx(0)
+        << ',' << zyx(1) << ',' << zyx(2) << "\n";
   }
   out.close();
   const fs::path j1 = d / "q.json", j2 = d / "k.json";
-  ASSERT_EQ(run("solve --method quaternion --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
-                "camera_poses.csv --json " + j1.string()).exitCode, 0);
-  const auto r = run("solve --method quaternion --preset kuka --robot-poses " + (d / "kuka.csv").string() + " --camera-poses " +
-                     kSample + "camera_poses.csv --json " + j2.string());
+  ASSERT_EQ(
+      run("solve --method quaternion --robot-poses " + kSample + "robot_poses.csv --camera-poses " +
+          kSample + "camera_poses.csv --json " + j1.string())
+          .exitCode,
+      0);
+  const auto r =
+      run("solve --method quaternion --preset kuka --robot-poses " + (d / "kuka.csv").string() +
+          " --camera-poses " + kSample + "camera_poses.csv --json " + j2.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream a(j1), b(j2);
   const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
   for (size_t k = 0; k < 16; ++k)
     EXPECT_NEAR(ja["results"][0]["transforms"]["gripper_from_camera"][k].get<double>(),
                 jb["results"][0]["transforms"]["gripper_from_camera"][k].get<double>(), 1e-9);
-  EXPECT_EQ(run("solve --preset motoman --robot-poses " + (d / "kuka.csv").string() + " --camera-poses " + kSample + "camera_poses.csv").exitCode, 2);
+  EXPECT_EQ(run("solve --preset motoman --robot-poses " + (d / "kuka.csv").string() +
+                " --camera-poses " + kSample + "camera_poses.csv")
+                .exitCode,
+            2);
 }
 
 TEST(StudyCommand, RobotWorldQuickRun) {
@@ -236,8 +259,9 @@ TEST(StudyCommand, RobotWorldQuickRun) {
 TEST(SolveCommand, EyeToHandSampleAgainstItsTruth) {
   const std::string dir = std::string(HEW_SOURCE_DIR) + "/projects/sample-eye-to-hand/";
   const fs::path json = tempDir() / "e2h.json";
-  const auto r = run("solve --setup eye-to-hand --robot-poses " + dir + "robot_poses.csv --camera-poses " + dir +
-                     "camera_poses.csv --json " + json.string());
+  const auto r =
+      run("solve --setup eye-to-hand --robot-poses " + dir + "robot_poses.csv --camera-poses " +
+          dir + "camera_poses.csv --json " + json.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream in(json), t(dir + "truth.json");
   const auto j = nlohmann::json::parse(in);
@@ -245,10 +269,13 @@ TEST(SolveCommand, EyeToHandSampleAgainstItsTruth) {
   EXPECT_EQ(j["results"][0]["residuals"]["of"], "base_from_camera");
   for (const auto& res : j["results"]) {
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(res["transforms"]["base_from_camera"][static_cast<size_t>(4 * k + 3)].get<double>(),
-                  truth["base_from_camera"]["translation_m"][static_cast<size_t>(k)].get<double>(), 2e-3);
-      EXPECT_NEAR(res["transforms"]["gripper_from_target"][static_cast<size_t>(4 * k + 3)].get<double>(),
-                  truth["gripper_from_target"]["translation_m"][static_cast<size_t>(k)].get<double>(), 2e-3);
+      EXPECT_NEAR(
+          res["transforms"]["base_from_camera"][static_cast<size_t>(4 * k + 3)].get<double>(),
+          truth["base_from_camera"]["translation_m"][static_cast<size_t>(k)].get<double>(), 2e-3);
+      EXPECT_NEAR(
+          res["transforms"]["gripper_from_target"][static_cast<size_t>(4 * k + 3)].get<double>(),
+          truth["gripper_from_target"]["translation_m"][static_cast<size_t>(k)].get<double>(),
+          2e-3);
     }
   }
 }

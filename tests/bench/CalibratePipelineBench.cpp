@@ -54,7 +54,8 @@ void BM_WorkbenchCalibrate(benchmark::State& state) {
     if (rep) result.report = *rep;
     s->result = result;
     (void)hew::session::saveSession(tmp.string(), *s);
-    total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   recordMean("workbench (" + std::to_string(threads) + " threads)", state, total);
 }
@@ -66,8 +67,8 @@ void BM_OpenCvOnlyCalibrate(benchmark::State& state) {
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     cv::FileStorage cam;
-    const cv::Mat k = (cv::Mat_<double>(3, 3) << 607.5931396484375, 0, 323.46282958984375, 0, 607.574951171875,
-                       243.25529479980469, 0, 0, 1);
+    const cv::Mat k = (cv::Mat_<double>(3, 3) << 607.5931396484375, 0, 323.46282958984375, 0,
+                       607.574951171875, 243.25529479980469, 0, 0, 1);
     std::vector<cv::Point3f> obj;
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 9; ++c) obj.emplace_back(c * 0.0236f, r * 0.0236f, 0.f);
@@ -78,12 +79,15 @@ void BM_OpenCvOnlyCalibrate(benchmark::State& state) {
       for (const auto& e : y["data"]) v.push_back(e[0].as<double>());
       cv::Mat rvec = (cv::Mat_<double>(3, 1) << v[3], v[4], v[5]), rm;
       cv::Rodrigues(rvec, rm);
-      cv::Mat img = cv::imread(kDir + "/franka_image-" + std::to_string(i) + ".png", cv::IMREAD_GRAYSCALE);
+      cv::Mat img =
+          cv::imread(kDir + "/franka_image-" + std::to_string(i) + ".png", cv::IMREAD_GRAYSCALE);
       std::vector<cv::Point2f> corners;
-      if (!cv::findChessboardCorners(img, cv::Size(9, 6), corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
+      if (!cv::findChessboardCorners(img, cv::Size(9, 6), corners,
+                                     cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
         continue;
-      cv::cornerSubPix(img, corners, cv::Size(11, 11), cv::Size(-1, -1),
-                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
+      cv::cornerSubPix(
+          img, corners, cv::Size(11, 11), cv::Size(-1, -1),
+          cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
       cv::Mat r, t;
       cv::solvePnP(obj, corners, k, cv::noArray(), r, t, false, cv::SOLVEPNP_IPPE);
       cv::Mat rr;
@@ -94,13 +98,15 @@ void BM_OpenCvOnlyCalibrate(benchmark::State& state) {
       tc.push_back(t);
     }
     cv::FileStorage fs(out.string(), cv::FileStorage::WRITE);
-    for (auto m : {cv::CALIB_HAND_EYE_TSAI, cv::CALIB_HAND_EYE_PARK, cv::CALIB_HAND_EYE_HORAUD, cv::CALIB_HAND_EYE_ANDREFF,
-                   cv::CALIB_HAND_EYE_DANIILIDIS}) {
+    for (auto m : {cv::CALIB_HAND_EYE_TSAI, cv::CALIB_HAND_EYE_PARK, cv::CALIB_HAND_EYE_HORAUD,
+                   cv::CALIB_HAND_EYE_ANDREFF, cv::CALIB_HAND_EYE_DANIILIDIS}) {
       cv::Mat r, t;
       cv::calibrateHandEye(rg, tg, rc, tc, r, t, m);
-      fs << ("R_" + std::to_string(static_cast<int>(m))) << r << ("t_" + std::to_string(static_cast<int>(m))) << t;
+      fs << ("R_" + std::to_string(static_cast<int>(m))) << r
+         << ("t_" + std::to_string(static_cast<int>(m))) << t;
     }
-    total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   recordMean("opencv only", state, total);
 }
@@ -115,6 +121,7 @@ int main(int argc, char** argv) {
   std::printf("\nwhole calibrate of the 8-image ViSP session, mean per run:\n");
   const double ref = gMeanMs.count("opencv only") ? gMeanMs["opencv only"] : 0.0;
   for (const auto& [name, ms] : gMeanMs)
-    std::printf("  %-26s %8.1f ms  (%.2fx the OpenCV-only pipeline)\n", name.c_str(), ms, ref > 0 ? ms / ref : 0.0);
+    std::printf("  %-26s %8.1f ms  (%.2fx the OpenCV-only pipeline)\n", name.c_str(), ms,
+                ref > 0 ? ms / ref : 0.0);
   return 0;
 }

@@ -32,15 +32,17 @@ session::Session makeSession(int n) {
   session::Session s;
   s.settings.motions = handeye::MotionSet::AllPairs;
   for (int i = 0; i < n; ++i) {
-    geometry::Rigid3 cameraFromTarget(rot(0.6), Eigen::Vector3d(0.05 * g(rng), 0.05 * g(rng), 0.5 + 0.05 * g(rng)));
+    geometry::Rigid3 cameraFromTarget(
+        rot(0.6), Eigen::Vector3d(0.05 * g(rng), 0.05 * g(rng), 0.5 + 0.05 * g(rng)));
     session::Sample x;
     x.id = std::to_string(i);
     x.baseFromGripper = baseFromTarget * cameraFromTarget.inverse() * gripperFromCamera.inverse();
     x.state = session::SampleState::Detected;
-    x.pose = session::SamplePose{
-        geometry::Rigid3(rot(0.001) * cameraFromTarget.rotation(),
-                         cameraFromTarget.translation() + 0.0005 * Eigen::Vector3d(g(rng), g(rng), g(rng))),
-        "given"};
+    x.pose =
+        session::SamplePose{geometry::Rigid3(rot(0.001) * cameraFromTarget.rotation(),
+                                             cameraFromTarget.translation() +
+                                                 0.0005 * Eigen::Vector3d(g(rng), g(rng), g(rng))),
+                            "given"};
     s.samples.push_back(x);
   }
   return s;
@@ -97,7 +99,16 @@ void BM_CancelLatency(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_CancelLatency)->Arg(50)->Arg(400)->Arg(800)->Arg(1200)->Arg(1600)->Arg(2400)->Arg(3200)->Unit(benchmark::kMillisecond)->Iterations(3)
+BENCHMARK(BM_CancelLatency)
+    ->Arg(50)
+    ->Arg(400)
+    ->Arg(800)
+    ->Arg(1200)
+    ->Arg(1600)
+    ->Arg(2400)
+    ->Arg(3200)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
     ->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -23,7 +23,6 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
-
 #include <benchmark/benchmark.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -66,7 +65,8 @@ void sceneViewFps(benchmark::State& state, Change change) {
   view.show();
   QElapsedTimer wait;
   wait.start();
-  while (view.frameCount() == 0 && wait.elapsed() < 10000) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  while (view.frameCount() == 0 && wait.elapsed() < 10000)
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
   long long frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
@@ -83,7 +83,9 @@ void sceneViewFps(benchmark::State& state, Change change) {
 
 void BM_SceneView200Samples(benchmark::State& state) {
   // A selection change every frame (the highlight is rebuilt).
-  sceneViewFps(state, [](widgets::SceneView& v, long long frame) { v.setSelectedSample(static_cast<int>(frame % 200)); });
+  sceneViewFps(state, [](widgets::SceneView& v, long long frame) {
+    v.setSelectedSample(static_cast<int>(frame % 200));
+  });
 }
 BENCHMARK(BM_SceneView200Samples)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 

@@ -13,15 +13,15 @@
 
 namespace hew::testing {
 
-inline ::testing::AssertionResult rigidNear(const char* aExpr, const char* bExpr, const char*, const char*,
-                                            const geometry::Rigid3& a, const geometry::Rigid3& b, double degTol,
-                                            double mTol) {
+inline ::testing::AssertionResult rigidNear(const char* aExpr, const char* bExpr, const char*,
+                                            const char*, const geometry::Rigid3& a,
+                                            const geometry::Rigid3& b, double degTol, double mTol) {
   const double deg = geometry::angleBetween(a.rotation(), b.rotation()) * geometry::kDegPerRad;
   const double m = (a.translation() - b.translation()).norm();
   if (deg <= degTol && m <= mTol) return ::testing::AssertionSuccess();
   std::ostringstream s;
-  s << aExpr << " and " << bExpr << " differ by " << deg << " deg (tolerance " << degTol << ") and " << m
-    << " m (tolerance " << mTol << ")\n"
+  s << aExpr << " and " << bExpr << " differ by " << deg << " deg (tolerance " << degTol << ") and "
+    << m << " m (tolerance " << mTol << ")\n"
     << aExpr << " =\n"
     << a.matrix() << "\n"
     << bExpr << " =\n"
@@ -31,5 +31,7 @@ inline ::testing::AssertionResult rigidNear(const char* aExpr, const char* bExpr
 
 }  // namespace hew::testing
 
-#define EXPECT_RIGID_NEAR(a, b, degTol, mTol) EXPECT_PRED_FORMAT4(::hew::testing::rigidNear, a, b, degTol, mTol)
-#define ASSERT_RIGID_NEAR(a, b, degTol, mTol) ASSERT_PRED_FORMAT4(::hew::testing::rigidNear, a, b, degTol, mTol)
+#define EXPECT_RIGID_NEAR(a, b, degTol, mTol) \
+  EXPECT_PRED_FORMAT4(::hew::testing::rigidNear, a, b, degTol, mTol)
+#define ASSERT_RIGID_NEAR(a, b, degTol, mTol) \
+  ASSERT_PRED_FORMAT4(::hew::testing::rigidNear, a, b, degTol, mTol)

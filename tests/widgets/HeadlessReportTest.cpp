@@ -5,18 +5,17 @@
 #include "SyntheticSamples.h"
 
 #include <QImage>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
-#include <set>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace hew;
@@ -30,8 +29,8 @@ struct RunResult {
 
 // Runs the executable with no display at all (and no Qt platform override).
 RunResult runHeadless(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + std::string(HEW_WORKBENCH_EXE) +
-                          " --headless " + args + " 2>&1";
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " +
+                          std::string(HEW_WORKBENCH_EXE) + " --headless " + args + " 2>&1";
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -43,7 +42,8 @@ RunResult runHeadless(const std::string& args) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hew-headless-" + name + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("hew-headless-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -64,10 +64,12 @@ TEST(HeadlessReport, CleanSessionPassesAndWritesEveryFile) {
   const fs::path dir = tempDir("clean");
   testdata::SyntheticOptions o;
   o.corrupted = {};
-  const fs::path session = writeSession(dir / "session", (fs::create_directories(dir / "session"), o));
+  const fs::path session =
+      writeSession(dir / "session", (fs::create_directories(dir / "session"), o));
   const fs::path report = dir / "report";
-  const RunResult r = runHeadless(session.string() + " --report " + report.string() +
-                            " --max-rotation-residual-deg 0.5 --max-translation-residual-mm 2 --figure-size 640x400");
+  const RunResult r = runHeadless(
+      session.string() + " --report " + report.string() +
+      " --max-rotation-residual-deg 0.5 --max-translation-residual-mm 2 --figure-size 640x400");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("PASS"), std::string::npos) << r.output;
   // Nothing from VTK or GLEW reaches the user.
@@ -99,7 +101,8 @@ TEST(HeadlessReport, CorruptedSamplesFailAndAreNamed) {
   const fs::path dir = tempDir("corrupt");
   fs::create_directories(dir / "session");
   const fs::path session = writeSession(dir / "session", testdata::SyntheticOptions{});
-  const RunResult r = runHeadless(session.string() + " --report " + (dir / "report").string() + " --figure-size 320x240");
+  const RunResult r = runHeadless(session.string() + " --report " + (dir / "report").string() +
+                                  " --figure-size 320x240");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL"), std::string::npos);
   const auto j = readJson(dir / "report" / "result.json");
@@ -120,7 +123,10 @@ TEST(HeadlessReport, ThresholdDecidesTheExitCode) {
   testdata::SyntheticOptions o;
   o.corrupted = {};
   const fs::path session = writeSession(dir / "session", o);
-  EXPECT_EQ(runHeadless(session.string() + " --max-rotation-residual-deg 5 --max-translation-residual-mm 50").code, 0);
+  EXPECT_EQ(runHeadless(session.string() +
+                        " --max-rotation-residual-deg 5 --max-translation-residual-mm 50")
+                .code,
+            0);
   EXPECT_EQ(runHeadless(session.string() + " --max-rotation-residual-deg 0.0001").code, 1);
 }
 
@@ -130,12 +136,15 @@ TEST(HeadlessReport, DegenerateDataExitsOne) {
   for (int i = 0; i < 6; ++i) {
     handeye::PoseSample s;
     s.id = "p" + std::to_string(i);
-    s.baseFromGripper = geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3 * i),
-                                         Eigen::Vector3d(0.5, 0.1 * i, 0.4));
-    s.cameraFromTarget = (s.baseFromGripper * testdata::trueGripperFromCamera()).inverse() * testdata::trueBaseFromTarget();
+    s.baseFromGripper =
+        geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3 * i),
+                         Eigen::Vector3d(0.5, 0.1 * i, 0.4));
+    s.cameraFromTarget = (s.baseFromGripper * testdata::trueGripperFromCamera()).inverse() *
+                         testdata::trueBaseFromTarget();
     samples.push_back(s);
   }
-  testdata::writePoseCsv(samples, (dir / "robot_poses.csv").string(), (dir / "camera_poses.csv").string());
+  testdata::writePoseCsv(samples, (dir / "robot_poses.csv").string(),
+                         (dir / "camera_poses.csv").string());
   const RunResult r = runHeadless(dir.string() + " --report " + (dir / "report").string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("degenerate"), std::string::npos) << r.output;
@@ -158,8 +167,10 @@ TEST(HeadlessReport, BadInputExitsTwoWithAMessage) {
 
 TEST(HeadlessReport, SampleSessionRuns) {
   const fs::path dir = tempDir("sample");
-  const RunResult r = runHeadless(std::string(HEW_SOURCE_DIR) + "/projects/sample-eye-in-hand --report " + (dir / "r").string() +
-                            " --max-rotation-residual-deg 5 --max-translation-residual-mm 50 --figure-size 400x300");
+  const RunResult r = runHeadless(
+      std::string(HEW_SOURCE_DIR) + "/projects/sample-eye-in-hand --report " +
+      (dir / "r").string() +
+      " --max-rotation-residual-deg 5 --max-translation-residual-mm 50 --figure-size 400x300");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "r" / "report.html"));
 }

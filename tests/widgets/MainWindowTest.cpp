@@ -3,9 +3,9 @@
 // running solve, linked selection, drag-free CSV import. HEW_NO_DIALOGS=1 keeps modal
 // dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
 #include "SyntheticSamples.h"
-#include "gui/DocumentCommands.h"
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
+#include "gui/DocumentCommands.h"
 #include "gui/GuidedPanel.h"
 #include "gui/LiveAcquisition.h"
 #include "gui/LivePanel.h"
@@ -17,17 +17,17 @@
 #include <QAbstractItemModel>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
-#include <QLabel>
-#include <QLineEdit>
-#include <QListWidget>
-#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
 #include <QScreen>
@@ -37,7 +37,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
-
 #include <nlohmann/json.hpp>
 
 using namespace hew;
@@ -64,7 +63,8 @@ bool copyProject(const QString& src, const QTemporaryDir& dir) {
   return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
 }
 
-QString writeSyntheticSession(const QTemporaryDir& dir, int count, std::vector<int> corrupted = {4, 11}) {
+QString writeSyntheticSession(const QTemporaryDir& dir, int count,
+                              std::vector<int> corrupted = {4, 11}) {
   testdata::SyntheticOptions o;
   o.count = count;
   o.corrupted = std::move(corrupted);
@@ -117,12 +117,14 @@ class MainWindowTest : public QObject {
     // Against the sample session's ground truth (projects/sample-eye-in-hand/truth.json).
     QFile f(kSample + "/truth.json");
     QVERIFY(f.open(QIODevice::ReadOnly));
-    const auto truth = QJsonDocument::fromJson(f.readAll()).object()["gripper_from_camera"].toObject();
+    const auto truth =
+        QJsonDocument::fromJson(f.readAll()).object()["gripper_from_camera"].toObject();
     const auto t = truth["translation_m"].toArray();
     const Eigen::Vector3d trueT(t[0].toDouble(), t[1].toDouble(), t[2].toDouble());
     const auto& x = r.results[static_cast<size_t>(r.selected)].handEye;  // gripper_from_camera
     // Measured 0.66 mm (README); the bound is a small multiple of it.
-    QVERIFY2((x.translation() - trueT).norm() < 0.0015, "gripper_from_camera translation within 1.5 mm of the truth");
+    QVERIFY2((x.translation() - trueT).norm() < 0.0015,
+             "gripper_from_camera translation within 1.5 mm of the truth");
     auto* text = w.findChild<QTextBrowser*>("resultText");
     QVERIFY(text->toPlainText().contains("gripper_from_camera"));
     QVERIFY(text->toPlainText().contains("quaternion"));
@@ -185,7 +187,8 @@ class MainWindowTest : public QObject {
     }
     QVERIFY2(withCorners >= 8, "the chessboard is found in most synthetic images");
     QVERIFY(w.document()->session().camera.has_value());
-    QVERIFY(std::abs(w.document()->session().camera->intrinsics.fx - 465.0) < 1.0);  // the session's intrinsics
+    QVERIFY(std::abs(w.document()->session().camera->intrinsics.fx - 465.0) <
+            1.0);  // the session's intrinsics
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
     w.solve();
     QVERIFY(finished.wait(30000));
@@ -194,14 +197,16 @@ class MainWindowTest : public QObject {
     const auto& x = r.results[static_cast<size_t>(r.selected)].handEye;  // gripper_from_camera
     QFile truthFile(src + "/ground_truth.json");
     QVERIFY(truthFile.open(QIODevice::ReadOnly));
-    const QJsonArray t = QJsonDocument::fromJson(truthFile.readAll()).object()["gripper_from_camera"].toArray();
+    const QJsonArray t =
+        QJsonDocument::fromJson(truthFile.readAll()).object()["gripper_from_camera"].toArray();
     QCOMPARE(t.size(), 16);
     const Eigen::Vector3d trueT(t[3].toDouble(), t[7].toDouble(), t[11].toDouble());
     QVERIFY2((x.translation() - trueT).norm() < 0.003, "X within 3 mm of the hidden truth");
     w.selectSample(2);
     screenshot(&w, "core-session-solved");
     // Exclude a sample and save: the core session is written back (atomically) and reloads.
-    w.document()->undoStack()->push(new gui::SetExcludedCommand(w.document(), {1}, true, "blurred"));
+    w.document()->undoStack()->push(
+        new gui::SetExcludedCommand(w.document(), {1}, true, "blurred"));
     const Status saved = w.document()->save(dir.filePath("session.json"));
     QVERIFY2(saved.isOk(), saved.message().c_str());
     gui::MainWindow again;
@@ -212,7 +217,8 @@ class MainWindowTest : public QObject {
     QCOMPARE(again.document()->samples()[1].state, session::SampleState::Excluded);
     QCOMPARE(again.document()->samples()[1].reason, std::string("blurred"));
     QVERIFY(again.document()->samples()[0].detection.has_value());  // detections were saved
-    QVERIFY(again.document()->report() == nullptr);  // the exclusion cleared the result before saving
+    QVERIFY(again.document()->report() ==
+            nullptr);  // the exclusion cleared the result before saving
   }
 
   void sameSessionSameAnswerInGuiCliAndReport() {
@@ -241,13 +247,15 @@ class MainWindowTest : public QObject {
       if (!p.waitForFinished(120000)) return -1;
       return p.exitCode();
     };
-    const int calibrateCode = run({"calibrate", file, "--dry-run", "--json", dir.filePath("calibrate.json")});
+    const int calibrateCode =
+        run({"calibrate", file, "--dry-run", "--json", dir.filePath("calibrate.json")});
     const int reportCode = run({"report", file, "--report", dir.filePath("report")});
     QCOMPARE(calibrateCode, gui.assessment.verdict.exitCode);
     QCOMPARE(reportCode, gui.assessment.verdict.exitCode);
     const handeye::FrameNames names = handeye::frameNames(handeye::Setup::EyeInHand);
     const auto& best = gui.report->results[static_cast<size_t>(gui.report->selected)];
-    for (const QString& out : {dir.filePath("calibrate.json"), dir.filePath("report/result.json")}) {
+    for (const QString& out :
+         {dir.filePath("calibrate.json"), dir.filePath("report/result.json")}) {
       QFile f(out);
       QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(out));
       const auto j = nlohmann::json::parse(f.readAll().toStdString());
@@ -255,11 +263,15 @@ class MainWindowTest : public QObject {
       QVERIFY2(r.hasValue(), r.status().message().c_str());
       QVERIFY(r->report && r->report->selected == gui.report->selected);
       const auto& other = r->report->results[static_cast<size_t>(r->report->selected)];
-      QVERIFY2((other.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12, names.handEye);
-      QVERIFY2((other.world.matrix() - best.world.matrix()).cwiseAbs().maxCoeff() < 1e-12, names.world);
+      QVERIFY2((other.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12,
+               names.handEye);
+      QVERIFY2((other.world.matrix() - best.world.matrix()).cwiseAbs().maxCoeff() < 1e-12,
+               names.world);
       QCOMPARE(r->refinement.has_value(), gui.refinement.has_value());
       if (gui.refinement)
-        QVERIFY((r->refinement->handEye.matrix() - gui.refinement->handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12);
+        QVERIFY((r->refinement->handEye.matrix() - gui.refinement->handEye.matrix())
+                    .cwiseAbs()
+                    .maxCoeff() < 1e-12);
       QCOMPARE(r->assessment.verdict.flagged, gui.assessment.verdict.flagged);
       QCOMPARE(r->assessment.verdict.passed, gui.assessment.verdict.passed);
     }
@@ -269,7 +281,8 @@ class MainWindowTest : public QObject {
     QVERIFY(again.openPath(file));
     QVERIFY(again.document()->report() != nullptr);
     QCOMPARE(again.jobRunner()->state(), gui::JobState::Idle);
-    const auto& reloaded = again.document()->report()->results[static_cast<size_t>(gui.report->selected)];
+    const auto& reloaded =
+        again.document()->report()->results[static_cast<size_t>(gui.report->selected)];
     QVERIFY((reloaded.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12);
     QVERIFY(again.findChild<QTextBrowser*>("resultText")->toPlainText().contains(names.handEye));
   }
@@ -310,13 +323,16 @@ class MainWindowTest : public QObject {
       QVERIFY(recorded.wait(30000));
       ++taken;
       QCOMPARE(w.document()->samples().size(), taken);
-      if (w.document()->samples().back().state == session::SampleState::Detected) ++usable;
-      else qInfo("sample %zu rejected: %s", taken, w.document()->samples().back().reason.c_str());
+      if (w.document()->samples().back().state == session::SampleState::Detected)
+        ++usable;
+      else
+        qInfo("sample %zu rejected: %s", taken, w.document()->samples().back().reason.c_str());
       if (usable == wanted) break;
       // The next suggestion is computed in a worker after the sample is in the document.
       QTRY_VERIFY_WITH_TIMEOUT(!live->advicePending(), 20000);
-      QVERIFY2(live->suggestion().has_value(), qPrintable("the guided mode suggests a next pose: " +
-                                                         live->findChild<QLabel*>("liveNext")->text()));
+      QVERIFY2(live->suggestion().has_value(),
+               qPrintable("the guided mode suggests a next pose: " +
+                          live->findChild<QLabel*>("liveNext")->text()));
       QVERIFY(live->findChild<QLabel*>("liveNext")->text().contains("Distance to go"));
       QSignalSpy note(live->acquisition(), &gui::LiveAcquisition::message);
       live->moveSimulatedRobotToSuggestion();
@@ -327,21 +343,25 @@ class MainWindowTest : public QObject {
       QTRY_VERIFY_WITH_TIMEOUT(live->framesShown() >= before + 2, 10000);  // frames of the new view
     }
     QCOMPARE(usable, wanted);
-    QVERIFY2(moved + 2 >= wanted, "the arm reached (at least part of the way to) nearly every suggestion");
+    QVERIFY2(moved + 2 >= wanted,
+             "the arm reached (at least part of the way to) nearly every suggestion");
     const size_t count = taken;
     QVERIFY(QFileInfo::exists(dir.filePath("live/session.json")));
     QCOMPARE(w.document()->session().samples.size(), size_t(count));
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
     w.solve();
     QVERIFY(finished.wait(30000));
-    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(w.findChild<QLabel*>("statusText") ? w.findChild<QLabel*>("statusText")->text() : QString()));
+    QVERIFY2(
+        finished.at(0).at(0).toBool(),
+        qPrintable(w.findChild<QLabel*>("statusText") ? w.findChild<QLabel*>("statusText")->text()
+                                                      : QString()));
     const auto& r = *w.document()->report();
     const auto& x = r.results[static_cast<size_t>(r.selected)].handEye;  // gripper_from_camera
     const auto truth = acquisition::defaultSimulatedCell(handeye::Setup::EyeInHand).handEye;
     const double rotDeg = geometry::angleBetween(x.rotation(), truth.rotation()) * 180.0 / M_PI;
     const double transMm = (x.translation() - truth.translation()).norm() * 1000.0;
-    qInfo("live simulated cell, %zu samples taken, %zu usable: X error %.3f deg / %.2f mm", taken, usable, rotDeg,
-          transMm);
+    qInfo("live simulated cell, %zu samples taken, %zu usable: X error %.3f deg / %.2f mm", taken,
+          usable, rotDeg, transMm);
     // 8 views, moves of 30° at most, corners σ 0.3 px (measured: 0.21° / 1.4 mm). The headless
     // `acquire --auto-poses` (15 views, larger moves) is the 0.1° / 1 mm test; this one checks
     // the chain GUI → recorder → detection → solve (a frame paired with the wrong pose costs
@@ -371,10 +391,13 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(panel->suggestionText().contains("base_from_gripper") ||
                                  panel->suggestionText().contains("No move"),
                              20000);
-    QVERIFY2(panel->suggestionText().contains("Next pose") || panel->suggestionText().contains("No move"),
+    QVERIFY2(panel->suggestionText().contains("Next pose") ||
+                 panel->suggestionText().contains("No move"),
              qPrintable(panel->suggestionText()));
-    QVERIFY2(panel->suggestionText().contains("base_from_gripper") || panel->suggestionText().contains("No move"),
-             qPrintable("once solved, the suggestion names the robot pose to go to: " + panel->suggestionText()));
+    QVERIFY2(panel->suggestionText().contains("base_from_gripper") ||
+                 panel->suggestionText().contains("No move"),
+             qPrintable("once solved, the suggestion names the robot pose to go to: " +
+                        panel->suggestionText()));
     auto* retake = w.findChild<QListWidget*>("retakeList");
     QVERIFY(retake);
     QCOMPARE(retake->count(), 2);  // the two corrupted samples, s05 and s12
@@ -395,7 +418,8 @@ class MainWindowTest : public QObject {
     QVERIFY(doc->report() != nullptr);
     auto* table = w.findChild<QTableView*>("sampleTable");
     // Untick "use" of sample 2 through the model, like a click on the checkbox.
-    QVERIFY(table->model()->setData(table->model()->index(2, 0), Qt::Unchecked, Qt::CheckStateRole));
+    QVERIFY(
+        table->model()->setData(table->model()->index(2, 0), Qt::Unchecked, Qt::CheckStateRole));
     QCOMPARE(doc->samples()[2].state, session::SampleState::Excluded);
     QVERIFY(doc->report() == nullptr);  // the result no longer matches the data
     doc->undoStack()->undo();
@@ -403,7 +427,8 @@ class MainWindowTest : public QObject {
     QVERIFY(doc->report() != nullptr);  // the result comes back with the data
     doc->undoStack()->redo();
     QCOMPARE(doc->samples()[2].state, session::SampleState::Excluded);
-    QTRY_COMPARE(table->model()->data(table->model()->index(2, 0), Qt::CheckStateRole).toInt(), int(Qt::Unchecked));
+    QTRY_COMPARE(table->model()->data(table->model()->index(2, 0), Qt::CheckStateRole).toInt(),
+                 int(Qt::Unchecked));
     doc->undoStack()->undo();
     // Settings: a threshold change is undoable and keeps the result.
     auto s = doc->settings();
@@ -445,13 +470,15 @@ class MainWindowTest : public QObject {
     QVERIFY(w2.openPath(path));
     const auto& samples = w2.document()->samples();
     QCOMPARE(samples.size(), size_t(12));
-    QVERIFY(samples[1].state == session::SampleState::Excluded && samples[5].state == session::SampleState::Excluded &&
+    QVERIFY(samples[1].state == session::SampleState::Excluded &&
+            samples[5].state == session::SampleState::Excluded &&
             samples[0].state != session::SampleState::Excluded);
     QCOMPARE(QString::fromStdString(samples[1].reason), QString("blurred image"));
     QCOMPARE(w2.document()->settings().calibration.maxTranslationResidualMm, 3.5);
     QVERIFY(!w2.document()->isModified());
     // Autosave and recovery: an unsaved edit survives through the autosave file.
-    w2.document()->undoStack()->push(new gui::SetExcludedCommand(w2.document(), {7}, true, "late edit"));
+    w2.document()->undoStack()->push(
+        new gui::SetExcludedCommand(w2.document(), {7}, true, "late edit"));
     QVERIFY(w2.writeAutosave());
     gui::MainWindow w3;
     QVERIFY(w3.openPath(path));
@@ -466,8 +493,10 @@ class MainWindowTest : public QObject {
     const QString bad = dir.filePath("bad.json");
     QFile f(bad);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("{\"format\": \"handeye-workbench-session\", \"schema_version\": 2, \"samples\": [{\"id\": \"a\", "
-            "\"base_from_gripper\": [1,2,3]}]}");
+    f.write(
+        "{\"format\": \"handeye-workbench-session\", \"schema_version\": 2, \"samples\": [{\"id\": "
+        "\"a\", "
+        "\"base_from_gripper\": [1,2,3]}]}");
     f.close();
     gui::MainWindow w;
     QVERIFY(w.openPath(kSample));
@@ -483,7 +512,8 @@ class MainWindowTest : public QObject {
     QVERIFY(w.openPath(writeSyntheticSession(dir, 400, {})));
     auto s = w.document()->settings();
     s.calibration.motions = handeye::MotionSet::AllPairs;  // 79 800 motions: long enough to cancel
-    w.document()->undoStack()->push(new gui::SetSettingsCommand(w.document(), s, "Change motion set"));
+    w.document()->undoStack()->push(
+        new gui::SetSettingsCommand(w.document(), s, "Change motion set"));
     const int undoCount = w.document()->undoStack()->count();
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
     w.solve();
@@ -509,8 +539,9 @@ class MainWindowTest : public QObject {
     for (int i = 0; i < 6; ++i) {
       handeye::PoseSample s;
       s.id = "p" + std::to_string(i);
-      s.baseFromGripper = geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3 * i),
-                                           Eigen::Vector3d(0.5, 0.1 * i, 0.4));
+      s.baseFromGripper =
+          geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3 * i),
+                           Eigen::Vector3d(0.5, 0.1 * i, 0.4));
       s.cameraFromTarget = (s.baseFromGripper * x).inverse() * baseFromTarget;
       samples.push_back(s);
     }
@@ -523,7 +554,8 @@ class MainWindowTest : public QObject {
     QVERIFY(finished.wait(30000));
     QCOMPARE(finished.at(0).at(0).toBool(), false);
     QVERIFY(w.document()->report() == nullptr);
-    QVERIFY2(w.lastMessage().contains("axis") || w.lastMessage().contains("axes"), qPrintable(w.lastMessage()));
+    QVERIFY2(w.lastMessage().contains("axis") || w.lastMessage().contains("axes"),
+             qPrintable(w.lastMessage()));
   }
 };
 

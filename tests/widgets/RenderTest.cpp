@@ -18,7 +18,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -56,7 +55,8 @@ struct Comparison {
 Comparison compareImages(const QImage& a0, const QImage& b0) {
   Comparison c;
   if (a0.size() != b0.size()) return c;
-  const QImage a = a0.convertToFormat(QImage::Format_RGB888), b = b0.convertToFormat(QImage::Format_RGB888);
+  const QImage a = a0.convertToFormat(QImage::Format_RGB888),
+               b = b0.convertToFormat(QImage::Format_RGB888);
   c.diff = a.copy();
   long long differing = 0;
   for (int y = 0; y < a.height(); ++y) {
@@ -74,7 +74,8 @@ Comparison compareImages(const QImage& a0, const QImage& b0) {
       }
     }
   }
-  c.differingFraction = static_cast<double>(differing) / (static_cast<double>(a.width()) * a.height());
+  c.differingFraction =
+      static_cast<double>(differing) / (static_cast<double>(a.width()) * a.height());
   return c;
 }
 
@@ -93,10 +94,12 @@ void checkAgainstBaseline(const QImage& produced, const QString& name) {
   const QString out = QDir::current().filePath("render-test-output/");
   QDir().mkpath(out);
   produced.save(out + name + ".actual.png");
-  if (c.differingFraction > kMaxDifferingFraction && !c.diff.isNull()) c.diff.save(out + name + ".diff.png");
+  if (c.differingFraction > kMaxDifferingFraction && !c.diff.isNull())
+    c.diff.save(out + name + ".diff.png");
   EXPECT_LE(c.differingFraction, kMaxDifferingFraction)
-      << name.toStdString() << ": " << 100.0 * c.differingFraction << " % of the pixels differ; produced image in "
-      << (out + name + ".actual.png").toStdString() << " (HEW_UPDATE_BASELINES=1 regenerates the baselines)";
+      << name.toStdString() << ": " << 100.0 * c.differingFraction
+      << " % of the pixels differ; produced image in " << (out + name + ".actual.png").toStdString()
+      << " (HEW_UPDATE_BASELINES=1 regenerates the baselines)";
 }
 
 class RenderTest : public ::testing::Test {
@@ -168,7 +171,8 @@ TEST_F(RenderTest, OneSampleRecolouredIsCaught) {
   auto snap = solvedSnapshot(15, &report);
   auto before = renderer_->renderScene(snap, 800, 600);
   for (auto& s : snap.samples)
-    if (s.state == widgets::SampleState::OverThreshold || s.state == widgets::SampleState::Inconsistent) {
+    if (s.state == widgets::SampleState::OverThreshold ||
+        s.state == widgets::SampleState::Inconsistent) {
       s.state = widgets::SampleState::Good;
       break;
     }
@@ -206,7 +210,8 @@ TEST_F(RenderTest, RejectsAbsurdSizes) {
   session::CalibrationResult report;
   const auto snap = solvedSnapshot(15, &report);
   EXPECT_FALSE(renderer_->renderScene(snap, 0, 600).hasValue());
-  EXPECT_FALSE(renderer_->renderPlot(widgets::PlotKind::SolverComparison, snap, 100000, 10).hasValue());
+  EXPECT_FALSE(
+      renderer_->renderPlot(widgets::PlotKind::SolverComparison, snap, 100000, 10).hasValue());
 }
 
 }  // namespace

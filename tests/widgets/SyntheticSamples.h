@@ -20,10 +20,12 @@ namespace hew::testdata {
 using geometry::Rigid3;
 
 inline Rigid3 trueGripperFromCamera() {
-  return Rigid3(geometry::rotationFromRollPitchYaw({0.05, -0.08, 1.5}), Eigen::Vector3d(0.03, -0.05, 0.09));
+  return Rigid3(geometry::rotationFromRollPitchYaw({0.05, -0.08, 1.5}),
+                Eigen::Vector3d(0.03, -0.05, 0.09));
 }
 inline Rigid3 trueBaseFromTarget() {
-  return Rigid3(geometry::rotationFromRollPitchYaw({M_PI, 0.0, 0.2}), Eigen::Vector3d(0.55, 0.05, 0.0));
+  return Rigid3(geometry::rotationFromRollPitchYaw({M_PI, 0.0, 0.2}),
+                Eigen::Vector3d(0.55, 0.05, 0.0));
 }
 
 struct SyntheticOptions {
@@ -45,10 +47,11 @@ inline std::vector<handeye::PoseSample> syntheticSamples(const SyntheticOptions&
   std::vector<handeye::PoseSample> out;
   for (int i = 0; i < o.count; ++i) {
     // Camera position on a cap of radius 0.45 m around the target centre.
-    const double az = 2.0 * M_PI * (i + 0.5 * u(rng)) / std::max(o.count, 1) ;
+    const double az = 2.0 * M_PI * (i + 0.5 * u(rng)) / std::max(o.count, 1);
     const double el = (55.0 + 20.0 * u(rng)) * M_PI / 180.0;
-    const Eigen::Vector3d eye = targetCentre + 0.45 * Eigen::Vector3d(std::cos(el) * std::cos(az),
-                                                                     std::cos(el) * std::sin(az), std::sin(el));
+    const Eigen::Vector3d eye =
+        targetCentre + 0.45 * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                              std::cos(el) * std::sin(az), std::sin(el));
     const Eigen::Vector3d zc = (targetCentre - eye).normalized();
     Eigen::Vector3d xc = zc.cross(Eigen::Vector3d::UnitZ()).normalized();
     const Eigen::Vector3d yc = zc.cross(xc);
@@ -60,10 +63,13 @@ inline std::vector<handeye::PoseSample> syntheticSamples(const SyntheticOptions&
     const Rigid3 baseFromGripper = baseFromCamera * x.inverse();
     Rigid3 cameraFromTarget = baseFromCamera.inverse() * baseFromTarget;
     // Noise on the camera's view.
-    const Eigen::Vector3d dr = n01(rng) * Eigen::Vector3d(n01(rng), n01(rng), n01(rng)).normalized();
+    const Eigen::Vector3d dr =
+        n01(rng) * Eigen::Vector3d(n01(rng), n01(rng), n01(rng)).normalized();
     cameraFromTarget.rotation() =
-        geometry::rotationFromRotationVector(dr * o.rotationNoiseDeg * M_PI / 180.0) * cameraFromTarget.rotation();
-    cameraFromTarget.translation() += Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * o.translationNoiseMm / 1000.0;
+        geometry::rotationFromRotationVector(dr * o.rotationNoiseDeg * M_PI / 180.0) *
+        cameraFromTarget.rotation();
+    cameraFromTarget.translation() +=
+        Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * o.translationNoiseMm / 1000.0;
     handeye::PoseSample s;
     char id[16];
     std::snprintf(id, sizeof id, "s%02d", i + 1);
@@ -73,7 +79,8 @@ inline std::vector<handeye::PoseSample> syntheticSamples(const SyntheticOptions&
     for (int c : o.corrupted)
       if (c == i) {
         s.baseFromGripper.rotation() =
-            geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 0), 1.5 * M_PI / 180.0) * s.baseFromGripper.rotation();
+            geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 0), 1.5 * M_PI / 180.0) *
+            s.baseFromGripper.rotation();
         s.baseFromGripper.translation() += Eigen::Vector3d(0.006, -0.002, 0.003);
       }
     out.push_back(s);
@@ -102,8 +109,8 @@ inline session::Session syntheticSession(const SyntheticOptions& o = {}) {
 }
 
 // The CSV pose files of the solve command: id,tx,ty,tz,qx,qy,qz,qw.
-inline bool writePoseCsv(const std::vector<handeye::PoseSample>& samples, const std::string& robotPath,
-                         const std::string& cameraPath) {
+inline bool writePoseCsv(const std::vector<handeye::PoseSample>& samples,
+                         const std::string& robotPath, const std::string& cameraPath) {
   std::ofstream r(robotPath), c(cameraPath);
   if (!r || !c) return false;
   r << "id,tx,ty,tz,qx,qy,qz,qw\n";
@@ -111,12 +118,14 @@ inline bool writePoseCsv(const std::vector<handeye::PoseSample>& samples, const 
   r.precision(12);
   c.precision(12);
   for (const auto& s : samples) {
-    const Eigen::Vector4d qb = s.baseFromGripper.quaternionXyzw(), qc = s.cameraFromTarget.quaternionXyzw();
-    const Eigen::Vector3d tb = s.baseFromGripper.translation(), tc = s.cameraFromTarget.translation();
-    r << s.id << ',' << tb.x() << ',' << tb.y() << ',' << tb.z() << ',' << qb(0) << ',' << qb(1) << ',' << qb(2) << ','
-      << qb(3) << '\n';
-    c << s.id << ',' << tc.x() << ',' << tc.y() << ',' << tc.z() << ',' << qc(0) << ',' << qc(1) << ',' << qc(2) << ','
-      << qc(3) << '\n';
+    const Eigen::Vector4d qb = s.baseFromGripper.quaternionXyzw(),
+                          qc = s.cameraFromTarget.quaternionXyzw();
+    const Eigen::Vector3d tb = s.baseFromGripper.translation(),
+                          tc = s.cameraFromTarget.translation();
+    r << s.id << ',' << tb.x() << ',' << tb.y() << ',' << tb.z() << ',' << qb(0) << ',' << qb(1)
+      << ',' << qb(2) << ',' << qb(3) << '\n';
+    c << s.id << ',' << tc.x() << ',' << tc.y() << ',' << tc.z() << ',' << qc(0) << ',' << qc(1)
+      << ',' << qc(2) << ',' << qc(3) << '\n';
   }
   return static_cast<bool>(r) && static_cast<bool>(c);
 }

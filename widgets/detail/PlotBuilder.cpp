@@ -30,10 +30,14 @@ namespace hew::widgets {
 
 const char* plotKindName(PlotKind k) {
   switch (k) {
-    case PlotKind::SampleResiduals: return "residuals";
-    case PlotKind::Reprojection: return "reprojection";
-    case PlotKind::InvariantMismatch: return "invariants";
-    case PlotKind::SolverComparison: return "solvers";
+    case PlotKind::SampleResiduals:
+      return "residuals";
+    case PlotKind::Reprojection:
+      return "reprojection";
+    case PlotKind::InvariantMismatch:
+      return "invariants";
+    case PlotKind::SolverComparison:
+      return "solvers";
   }
   return "plot";
 }
@@ -59,7 +63,8 @@ vtkSmartPointer<vtkTable> xyTable(const std::vector<double>& x, const std::vecto
   return t;
 }
 
-void styleChart(vtkChartXY* chart, const std::string& title, const std::string& xTitle, const std::string& yTitle) {
+void styleChart(vtkChartXY* chart, const std::string& title, const std::string& xTitle,
+                const std::string& yTitle) {
   chart->SetTitle(title);
   chart->GetTitleProperties()->SetFontSize(15);
   chart->GetTitleProperties()->SetBold(true);
@@ -73,8 +78,8 @@ void styleChart(vtkChartXY* chart, const std::string& title, const std::string& 
   chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::AUTO);
 }
 
-vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y, const Rgb& c,
-                 float width, const std::string& name) {
+vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
+                 const Rgb& c, float width, const std::string& name) {
   auto t = xyTable(x, y);
   if (t->GetNumberOfRows() == 0) return nullptr;
   vtkPlot* p = chart->AddPlot(vtkChart::LINE);
@@ -87,8 +92,8 @@ vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vec
   return p;
 }
 
-vtkPlot* addPoints(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y, const Rgb& c,
-                   float size, const std::string& name) {
+vtkPlot* addPoints(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
+                   const Rgb& c, float size, const std::string& name) {
   auto t = xyTable(x, y);
   if (t->GetNumberOfRows() == 0) return nullptr;
   vtkPlot* p = chart->AddPlot(vtkChart::POINTS);
@@ -103,8 +108,8 @@ vtkPlot* addPoints(vtkChartXY* chart, const std::vector<double>& x, const std::v
   return p;
 }
 
-vtkPlot* addBars(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y, const Rgb& c,
-                 const std::string& name) {
+vtkPlot* addBars(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
+                 const Rgb& c, const std::string& name) {
   auto t = xyTable(x, y);
   if (t->GetNumberOfRows() == 0) return nullptr;
   vtkPlot* p = chart->AddPlot(vtkChart::BAR);
@@ -153,8 +158,9 @@ void sampleTicks(vtkChartXY* chart, const SceneSnapshot& s) {
 // coloured by state, so the over-threshold and inconsistent ones stand out in red/orange.
 void sampleResidualChart(vtkChartXY* chart, const SceneSnapshot& s, bool rotation) {
   const size_t n = s.samples.size();
-  styleChart(chart, rotation ? "Rotation residual per sample (spread of the constant transform)"
-                             : "Translation residual per sample",
+  styleChart(chart,
+             rotation ? "Rotation residual per sample (spread of the constant transform)"
+                      : "Translation residual per sample",
              "sample", rotation ? "rotation (deg)" : "translation (mm)");
   double yMax = rotation ? s.maxRotationResidualDeg : s.maxTranslationResidualMm;
   std::vector<double> x(n);
@@ -166,18 +172,20 @@ void sampleResidualChart(vtkChartXY* chart, const SceneSnapshot& s, bool rotatio
     yMax = std::max(yMax, maxOf(y, 0.0));
     addLine(chart, x, y, methodColor(m), 1.5f, mv.name);
   }
-  const SampleState states[] = {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
-                                SampleState::Excluded};
+  const SampleState states[] = {SampleState::Good, SampleState::OverThreshold,
+                                SampleState::Inconsistent, SampleState::Excluded};
   for (SampleState st : states) {
     std::vector<double> xs, ys;
     for (size_t i = 0; i < n; ++i) {
       if (s.samples[i].state != st) continue;
-      const double v = rotation ? s.samples[i].rotationResidualDeg : s.samples[i].translationResidualMm;
+      const double v =
+          rotation ? s.samples[i].rotationResidualDeg : s.samples[i].translationResidualMm;
       if (!std::isfinite(v)) continue;
       xs.push_back(static_cast<double>(i));
       ys.push_back(v);
     }
-    addPoints(chart, xs, ys, stateColor(st), st == SampleState::Good ? 7.0f : 11.0f, sampleStateName(st));
+    addPoints(chart, xs, ys, stateColor(st), st == SampleState::Good ? 7.0f : 11.0f,
+              sampleStateName(st));
   }
   thresholdLine(chart, -0.5, std::max<double>(0.5, static_cast<double>(n) - 0.5),
                 rotation ? s.maxRotationResidualDeg : s.maxTranslationResidualMm, "threshold");
@@ -185,13 +193,15 @@ void sampleResidualChart(vtkChartXY* chart, const SceneSnapshot& s, bool rotatio
   chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
   chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, yMax * 1.1);
   chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetRange(-0.5, std::max<double>(0.5, static_cast<double>(n) - 0.5));
+  chart->GetAxis(vtkAxis::BOTTOM)
+      ->SetRange(-0.5, std::max<double>(0.5, static_cast<double>(n) - 0.5));
   sampleTicks(chart, s);
 }
 
 void invariantChart(vtkChartXY* chart, const SceneSnapshot& s, bool angle) {
-  styleChart(chart, angle ? "Screw angle mismatch |theta_A - theta_B| per motion (eq. 2.22)"
-                          : "Screw pitch mismatch |d_A - d_B| per motion (eq. 2.23)",
+  styleChart(chart,
+             angle ? "Screw angle mismatch |theta_A - theta_B| per motion (eq. 2.22)"
+                   : "Screw pitch mismatch |d_A - d_B| per motion (eq. 2.23)",
              "motion index", angle ? "angle mismatch (deg)" : "pitch mismatch (mm)");
   std::vector<double> x, y, xBad, yBad;
   for (size_t i = 0; i < s.motions.size(); ++i) {
@@ -206,14 +216,15 @@ void invariantChart(vtkChartXY* chart, const SceneSnapshot& s, bool angle) {
   addBars(chart, x, y, {0.45, 0.55, 0.70}, "motions");
   addPoints(chart, xBad, yBad, stateColor(SampleState::Inconsistent), 10.0f, "inconsistent");
   const double tol = angle ? s.maxAngleMismatchDeg : s.maxPitchMismatchMm;
-  thresholdLine(chart, -0.5, std::max<double>(0.5, static_cast<double>(x.size()) - 0.5), tol, "tolerance");
+  thresholdLine(chart, -0.5, std::max<double>(0.5, static_cast<double>(x.size()) - 0.5), tol,
+                "tolerance");
   chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
   chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(tol, maxOf(y, 0.0)) * 1.15);
 }
 
 void solverChart(vtkChartXY* chart, const SceneSnapshot& s, int which) {
-  static const char* titles[] = {"Rotation residual RMS per method", "Translation residual RMS per method",
-                                 "Solve time per method"};
+  static const char* titles[] = {"Rotation residual RMS per method",
+                                 "Translation residual RMS per method", "Solve time per method"};
   static const char* units[] = {"rotation RMS (deg)", "translation RMS (mm)", "time (ms)"};
   styleChart(chart, titles[which], "", units[which]);
   vtkNew<vtkDoubleArray> ticks;
@@ -222,15 +233,19 @@ void solverChart(vtkChartXY* chart, const SceneSnapshot& s, int which) {
   for (size_t m = 0; m < s.methods.size(); ++m) {
     const MethodView& mv = s.methods[m];
     ticks->InsertNextValue(static_cast<double>(m));
-    names->InsertNextValue(mv.name + (static_cast<int>(m) == s.selectedMethod ? " *" : "") + (mv.ok ? "" : " (failed)"));
+    names->InsertNextValue(mv.name + (static_cast<int>(m) == s.selectedMethod ? " *" : "") +
+                           (mv.ok ? "" : " (failed)"));
     if (!mv.ok) continue;
-    const double v = which == 0 ? mv.rotationRmsDeg : which == 1 ? mv.translationRmsMm : mv.timeUs / 1000.0;
+    const double v = which == 0   ? mv.rotationRmsDeg
+                     : which == 1 ? mv.translationRmsMm
+                                  : mv.timeUs / 1000.0;
     yMax = std::max(yMax, v);
     addBars(chart, {static_cast<double>(m)}, {v}, methodColor(m), mv.name);
   }
   chart->GetAxis(vtkAxis::BOTTOM)->SetCustomTickPositions(ticks, names);
   chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetRange(-0.6, std::max<double>(0.6, static_cast<double>(s.methods.size()) - 0.4));
+  chart->GetAxis(vtkAxis::BOTTOM)
+      ->SetRange(-0.6, std::max<double>(0.6, static_cast<double>(s.methods.size()) - 0.4));
   chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
   chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(yMax * 1.15, 1e-6));
   chart->SetShowLegend(false);
@@ -265,12 +280,14 @@ void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const Scene
     return;
   }
   addBars(perImage, xs, rms, {0.45, 0.55, 0.70}, "RMS");
-  addPoints(perImage, xBad, rmsBad, stateColor(SampleState::OverThreshold), 10.0f, "flagged samples");
+  addPoints(perImage, xBad, rmsBad, stateColor(SampleState::OverThreshold), 10.0f,
+            "flagged samples");
   const double top = maxOf(errors, 1e-6);
   const int bins = 30;
   std::vector<double> hx(bins), hy(bins, 0.0);
   for (int b = 0; b < bins; ++b) hx[static_cast<size_t>(b)] = (b + 0.5) * top / bins;
-  for (double e : errors) hy[static_cast<size_t>(std::min(bins - 1, static_cast<int>(e / top * bins)))] += 1.0;
+  for (double e : errors)
+    hy[static_cast<size_t>(std::min(bins - 1, static_cast<int>(e / top * bins)))] += 1.0;
   addBars(histogram, hx, hy, {0.30, 0.60, 0.45}, "corners");
   histogram->SetShowLegend(false);
 }
@@ -282,11 +299,13 @@ void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s) {
   vtkNew<vtkChartMatrix> matrix;
   scene->AddItem(matrix);
   matrix->SetGutter(vtkVector2f(70.0f, 60.0f));
-  auto chartAt = [&](int col, int row) { return vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row))); };
+  auto chartAt = [&](int col, int row) {
+    return vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row)));
+  };
   switch (kind) {
     case PlotKind::SampleResiduals: {
       matrix->SetSize(vtkVector2i(1, 2));
-      sampleResidualChart(chartAt(0, 1), s, true);   // row 1 is the top one
+      sampleResidualChart(chartAt(0, 1), s, true);  // row 1 is the top one
       sampleResidualChart(chartAt(0, 0), s, false);
       chartAt(0, 1)->SetShowLegend(true);
       chartAt(0, 0)->SetShowLegend(false);

@@ -3,15 +3,15 @@
 #include "widgets/Palette.h"
 
 #include <vtkActor.h>
-#include <vtkFloatArray.h>
-#include <vtkGlyph3DMapper.h>
-#include <vtkPointData.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCoordinate.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -42,7 +42,8 @@ class LineBatch {
     const vtkIdType ib = points_->InsertNextPoint(b.data());
     const vtkIdType ids[2] = {ia, ib};
     lines_->InsertNextCell(2, ids);
-    const unsigned char rgb[3] = {static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
+    const unsigned char rgb[3] = {static_cast<unsigned char>(c.r * 255),
+                                  static_cast<unsigned char>(c.g * 255),
                                   static_cast<unsigned char>(c.b * 255)};
     colors_->InsertNextTypedTuple(rgb);
   }
@@ -85,7 +86,8 @@ class LineBatch {
 // Everything in the scene is opaque: translucent props make VTK 9.1 run its
 // order-independent translucency passes (full-screen float buffers), which llvmpipe pays
 // for on every frame.
-vtkSmartPointer<vtkTextActor> label(const Vector3d& at, const std::string& text, const Rgb& c, int size) {
+vtkSmartPointer<vtkTextActor> label(const Vector3d& at, const std::string& text, const Rgb& c,
+                                    int size) {
   auto t = vtkSmartPointer<vtkTextActor>::New();
   t->SetInput(text.c_str());
   t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
@@ -102,18 +104,24 @@ vtkSmartPointer<vtkTextActor> label(const Vector3d& at, const std::string& text,
 }
 
 // A colour mixed towards the background: reads as "faint" without translucency.
-Rgb faint(const Rgb& c) { return {0.45 * c.r + 0.55 * 0.90, 0.45 * c.g + 0.55 * 0.92, 0.45 * c.b + 0.55 * 0.93}; }
+Rgb faint(const Rgb& c) {
+  return {0.45 * c.r + 0.55 * 0.90, 0.45 * c.g + 0.55 * 0.92, 0.45 * c.b + 0.55 * 0.93};
+}
 
-Vector3d camToBase(const Rigid3& baseFromCamera, const Vector3d& pointInCamera) { return baseFromCamera * pointInCamera; }
+Vector3d camToBase(const Rigid3& baseFromCamera, const Vector3d& pointInCamera) {
+  return baseFromCamera * pointInCamera;
+}
 
 // Frustum of a pinhole camera: apex at the optical centre, the image corners back-projected
 // to `depth` (sized so that all frusta read at the scene's scale).
-void frustum(LineBatch& lines, const Rigid3& baseFromCamera, const CameraIntrinsics& k, double depth, const Rgb& c) {
+void frustum(LineBatch& lines, const Rigid3& baseFromCamera, const CameraIntrinsics& k,
+             double depth, const Rgb& c) {
   const double us[4] = {0, static_cast<double>(k.width), static_cast<double>(k.width), 0};
   const double vs[4] = {0, 0, static_cast<double>(k.height), static_cast<double>(k.height)};
   Vector3d corner[4];
   for (int i = 0; i < 4; ++i)
-    corner[i] = camToBase(baseFromCamera, Vector3d((us[i] - k.cx) / k.fx * depth, (vs[i] - k.cy) / k.fy * depth, depth));
+    corner[i] = camToBase(baseFromCamera, Vector3d((us[i] - k.cx) / k.fx * depth,
+                                                   (vs[i] - k.cy) / k.fy * depth, depth));
   const Vector3d apex = baseFromCamera.translation();
   for (int i = 0; i < 4; ++i) {
     lines.add(apex, corner[i], c);
@@ -125,7 +133,8 @@ void frustum(LineBatch& lines, const Rigid3& baseFromCamera, const CameraIntrins
   lines.add(mid, up, c);
 }
 
-vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const TargetLayoutView& t, double opacity) {
+vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const TargetLayoutView& t,
+                                      double opacity) {
   // Chessboard squares: (cols+1) × (rows+1) squares around the inner corners; the origin is
   // the first inner corner (OpenCV), so squares span [−s, cols·s] × [−s, rows·s].
   vtkNew<vtkPoints> pts;
@@ -164,7 +173,8 @@ vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const Target
 
 // Screw axis segment: centred on the projection of `near` onto the axis (thesis section 1.4:
 // the axis is the line through c with direction r).
-void screwSegment(LineBatch& lines, const geometry::Screw& s, const Vector3d& near, double halfLength, const Rgb& c) {
+void screwSegment(LineBatch& lines, const geometry::Screw& s, const Vector3d& near,
+                  double halfLength, const Rgb& c) {
   const Vector3d foot = s.c + s.r * s.r.dot(near - s.c);
   lines.add(foot - halfLength * s.r, foot + halfLength * s.r, c);
 }
@@ -188,7 +198,8 @@ vtkSmartPointer<vtkActor> tubes(LineBatch& lines, double radius) {
 
 }  // namespace
 
-void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out, bool resetCamera) {
+void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out,
+                bool resetCamera) {
   for (auto& p : out->props) renderer->RemoveViewProp(p);
   out->props.clear();
   out->sampleMarkers = nullptr;
@@ -224,11 +235,14 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
 
   // Gripper frames of every sample, the robot's path, camera frusta, target observations.
   LineBatch gripperAxes, path, frusta, observations, chain;
-  const bool solved = snap.eyeInHand ? snap.gripperFromCamera.has_value() : snap.baseFromCamera.has_value();
+  const bool solved =
+      snap.eyeInHand ? snap.gripperFromCamera.has_value() : snap.baseFromCamera.has_value();
   for (size_t i = 0; i < snap.samples.size(); ++i) {
     const SampleView& s = snap.samples[i];
     gripperAxes.axes(s.baseFromGripper, axisLength);
-    if (i > 0) path.add(snap.samples[i - 1].baseFromGripper.translation(), s.baseFromGripper.translation(), {0.55, 0.55, 0.60});
+    if (i > 0)
+      path.add(snap.samples[i - 1].baseFromGripper.translation(), s.baseFromGripper.translation(),
+               {0.55, 0.55, 0.60});
     const Rgb c = stateColor(s.state);
     if (snap.eyeInHand && snap.gripperFromCamera) {
       const Rigid3 baseFromCamera = s.baseFromGripper * *snap.gripperFromCamera;
@@ -238,12 +252,16 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
         // Where this sample puts the target: B_i X⁻¹ A_i; a consistent sample lands on the board.
         const Rigid3 observed = baseFromCamera * s.cameraFromTarget;
         const Vector3d o = observed.translation();
-        observations.add(baseFromCamera.translation(), o, {c.r * 0.6 + 0.4, c.g * 0.6 + 0.4, c.b * 0.6 + 0.4});
+        observations.add(baseFromCamera.translation(), o,
+                         {c.r * 0.6 + 0.4, c.g * 0.6 + 0.4, c.b * 0.6 + 0.4});
         const double tick = 0.4 * axisLength;
-        observations.add(o - tick * observed.rotation().col(0), o + tick * observed.rotation().col(0), c);
-        observations.add(o - tick * observed.rotation().col(1), o + tick * observed.rotation().col(1), c);
+        observations.add(o - tick * observed.rotation().col(0),
+                         o + tick * observed.rotation().col(0), c);
+        observations.add(o - tick * observed.rotation().col(1),
+                         o + tick * observed.rotation().col(1), c);
       }
-    } else if (!snap.eyeInHand && snap.gripperFromTarget && s.hasCameraPose && snap.baseFromCamera) {
+    } else if (!snap.eyeInHand && snap.gripperFromTarget && s.hasCameraPose &&
+               snap.baseFromCamera) {
       const Rigid3 baseFromTargetI = s.baseFromGripper * *snap.gripperFromTarget;
       const Rigid3 observed = *snap.baseFromCamera * s.cameraFromTarget;
       observations.add(baseFromTargetI.translation(), observed.translation(), c);
@@ -275,10 +293,12 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       points->InsertNextPoint(p.data());
       out->samplePositions.push_back(p);
       const Rgb c = stateColor(s.state);
-      const unsigned char rgb[3] = {static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
+      const unsigned char rgb[3] = {static_cast<unsigned char>(c.r * 255),
+                                    static_cast<unsigned char>(c.g * 255),
                                     static_cast<unsigned char>(c.b * 255)};
       colors->InsertNextTypedTuple(rgb);
-      scales->InsertNextValue(static_cast<float>(radius * (s.state != SampleState::Good ? 1.4 : 1.0)));
+      scales->InsertNextValue(
+          static_cast<float>(radius * (s.state != SampleState::Good ? 1.4 : 1.0)));
     }
     out->markerRadius = radius;
     if (!snap.samples.empty()) {
@@ -314,14 +334,15 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     LineBatch ta;
     ta.axes(*snap.baseFromTarget, 1.5 * axisLength);
     add(ta.actor(3.0));
-    add(label(snap.baseFromTarget->translation() + Vector3d(0, 0, 0.5 * axisLength), "target (base_from_target)",
-              {0.1, 0.1, 0.1}, 14));
+    add(label(snap.baseFromTarget->translation() + Vector3d(0, 0, 0.5 * axisLength),
+              "target (base_from_target)", {0.1, 0.1, 0.1}, 14));
   } else if (!snap.eyeInHand && snap.baseFromCamera) {
     LineBatch cam;
     frustum(cam, *snap.baseFromCamera, snap.camera, 2.0 * frustumDepth, {0.10, 0.30, 0.80});
     cam.axes(*snap.baseFromCamera, 1.5 * axisLength);
     add(cam.actor(3.0));
-    add(label(snap.baseFromCamera->translation(), "camera (base_from_camera)", {0.1, 0.2, 0.6}, 14));
+    add(label(snap.baseFromCamera->translation(), "camera (base_from_camera)", {0.1, 0.2, 0.6},
+              14));
   }
 
   // Screw axes of the motions (thesis section 1.4, eq. 2.22–2.25): the robot's (tube) and
@@ -344,7 +365,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       const Rgb shown = bad ? c : faint(c);
       screwSegment(bad ? badRobot : agreeRobot, m.robotScrewInBase, near, 0.18 * extent, shown);
       if (m.visionScrewInBase)
-        screwSegment(bad ? badVision : agreeVision, *m.visionScrewInBase, near, 0.18 * extent, shown);
+        screwSegment(bad ? badVision : agreeVision, *m.visionScrewInBase, near, 0.18 * extent,
+                     shown);
     }
     if (!agreeRobot.empty()) add(agreeRobot.actor(2.0));
     if (!agreeVision.empty()) add(agreeVision.actor(1.0));
@@ -358,7 +380,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     if (s.state == SampleState::Good) continue;
     if (snap.samples.size() > 60 && s.state == SampleState::Excluded) continue;
     const std::string text = s.id + " (" + std::string(sampleStateName(s.state)) + ")";
-    add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent), text, stateColor(s.state), 13));
+    add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent), text,
+              stateColor(s.state), 13));
   }
 
   // Legend and title.
@@ -383,7 +406,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       auto* tp = line->GetTextProperty();
       tp->SetFontSize(13);
       tp->BoldOn();
-      tp->SetColor(entries[k].colour.r * 0.85, entries[k].colour.g * 0.85, entries[k].colour.b * 0.85);
+      tp->SetColor(entries[k].colour.r * 0.85, entries[k].colour.g * 0.85,
+                   entries[k].colour.b * 0.85);
       tp->SetBackgroundColor(1, 1, 1);
       tp->SetBackgroundOpacity(0.75);
       tp->SetVerticalJustificationToTop();
@@ -405,8 +429,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       if (s.state == SampleState::OverThreshold || s.state == SampleState::Inconsistent) ++bad;
     }
     text << (snap.title.empty() ? std::string("HandEye Workbench") : snap.title) << "\n"
-         << (snap.eyeInHand ? "eye-in-hand" : "eye-to-hand") << " | " << snap.samples.size() << " samples, " << used
-         << " used, " << bad << " flagged";
+         << (snap.eyeInHand ? "eye-in-hand" : "eye-to-hand") << " | " << snap.samples.size()
+         << " samples, " << used << " used, " << bad << " flagged";
     if (!solved) text << " | not solved yet";
     title->SetInput(text.str().c_str());
     title->GetTextProperty()->SetFontSize(15);
@@ -436,7 +460,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
 void buildSelection(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out) {
   for (auto& p : out->selectionProps) renderer->RemoveViewProp(p);
   out->selectionProps.clear();
-  if (snap.selectedSample < 0 || snap.selectedSample >= static_cast<int>(snap.samples.size())) return;
+  if (snap.selectedSample < 0 || snap.selectedSample >= static_cast<int>(snap.samples.size()))
+    return;
   auto add = [&](vtkSmartPointer<vtkProp> p) {
     renderer->AddViewProp(p);
     out->selectionProps.push_back(p);
@@ -462,7 +487,8 @@ void buildSelection(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps
   add(a);
   std::string text = s.id;
   if (s.state != SampleState::Good) text += " (" + std::string(sampleStateName(s.state)) + ")";
-  add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.17 * extent), text, {0.05, 0.30, 0.85}, 15));
+  add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.17 * extent), text,
+            {0.05, 0.30, 0.85}, 15));
   if (snap.eyeInHand && snap.gripperFromCamera) {
     LineBatch x;
     x.axes(s.baseFromGripper * *snap.gripperFromCamera, 2.0 * axisLength);

@@ -14,17 +14,18 @@ class vtkProp;
 namespace hew::widgets::detail {
 
 struct SceneProps {
-  std::vector<vtkSmartPointer<vtkProp>> props;  // everything added to the renderer
+  std::vector<vtkSmartPointer<vtkProp>> props;           // everything added to the renderer
   std::vector<vtkSmartPointer<vtkProp>> selectionProps;  // the selected sample's highlight
-  vtkSmartPointer<vtkActor> sampleMarkers;      // one glyph per sample
-  std::vector<Eigen::Vector3d> samplePositions; // marker centres (base frame), for picking
+  vtkSmartPointer<vtkActor> sampleMarkers;               // one glyph per sample
+  std::vector<Eigen::Vector3d> samplePositions;          // marker centres (base frame), for picking
   double markerRadius = 0.0;
-  bool reframePending = false;                  // a skipped snapshot asked to re-frame
-  double sceneSize = 1.0;                       // metres, for camera framing
+  bool reframePending = false;  // a skipped snapshot asked to re-frame
+  double sceneSize = 1.0;       // metres, for camera framing
 };
 
 // Removes the previous props and adds the new scene. `resetCamera` frames the scene.
-void buildScene(vtkRenderer* renderer, const SceneSnapshot& snapshot, SceneProps* props, bool resetCamera);
+void buildScene(vtkRenderer* renderer, const SceneSnapshot& snapshot, SceneProps* props,
+                bool resetCamera);
 // Replaces only the selected sample's highlight (a selection change costs no rebuild).
 void buildSelection(vtkRenderer* renderer, const SceneSnapshot& snapshot, SceneProps* props);
 // Sample index under display position (x, y), or −1.

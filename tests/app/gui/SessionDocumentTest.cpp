@@ -10,7 +10,6 @@
 #include <QCoreApplication>
 #include <QSignalSpy>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 namespace hew::gui {
@@ -45,7 +44,8 @@ TEST_F(SessionDocumentTest, ExcludeClearsTheResultAndUndoGivesItBack) {
   EXPECT_EQ(doc.samples()[2].state, session::SampleState::Detected);
   EXPECT_TRUE(doc.samples()[2].reason.empty());
   ASSERT_NE(doc.report(), nullptr);
-  EXPECT_EQ((doc.report()->results[0].handEye.matrix() - before.matrix()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((doc.report()->results[0].handEye.matrix() - before.matrix()).cwiseAbs().maxCoeff(),
+            0.0);
   doc.undoStack()->redo();
   EXPECT_EQ(doc.samples()[5].state, session::SampleState::Excluded);
   // Including again restores what the pipeline had made of the sample.
@@ -94,7 +94,8 @@ TEST_F(SessionDocumentTest, SnapshotShowsWhatCoreDecided) {
   const widgets::SceneSnapshot snap = doc.snapshot(-1);
   ASSERT_EQ(snap.samples.size(), doc.samples().size());
   for (size_t i = 0; i < snap.samples.size(); ++i) {
-    EXPECT_EQ(snap.samples[i].state, doc.result()->assessment.samples[i].verdict) << snap.samples[i].id;
+    EXPECT_EQ(snap.samples[i].state, doc.result()->assessment.samples[i].verdict)
+        << snap.samples[i].id;
     EXPECT_EQ(snap.samples[i].reason, doc.result()->assessment.samples[i].reason);
   }
   // The screw axes drawn are the motions the solver used (15 samples: all 105 pairs).

@@ -43,7 +43,8 @@ void expectSame(const CameraIntrinsics& a, const CameraIntrinsics& b) {
   EXPECT_NEAR(a.cy, b.cy, 1e-9);
   EXPECT_EQ(a.model, b.model);
   ASSERT_EQ(a.distortion.size(), b.distortion.size());
-  for (size_t k = 0; k < a.distortion.size(); ++k) EXPECT_NEAR(a.distortion[k], b.distortion[k], 1e-12);
+  for (size_t k = 0; k < a.distortion.size(); ++k)
+    EXPECT_NEAR(a.distortion[k], b.distortion[k], 1e-12);
 }
 
 fs::path tempDir() {
@@ -77,7 +78,8 @@ TEST(IntrinsicsIo, RoundTripsEveryFormat) {
 }
 
 TEST(IntrinsicsIo, ReadsTheVispCameraFileAndRejectsJunk) {
-  auto v = loadIntrinsics(std::string(HEW_DATASETS_DIR) + "/visp-franka-eye-in-hand/franka_camera.xml");
+  auto v =
+      loadIntrinsics(std::string(HEW_DATASETS_DIR) + "/visp-franka-eye-in-hand/franka_camera.xml");
   ASSERT_TRUE(v.hasValue()) << v.status().toString();
   EXPECT_NEAR(v->fx, 607.5931396484375, 1e-9);
   EXPECT_NEAR(v->fy, 607.574951171875, 1e-9);
@@ -123,10 +125,12 @@ Expected<IntrinsicCalibrationResult> calibrateChessboard13(int halfWindow) {
   o.fixAspectRatio = true;
   auto r = calibrateIntrinsics(dets, 640, 480, o);
   if (r)
-    std::printf("chessboard-13 (half window %d): fx=%.3f fy=%.3f cx=%.3f cy=%.3f k=(%.4f %.4f %.5f %.5f %.4f) rms=%.4f px\n",
-                halfWindow, r->intrinsics.fx, r->intrinsics.fy, r->intrinsics.cx, r->intrinsics.cy,
-                r->intrinsics.distortion[0], r->intrinsics.distortion[1], r->intrinsics.distortion[2],
-                r->intrinsics.distortion[3], r->intrinsics.distortion[4], r->rmsPx);
+    std::printf(
+        "chessboard-13 (half window %d): fx=%.3f fy=%.3f cx=%.3f cy=%.3f k=(%.4f %.4f %.5f %.5f "
+        "%.4f) rms=%.4f px\n",
+        halfWindow, r->intrinsics.fx, r->intrinsics.fy, r->intrinsics.cx, r->intrinsics.cy,
+        r->intrinsics.distortion[0], r->intrinsics.distortion[1], r->intrinsics.distortion[2],
+        r->intrinsics.distortion[3], r->intrinsics.distortion[4], r->rmsPx);
   return r;
 }
 }  // namespace
@@ -166,7 +170,8 @@ TEST(IntrinsicCalibration, FlagsAnOutlierImageAndRecoversSyntheticTruth) {
     auto px = truth.project(pc);
     for (size_t k = 0; k < px.size(); ++k) {
       d.objectPoints.push_back(layout->points[k] - centre);
-      d.imagePoints.emplace_back(px[k].x + noise(rng) * (v == 5 ? 30 : 1), px[k].y + noise(rng) * (v == 5 ? 30 : 1));
+      d.imagePoints.emplace_back(px[k].x + noise(rng) * (v == 5 ? 30 : 1),
+                                 px[k].y + noise(rng) * (v == 5 ? 30 : 1));
       d.pointIds.push_back(static_cast<int>(k));
     }
     dets.push_back(d);
@@ -208,7 +213,8 @@ TEST(TargetPose, RecoversPosesAndFlagsAmbiguousViews) {
     }
     auto r = estimateTargetPose(d, c);
     ASSERT_TRUE(r.hasValue()) << r.status().toString();
-    EXPECT_LT(geometry::angleBetween(r->cameraFromTarget.rotation(), truth.rotation()) * 180 / M_PI, 0.5);
+    EXPECT_LT(geometry::angleBetween(r->cameraFromTarget.rotation(), truth.rotation()) * 180 / M_PI,
+              0.5);
     EXPECT_LT((r->cameraFromTarget.translation() - truth.translation()).norm(), 0.003);
     EXPECT_NEAR(r->rmsPx, 0.2 * std::sqrt(2.0), 0.08);
     EXPECT_EQ(r->solutions.size(), 2u);
@@ -218,7 +224,8 @@ TEST(TargetPose, RecoversPosesAndFlagsAmbiguousViews) {
   // A small tag far away, seen face-on: the two IPPE solutions are indistinguishable.
   targets::TargetDetection tag;
   tag.found = true;
-  const geometry::Rigid3 far(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.05), Eigen::Vector3d(0, 0, 3.0));
+  const geometry::Rigid3 far(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.05),
+                             Eigen::Vector3d(0, 0, 3.0));
   const double h = 0.02;
   std::vector<Eigen::Vector3d> corners = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
   std::vector<Eigen::Vector3d> pc;
@@ -266,7 +273,8 @@ TEST(ProjectionMatrix, FaugerasToscaniAndDltOnTwoPlanesThenRq) {
     exactPx.push_back(h.head<2>() / h.z());
   }
   for (int method = 0; method < 2; ++method) {
-    auto e = method == 0 ? projectionFaugerasToscani(pts, exactPx) : projectionNormalisedDlt(pts, exactPx);
+    auto e = method == 0 ? projectionFaugerasToscani(pts, exactPx)
+                         : projectionNormalisedDlt(pts, exactPx);
     ASSERT_TRUE(e.hasValue());
     EXPECT_LT((*e / (*e)(2, 3) - truth / truth(2, 3)).norm(), 1e-6);
   }
@@ -281,7 +289,8 @@ TEST(ProjectionMatrix, FaugerasToscaniAndDltOnTwoPlanesThenRq) {
     EXPECT_NEAR(d->K(1, 1), 780, 16);
     EXPECT_NEAR(d->K(0, 2), 330, 8);
     EXPECT_NEAR(d->K(1, 2), 250, 8);
-    EXPECT_LT(geometry::angleBetween(d->cameraFromWorld.rotation(), pose.rotation()) * 180 / M_PI, 0.5);
+    EXPECT_LT(geometry::angleBetween(d->cameraFromWorld.rotation(), pose.rotation()) * 180 / M_PI,
+              0.5);
     EXPECT_LT((d->cameraFromWorld.translation() - pose.translation()).norm(), 0.02);
   }
   // Exact decomposition of K[R|t].

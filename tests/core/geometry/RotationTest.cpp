@@ -24,7 +24,8 @@ std::vector<std::pair<Eigen::Vector3d, double>> axisAngleCases(int randomCount) 
   std::vector<Eigen::Vector3d> specialAxes = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                               Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ(),
                                               Eigen::Vector3d(1, 1, 1).normalized()};
-  for (int i = 0; i < 20; ++i) specialAxes.push_back(Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized());
+  for (int i = 0; i < 20; ++i)
+    specialAxes.push_back(Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized());
   for (double a : special)
     for (const auto& n : specialAxes) cases.emplace_back(n, a);
   for (int i = 0; i < randomCount; ++i)
@@ -83,9 +84,18 @@ TEST(Rotation, RotationVectorRoundTripAndTinyAngles) {
 
 TEST(Rotation, RollPitchYawFollowsRep103) {
   // Pure roll rotates about x, pure pitch about y, pure yaw about z.
-  EXPECT_LT((rotationFromRollPitchYaw({0.3, 0, 0}) - rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.3)).norm(), 1e-15);
-  EXPECT_LT((rotationFromRollPitchYaw({0, 0.3, 0}) - rotationFromAxisAngle(Eigen::Vector3d::UnitY(), 0.3)).norm(), 1e-15);
-  EXPECT_LT((rotationFromRollPitchYaw({0, 0, 0.3}) - rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3)).norm(), 1e-15);
+  EXPECT_LT(
+      (rotationFromRollPitchYaw({0.3, 0, 0}) - rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.3))
+          .norm(),
+      1e-15);
+  EXPECT_LT(
+      (rotationFromRollPitchYaw({0, 0.3, 0}) - rotationFromAxisAngle(Eigen::Vector3d::UnitY(), 0.3))
+          .norm(),
+      1e-15);
+  EXPECT_LT(
+      (rotationFromRollPitchYaw({0, 0, 0.3}) - rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.3))
+          .norm(),
+      1e-15);
   // Fixed-axis order: R = Rz(yaw) Ry(pitch) Rx(roll).
   const RollPitchYaw rpy{0.1, -0.4, 2.5};
   const Eigen::Matrix3d expected = rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), rpy.yaw) *
@@ -120,8 +130,14 @@ TEST(Quaternion, ProductMatricesMatchTheProduct) {
     EXPECT_LT((quaternionLeftMatrix(r) * q - quaternionProduct(r, q)).norm(), 1e-12);
     EXPECT_LT((quaternionRightMatrix(r) * q - quaternionProduct(q, r)).norm(), 1e-12);
     // Q(r)ᵀQ(r) = rᵀr I, Q(r) W(q)ᵀ = W(q)ᵀ Q(r)
-    EXPECT_LT((quaternionLeftMatrix(r).transpose() * quaternionLeftMatrix(r) - r.squaredNorm() * Eigen::Matrix4d::Identity()).norm(), 1e-11);
-    EXPECT_LT((quaternionLeftMatrix(r) * quaternionRightMatrix(q).transpose() - quaternionRightMatrix(q).transpose() * quaternionLeftMatrix(r)).norm(), 1e-11);
+    EXPECT_LT((quaternionLeftMatrix(r).transpose() * quaternionLeftMatrix(r) -
+               r.squaredNorm() * Eigen::Matrix4d::Identity())
+                  .norm(),
+              1e-11);
+    EXPECT_LT((quaternionLeftMatrix(r) * quaternionRightMatrix(q).transpose() -
+               quaternionRightMatrix(q).transpose() * quaternionLeftMatrix(r))
+                  .norm(),
+              1e-11);
   }
 }
 

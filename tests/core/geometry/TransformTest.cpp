@@ -46,11 +46,18 @@ TEST(Rigid3, CompositionInverseAndFrameNames) {
     const Rigid3& gripperFromCamera = ts[i + 1];
     const Rigid3 baseFromCamera = baseFromGripper * gripperFromCamera;
     const Eigen::Vector3d pointInCamera(0.1, -0.2, 0.5);
-    EXPECT_LT((baseFromCamera * pointInCamera - baseFromGripper * (gripperFromCamera * pointInCamera)).norm(), 1e-12);
+    EXPECT_LT(
+        (baseFromCamera * pointInCamera - baseFromGripper * (gripperFromCamera * pointInCamera))
+            .norm(),
+        1e-12);
     EXPECT_LT(distance(baseFromCamera.inverse() * baseFromCamera, Rigid3::identity()), 1e-12);
-    EXPECT_LT(distance(Rigid3::fromRowMajor(baseFromCamera.toRowMajor()), baseFromCamera), 0.0 + 1e-15);
+    EXPECT_LT(distance(Rigid3::fromRowMajor(baseFromCamera.toRowMajor()), baseFromCamera),
+              0.0 + 1e-15);
     const Eigen::Vector4d q = baseFromCamera.quaternionXyzw();
-    EXPECT_LT(distance(Rigid3::fromTranslationQuaternionXyzw(baseFromCamera.translation(), q(0), q(1), q(2), q(3)), baseFromCamera), 1e-13);
+    EXPECT_LT(distance(Rigid3::fromTranslationQuaternionXyzw(baseFromCamera.translation(), q(0),
+                                                             q(1), q(2), q(3)),
+                       baseFromCamera),
+              1e-13);
   }
 }
 
@@ -70,7 +77,7 @@ TEST(Rigid3, ValidationSaysWhatIsWrong) {
 TEST(Screw, RoundTripAndThesisSignConvention) {
   for (const auto& motion : randomTransforms(5000)) {
     const Screw s = screwFromRigid(motion);
-    EXPECT_GE(s.d, 0.0);                       // r points along the translation
+    EXPECT_GE(s.d, 0.0);  // r points along the translation
     EXPECT_GE(s.phi, 0.0);
     EXPECT_LT(s.phi, 2 * kPi + 1e-12);
     EXPECT_NEAR(s.r.norm(), 1.0, 1e-12);
@@ -124,14 +131,16 @@ TEST(DualQuaternion, RoundTripEquivalenceWithScrewAndProduct) {
     // The dual-quaternion product composes displacements.
     const Rigid3& m2 = ts[i + 1];
     const Rigid3 viaDq = rigidFromDualQuaternion(dq * dualQuaternionFromRigid(m2));
-    EXPECT_LT(distance(viaDq, m * m2), 1e-11 * (1.0 + m.translation().norm() + m2.translation().norm()));
+    EXPECT_LT(distance(viaDq, m * m2),
+              1e-11 * (1.0 + m.translation().norm() + m2.translation().norm()));
   }
 }
 
 TEST(RotationMean, ChordalMeanOfSymmetricSpreadIsTheCentre) {
   const Eigen::Matrix3d centre = rotationFromAxisAngle(Eigen::Vector3d(0.3, -1, 2), 2.0);
   std::vector<Eigen::Matrix3d> rs;
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()}) {
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()}) {
     rs.push_back(centre * rotationFromAxisAngle(axis, 0.1));
     rs.push_back(centre * rotationFromAxisAngle(axis, -0.1));
   }

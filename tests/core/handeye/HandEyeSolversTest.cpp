@@ -18,12 +18,15 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-void expectAllRecover(const HandEyeReport& report, const Rigid3& gripperFromCamera, double tolerance) {
+void expectAllRecover(const HandEyeReport& report, const Rigid3& gripperFromCamera,
+                      double tolerance) {
   ASSERT_EQ(report.results.size(), 4u);
   for (const auto& r : report.results) {
     ASSERT_TRUE(r.ok) << methodName(r.method) << ": " << r.error;
-    EXPECT_LT((r.handEye.rotation() - gripperFromCamera.rotation()).norm(), tolerance) << methodName(r.method);
-    EXPECT_LT(synth::translationError(r.handEye, gripperFromCamera), tolerance) << methodName(r.method);
+    EXPECT_LT((r.handEye.rotation() - gripperFromCamera.rotation()).norm(), tolerance)
+        << methodName(r.method);
+    EXPECT_LT(synth::translationError(r.handEye, gripperFromCamera), tolerance)
+        << methodName(r.method);
     EXPECT_LT(r.spread.rotationDegMax, 1e-6);
     EXPECT_LT(r.spread.translationMMax, 1e-9);
   }
@@ -37,7 +40,8 @@ TEST(HandEye, NoiseFreeRecoveryEveryMethodEveryMotionSet) {
   for (int trial = 0; trial < 40; ++trial) {
     const Rigid3 x = synth::randomRigid(rng, kPi, 0.1);
     const auto scene = synth::makeScene(rng, 3 + trial % 10, x);
-    for (MotionSet set : {MotionSet::First, MotionSet::Consecutive, MotionSet::AllPairs, MotionSet::Auto}) {
+    for (MotionSet set :
+         {MotionSet::First, MotionSet::Consecutive, MotionSet::AllPairs, MotionSet::Auto}) {
       HandEyeOptions o;
       o.motions = set;
       auto report = solveHandEye(scene.samples, o);
@@ -52,8 +56,10 @@ TEST(HandEye, CameraMountedHalfATurnAboutTheFlangeAxis) {
   // X rotating by exactly π (and π − 1e-9): Tsai–Lenz's m = tan(θ/2) n is singular there.
   std::mt19937 rng(5);
   for (double angle : {kPi, kPi - 1e-9, kPi - 1e-3, 0.0, 1e-9}) {
-    for (const Eigen::Vector3d axis : std::vector<Eigen::Vector3d>{Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, -2, 0.5).normalized()}) {
-      const Rigid3 x(geometry::rotationFromAxisAngle(axis, angle), Eigen::Vector3d(0.05, -0.03, 0.12));
+    for (const Eigen::Vector3d axis : std::vector<Eigen::Vector3d>{
+             Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, -2, 0.5).normalized()}) {
+      const Rigid3 x(geometry::rotationFromAxisAngle(axis, angle),
+                     Eigen::Vector3d(0.05, -0.03, 0.12));
       const auto scene = synth::makeScene(rng, 8, x);
       auto report = solveHandEye(scene.samples, HandEyeOptions{});
       ASSERT_TRUE(report) << report.status().toString();
@@ -76,9 +82,11 @@ TEST(HandEye, MotionsNearHalfATurnWithArbitraryAxisSigns) {
     for (int i = 0; i < 6; ++i) {
       const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
       const double angle = (i == 2) ? kPi : nearPi(rng);
-      cameraFromTarget = Rigid3(geometry::rotationFromAxisAngle(axis, angle), Eigen::Vector3d(g(rng), g(rng), 0.6)) *
+      cameraFromTarget = Rigid3(geometry::rotationFromAxisAngle(axis, angle),
+                                Eigen::Vector3d(g(rng), g(rng), 0.6)) *
                          cameraFromTarget;
-      const Rigid3 baseFromGripper = scene.baseFromTarget * cameraFromTarget.inverse() * x.inverse();
+      const Rigid3 baseFromGripper =
+          scene.baseFromTarget * cameraFromTarget.inverse() * x.inverse();
       scene.samples.push_back({"s" + std::to_string(i), baseFromGripper, cameraFromTarget});
     }
     HandEyeOptions o;
@@ -100,7 +108,8 @@ TEST(HandEye, EyeToHandNeedsNoInversionByTheUser) {
     std::vector<PoseSample> samples;
     for (int i = 0; i < 10; ++i) {
       const Rigid3 baseFromGripper = synth::randomRigid(rng, kPi, 0.5);
-      const Rigid3 cameraFromTarget = baseFromCamera.inverse() * baseFromGripper * gripperFromTarget;
+      const Rigid3 cameraFromTarget =
+          baseFromCamera.inverse() * baseFromGripper * gripperFromTarget;
       samples.push_back({std::to_string(i), baseFromGripper, cameraFromTarget});
     }
     HandEyeOptions o;
@@ -109,8 +118,10 @@ TEST(HandEye, EyeToHandNeedsNoInversionByTheUser) {
     ASSERT_TRUE(report) << report.status().toString();
     for (const auto& r : report->results) {
       ASSERT_TRUE(r.ok) << r.error;
-      EXPECT_LT((r.handEye.matrix() - baseFromCamera.matrix()).norm(), 1e-9) << methodName(r.method);
-      EXPECT_LT((r.world.matrix() - gripperFromTarget.matrix()).norm(), 1e-9) << methodName(r.method);
+      EXPECT_LT((r.handEye.matrix() - baseFromCamera.matrix()).norm(), 1e-9)
+          << methodName(r.method);
+      EXPECT_LT((r.world.matrix() - gripperFromTarget.matrix()).norm(), 1e-9)
+          << methodName(r.method);
       EXPECT_LT(r.spread.translationMMax, 1e-9);
     }
   }
@@ -129,24 +140,32 @@ TEST(HandEye, DegenerateDataIsRefusedWithAnActionableMessage) {
   std::vector<PoseSample> parallel;
   const Rigid3 baseFromTarget = synth::randomRigid(rng, kPi, 0.5);
   for (int i = 0; i < 6; ++i) {
-    const Rigid3 cameraFromTarget(geometry::rotationFromAxisAngle(Eigen::Vector3d(0, 0.3, 1), 0.3 * i),
-                                  Eigen::Vector3d(0.01 * i, 0, 0.6));
-    parallel.push_back({std::to_string(i), baseFromTarget * cameraFromTarget.inverse() * x.inverse(), cameraFromTarget});
+    const Rigid3 cameraFromTarget(
+        geometry::rotationFromAxisAngle(Eigen::Vector3d(0, 0.3, 1), 0.3 * i),
+        Eigen::Vector3d(0.01 * i, 0, 0.6));
+    parallel.push_back({std::to_string(i),
+                        baseFromTarget * cameraFromTarget.inverse() * x.inverse(),
+                        cameraFromTarget});
   }
   r = solveHandEye(parallel, HandEyeOptions{});
   ASSERT_FALSE(r);
-  EXPECT_NE(r.status().message().find("rotate the gripper about a different axis"), std::string::npos)
+  EXPECT_NE(r.status().message().find("rotate the gripper about a different axis"),
+            std::string::npos)
       << r.status().message();
   // Pure translations (angles too small).
   std::vector<PoseSample> translations;
   for (int i = 0; i < 6; ++i) {
-    const Rigid3 cameraFromTarget(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 0, 0), 0.001 * i),
-                                  Eigen::Vector3d(0.05 * i, 0.02 * i * i, 0.6));
-    translations.push_back({std::to_string(i), baseFromTarget * cameraFromTarget.inverse() * x.inverse(), cameraFromTarget});
+    const Rigid3 cameraFromTarget(
+        geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 0, 0), 0.001 * i),
+        Eigen::Vector3d(0.05 * i, 0.02 * i * i, 0.6));
+    translations.push_back({std::to_string(i),
+                            baseFromTarget * cameraFromTarget.inverse() * x.inverse(),
+                            cameraFromTarget});
   }
   r = solveHandEye(translations, HandEyeOptions{});
   ASSERT_FALSE(r);
-  EXPECT_NE(r.status().message().find("rotation angles too small"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("rotation angles too small"), std::string::npos)
+      << r.status().message();
   // Duplicate ids and invalid poses are invalid input.
   scene = synth::makeScene(rng, 5, x);
   scene.samples[3].id = scene.samples[1].id;
@@ -166,15 +185,17 @@ TEST(HandEye, ScrewInvariantsFlagTheInconsistentSample) {
   auto scene = synth::makeScene(rng, 10, x);
   // Sample 7's robot pose is off by 5° and 3 cm (a wrong pose pasted into the file).
   scene.samples[6].baseFromGripper =
-      scene.samples[6].baseFromGripper * Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 0), 5.0 * kPi / 180.0),
-                                                Eigen::Vector3d(0.03, 0, 0));
+      scene.samples[6].baseFromGripper *
+      Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 0), 5.0 * kPi / 180.0),
+             Eigen::Vector3d(0.03, 0, 0));
   auto report = solveHandEye(scene.samples, HandEyeOptions{});
   ASSERT_TRUE(report) << report.status().toString();
   ASSERT_EQ(report->diagnostics.inconsistentSamples.size(), 1u);
   EXPECT_EQ(report->diagnostics.inconsistentSamples[0], "s7");
   // Its spread residual stands out too.
   const auto& spread = report->results[static_cast<size_t>(report->selected)].spread;
-  const auto worst = std::max_element(spread.translationM.begin(), spread.translationM.end()) - spread.translationM.begin();
+  const auto worst = std::max_element(spread.translationM.begin(), spread.translationM.end()) -
+                     spread.translationM.begin();
   EXPECT_EQ(worst, 6);
 }
 
@@ -211,9 +232,10 @@ TEST(NonlinearSolver, NoisyDataFullAndReducedAgreeAndCovarianceIsSane) {
   const Rigid3 x = synth::randomRigid(rng, kPi, 0.1);
   auto scene = synth::makeScene(rng, 12, x);
   for (auto& s : scene.samples) {
-    s.cameraFromTarget = s.cameraFromTarget *
-                         Rigid3(geometry::rotationFromRotationVector(0.002 * Eigen::Vector3d(g(rng), g(rng), g(rng))),
-                                0.001 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    s.cameraFromTarget =
+        s.cameraFromTarget * Rigid3(geometry::rotationFromRotationVector(
+                                        0.002 * Eigen::Vector3d(g(rng), g(rng), g(rng))),
+                                    0.001 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
   }
   auto report = solveHandEye(scene.samples, HandEyeOptions{});
   ASSERT_TRUE(report);
@@ -226,7 +248,8 @@ TEST(NonlinearSolver, NoisyDataFullAndReducedAgreeAndCovarianceIsSane) {
   EXPECT_LT(full.uncertainty.rotationDeg, 2.0);
   EXPECT_GT(full.uncertainty.translationM, 0.0);
   EXPECT_LT(full.uncertainty.translationM, 0.05);
-  EXPECT_NEAR(full.uncertainty.rotationDeg, reduced.uncertainty.rotationDeg, 1e-3 * full.uncertainty.rotationDeg);
+  EXPECT_NEAR(full.uncertainty.rotationDeg, reduced.uncertainty.rotationDeg,
+              1e-3 * full.uncertainty.rotationDeg);
   // The estimate is close to the truth (a few σ).
   EXPECT_LT(synth::rotationErrorDeg(full.handEye, x), 6 * full.uncertainty.rotationDeg);
   EXPECT_LT(synth::translationError(full.handEye, x), 6 * full.uncertainty.translationM);

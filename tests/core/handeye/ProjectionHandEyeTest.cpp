@@ -26,7 +26,8 @@ TEST(ProjectionHandEye, RecoversTargetFromGripperWithoutDecomposition) {
     for (const auto& s : scene.samples) {
       double f = scale(rng);
       if (std::abs(f) < 0.1) f = 1.0;
-      samples.push_back({s.id, s.baseFromGripper, f * projectionOf(k, s.cameraFromTarget)});  // any scale, any sign
+      samples.push_back({s.id, s.baseFromGripper,
+                         f * projectionOf(k, s.cameraFromTarget)});  // any scale, any sign
     }
     auto report = solveProjectionHandEye(samples, HandEyeOptions{});
     ASSERT_TRUE(report) << report.status().toString();
@@ -36,14 +37,16 @@ TEST(ProjectionHandEye, RecoversTargetFromGripperWithoutDecomposition) {
     for (size_t i = 0; i < 4; ++i) {
       ASSERT_TRUE(report->handEye.results[i].ok) << report->handEye.results[i].error;
       EXPECT_LT((report->targetFromGripper[i].matrix() - expectedY.matrix()).norm(), 1e-8) << i;
-      EXPECT_LT((report->handEye.results[i].world.matrix() - scene.baseFromTarget.matrix()).norm(), 1e-8);
+      EXPECT_LT((report->handEye.results[i].world.matrix() - scene.baseFromTarget.matrix()).norm(),
+                1e-8);
     }
     EXPECT_EQ(report->firstSampleId, "s1");
     // Lines of sight: the projection of a target point, seen from the gripper frame, passes
     // through that point expressed in the gripper frame.
     const Eigen::Vector3d pointInTarget(0.03, -0.02, 0.0);
     const Eigen::Vector3d h = samples[0].projection * pointInTarget.homogeneous();
-    const Line3 line = lineOfSightInGripper(samples[0].projection, expectedY, h(0) / h(2), h(1) / h(2));
+    const Line3 line =
+        lineOfSightInGripper(samples[0].projection, expectedY, h(0) / h(2), h(1) / h(2));
     const Eigen::Vector3d pointInGripper = expectedY.inverse() * pointInTarget;
     const Eigen::Vector3d d = pointInGripper - line.point;
     EXPECT_LT((d - d.dot(line.direction) * line.direction).norm(), 1e-9);

@@ -13,7 +13,8 @@ using hew::geometry::Rigid3;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-void expectRecovered(const RobotWorldReport& report, const Rigid3& handEye, const Rigid3& world, bool inHand, double tol) {
+void expectRecovered(const RobotWorldReport& report, const Rigid3& handEye, const Rigid3& world,
+                     bool inHand, double tol) {
   ASSERT_EQ(report.results.size(), 2u);
   for (const auto& r : report.results) {
     ASSERT_TRUE(r.ok) << robotWorldMethodName(r.method) << ": " << r.error;
@@ -34,10 +35,12 @@ TEST(RobotWorld, NoiseFreeEyeInHandIncludingZAtHalfATurn) {
     auto scene = synth::makeScene(rng, 4 + trial % 8, gripperFromCamera);
     if (trial % 3 == 0) {
       // base_from_target rotating by π (as in the ViSP eye-in-hand set): z0 = 0.
-      scene.baseFromTarget = Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, -1, 0.01), kPi),
-                                    Eigen::Vector3d(0.54, 0.12, 0.09));
+      scene.baseFromTarget =
+          Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, -1, 0.01), kPi),
+                 Eigen::Vector3d(0.54, 0.12, 0.09));
       for (auto& s : scene.samples)
-        s.baseFromGripper = scene.baseFromTarget * s.cameraFromTarget.inverse() * gripperFromCamera.inverse();
+        s.baseFromGripper =
+            scene.baseFromTarget * s.cameraFromTarget.inverse() * gripperFromCamera.inverse();
     }
     auto report = solveRobotWorld(scene.samples, RobotWorldOptions{});
     ASSERT_TRUE(report) << report.status().toString();
@@ -56,9 +59,12 @@ TEST(RobotWorld, CameraRotationsNearHalfATurn) {
     std::vector<PoseSample> samples;
     for (int i = 0; i < 7; ++i) {
       const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-      const Rigid3 cameraFromTarget(geometry::rotationFromAxisAngle(axis, i == 3 ? kPi : kPi - 0.01 * i),
-                                    Eigen::Vector3d(0.1 * g(rng), 0.1 * g(rng), 0.6));
-      samples.push_back({std::to_string(i), baseFromTarget * cameraFromTarget.inverse() * gripperFromCamera.inverse(), cameraFromTarget});
+      const Rigid3 cameraFromTarget(
+          geometry::rotationFromAxisAngle(axis, i == 3 ? kPi : kPi - 0.01 * i),
+          Eigen::Vector3d(0.1 * g(rng), 0.1 * g(rng), 0.6));
+      samples.push_back({std::to_string(i),
+                         baseFromTarget * cameraFromTarget.inverse() * gripperFromCamera.inverse(),
+                         cameraFromTarget});
     }
     auto report = solveRobotWorld(samples, RobotWorldOptions{});
     ASSERT_TRUE(report) << report.status().toString();
@@ -76,8 +82,11 @@ TEST(RobotWorld, EyeToHandSceneWithoutUserInversion) {
     const Rigid3 gripperFromTarget = synth::randomRigid(rng, kPi, 0.08);
     std::vector<PoseSample> samples;
     for (int i = 0; i < 9; ++i) {
-      const Rigid3 baseFromGripper = synth::randomRigid(rng, 1.5, 0.3) * Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.5, 0, 0.4));
-      samples.push_back({std::to_string(i), baseFromGripper, baseFromCamera.inverse() * baseFromGripper * gripperFromTarget});
+      const Rigid3 baseFromGripper =
+          synth::randomRigid(rng, 1.5, 0.3) *
+          Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.5, 0, 0.4));
+      samples.push_back({std::to_string(i), baseFromGripper,
+                         baseFromCamera.inverse() * baseFromGripper * gripperFromTarget});
     }
     RobotWorldOptions o;
     o.setup = Setup::EyeToHand;
@@ -99,8 +108,10 @@ TEST(RobotWorld, QuaternionSignsAreChosenPerSample) {
     b.push_back(s.baseFromGripper);
   }
   // A rough first estimate (5° and 2 cm off) is enough to choose the signs.
-  const Rigid3 off(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 2, 3), 5.0 * kPi / 180.0), Eigen::Vector3d(0.02, 0, 0));
-  auto r = detail::solveZhuangLinear(a, b, off * gripperFromCamera.inverse(), scene.baseFromTarget.inverse() * off);
+  const Rigid3 off(geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 2, 3), 5.0 * kPi / 180.0),
+                   Eigen::Vector3d(0.02, 0, 0));
+  auto r = detail::solveZhuangLinear(a, b, off * gripperFromCamera.inverse(),
+                                     scene.baseFromTarget.inverse() * off);
   ASSERT_TRUE(r) << r.status().toString();
   EXPECT_LT((r->x.matrix() - gripperFromCamera.inverse().matrix()).norm(), 1e-9);
   EXPECT_LT((r->z.matrix() - scene.baseFromTarget.inverse().matrix()).norm(), 1e-9);
@@ -112,15 +123,21 @@ TEST(RobotWorld, NoisyDataUncertaintyAndDegenerateInput) {
   const Rigid3 gripperFromCamera = synth::randomRigid(rng, kPi, 0.1);
   auto scene = synth::makeScene(rng, 15, gripperFromCamera);
   for (auto& s : scene.samples)
-    s.cameraFromTarget = Rigid3(geometry::rotationFromRotationVector(0.002 * Eigen::Vector3d(g(rng), g(rng), g(rng))) * s.cameraFromTarget.rotation(),
-                                s.cameraFromTarget.translation() + 0.001 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    s.cameraFromTarget = Rigid3(
+        geometry::rotationFromRotationVector(0.002 * Eigen::Vector3d(g(rng), g(rng), g(rng))) *
+            s.cameraFromTarget.rotation(),
+        s.cameraFromTarget.translation() + 0.001 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
   auto report = solveRobotWorld(scene.samples, RobotWorldOptions{});
   ASSERT_TRUE(report) << report.status().toString();
   const auto& nl = report->results[1];
-  ASSERT_TRUE(nl.ok && nl.uncertaintyHandEye.available && nl.uncertaintyWorld.available) << nl.uncertaintyHandEye.note;
-  EXPECT_LT(synth::rotationErrorDeg(nl.handEye, gripperFromCamera), 6 * nl.uncertaintyHandEye.rotationDeg);
-  EXPECT_LT(synth::translationError(nl.handEye, gripperFromCamera), 6 * nl.uncertaintyHandEye.translationM);
-  EXPECT_LT(synth::translationError(nl.world, scene.baseFromTarget), 6 * nl.uncertaintyWorld.translationM);
+  ASSERT_TRUE(nl.ok && nl.uncertaintyHandEye.available && nl.uncertaintyWorld.available)
+      << nl.uncertaintyHandEye.note;
+  EXPECT_LT(synth::rotationErrorDeg(nl.handEye, gripperFromCamera),
+            6 * nl.uncertaintyHandEye.rotationDeg);
+  EXPECT_LT(synth::translationError(nl.handEye, gripperFromCamera),
+            6 * nl.uncertaintyHandEye.translationM);
+  EXPECT_LT(synth::translationError(nl.world, scene.baseFromTarget),
+            6 * nl.uncertaintyWorld.translationM);
   EXPECT_GT(nl.axzb.rotationDegMean, 0.0);
   // Degenerate: two samples.
   scene.samples.resize(2);

@@ -12,10 +12,9 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <mutex>
+#include <random>
 #include <thread>
-
 #include <unistd.h>
 
 namespace hew::jobs {
@@ -25,7 +24,8 @@ namespace fs = std::filesystem;
 
 fs::path copyProject(const std::string& name) {
   const fs::path src = fs::path(HEW_SOURCE_DIR) / "projects" / name;
-  const fs::path dst = fs::temp_directory_path() / ("hew-jobs-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dst =
+      fs::temp_directory_path() / ("hew-jobs-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dst);
   fs::copy(src, dst, fs::copy_options::recursive);
   for (const auto& e : fs::recursive_directory_iterator(dst))
@@ -62,15 +62,18 @@ TEST(CalibrationJob, RunsThePipelineOnARenderedSession) {
   ASSERT_TRUE(s.hasValue()) << s.status().toString();
   ASSERT_TRUE(needsPreparation(*s));
   Recorder progress;
-  auto outcome = runCalibration(*s, (dir / "session.json").string(), CalibrationOptions{}, progress, StopToken());
+  auto outcome = runCalibration(*s, (dir / "session.json").string(), CalibrationOptions{}, progress,
+                                StopToken());
   ASSERT_TRUE(outcome.hasValue()) << outcome.status().toString();
   EXPECT_FALSE(needsPreparation(*s));  // detections and poses are in the session now
   const auto& r = outcome->result;
   ASSERT_TRUE(r.report.has_value());
   ASSERT_GE(r.report->selected, 0);
   // Measured 0.66 mm / 0.02° for this session (README); bounds a few times that.
-  EXPECT_RIGID_NEAR(r.report->results[static_cast<size_t>(r.report->selected)].handEye, truthOf(dir), 0.2, 0.003);
-  ASSERT_TRUE(r.refinement.has_value()) << r.refinementError;  // the session has images, a target and intrinsics
+  EXPECT_RIGID_NEAR(r.report->results[static_cast<size_t>(r.report->selected)].handEye,
+                    truthOf(dir), 0.2, 0.003);
+  ASSERT_TRUE(r.refinement.has_value())
+      << r.refinementError;  // the session has images, a target and intrinsics
   EXPECT_LT(r.refinement->rmsAfterPx, r.refinement->rmsBeforePx + 1e-9);
   EXPECT_EQ(r.assessment.samples.size(), s->samples.size());
   // Progress moves forward and ends at 1.
@@ -134,7 +137,8 @@ TEST(CalibrationJob, DegenerateDataIsAResultWithAVerdict) {
     session::Sample smp;
     smp.id = "p" + std::to_string(i);
     smp.baseFromGripper =
-        geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.4 * i), Eigen::Vector3d(0.5, 0, 0.3));
+        geometry::Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.4 * i),
+                         Eigen::Vector3d(0.5, 0, 0.3));
     smp.state = session::SampleState::Detected;
     smp.pose = session::SamplePose{(smp.baseFromGripper * x).inverse() * baseFromTarget, "given"};
     s.samples.push_back(smp);
@@ -145,7 +149,8 @@ TEST(CalibrationJob, DegenerateDataIsAResultWithAVerdict) {
   EXPECT_FALSE(r->report.has_value());
   EXPECT_TRUE(r->degenerate);
   EXPECT_EQ(r->assessment.verdict.exitCode, 1);
-  EXPECT_NE(r->assessment.verdict.text.find("axis"), std::string::npos) << r->assessment.verdict.text;
+  EXPECT_NE(r->assessment.verdict.text.find("axis"), std::string::npos)
+      << r->assessment.verdict.text;
 }
 
 }  // namespace

@@ -47,8 +47,10 @@ TEST(RealChessboardPose, AgreesWithOpenCv) {
       ASSERT_TRUE(r) << poseMethodName(m) << " " << name << ": " << r.status().toString();
       EXPECT_TRUE(r->coplanar);
       const double angle = geometry::angleBetween(r->cameraFromObject.rotation(),
-                                                  cvIter->cameraFromObject.rotation()) * 180 / M_PI;
-      const double dt = (r->cameraFromObject.translation() - cvIter->cameraFromObject.translation()).norm();
+                                                  cvIter->cameraFromObject.rotation()) *
+                           180 / M_PI;
+      const double dt =
+          (r->cameraFromObject.translation() - cvIter->cameraFromObject.translation()).norm();
       if (m == PoseMethod::Nonlinear || m == PoseMethod::ParaperspectiveRefined) {
         // Nearly OpenCV's Levenberg–Marquardt pose: ours minimises the error of the undistorted
         // points (× focal), OpenCV's the distorted pixel error, hence a small difference.

@@ -30,8 +30,14 @@ std::vector<Row> parse(const std::string& csv) {
     std::stringstream ls(line);
     for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
     if (f.size() < 13) continue;
-    Row r{f[0], f[3], std::stoi(f[1]), std::stoi(f[5]), std::stod(f[2]), f[6].empty() ? -1 : std::stod(f[6]),
-          f[11].empty() ? -1 : std::stod(f[11]), f[12].empty() ? -1 : std::stod(f[12])};
+    Row r{f[0],
+          f[3],
+          std::stoi(f[1]),
+          std::stoi(f[5]),
+          std::stod(f[2]),
+          f[6].empty() ? -1 : std::stod(f[6]),
+          f[11].empty() ? -1 : std::stod(f[11]),
+          f[12].empty() ? -1 : std::stod(f[12])};
     rows.push_back(r);
   }
   return rows;
@@ -62,14 +68,16 @@ TEST(SelfCalibStudy, Tab31Claims) {
   const auto rows = parse(errors.str());
   ASSERT_EQ(rows.size(), 2u * 2u * o.noisePx.size() * 5u);
   for (const Row& r : rows) {
-    EXPECT_EQ(r.failures, 0) << r.projective << " " << r.positions << " " << r.noise << " " << r.stage;
+    EXPECT_EQ(r.failures, 0) << r.projective << " " << r.positions << " " << r.noise << " "
+                             << r.stage;
     // Exact projective reconstruction: eq. 3.6 alone is exact whatever the image noise.
     if (r.projective == "exact" && r.stage == "eq36") {
       EXPECT_LT(r.alphaUPct, 1e-6);
       EXPECT_LT(r.rotDeg, 1e-6);
     }
     // σ = 0.2 px, 7 positions, estimated reconstruction + bundle: well inside Tab. 3.1's spread.
-    if (r.projective == "estimated" && r.stage == "bundle" && r.positions == 7 && r.noise > 0.1 && r.noise < 0.3) {
+    if (r.projective == "estimated" && r.stage == "bundle" && r.positions == 7 && r.noise > 0.1 &&
+        r.noise < 0.3) {
       EXPECT_LT(r.alphaUPct, 1.0);
       EXPECT_LT(r.rotDeg, 0.5);
       EXPECT_LT(r.transMm, 5.0);

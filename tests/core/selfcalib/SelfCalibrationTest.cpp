@@ -12,7 +12,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-void expectIntrinsicsRelative(const Intrinsics5& e, const Intrinsics5& t, double rel, double skewPx) {
+void expectIntrinsicsRelative(const Intrinsics5& e, const Intrinsics5& t, double rel,
+                              double skewPx) {
   EXPECT_NEAR(e.alphaU, t.alphaU, rel * std::abs(t.alphaU));
   EXPECT_NEAR(e.alphaV, t.alphaV, rel * std::abs(t.alphaV));
   EXPECT_NEAR(e.uc, t.uc, rel * std::abs(t.uc));
@@ -47,12 +48,14 @@ TEST(SelfCalibration, ExactProjectiveNoiseFreeRecoversTruth) {
   SelfCalibOptions o = tab31Options(3);
   o.euclideanBundle = false;
   NullProgress progress;
-  auto r = runSelfCalibrationFromProjective(o, s.tracks, exactProjective(s, 7), s.baseFromGripper, progress, StopToken());
+  auto r = runSelfCalibrationFromProjective(o, s.tracks, exactProjective(s, 7), s.baseFromGripper,
+                                            progress, StopToken());
   ASSERT_TRUE(r.hasValue()) << r.status().message();
   EXPECT_GT(r->collineation.linearResidual, 1e-3);  // the linear step alone is off
   EXPECT_LT(r->collineation.finalResidual, 1e-10);
   expectIntrinsicsRelative(r->intrinsics, s.intrinsics, 1e-6, 1e-6);
-  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()), 1e-6);
+  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()),
+            1e-6);
   EXPECT_LT((r->cameraFromGripper.translation() - s.cameraFromGripper.translation()).norm(), 1e-6);
   for (size_t j = 0; j < s.pointsInGripper1.size(); ++j)
     ASSERT_LT((r->pointsInGripper[j] - s.pointsInGripper1[j]).norm(), 1e-6);
@@ -68,7 +71,8 @@ TEST(SelfCalibration, EstimatedProjectiveNoiseFreeRecoversTruth) {
   EXPECT_EQ(r->path, "projective");
   EXPECT_LT(r->projective.rmsPx, 1e-6);
   expectIntrinsicsRelative(r->intrinsics, s.intrinsics, 1e-6, 1e-6);
-  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()), 1e-6);
+  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()),
+            1e-6);
   EXPECT_LT((r->cameraFromGripper.translation() - s.cameraFromGripper.translation()).norm(), 1e-6);
 }
 
@@ -83,9 +87,11 @@ TEST(SelfCalibration, HalfPixelNoiseSevenPositions) {
   ASSERT_TRUE(r.hasValue()) << r.status().message();
   ASSERT_TRUE(r->bundle.has_value());
   expectIntrinsicsRelative(r->intrinsics, s.intrinsics, 0.02, 0.02 * std::abs(s.intrinsics.alphaU));
-  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()), 1.0 * kDeg);
+  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()),
+            1.0 * kDeg);
   EXPECT_LT((r->cameraFromGripper.translation() - s.cameraFromGripper.translation()).norm(), 0.005);
-  // At the ML optimum the RMS (of ‖r‖ per observation) is σ √(2 − p/N), p parameters, N observations.
+  // At the ML optimum the RMS (of ‖r‖ per observation) is σ √(2 − p/N), p parameters, N
+  // observations.
   size_t observations = 0;
   for (const auto& t : s.tracks.tracks) observations += t.images.size();
   const double p = 11.0 + 3.0 * static_cast<double>(s.tracks.tracks.size());
@@ -158,7 +164,8 @@ TEST(SelfCalibration, RoughStartWithoutInitialX) {
   auto r = runSelfCalibration(o, s.tracks, s.baseFromGripper, progress, StopToken());
   ASSERT_TRUE(r.hasValue()) << r.status().message();
   expectIntrinsicsRelative(r->intrinsics, s.intrinsics, 0.02, 0.02 * std::abs(s.intrinsics.alphaU));
-  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()), 1.0 * kDeg);
+  EXPECT_LT(geometry::angleBetween(r->cameraFromGripper.rotation(), s.cameraFromGripper.rotation()),
+            1.0 * kDeg);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ TEST(Uniqueness, GeneralMotionsAccepted) {
 TEST(Uniqueness, TwoEqualMotionsGiveTheirAxisAngle) {
   // Two 30° motions about axes 40° apart: the weighted spread is exactly 40°.
   const Eigen::Vector3d a = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d b = geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 40.0 * M_PI / 180.0) * a;
+  const Eigen::Vector3d b =
+      geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 40.0 * M_PI / 180.0) * a;
   const std::vector<geometry::Rigid3> m = {
       {geometry::rotationFromAxisAngle(a, 0.5), Eigen::Vector3d(0, 0, 0.1)},
       {geometry::rotationFromAxisAngle(b, 0.5), Eigen::Vector3d(0.1, 0, 0)}};
@@ -32,8 +33,10 @@ TEST(Uniqueness, SmallWiggleDoesNotRescueParallelAxes) {
   // 90°, but the data hardly determine a second axis.
   const std::vector<geometry::Rigid3> m = {
       {geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 1.0), Eigen::Vector3d(0, 0, 0.1)},
-      {geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), -1.2), Eigen::Vector3d(0.1, 0, 0.05)},
-      {geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 3.0 * M_PI / 180.0), Eigen::Vector3d(0.1, 0, 0)}};
+      {geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), -1.2),
+       Eigen::Vector3d(0.1, 0, 0.05)},
+      {geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 3.0 * M_PI / 180.0),
+       Eigen::Vector3d(0.1, 0, 0)}};
   const Status st = checkUniqueness(m, {});
   EXPECT_EQ(st.code(), StatusCode::Degenerate);
   EXPECT_NE(st.message().find("condition i"), std::string::npos) << st.message();
@@ -45,8 +48,10 @@ TEST(Uniqueness, ParallelAxesRefusedWithTheMotionToAdd) {
   const SyntheticScene s = makeScene(o);
   const Status st = checkUniqueness(s.gripperMotions, {});
   ASSERT_EQ(st.code(), StatusCode::Degenerate);
-  EXPECT_NE(st.message().find("rotation axes of all motions are within"), std::string::npos) << st.message();
-  EXPECT_NE(st.message().find("add a motion that rotates the gripper about"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("rotation axes of all motions are within"), std::string::npos)
+      << st.message();
+  EXPECT_NE(st.message().find("add a motion that rotates the gripper about"), std::string::npos)
+      << st.message();
 }
 
 TEST(Uniqueness, ZeroPitchRefusedWithTheMotionToAdd) {
@@ -57,8 +62,10 @@ TEST(Uniqueness, ZeroPitchRefusedWithTheMotionToAdd) {
   const Status st = checkUniqueness(s.gripperMotions, {}, &r);
   ASSERT_EQ(st.code(), StatusCode::Degenerate) << r.largestPitchM;
   EXPECT_TRUE(r.axesDiffer);
-  EXPECT_NE(st.message().find("orthogonal to its rotation axis"), std::string::npos) << st.message();
-  EXPECT_NE(st.message().find("translating the gripper along that axis"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("orthogonal to its rotation axis"), std::string::npos)
+      << st.message();
+  EXPECT_NE(st.message().find("translating the gripper along that axis"), std::string::npos)
+      << st.message();
 }
 
 TEST(Uniqueness, ControllerRefusesBothDegenerateSets) {
@@ -72,7 +79,8 @@ TEST(Uniqueness, ControllerRefusesBothDegenerateSets) {
     auto r = runSelfCalibration(o, s.tracks, s.baseFromGripper, progress, StopToken());
     ASSERT_FALSE(r.hasValue());
     EXPECT_EQ(r.status().code(), StatusCode::Degenerate);
-    EXPECT_NE(r.status().message().find("uniqueness (thesis §3.4.1"), std::string::npos) << r.status().message();
+    EXPECT_NE(r.status().message().find("uniqueness (thesis §3.4.1"), std::string::npos)
+        << r.status().message();
   }
 }
 

@@ -35,8 +35,10 @@ Session corruptedSession() {
     smp.pose = p;
     s.samples.push_back(smp);
   }
-  s.samples.push_back({"excluded", "", s.samples[0].baseFromGripper, SampleState::Excluded, "blurred", {}, {}});
-  s.samples.push_back({"pending", "img.png", s.samples[0].baseFromGripper, SampleState::Pending, "", {}, {}});
+  s.samples.push_back(
+      {"excluded", "", s.samples[0].baseFromGripper, SampleState::Excluded, "blurred", {}, {}});
+  s.samples.push_back(
+      {"pending", "img.png", s.samples[0].baseFromGripper, SampleState::Pending, "", {}, {}});
   return s;
 }
 
@@ -50,7 +52,8 @@ CalibrationResult solved(const Session& s) {
       if (report->sampleIds[k] == "s8") m.spread.translationM[k] = 0.009;
     }
   for (const char* id : {"s5"})
-    if (s.find(id) && s.find(id)->state == SampleState::Detected) report->diagnostics.inconsistentSamples.push_back(id);
+    if (s.find(id) && s.find(id)->state == SampleState::Detected)
+      report->diagnostics.inconsistentSamples.push_back(id);
   r.report = *report;
   r.assessment = assessSamples(s, &*r.report, s.settings);
   decideVerdict(r, poseSamples(s).size());
@@ -78,7 +81,8 @@ TEST(Assessment, FlagsTheCorruptedSamplesAndKeepsTheStatesOfTheOthers) {
   EXPECT_FALSE(r.assessment.verdict.passed);
   EXPECT_EQ(r.assessment.verdict.exitCode, 1);
   EXPECT_EQ(r.assessment.verdict.retakes, (std::vector<std::string>{"s3", "s5", "s8"}));
-  EXPECT_NE(r.assessment.samples[3].reason.find("rotation residual 2.000 deg > 0.500"), std::string::npos)
+  EXPECT_NE(r.assessment.samples[3].reason.find("rotation residual 2.000 deg > 0.500"),
+            std::string::npos)
       << r.assessment.samples[3].reason;
 }
 
@@ -136,14 +140,16 @@ TEST(ResultJson, RoundTripIsExact) {
     const auto& a = r.report->results[m];
     const auto& b = back->report->results[m];
     EXPECT_EQ(a.method, b.method);
-    EXPECT_EQ((a.handEye.matrix() - b.handEye.matrix()).cwiseAbs().maxCoeff(), 0.0) << handeye::methodName(a.method);
+    EXPECT_EQ((a.handEye.matrix() - b.handEye.matrix()).cwiseAbs().maxCoeff(), 0.0)
+        << handeye::methodName(a.method);
     EXPECT_EQ((a.world.matrix() - b.world.matrix()).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ(a.spread.rotationDeg, b.spread.rotationDeg);
     EXPECT_EQ(a.uncertainty.available, b.uncertainty.available);
     EXPECT_EQ((a.uncertainty.covariance - b.uncertainty.covariance).cwiseAbs().maxCoeff(), 0.0);
   }
   EXPECT_EQ(back->report->diagnostics.invariants.size(), r.report->diagnostics.invariants.size());
-  EXPECT_EQ(back->report->diagnostics.inconsistentSamples, r.report->diagnostics.inconsistentSamples);
+  EXPECT_EQ(back->report->diagnostics.inconsistentSamples,
+            r.report->diagnostics.inconsistentSamples);
   ASSERT_TRUE(back->refinement.has_value());
   EXPECT_RIGID_NEAR(back->refinement->handEye, ref.handEye, 0.0, 0.0);
   EXPECT_EQ(back->refinement->perSampleRmsPx, ref.perSampleRmsPx);
@@ -152,7 +158,8 @@ TEST(ResultJson, RoundTripIsExact) {
   ASSERT_EQ(back->assessment.samples.size(), r.assessment.samples.size());
   for (size_t i = 0; i < r.assessment.samples.size(); ++i) {
     EXPECT_EQ(back->assessment.samples[i].verdict, r.assessment.samples[i].verdict);
-    EXPECT_EQ(back->assessment.samples[i].rotationResidualDeg, r.assessment.samples[i].rotationResidualDeg);
+    EXPECT_EQ(back->assessment.samples[i].rotationResidualDeg,
+              r.assessment.samples[i].rotationResidualDeg);
   }
 }
 
@@ -178,8 +185,10 @@ TEST(SessionSchema, MigratesSchemaOneSettingsAndResult) {
   nlohmann::json j = sessionToJson(s);
   j["schema_version"] = 1;
   j.erase("settings");
-  j["notes"] = {{"workbench", {{"max_rotation_residual_deg", 0.8}, {"max_translation_residual_mm", 3.0},
-                               {"motion_set", "consecutive"}}},
+  j["notes"] = {{"workbench",
+                 {{"max_rotation_residual_deg", 0.8},
+                  {"max_translation_residual_mm", 3.0},
+                  {"motion_set", "consecutive"}}},
                 {"kept", "as is"}};
   j["result"] = handEyeReportToJson(*r.report, s.settings.handEyeOptions(s.setup));
   auto back = sessionFromJson(j);

@@ -1,8 +1,7 @@
 // estimateSampleTargetPose: the thesis methods of core/pose against OpenCV's PnP on a
 // synthetic planar board (coplanar points, section 4.5.3), and the fall-back to OpenCV.
-#include "session/SampleTargetPose.h"
-
 #include "geometry/Rotation.h"
+#include "session/SampleTargetPose.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +20,8 @@ hew::camera::CameraIntrinsics camera() {
   return k;
 }
 
-hew::targets::TargetDetection board(const hew::camera::CameraIntrinsics& k, const Rigid3& cameraFromTarget) {
+hew::targets::TargetDetection board(const hew::camera::CameraIntrinsics& k,
+                                    const Rigid3& cameraFromTarget) {
   hew::targets::TargetDetection d;
   d.found = true;
   d.detector = "synthetic";
@@ -40,14 +40,18 @@ hew::targets::TargetDetection board(const hew::camera::CameraIntrinsics& k, cons
 
 TEST(SampleTargetPose, ThesisMethodsRecoverTheSyntheticPose) {
   const auto k = camera();
-  const Rigid3 truth(hew::geometry::rotationFromRotationVector({0.3, -0.4, 0.1}), {-0.08, -0.05, 0.55});
+  const Rigid3 truth(hew::geometry::rotationFromRotationVector({0.3, -0.4, 0.1}),
+                     {-0.08, -0.05, 0.55});
   const auto d = board(k, truth);
-  for (const std::string m : {"opencv", "paraperspective", "paraperspective-refined", "nonlinear"}) {
+  for (const std::string m :
+       {"opencv", "paraperspective", "paraperspective-refined", "nonlinear"}) {
     auto r = hew::session::estimateSampleTargetPose(d, k, {}, m);
     ASSERT_TRUE(r.hasValue()) << m << ": " << r.status().message();
     EXPECT_EQ(r->method, m);
     EXPECT_TRUE(r->fallback.empty()) << r->fallback;
-    EXPECT_LT(hew::geometry::angleBetween(r->pose.cameraFromTarget.rotation(), truth.rotation()), 1e-6) << m;
+    EXPECT_LT(hew::geometry::angleBetween(r->pose.cameraFromTarget.rotation(), truth.rotation()),
+              1e-6)
+        << m;
     EXPECT_LT((r->pose.cameraFromTarget.translation() - truth.translation()).norm(), 1e-6) << m;
     EXPECT_LT(r->pose.rmsPx, 1e-5) << m;
     EXPECT_EQ(r->pose.residualsPx.size(), d.size());
@@ -62,10 +66,12 @@ TEST(SampleTargetPose, ThesisMethodsRecoverTheSyntheticPose) {
 
 TEST(SampleTargetPose, FailingThesisMethodFallsBackToOpenCv) {
   const auto k = camera();
-  const Rigid3 truth(hew::geometry::rotationFromRotationVector({0.2, 0.1, 0.0}), {-0.1, -0.06, 0.6});
+  const Rigid3 truth(hew::geometry::rotationFromRotationVector({0.2, 0.1, 0.0}),
+                     {-0.1, -0.06, 0.6});
   auto d = board(k, truth);
   // ±0.3 px alternating noise, and a thesis limit of 0.01 px RMS the pose cannot meet.
-  for (size_t i = 0; i < d.size(); ++i) d.imagePoints[i] += Eigen::Vector2d(i % 2 ? 0.3 : -0.3, i % 3 ? -0.3 : 0.3);
+  for (size_t i = 0; i < d.size(); ++i)
+    d.imagePoints[i] += Eigen::Vector2d(i % 2 ? 0.3 : -0.3, i % 3 ? -0.3 : 0.3);
   hew::pose::PoseOptions strict;
   strict.maxReprojectionRmsPx = 0.01;
   auto r = hew::session::estimateSampleTargetPose(d, k, {}, "paraperspective", strict);

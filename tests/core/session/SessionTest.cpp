@@ -133,13 +133,16 @@ TEST(SessionJson, RoundTripKeepsEverything) {
   const std::string again = (dir / "again.json").string();
   ASSERT_TRUE(saveSession(again, *back).isOk());
   std::ifstream f1(path), f2(again);
-  const bool same = std::string(std::istreambuf_iterator<char>(f1), {}) == std::string(std::istreambuf_iterator<char>(f2), {});
+  const bool same = std::string(std::istreambuf_iterator<char>(f1), {}) ==
+                    std::string(std::istreambuf_iterator<char>(f2), {});
   EXPECT_TRUE(same);
 }
 
 TEST(SessionJson, MigratesSchemaZeroAndRefusesBadFiles) {
-  nlohmann::json v0 = {{"mode", "eye-to-hand"},
-                       {"samples", {{{"id", "a"}, {"image", "a.png"}, {"robot_pose", {0.1, 0.2, 0.3, 0, 0, 0, 1}}}}}};
+  nlohmann::json v0 = {
+      {"mode", "eye-to-hand"},
+      {"samples",
+       {{{"id", "a"}, {"image", "a.png"}, {"robot_pose", {0.1, 0.2, 0.3, 0, 0, 0, 1}}}}}};
   auto s = sessionFromJson(v0);
   ASSERT_TRUE(s.hasValue()) << s.status().toString();
   EXPECT_EQ(s->setup, handeye::Setup::EyeToHand);
@@ -150,11 +153,13 @@ TEST(SessionJson, MigratesSchemaZeroAndRefusesBadFiles) {
   ASSERT_FALSE(f.hasValue());
   EXPECT_NE(f.status().message().find("newer"), std::string::npos);
   nlohmann::json dup = {{"schema_version", 1},
-                        {"samples", {{{"id", "a"}, {"base_from_gripper", rigidToJson16({})}},
-                                     {{"id", "a"}, {"base_from_gripper", rigidToJson16({})}}}}};
+                        {"samples",
+                         {{{"id", "a"}, {"base_from_gripper", rigidToJson16({})}},
+                          {{"id", "a"}, {"base_from_gripper", rigidToJson16({})}}}}};
   EXPECT_FALSE(sessionFromJson(dup).hasValue());
-  nlohmann::json notRigid = {{"schema_version", 1},
-                             {"samples", {{{"id", "a"}, {"base_from_gripper", std::vector<double>(16, 1.0)}}}}};
+  nlohmann::json notRigid = {
+      {"schema_version", 1},
+      {"samples", {{{"id", "a"}, {"base_from_gripper", std::vector<double>(16, 1.0)}}}}};
   EXPECT_FALSE(sessionFromJson(notRigid).hasValue());
   const fs::path dir = tempDir("bad");
   std::ofstream(dir / "broken.json") << "{ \"samples\": [ ";
@@ -173,9 +178,11 @@ TEST(SessionImport, VispFolder) {
   EXPECT_EQ(s->samples[0].id, "1");
   ASSERT_TRUE(s->camera.has_value());
   EXPECT_NEAR(s->camera->intrinsics.fx, 607.5931396484375, 1e-9);
-  // franka_pose_rPe_1.yaml: t = (0.335091, -0.0321497, 0.30857), θu = (-3.01226, 0.0236777, -0.451343)
+  // franka_pose_rPe_1.yaml: t = (0.335091, -0.0321497, 0.30857), θu = (-3.01226, 0.0236777,
+  // -0.451343)
   EXPECT_NEAR(s->samples[0].baseFromGripper.translation().x(), 0.335091, 1e-12);
-  const Eigen::Vector3d tu = geometry::rotationVectorFromRotation(s->samples[0].baseFromGripper.rotation());
+  const Eigen::Vector3d tu =
+      geometry::rotationVectorFromRotation(s->samples[0].baseFromGripper.rotation());
   EXPECT_NEAR((tu - Eigen::Vector3d(-3.01226, 0.0236777, -0.451343)).norm(), 0, 1e-9);
   EXPECT_TRUE(fs::exists(resolveImage(s->samples[0].image, path)));
   EXPECT_FALSE(fs::path(s->samples[0].image).is_absolute());
@@ -183,8 +190,11 @@ TEST(SessionImport, VispFolder) {
   ASSERT_TRUE(saveSession(path, *s).isOk());
   auto back = loadSession(path);
   ASSERT_TRUE(back.hasValue());
-  for (size_t i = 0; i < 8; ++i) expectNear(back->samples[i].baseFromGripper, s->samples[i].baseFromGripper, 1e-12);
-  EXPECT_FALSE(importVispFolder((dir / "nowhere").string(), path, handeye::Setup::EyeInHand, vispBoard()).hasValue());
+  for (size_t i = 0; i < 8; ++i)
+    expectNear(back->samples[i].baseFromGripper, s->samples[i].baseFromGripper, 1e-12);
+  EXPECT_FALSE(
+      importVispFolder((dir / "nowhere").string(), path, handeye::Setup::EyeInHand, vispBoard())
+          .hasValue());
 }
 
 TEST(SessionImport, CsvRoundTrip) {
@@ -241,13 +251,15 @@ TEST(SessionExport, MoveItRoundTrip) {
     expectNear(back->samples[i].pose->cameraFromTarget, s.samples[i].pose->cameraFromTarget, 1e-12);
   }
   // MoveIt's YAML form with nested 4x4 rows reads too.
-  std::ofstream(dir / "m.yaml") << "- effector_wrt_world: [[1,0,0,0.1],[0,1,0,0.2],[0,0,1,0.3],[0,0,0,1]]\n"
-                                   "  object_wrt_sensor: [1,0,0,0, 0,1,0,0, 0,0,1,0.5, 0,0,0,1]\n";
+  std::ofstream(dir / "m.yaml")
+      << "- effector_wrt_world: [[1,0,0,0.1],[0,1,0,0.2],[0,0,1,0.3],[0,0,0,1]]\n"
+         "  object_wrt_sensor: [1,0,0,0, 0,1,0,0, 0,0,1,0.5, 0,0,0,1]\n";
   auto y = importMoveItSamples((dir / "m.yaml").string(), handeye::Setup::EyeToHand);
   ASSERT_TRUE(y.hasValue()) << y.status().toString();
   EXPECT_NEAR(y->samples[0].baseFromGripper.translation().z(), 0.3, 1e-15);
   std::ofstream(dir / "bad.yaml") << "- effector_wrt_world: [1, 2, 3]\n";
-  EXPECT_FALSE(importMoveItSamples((dir / "bad.yaml").string(), handeye::Setup::EyeInHand).hasValue());
+  EXPECT_FALSE(
+      importMoveItSamples((dir / "bad.yaml").string(), handeye::Setup::EyeInHand).hasValue());
 }
 
 // Property round trips over random transforms, including rotations by 0, 1e-9, π − 1e-9, π.
@@ -283,8 +295,10 @@ TEST(SessionPipeline, FailedDetectionsKeepThePairing) {
   const fs::path dir = tempDir("pairing");
   for (int i = 1; i <= 8; ++i) {
     if (i == 3) continue;  // missing image
-    fs::copy_file(kVisp + "/franka_image-" + std::to_string(i) + ".png", dir / ("franka_image-" + std::to_string(i) + ".png"));
-    fs::copy_file(kVisp + "/franka_pose_rPe_" + std::to_string(i) + ".yaml", dir / ("franka_pose_rPe_" + std::to_string(i) + ".yaml"));
+    fs::copy_file(kVisp + "/franka_image-" + std::to_string(i) + ".png",
+                  dir / ("franka_image-" + std::to_string(i) + ".png"));
+    fs::copy_file(kVisp + "/franka_pose_rPe_" + std::to_string(i) + ".yaml",
+                  dir / ("franka_pose_rPe_" + std::to_string(i) + ".yaml"));
   }
   fs::copy_file(kVisp + "/franka_pose_rPe_3.yaml", dir / "franka_pose_rPe_3.yaml");
   std::ofstream(dir / "franka_image-3.png") << "garbage";  // corrupt

@@ -24,7 +24,8 @@ struct Errors {
 };
 
 Errors compare(const geometry::Rigid3& a, const geometry::Rigid3& b) {
-  return {geometry::angleBetween(a.rotation(), b.rotation()) * 180 / M_PI, (a.translation() - b.translation()).norm()};
+  return {geometry::angleBetween(a.rotation(), b.rotation()) * 180 / M_PI,
+          (a.translation() - b.translation()).norm()};
 }
 
 // Detected corners against the truth projections, over all samples.
@@ -34,12 +35,14 @@ double cornerErrorRms(const sim::SyntheticSession& s, const session::Session& de
   for (size_t k = 0; k < detected.samples.size(); ++k) {
     const auto& x = detected.samples[k];
     if (!x.detection || !x.detection->found) continue;
-    const auto a = *session::rigidFromJson16(s.groundTruth["samples"][k]["camera_from_target"], "a");
+    const auto a =
+        *session::rigidFromJson16(s.groundTruth["samples"][k]["camera_from_target"], "a");
     std::vector<Eigen::Vector3d> pc;
     for (const auto& p : x.detection->objectPoints) pc.push_back(a * p);
     const auto px = s.session.camera->intrinsics.project(pc);
     for (size_t i = 0; i < px.size(); ++i) {
-      sum += std::pow(px[i].x - x.detection->imagePoints[i].x(), 2) + std::pow(px[i].y - x.detection->imagePoints[i].y(), 2);
+      sum += std::pow(px[i].x - x.detection->imagePoints[i].x(), 2) +
+             std::pow(px[i].y - x.detection->imagePoints[i].y(), 2);
       ++n;
     }
   }
@@ -52,19 +55,21 @@ struct E2e {
   size_t used = 0;
 };
 
-E2e runE2e(handeye::Setup setup, const targets::TargetSpec* target, double noiseGrey, double blurPx = 1.5) {
+E2e runE2e(handeye::Setup setup, const targets::TargetSpec* target, double noiseGrey,
+           double blurPx = 1.5) {
   sim::SyntheticSessionOptions o = sim::defaultSyntheticOptions(setup);
   if (target) o.target = *target;
   o.samples = 15;
   o.seed = 42;
   o.render.blurSigmaPx = blurPx;
   o.render.noiseSigma = noiseGrey;
-  o.robotNoiseM = 0.0001;    // 0.1 mm
+  o.robotNoiseM = 0.0001;  // 0.1 mm
   o.robotNoiseDeg = 0.01;
   NullProgress progress;
   auto gen = sim::generateSyntheticSession(o, progress, StopToken());
   EXPECT_TRUE(gen.hasValue()) << gen.status().toString();
-  const fs::path dir = fs::temp_directory_path() / ("hew_sim_e2e_" + std::string(handeye::setupName(setup)));
+  const fs::path dir =
+      fs::temp_directory_path() / ("hew_sim_e2e_" + std::string(handeye::setupName(setup)));
   fs::remove_all(dir);
   EXPECT_TRUE(sim::writeSyntheticSession(*gen, dir.string()).isOk());
   const std::string path = (dir / "session.json").string();
@@ -85,17 +90,17 @@ E2e runE2e(handeye::Setup setup, const targets::TargetSpec* target, double noise
   if (!rep || rep->selected < 0) return r;
   const auto& best = rep->results[static_cast<size_t>(rep->selected)];
   const bool inHand = setup == handeye::Setup::EyeInHand;
-  const auto trueX = *session::rigidFromJson16(gen->groundTruth[inHand ? "gripper_from_camera" : "base_from_camera"], "x");
-  const auto trueZ = *session::rigidFromJson16(gen->groundTruth[inHand ? "base_from_target" : "gripper_from_target"], "z");
+  const auto trueX = *session::rigidFromJson16(
+      gen->groundTruth[inHand ? "gripper_from_camera" : "base_from_camera"], "x");
+  const auto trueZ = *session::rigidFromJson16(
+      gen->groundTruth[inHand ? "base_from_target" : "gripper_from_target"], "z");
   r.handEye = compare(best.handEye, trueX);
   r.world = compare(best.world, trueZ);
-  auto ref = session::refineReprojection(*s, best.handEye,
-                                         best.world, {});
+  auto ref = session::refineReprojection(*s, best.handEye, best.world, {});
   EXPECT_TRUE(ref.hasValue()) << ref.status().toString();
   session::RefinementOptions withIntrinsics;
   withIntrinsics.refineIntrinsics = true;
-  auto refK = session::refineReprojection(*s, best.handEye,
-                                          best.world, withIntrinsics);
+  auto refK = session::refineReprojection(*s, best.handEye, best.world, withIntrinsics);
   EXPECT_TRUE(refK.hasValue());
   if (refK) {
     EXPECT_TRUE(refK->refinedIntrinsics);
@@ -104,8 +109,8 @@ E2e runE2e(handeye::Setup setup, const targets::TargetSpec* target, double noise
     // 0.26° (eye-in-hand) and 0.30° (eye-to-hand) against 0.03–0.07° with them fixed, which
     // is why --refine-intrinsics is off by default.
     const Errors k = compare(refK->handEye, trueX);
-    std::printf("  with intrinsics refined: fx %.2f (truth %.2f), X err %.4f deg %.3f mm\n", refK->intrinsics.fx, o.camera.fx,
-                k.rotDeg, k.transM * 1e3);
+    std::printf("  with intrinsics refined: fx %.2f (truth %.2f), X err %.4f deg %.3f mm\n",
+                refK->intrinsics.fx, o.camera.fx, k.rotDeg, k.transM * 1e3);
     EXPECT_LT(k.rotDeg, 0.5);
     EXPECT_LT(k.transM, 0.002);
     EXPECT_LE(refK->rmsAfterPx, ref ? ref->rmsAfterPx + 1e-9 : 1e9);
@@ -115,11 +120,13 @@ E2e runE2e(handeye::Setup setup, const targets::TargetSpec* target, double noise
     r.refinedWorld = compare(ref->world, trueZ);
     EXPECT_LE(ref->rmsAfterPx, ref->rmsBeforePx);
   }
-  std::printf("%s %s: corner sigma %.3f px, %zu samples; X err %.4f deg %.3f mm, Z err %.4f deg %.3f mm; "
-              "refined X %.4f deg %.3f mm, Z %.4f deg %.3f mm\n",
-              handeye::setupName(setup), targets::targetTypeName(o.target.type), r.cornerSigmaPx, r.used, r.handEye.rotDeg,
-              r.handEye.transM * 1e3, r.world.rotDeg, r.world.transM * 1e3, r.refinedHandEye.rotDeg,
-              r.refinedHandEye.transM * 1e3, r.refinedWorld.rotDeg, r.refinedWorld.transM * 1e3);
+  std::printf(
+      "%s %s: corner sigma %.3f px, %zu samples; X err %.4f deg %.3f mm, Z err %.4f deg %.3f mm; "
+      "refined X %.4f deg %.3f mm, Z %.4f deg %.3f mm\n",
+      handeye::setupName(setup), targets::targetTypeName(o.target.type), r.cornerSigmaPx, r.used,
+      r.handEye.rotDeg, r.handEye.transM * 1e3, r.world.rotDeg, r.world.transM * 1e3,
+      r.refinedHandEye.rotDeg, r.refinedHandEye.transM * 1e3, r.refinedWorld.rotDeg,
+      r.refinedWorld.transM * 1e3);
   return r;
 }
 

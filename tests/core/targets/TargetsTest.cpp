@@ -4,13 +4,13 @@
 #include "targets/TargetDetector.h"
 #include "targets/TargetLayout.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <opencv2/aruco/charuco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 
@@ -25,8 +25,8 @@ struct View {
 };
 
 // A view of the print: camera K, board rotated by (roll, pitch, yaw) at distance z, centred.
-View renderView(const TargetLayout& layout, double yawDeg, double tiltDeg, double distance, cv::Size size = {800, 600},
-                double blur = 0.6) {
+View renderView(const TargetLayout& layout, double yawDeg, double tiltDeg, double distance,
+                cv::Size size = {800, 600}, double blur = 0.6) {
   auto tex = renderTargetTexture(layout, 4000.0);
   EXPECT_TRUE(tex.hasValue());
   Eigen::Matrix3d K;
@@ -36,8 +36,10 @@ View renderView(const TargetLayout& layout, double yawDeg, double tiltDeg, doubl
                        Eigen::AngleAxisd(tiltDeg * M_PI / 180, Eigen::Vector3d::UnitX()))
                           .toRotationMatrix();
   // Look at the printed face: for frames with z out of the print, turn the board over.
-  if (layout.faceNormal.z() > 0) r = r * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Vector3d t = Eigen::Vector3d(0, 0, distance) - r * Eigen::Vector3d(centre.x(), centre.y(), 0);
+  if (layout.faceNormal.z() > 0)
+    r = r * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d t =
+      Eigen::Vector3d(0, 0, distance) - r * Eigen::Vector3d(centre.x(), centre.y(), 0);
   Eigen::Matrix3d rt;
   rt.col(0) = r.col(0);
   rt.col(1) = r.col(1);
@@ -55,7 +57,8 @@ View renderView(const TargetLayout& layout, double yawDeg, double tiltDeg, doubl
     for (int j = 0; j < 3; ++j) hm.at<double>(i, j) = h(i, j);
   cv::Mat texBlur;
   cv::GaussianBlur(tex->image, texBlur, cv::Size(0, 0), 2.0);
-  cv::warpPerspective(texBlur, v.image, hm, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(200));
+  cv::warpPerspective(texBlur, v.image, hm, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                      cv::Scalar(200));
   if (blur > 0) cv::GaussianBlur(v.image, v.image, cv::Size(0, 0), blur);
   return v;
 }
@@ -63,7 +66,8 @@ View renderView(const TargetLayout& layout, double yawDeg, double tiltDeg, doubl
 double maxError(const TargetDetection& d, const View& v) {
   double e = 0;
   for (size_t k = 0; k < d.size(); ++k) {
-    const Eigen::Vector3d p = v.imageFromBoard * Eigen::Vector3d(d.objectPoints[k].x(), d.objectPoints[k].y(), 1.0);
+    const Eigen::Vector3d p =
+        v.imageFromBoard * Eigen::Vector3d(d.objectPoints[k].x(), d.objectPoints[k].y(), 1.0);
     e = std::max(e, (p.head<2>() / p.z() - d.imagePoints[k]).norm());
   }
   return e;
@@ -119,12 +123,17 @@ TEST(TargetLayout, CharucoMatchesOpenCv46AndLegacyMovesMarkers) {
     for (size_t k = 0; k < board->ids.size(); ++k) {
       EXPECT_EQ(l->markers[k].id, board->ids[k]);
       for (int c = 0; c < 4; ++c)
-        EXPECT_NEAR((l->markers[k].corners[c] - Eigen::Vector3d(board->objPoints[k][c].x, board->objPoints[k][c].y, 0)).norm(),
+        EXPECT_NEAR((l->markers[k].corners[c] -
+                     Eigen::Vector3d(board->objPoints[k][c].x, board->objPoints[k][c].y, 0))
+                        .norm(),
                     0, 1e-6);
     }
     ASSERT_EQ(l->points.size(), board->chessboardCorners.size());
     for (size_t k = 0; k < l->points.size(); ++k)
-      EXPECT_NEAR((l->points[k] - Eigen::Vector3d(board->chessboardCorners[k].x, board->chessboardCorners[k].y, 0)).norm(), 0, 1e-6);
+      EXPECT_NEAR((l->points[k] -
+                   Eigen::Vector3d(board->chessboardCorners[k].x, board->chessboardCorners[k].y, 0))
+                      .norm(),
+                  0, 1e-6);
   }
   // Legacy (OpenCV <= 4.5) with an even number of rows: marker 0 in the top-left square.
   auto legacy = makeLayout(charuco(7, 6, true));
@@ -150,7 +159,9 @@ TEST(TargetLayout, ArucoGridMatchesOpenCv) {
   ASSERT_TRUE(l.hasValue());
   for (size_t k = 0; k < board->ids.size(); ++k)
     for (int c = 0; c < 4; ++c)
-      EXPECT_NEAR((*l->point(4 * board->ids[k] + c) - Eigen::Vector3d(board->objPoints[k][c].x, board->objPoints[k][c].y, 0)).norm(),
+      EXPECT_NEAR((*l->point(4 * board->ids[k] + c) -
+                   Eigen::Vector3d(board->objPoints[k][c].x, board->objPoints[k][c].y, 0))
+                      .norm(),
                   0, 1e-6);
 }
 
@@ -227,7 +238,8 @@ TEST(TargetDetection, ChessboardFrameIndependentOfViewAndDetector) {
       const View v = renderView(*layout, yaw, 20.0, 0.35);
       const TargetDetection d = detect(chessboard(det), v.image);
       ASSERT_TRUE(d.found) << yaw << " " << d.reason;
-      EXPECT_LT(maxError(d, v), 0.4) << "yaw " << yaw << " detector " << chessboardDetectorName(det);
+      EXPECT_LT(maxError(d, v), 0.4)
+          << "yaw " << yaw << " detector " << chessboardDetectorName(det);
     }
   }
 }
@@ -240,14 +252,17 @@ TEST(TargetDetection, ChessboardDetectorsAgreeOnTheVispImages) {
   sb.chessboardDetector = ChessboardDetector::SectorBased;
   int reorderedDiffers = 0;
   for (int i = 1; i <= 8; ++i) {
-    cv::Mat img = cv::imread(dir + "franka_image-" + std::to_string(i) + ".png", cv::IMREAD_GRAYSCALE);
+    cv::Mat img =
+        cv::imread(dir + "franka_image-" + std::to_string(i) + ".png", cv::IMREAD_GRAYSCALE);
     ASSERT_FALSE(img.empty());
     const TargetDetection a = detect(s, img), b = detect(sb, img);
     ASSERT_TRUE(a.found && b.found) << i;
     ASSERT_EQ(a.size(), b.size());
     double e = 0;
-    for (size_t k = 0; k < a.size(); ++k) e = std::max(e, (a.imagePoints[k] - b.imagePoints[k]).norm());
-    EXPECT_LT(e, 2.0) << "image " << i;  // SB and cornerSubPix differ by ~0.5 px on these blurred images
+    for (size_t k = 0; k < a.size(); ++k)
+      e = std::max(e, (a.imagePoints[k] - b.imagePoints[k]).norm());
+    EXPECT_LT(e, 2.0) << "image "
+                      << i;  // SB and cornerSubPix differ by ~0.5 px on these blurred images
     reorderedDiffers += a.reordered != b.reordered;
   }
   // The raw detector orders do differ on these images (the reason for canonicalising).
