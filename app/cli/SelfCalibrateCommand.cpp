@@ -41,6 +41,11 @@ nlohmann::json intrinsicsJson(const selfcalib::Intrinsics5& c) {
 // Usable samples: not excluded, with an image; target corners need a detection.
 int loadInput(const SelfCalibArgs& a, session::Session& s, Input* in) {
   const bool corners = a.features == "target-corners";
+  selfcalib::FeatureTrackOptions fo;
+  if (!corners && !selfcalib::parseFeatureKind(a.features, &fo.kind)) {
+    std::cerr << "error: --features must be orb, sift, akaze or target-corners\n";
+    return 2;
+  }
   if (corners) {
     bool needDetect = false;
     for (const auto& x : s.samples) needDetect = needDetect || (!x.image.empty() && x.state != session::SampleState::Excluded && !x.detection);
@@ -79,11 +84,6 @@ int loadInput(const SelfCalibArgs& a, session::Session& s, Input* in) {
   if (corners) {
     in->tracks = selfcalib::cornerTracks(detections);
     return 0;
-  }
-  selfcalib::FeatureTrackOptions fo;
-  if (!selfcalib::parseFeatureKind(a.features, &fo.kind)) {
-    std::cerr << "error: --features must be orb, sift, akaze or target-corners\n";
-    return 2;
   }
   NullProgress progress;
   auto t = selfcalib::featureTracks(images, fo, progress, StopToken());
