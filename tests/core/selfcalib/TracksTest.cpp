@@ -53,8 +53,9 @@ TEST(Tracks, FeatureTracksFollowAKnownShift) {
     for (const auto& tr : t->tracks)
       for (size_t k = 0; k < tr.images.size(); ++k) {
         const double dx = tr.images[k] == 0 ? 0.0 : tr.images[k] == 1 ? 7.0 : 15.0;
-        const Eigen::Vector2d expected = tr.pixels[0] + Eigen::Vector2d(dx, 0.5 * dx) -
-                                         Eigen::Vector2d(tr.images[0] == 0 ? 0.0 : 7.0, tr.images[0] == 0 ? 0.0 : 3.5);
+        const Eigen::Vector2d expected =
+            tr.pixels[0] + Eigen::Vector2d(dx, 0.5 * dx) -
+            Eigen::Vector2d(tr.images[0] == 0 ? 0.0 : 7.0, tr.images[0] == 0 ? 0.0 : 3.5);
         bad += (tr.pixels[k] - expected).norm() > 2.0 ? 1 : 0;
         ++total;
       }
