@@ -28,7 +28,7 @@ TargetDetection detectCircles(const cv::Mat& gray, const TargetLayout& layout,
     d.reason = std::string("OpenCV circle grid detector failed: ") + e.what();
     return d;
   }
-  if (!found || centres.size() != static_cast<size_t>(spec.rows * spec.cols)) {
+  if (!found || centres.size() != static_cast<size_t>(spec.rows) * static_cast<size_t>(spec.cols)) {
     d.reason = "no " + std::to_string(spec.cols) + " x " + std::to_string(spec.rows) +
                " circle grid found";
     return d;
