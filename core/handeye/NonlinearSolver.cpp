@@ -109,12 +109,12 @@ Quadratic buildQuadratic(const RotationTranslationProblem& pr, double w1, double
     c.setZero();
     if (pr.useAxis[i]) {
       // r1 = w1 (v' − R v): R v = (vᵀ ⊗ I) vec R
-      for (int col = 0; col < 3; ++col)
+      for (Eigen::Index col = 0; col < 3; ++col)
         j.block<3, 3>(0, 3 * col) = -w1 * pr.v[i](col) * Eigen::Matrix3d::Identity();
       c.head<3>() = w1 * pr.vPrime[i];
     }
     // r2 = w2 (R p − (K − I) t − p')
-    for (int col = 0; col < 3; ++col)
+    for (Eigen::Index col = 0; col < 3; ++col)
       j.block<3, 3>(3, 3 * col) = w2 * pr.p[i](col) * Eigen::Matrix3d::Identity();
     j.block<3, 3>(3, 9) = -w2 * (pr.k[i] - Eigen::Matrix3d::Identity());
     c.tail<3>() = -w2 * pr.pPrime[i];

@@ -197,8 +197,9 @@ Expected<NonlinearAxzb> solveNonlinearAxzb(const std::vector<Rigid3>& a,
     for (int j = i; j < 4; ++j) {
       Eigen::Matrix<double, 3, 3, Eigen::RowMajor> block;
       cov.GetCovarianceBlockInTangentSpace(blocks[i], blocks[j], block.data());
-      out.covariance.block<3, 3>(3 * i, 3 * j) = scaleOf[i] * scaleOf[j] * block;
-      out.covariance.block<3, 3>(3 * j, 3 * i) = scaleOf[i] * scaleOf[j] * block.transpose();
+      const Eigen::Index bi = Eigen::Index{3} * i, bj = Eigen::Index{3} * j;
+      out.covariance.block<3, 3>(bi, bj) = scaleOf[i] * scaleOf[j] * block;
+      out.covariance.block<3, 3>(bj, bi) = scaleOf[i] * scaleOf[j] * block.transpose();
     }
   const double s2 = 2.0 * summary.final_cost / dof;  // Ceres' cost is ½Σr²
   out.covariance *= s2;

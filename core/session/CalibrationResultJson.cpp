@@ -48,7 +48,8 @@ handeye::Uncertainty uncertaintyFromJson(const json& j) {
   const auto cov = numbers(j, "covariance_rad_m_row_major");
   if (cov.size() == 36)
     for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b) u.covariance(a, b) = cov[static_cast<size_t>(6 * a + b)];
+      for (int b = 0; b < 6; ++b)
+        u.covariance(a, b) = cov[static_cast<size_t>(a) * 6 + static_cast<size_t>(b)];
   return u;
 }
 

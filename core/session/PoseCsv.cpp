@@ -126,7 +126,8 @@ Expected<std::vector<IdentifiedProjection>> readProjectionCsv(const std::string&
     IdentifiedProjection p;
     p.id = id;
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) p.projection(r, c) = v[static_cast<size_t>(4 * r + c)];
+      for (int c = 0; c < 4; ++c)
+        p.projection(r, c) = v[static_cast<size_t>(r) * 4 + static_cast<size_t>(c)];
     out.push_back(p);
   }
   return out;

@@ -186,8 +186,8 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v,
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
           m(i, j) = f.rotation == RotationFormat::Matrix4RowMajor
-                        ? v[static_cast<size_t>(4 * i + j)]
-                        : v[static_cast<size_t>(4 * j + i)];
+                        ? v[static_cast<size_t>(i) * 4 + static_cast<size_t>(j)]
+                        : v[static_cast<size_t>(j) * 4 + static_cast<size_t>(i)];
       std::string why;
       if (!geometry::isValidRigid(m, 1e-4, &why))
         return Status::invalidInput(
