@@ -150,7 +150,9 @@ int runServoCommand(const ServoArgs& a) {
     if (state->converged) break;
   }
   const bool ok = (*servo)->converged();
-  const double finalPx = t.states.empty() ? -1 : t.states.back().errorNormPx;
+  // The last image is in the history even when the step ended the run (not converged).
+  const auto& history = (*servo)->history();
+  const double finalPx = history.empty() ? -1 : history.back().errorNormPx;
   std::cerr << (ok ? "converged" : "not converged") << " after " << (*servo)->iterations()
             << " iterations, ‖s* − s‖ = " << finalPx << " px (" << reason << ")\n";
   if (!a.csv.empty()) {
