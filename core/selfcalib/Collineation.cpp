@@ -70,7 +70,7 @@ Expected<Eigen::Matrix4d> linearCollineation(const std::vector<Matrix34>& camera
   const std::vector<Matrix34> n = normalised(cameras, o.pixelNormalisation);
   const int count = static_cast<int>(n.size());
   // Unknowns x = [vec(Y₁) row-major (16); μ_1..μ_n]; rows: N_i Y₁ − μ_i M̃ B_1i = 0 (§3.4.2).
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(12 * count, 16 + count);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(Eigen::Index{12} * count, 16 + count);
   for (int i = 0; i < count; ++i) {
     Matrix34 target = o.pixelNormalisation * mApprox * motions[static_cast<size_t>(i)].matrix();
     target /= target.norm();

@@ -4,6 +4,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <cstddef>
 
 namespace hew::selfcalib {
 
@@ -14,7 +15,7 @@ struct ProjectiveResidual {
   template <typename T>
   bool operator()(const T* n, const T* s, T* r) const {
     T h[3];
-    for (int k = 0; k < 3; ++k)
+    for (std::ptrdiff_t k = 0; k < 3; ++k)
       h[k] = n[4 * k] * s[0] + n[4 * k + 1] * s[1] + n[4 * k + 2] * s[2] + n[4 * k + 3] * s[3];
     r[0] = h[0] / h[2] - T(q.x());
     r[1] = h[1] / h[2] - T(q.y());
@@ -57,7 +58,7 @@ void sturmTriggs(const std::vector<std::vector<Eigen::Vector2d>>& q, int iterati
     Eigen::MatrixXd w(3 * n, k);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < k; ++j)
-        w.block<3, 1>(3 * i, j) =
+        w.block<3, 1>(Eigen::Index{3} * i, j) =
             depth(i, j) * q[static_cast<size_t>(i)][static_cast<size_t>(j)].homogeneous();
     Eigen::BDCSVD<Eigen::MatrixXd> svd(w, Eigen::ComputeThinU | Eigen::ComputeThinV);
     p4 = svd.matrixU().leftCols(4) * svd.singularValues().head(4).asDiagonal();
@@ -67,7 +68,7 @@ void sturmTriggs(const std::vector<std::vector<Eigen::Vector2d>>& q, int iterati
   }
   cameras->clear();
   points->clear();
-  for (int i = 0; i < n; ++i) cameras->push_back(p4.middleRows(3 * i, 3));
+  for (int i = 0; i < n; ++i) cameras->push_back(p4.middleRows(Eigen::Index{3} * i, 3));
   for (int j = 0; j < k; ++j) points->push_back(s4.col(j));
 }
 

@@ -35,8 +35,8 @@ void appendProportionality(const Eigen::Vector4d& objectPoint, const Eigen::Vect
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l) {
       Eigen::Matrix<double, 1, 16> r = Eigen::Matrix<double, 1, 16>::Zero();
-      r.segment<4>(4 * k) = basisPoint(l) * objectPoint.transpose();
-      r.segment<4>(4 * l) -= basisPoint(k) * objectPoint.transpose();
+      r.segment<4>(Eigen::Index{4} * k) = basisPoint(l) * objectPoint.transpose();
+      r.segment<4>(Eigen::Index{4} * l) -= basisPoint(k) * objectPoint.transpose();
       rows.push_back(r);
     }
 }
@@ -75,7 +75,7 @@ Expected<Eigen::Matrix4d> projectiveBasis(const std::vector<Eigen::Vector3d>& po
   const double sum = p.sum();
   if (std::abs(sum) > 1e-9) p /= sum;
   Eigen::Matrix4d basis;
-  for (int r = 0; r < 4; ++r) basis.row(r) = p.segment<4>(4 * r).transpose();
+  for (int r = 0; r < 4; ++r) basis.row(r) = p.segment<4>(Eigen::Index{4} * r).transpose();
   return basis;
 }
 
@@ -110,7 +110,8 @@ Expected<Eigen::Matrix<double, 3, 4>> projectionFromProjectiveBasis(
     return Status::degenerate(
         "projection M: the object points do not determine M (coplanar or too few)");
   Eigen::Matrix<double, 3, 4> m;
-  for (int r = 0; r < 3; ++r) m.row(r) = svd.matrixV().col(11).segment<4>(4 * r).transpose();
+  for (int r = 0; r < 3; ++r)
+    m.row(r) = svd.matrixV().col(11).segment<4>(Eigen::Index{4} * r).transpose();
   m = t.inverse() * m;
   return Eigen::Matrix<double, 3, 4>(m / m.norm());
 }
