@@ -116,8 +116,12 @@ int runCalibrate(const CalibrateArgs& a) {
       << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";
   nlohmann::json j = session::calibrationResultToJson(r, s);
   j["session"] = a.session;
-  // A run that could not solve leaves the session file as it was (detections included).
-  if (!a.dryRun && r.report && r.report->selected >= 0) {
+  // A run that does not pass (degenerate data, no result, flagged samples) leaves the session
+  // file byte-identical; the result is still written to --json OUT.
+  if (!a.dryRun && code != 0)
+    std::cerr << "the session file is left as it was (this run did not pass); --json OUT still has "
+                 "the result\n";
+  if (!a.dryRun && code == 0) {
     s.settings = settings;
     s.result = r;
     if (Status st = session::saveSession(a.session, s); !st) {
