@@ -73,10 +73,6 @@ Verdict verdictFromJson(const json& j) {
 
 }  // namespace
 
-Expected<geometry::Rigid3> rigidFromJson(const json& j, const std::string& what) {
-  return rigidFromJson16(j, what);
-}
-
 Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
                                                        handeye::HandEyeOptions* options) {
   using namespace handeye;

@@ -35,7 +35,6 @@ bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string
 // Reads back what handEyeReportToJson wrote (thresholds into `options` when given).
 Expected<handeye::HandEyeReport> handEyeReportFromJson(const nlohmann::json& j,
                                                        handeye::HandEyeOptions* options);
-Expected<geometry::Rigid3> rigidFromJson(const nlohmann::json& j, const std::string& what);
 
 nlohmann::json refinementToJson(const RefinementResult& r, handeye::Setup setup);
 Expected<RefinementResult> refinementFromJson(const nlohmann::json& j, handeye::Setup setup);
