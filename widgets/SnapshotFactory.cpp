@@ -152,7 +152,7 @@ SceneSnapshot makeSnapshot(const SnapshotInput& in) {
       in.result->assessment.samples.size() == s.samples.size())
     assessment = in.result->assessment;
   else
-    assessment = session::assessSamples(s, report, s.settings, wanted);
+    assessment = session::assessSamples(s, in.result, s.settings, wanted);
   snap.selectedMethod = assessment.method;
   const handeye::MethodResult* result =
       (report != nullptr && assessment.method >= 0 &&

@@ -275,7 +275,7 @@ void registerSolveCommand(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option(
          "--motions", args->motions,
-         "auto (all pairs up to 20 samples, consecutive beyond), first, consecutive, all-pairs")
+         "auto (all pairs up to 40 samples, consecutive beyond), first, consecutive, all-pairs")
       ->capture_default_str();
   cmd->add_option("--image-points", args->imagePoints,
                   "with --projection-matrices: CSV id,u,v of points of the first image; their "

@@ -78,8 +78,8 @@ std::optional<session::CalibrationResult> reassessed(const SessionDocument& doc,
   if (!r) return r;
   session::Session probe = doc.session();
   probe.settings = s.calibration;
-  r->assessment = session::assessSamples(probe, r->report ? &*r->report : nullptr, s.calibration);
-  session::decideVerdict(*r, session::poseSamples(probe).size());
+  r->assessment = session::assessSamples(probe, &*r, s.calibration);
+  session::decideVerdict(*r, session::poseSamples(probe).size() - r->outliers.size());
   return r;
 }
 }  // namespace

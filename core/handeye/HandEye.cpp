@@ -5,6 +5,7 @@
 #include "geometry/Units.h"
 #include "handeye/NonlinearSolver.h"
 #include "handeye/RotationSolvers.h"
+#include "handeye/Validation.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -53,6 +54,7 @@ RotationTranslationProblem buildProblem(const std::vector<Motion>& motions, doub
     pr.angleK.push_back(aa.angle);
     pr.angleV.push_back(bb.angle);
     pr.useAxis.push_back(std::min(aa.angle, bb.angle) >= minAxisAngleRad);
+    pr.weight.push_back(std::sin(0.25 * (aa.angle + bb.angle)));  // sin(θ/2), θ the mean angle
   }
   return pr;
 }
@@ -162,6 +164,22 @@ std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions,
   return out;
 }
 
+// A sample is inconsistent when more than half of its motions break the invariants.
+std::vector<std::string> samplesBreakingInvariants(const std::vector<PoseSample>& samples,
+                                                   const std::vector<MotionInvariants>& invariants) {
+  std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
+  for (const auto& inv : invariants)
+    for (size_t s : {inv.from, inv.to}) {
+      ++motionsPerSample[s];
+      if (inv.inconsistent) ++flaggedPerSample[s];
+    }
+  std::vector<std::string> out;
+  for (size_t s = 0; s < samples.size(); ++s)
+    if (motionsPerSample[s] > 0 && 2 * flaggedPerSample[s] > motionsPerSample[s])
+      out.push_back(samples[s].id);
+  return out;
+}
+
 void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<Motion>& motions,
                      const RotationTranslationProblem& pr, const HandEyeOptions& o, Diagnostics& d,
                      const StopToken& stop) {
@@ -199,17 +217,9 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
   }
 
   // Screw invariants (eq. 2.22–2.23) with the oriented axes.
-  std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
   d.invariants = invariantsOf(motions, pr, o, stop);
   if (stop.stopRequested()) return;
-  for (const auto& inv : d.invariants)
-    for (size_t s : {inv.from, inv.to}) {
-      ++motionsPerSample[s];
-      if (inv.inconsistent) ++flaggedPerSample[s];
-    }
-  for (size_t s = 0; s < samples.size(); ++s)
-    if (motionsPerSample[s] > 0 && 2 * flaggedPerSample[s] > motionsPerSample[s])
-      d.inconsistentSamples.push_back(samples[s].id);
+  d.inconsistentSamples = samplesBreakingInvariants(samples, d.invariants);
 
   // Degeneracy, in the order a technician can fix it.
   int bigMotions = 0;
@@ -296,7 +306,7 @@ int selectLowestSpread(const std::vector<const SpreadResiduals*>& spreads) {
 
 MotionSet resolveMotionSet(size_t n, MotionSet set) {
   if (set != MotionSet::Auto) return set;
-  return n <= 20 ? MotionSet::AllPairs : MotionSet::Consecutive;
+  return n <= 40 ? MotionSet::AllPairs : MotionSet::Consecutive;
 }
 
 std::vector<std::pair<size_t, size_t>> motionPairs(size_t n, MotionSet set) {
@@ -330,11 +340,227 @@ std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& sa
   return invariantsOf(motions, pr, o);
 }
 
+std::vector<std::string> inconsistentSamples(const std::vector<PoseSample>& samples,
+                                             const HandEyeOptions& options) {
+  return samplesBreakingInvariants(samples, motionInvariants(samples, options));
+}
+
 Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
                                      const HandEyeOptions& options) {
   NullProgress progress;
   return solveHandEye(samples, options, progress, StopToken());
 }
+
+
+namespace {
+
+// What every method of one solve shares.
+struct SolveContext {
+  const std::vector<PoseSample>& samplesIn;  // as given
+  const std::vector<PoseSample>& samples;    // eye-to-hand: robot poses inverted
+  const std::vector<Motion>& motions;
+  const RotationTranslationProblem& pr;
+  const std::vector<std::pair<size_t, size_t>>& pairs;
+  const HandEyeOptions& o;
+  ProgressSink& progress;
+  const StopToken& stop;
+};
+
+NoiseEstimate noiseEstimateOf(const PoseNoiseModel& n, const HandEyeOptions& o) {
+  NoiseEstimate e;
+  e.available = o.noiseEstimation != NoiseEstimation::None;
+  e.tied = o.noiseEstimation == NoiseEstimation::Tied;
+  e.robotRotationDeg = n.robot.rotationRad * kDegPerRad;
+  e.robotTranslationM = n.robot.translationM;
+  const bool corners = !n.cameraAtOnePx.empty();
+  if (corners) {
+    e.cornerSigmaPx = n.cornerSigmaPx;
+  } else {
+    e.cameraRotationDeg = n.camera.rotationRad * kDegPerRad;
+    e.cameraTranslationM = n.camera.translationM;
+  }
+  const std::string robot =
+      fixed(e.robotTranslationM * 1000.0, 2) + " mm / " + fixed(e.robotRotationDeg, 3) + "°";
+  if (e.tied)
+    e.text = "robot and camera poses ≈ " + robot +
+             " each (1σ per axis; without images the two cannot be told apart)";
+  else if (corners)
+    e.text = "robot ≈ " + robot + ", corners ≈ " + fixed(e.cornerSigmaPx, 2) + " px";
+  else
+    e.text = "robot ≈ " + robot + ", camera ≈ " + fixed(e.cameraTranslationM * 1000.0, 2) +
+             " mm / " + fixed(e.cameraRotationDeg, 3) + "°";
+  if (!e.available) e.text = "noise levels given, not estimated: " + e.text;
+  return e;
+}
+
+// The maximum-likelihood method, started from the weighted quaternion method.
+void solveMaximumLikelihoodMethod(const SolveContext& c, MethodResult& r, NoiseEstimate* noise,
+                                  Rigid3* x) {
+  auto r0 = solveRotationQuaternion(c.pr, true);
+  if (!r0) {
+    r.error = r0.status().message();
+    return;
+  }
+  auto t0 = solveTranslationLinear(c.pr, *r0);
+  if (!t0) {
+    r.error = t0.status().message();
+    return;
+  }
+  MaximumLikelihoodOptions mo;
+  mo.setup = c.o.setup;
+  mo.noise = c.o.noise;
+  mo.estimate = c.o.noiseEstimation;
+  mo.stop = &c.stop;
+  mo.leaveOneOut = c.o.validate;
+  auto ml = solveMaximumLikelihood(c.samplesIn, Rigid3(*r0, *t0).inverse(), mo);
+  if (!ml) {
+    r.error = ml.status().message();
+    return;
+  }
+  *x = ml->handEye.inverse();
+  r.world = ml->world;
+  r.iterations = ml->iterations;
+  r.uncertainty.covariance = ml->covariance.topLeftCorner<6, 6>();
+  r.uncertainty.available = true;
+  r.uncertainty.note = "maximum likelihood: inverse information at the estimated noise levels";
+  *noise = noiseEstimateOf(ml->noise, c.o);
+  for (const auto& p : ml->leaveOneOut)
+    r.predictions.push_back({p.rotationDeg, p.translationM, p.mahalanobis2, p.handEye, p.world});
+  if (!r.predictions.empty()) r.prediction.scheme = "leave-one-out (one Gauss-Newton downdate)";
+  r.ok = true;
+}
+
+// Eq. 2.43 from the quaternion method's start (its cost is part of this method's time).
+void solveNonlinearMethod(const SolveContext& c, Method method, double base, double share,
+                          MethodResult& r, Rigid3* x) {
+  auto r0 = solveRotationQuaternion(c.pr);
+  if (!r0) {
+    r.error = r0.status().message();
+    return;
+  }
+  auto t0 = solveTranslationLinear(c.pr, *r0);
+  if (!t0) {
+    r.error = t0.status().message();
+    return;
+  }
+  NonlinearOptions no;
+  no.reduced = method == Method::NonlinearReduced;
+  no.motionSamples = &c.pairs;
+  no.computeCovariance = c.o.computeUncertainty;
+  no.stop = &c.stop;
+  no.onIteration = [&](int iteration) {
+    c.progress.report(base + share * std::min(0.8, iteration / 20.0),
+                      std::string(methodName(method)) + ": iteration " + std::to_string(iteration));
+  };
+  auto nl = solveNonlinear(c.pr, *r0, *t0, no);
+  if (!nl) {
+    r.error = nl.status().message();
+    return;
+  }
+  *x = Rigid3(nl->rotation, nl->translation);
+  r.iterations = nl->iterations;
+  r.uncertainty.note = nl->covarianceNote;
+  if (nl->covarianceOk) {
+    r.uncertainty.covariance = covarianceOfInverse(*x, nl->covariance);
+    r.uncertainty.available = true;
+  }
+  r.ok = true;
+}
+
+void solveClosedForm(const SolveContext& c, Method method, MethodResult& r, Rigid3* x) {
+  const bool weighted = method == Method::TsaiLenzWeighted || method == Method::QuaternionWeighted;
+  const bool tsai = method == Method::TsaiLenz || method == Method::TsaiLenzWeighted;
+  auto rotation =
+      tsai ? solveRotationTsaiLenz(c.pr, weighted) : solveRotationQuaternion(c.pr, weighted);
+  if (!rotation) {
+    r.error = rotation.status().message();
+    return;
+  }
+  auto translation = solveTranslationLinear(c.pr, *rotation);
+  if (!translation) {
+    r.error = translation.status().message();
+    return;
+  }
+  *x = Rigid3(*rotation, *translation);
+  r.ok = true;
+}
+
+// The spread, world transform, motion residuals and uncertainty summary of a solved X
+// (camera_from_gripper; eye-to-hand camera_from_base).
+void finishResult(const SolveContext& c, const Rigid3& xIn, bool worldGiven, MethodResult& r) {
+  const Rigid3 x(geometry::projectToRotation(xIn.rotation()), xIn.translation());
+  if (!x.allFinite()) {
+    r.ok = false;
+    r.error = "the solver produced a non-finite transform";
+    return;
+  }
+  // Eye-in-hand: handEye = gripper_from_camera = X⁻¹, world = base_from_target, the mean
+  // of B_i X⁻¹ A_i. Eye-to-hand (B'_i = gripper_from_base): handEye = base_from_camera =
+  // X'⁻¹, world = gripper_from_target, the mean of B'_i X'⁻¹ A_i; the spread a technician
+  // reads there is that of base_from_camera as each sample sees it.
+  const Rigid3 world = r.world;
+  r.handEye = x.inverse();
+  std::vector<Rigid3> perSample;
+  perSample.reserve(c.samples.size());
+  for (const auto& s : c.samples)
+    perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
+  Rigid3 meanConstant;
+  if (c.o.setup == Setup::EyeInHand) {
+    r.spread = spreadResiduals(perSample, &meanConstant);
+    r.world = meanConstant;
+  } else {
+    r.world = geometry::meanTransform(perSample);
+    std::vector<Rigid3> baseFromCameraPerSample;
+    baseFromCameraPerSample.reserve(c.samplesIn.size());
+    for (const auto& s : c.samplesIn)
+      baseFromCameraPerSample.push_back(s.baseFromGripper * r.world * s.cameraFromTarget.inverse());
+    Rigid3 mean;
+    r.spread = spreadResiduals(baseFromCameraPerSample, &mean);
+  }
+  if (worldGiven) r.world = world;  // the maximum likelihood estimates it jointly
+  r.motionResiduals = motionResidualsOf(c.motions, x);
+  if (r.uncertainty.available) {
+    const auto& cov = r.uncertainty.covariance;
+    r.uncertainty.rotationDeg =
+        std::sqrt(std::max(0.0, cov.topLeftCorner<3, 3>().trace())) * kDegPerRad;
+    r.uncertainty.translationM = std::sqrt(std::max(0.0, cov.bottomRightCorner<3, 3>().trace()));
+    if (!std::isfinite(r.uncertainty.rotationDeg) || !std::isfinite(r.uncertainty.translationM)) {
+      r.uncertainty = Uncertainty{};
+      r.uncertainty.note = "covariance not finite";
+    }
+  } else if (r.uncertainty.note.empty()) {
+    r.uncertainty.note = "closed-form method: no covariance (see the nonlinear results)";
+  }
+}
+
+MethodResult solveMethod(const SolveContext& c, Method method, double base, double share,
+                         NoiseEstimate* noise) {
+  MethodResult r;
+  r.method = method;
+  r.setup = c.o.setup;
+  Rigid3 x;
+  bool worldGiven = false;
+  switch (method) {
+    case Method::TsaiLenz:
+    case Method::Quaternion:
+    case Method::TsaiLenzWeighted:
+    case Method::QuaternionWeighted:
+      solveClosedForm(c, method, r, &x);
+      break;
+    case Method::Nonlinear:
+    case Method::NonlinearReduced:
+      solveNonlinearMethod(c, method, base, share, r, &x);
+      break;
+    case Method::MaximumLikelihood:
+      solveMaximumLikelihoodMethod(c, r, noise, &x);
+      worldGiven = true;  // estimated jointly with the hand-eye transform
+      break;
+  }
+  if (r.ok) finishResult(c, x, worldGiven, r);
+  return r;
+}
+
+}  // namespace
 
 Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
                                      const HandEyeOptions& o, ProgressSink& progress,
@@ -406,131 +632,25 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
   if (report.diagnostics.degenerate) return Status::degenerate(report.diagnostics.degenerateReason);
   const double prepareUs = microsecondsSince(start);
 
-  std::vector<std::pair<size_t, size_t>> motionSamples = pairs;
+  SolveContext ctx{samplesIn, samples, motions, pr, pairs, o, progress, stop};
   for (size_t k = 0; k < o.methods.size(); ++k) {
-    const Method method = o.methods[k];
     if (stop.stopRequested()) return cancelled;
     const double base = 0.1 + 0.9 * static_cast<double>(k) / static_cast<double>(o.methods.size());
     const double share = 0.9 / static_cast<double>(o.methods.size());
-    progress.report(base, std::string("solving: ") + methodName(method));
+    progress.report(base, std::string("solving: ") + methodName(o.methods[k]));
     const auto t0 = Clock::now();
-    MethodResult r;
-    r.method = method;
-    r.setup = o.setup;
-    Expected<Eigen::Matrix3d> rotation = Status::internal("no rotation");
-    Expected<Eigen::Vector3d> translation = Status::internal("no translation");
-    switch (method) {
-      case Method::TsaiLenz:
-        rotation = solveRotationTsaiLenz(pr);
-        if (rotation) translation = solveTranslationLinear(pr, *rotation);
-        break;
-      case Method::Quaternion:
-        rotation = solveRotationQuaternion(pr);
-        if (rotation) translation = solveTranslationLinear(pr, *rotation);
-        break;
-      case Method::Nonlinear:
-      case Method::NonlinearReduced: {
-        // Start from the quaternion method (its cost is part of this method's time).
-        auto r0 = solveRotationQuaternion(pr);
-        if (stop.stopRequested()) return cancelled;
-        if (!r0) {
-          rotation = r0.status();
-          break;
-        }
-        auto tt0 = solveTranslationLinear(pr, *r0);
-        if (!tt0) {
-          rotation = tt0.status();
-          break;
-        }
-        NonlinearOptions no;
-        no.reduced = method == Method::NonlinearReduced;
-        no.motionSamples = &motionSamples;
-        no.computeCovariance = o.computeUncertainty;
-        no.stop = &stop;
-        no.onIteration = [&](int iteration) {
-          progress.report(
-              base + share * std::min(0.9, iteration / 20.0),
-              std::string(methodName(method)) + ": iteration " + std::to_string(iteration));
-        };
-        auto nl = solveNonlinear(pr, *r0, *tt0, no);
-        if (stop.stopRequested()) return cancelled;
-        if (!nl) {
-          rotation = nl.status();
-          break;
-        }
-        rotation = nl->rotation;
-        translation = nl->translation;
-        r.iterations = nl->iterations;
-        r.uncertainty.note = nl->covarianceNote;
-        if (nl->covarianceOk) {
-          const Rigid3 x(nl->rotation, nl->translation);
-          r.uncertainty.covariance = covarianceOfInverse(x, nl->covariance);
-          r.uncertainty.available = true;
-        }
-        break;
-      }
-    }
+    MethodResult r = solveMethod(ctx, o.methods[k], base, share, &report.noise);
+    if (stop.stopRequested()) return cancelled;
     r.timeUs = microsecondsSince(t0) + prepareUs;
-    if (!rotation || !translation) {
-      r.ok = false;
-      r.error = !rotation ? rotation.status().message() : translation.status().message();
-      report.results.push_back(r);
-      continue;
+    if (r.ok && o.validate) {
+      progress.report(base + 0.9 * share, std::string("validating: ") + methodName(r.method));
+      validateMethod(samplesIn, o, set, r, stop);
+      if (stop.stopRequested()) return cancelled;
     }
-    // X of AX = XB: camera_from_gripper (eye-to-hand, where the solve used gripper_from_base:
-    // camera_from_base).
-    const Rigid3 x(geometry::projectToRotation(*rotation), *translation);
-    if (!x.allFinite()) {
-      r.ok = false;
-      r.error = "the solver produced a non-finite transform";
-      report.results.push_back(r);
-      continue;
-    }
-    // Eye-in-hand: handEye = gripper_from_camera = X⁻¹, world = base_from_target, the mean
-    // of B_i X⁻¹ A_i. Eye-to-hand (B'_i = gripper_from_base): handEye = base_from_camera =
-    // X'⁻¹, world = gripper_from_target, the mean of B'_i X'⁻¹ A_i; the spread a technician
-    // reads there is that of base_from_camera as each sample sees it.
-    r.handEye = x.inverse();
-    std::vector<Rigid3> perSample;
-    perSample.reserve(samples.size());
-    for (const auto& s : samples)
-      perSample.push_back(s.baseFromGripper * r.handEye * s.cameraFromTarget);
-    Rigid3 meanConstant;
-    if (o.setup == Setup::EyeInHand) {
-      r.spread = spreadResiduals(perSample, &meanConstant);
-      r.world = meanConstant;
-    } else {
-      r.world = geometry::meanTransform(perSample);
-      std::vector<Rigid3> baseFromCameraPerSample;
-      baseFromCameraPerSample.reserve(samplesIn.size());
-      for (const auto& s : samplesIn)
-        baseFromCameraPerSample.push_back(s.baseFromGripper * r.world *
-                                          s.cameraFromTarget.inverse());
-      Rigid3 mean;
-      r.spread = spreadResiduals(baseFromCameraPerSample, &mean);
-    }
-    r.motionResiduals = motionResidualsOf(motions, x);
-    if (r.uncertainty.available) {
-      const auto& c = r.uncertainty.covariance;
-      r.uncertainty.rotationDeg =
-          std::sqrt(std::max(0.0, c.topLeftCorner<3, 3>().trace())) * kDegPerRad;
-      r.uncertainty.translationM = std::sqrt(std::max(0.0, c.bottomRightCorner<3, 3>().trace()));
-      if (!std::isfinite(r.uncertainty.rotationDeg) || !std::isfinite(r.uncertainty.translationM)) {
-        r.uncertainty = Uncertainty{};
-        r.uncertainty.note = "covariance not finite";
-      }
-    } else if (r.uncertainty.note.empty()) {
-      r.uncertainty.note = "closed-form method: no covariance (see the nonlinear results)";
-    }
-    r.ok = true;
     report.results.push_back(r);
   }
-
-  std::vector<const SpreadResiduals*> spreads;
-  for (const auto& r : report.results) spreads.push_back(r.ok ? &r.spread : nullptr);
-  report.selected = selectLowestSpread(spreads);
+  report.selected = selectBestPrediction(report.results);
   progress.report(1.0, "solved");
   return report;
 }
-
 }  // namespace hew::handeye

@@ -7,6 +7,7 @@
 #include "base/Progress.h"
 #include "base/Status.h"
 #include "handeye/HandEyeTypes.h"
+#include "handeye/MaximumLikelihood.h"
 
 #include <vector>
 
@@ -15,8 +16,7 @@ namespace hew::handeye {
 struct HandEyeOptions {
   Setup setup = Setup::EyeInHand;
   MotionSet motions = MotionSet::Auto;
-  std::vector<Method> methods = {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear,
-                                 Method::NonlinearReduced};
+  std::vector<Method> methods = defaultMethods();
   // Motions rotating less than this do not constrain the rotation (their axis is noise).
   double minAxisAngleDeg = 0.5;
   // Refuse to solve unless at least two motions rotate by more than this.
@@ -30,7 +30,21 @@ struct HandEyeOptions {
   double invariantAngleToleranceDeg = 1.0;
   double invariantPitchToleranceM = 0.01;
   bool computeUncertainty = true;
+  // Maximum likelihood: the pose noise model (the session gives each image's PnP covariance
+  // when it has corners, with NoiseEstimation::RobotOnly) and which levels to estimate.
+  PoseNoiseModel noise;
+  NoiseEstimation noiseEstimation = NoiseEstimation::Tied;
+  // Validation by prediction (MethodResult::predictions): every sample predicted from the
+  // others, leave-one-out up to maxLeaveOneOutSamples, 10-fold beyond; skipped when one fold
+  // would solve more than maxValidationMotions motions. The recommended result is the one
+  // that predicts best.
+  bool validate = true;
+  size_t maxLeaveOneOutSamples = 40;
+  size_t maxValidationMotions = 20000;
 
+  // The methods solved by default: the weighted closed forms, eq. 2.43 and the maximum
+  // likelihood (the thesis' unweighted forms stay available by name).
+  static std::vector<Method> defaultMethods();
   bool check(std::string* why) const;
 };
 
@@ -40,6 +54,7 @@ struct HandEyeReport {
   std::vector<MethodResult> results;
   int selected = -1;  // index into results of the recommended one, -1 when none passed
   std::vector<std::string> sampleIds;
+  NoiseEstimate noise;  // from the maximum-likelihood method, when it ran
 };
 
 // Samples must have distinct ids. Degenerate data returns a Degenerate status with an
@@ -59,6 +74,11 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
 std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samples,
                                                const HandEyeOptions& options);
 
+// The ids of the samples most of whose motions break the screw invariants (as the solve's
+// Diagnostics::inconsistentSamples), without solving.
+std::vector<std::string> inconsistentSamples(const std::vector<PoseSample>& samples,
+                                             const HandEyeOptions& options);
+
 // Spread of per-sample copies of a transform that should be constant: each against their
 // mean (chordal mean rotation, arithmetic mean translation), which is returned in `mean`.
 SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* mean);
@@ -67,6 +87,11 @@ SpreadResiduals spreadResiduals(const std::vector<Rigid3>& perSample, Rigid3* me
 // translation spreads each relative to the best of them, added. `spreads[i]` is null for a
 // failed result. Returns -1 when none succeeded.
 int selectLowestSpread(const std::vector<const SpreadResiduals*>& spreads);
+
+// The recommended result by validation: the lowest mean prediction error (rotation and
+// translation each relative to the best, added) among the results that succeeded and were
+// validated; by the lowest spread when none was validated.
+int selectBestPrediction(const std::vector<MethodResult>& results);
 
 // The motions of a motion set (indices into samples). Auto resolves by sample count.
 std::vector<std::pair<size_t, size_t>> motionPairs(size_t sampleCount, MotionSet set);

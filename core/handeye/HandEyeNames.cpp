@@ -36,18 +36,30 @@ const char* methodName(Method m) {
       return "nonlinear";
     case Method::NonlinearReduced:
       return "nonlinear-reduced";
+    case Method::TsaiLenzWeighted:
+      return "tsai-lenz-weighted";
+    case Method::QuaternionWeighted:
+      return "quaternion-weighted";
+    case Method::MaximumLikelihood:
+      return "maximum-likelihood";
   }
   return "?";
 }
 
 bool parseMethod(const std::string& name, Method* out) {
-  for (Method m :
-       {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear, Method::NonlinearReduced})
+  for (Method m : {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear,
+                   Method::NonlinearReduced, Method::TsaiLenzWeighted, Method::QuaternionWeighted,
+                   Method::MaximumLikelihood})
     if (name == methodName(m)) {
       *out = m;
       return true;
     }
   return false;
+}
+
+std::vector<Method> HandEyeOptions::defaultMethods() {
+  return {Method::TsaiLenzWeighted, Method::QuaternionWeighted, Method::Nonlinear,
+          Method::MaximumLikelihood};
 }
 
 bool parseMotionSet(const std::string& name, MotionSet* out) {

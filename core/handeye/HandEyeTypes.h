@@ -26,7 +26,7 @@ const char* setupName(Setup s);  // "eye-in-hand", "eye-to-hand"
 
 // Which pairs of samples make the motions (A, B).
 enum class MotionSet {
-  Auto,         // all pairs up to 20 samples (190 motions), consecutive pairs beyond
+  Auto,         // all pairs up to 40 samples (780 motions), consecutive pairs beyond
   First,        // every sample against the first (thesis eq. 2.9)
   Consecutive,  // (1,2), (2,3), ...
   AllPairs      // every i < j, N(N−1)/2 motions (what OpenCV builds)
@@ -34,12 +34,17 @@ enum class MotionSet {
 const char* motionSetName(MotionSet m);  // "auto", "first", "consecutive", "all-pairs"
 
 enum class Method {
-  TsaiLenz,         // axis-angle m = tan(θ/2) n, eq. 2.40, then translation 2.6.2
-  Quaternion,       // eigenvector of the 4×4 matrix of eq. 2.41, then translation 2.6.2
-  Nonlinear,        // simultaneous rotation+translation, eq. 2.43, Ceres + quaternion manifold
-  NonlinearReduced  // the same objective summed exactly into 12 residuals (cf. eq. 2.44)
+  TsaiLenz,            // axis-angle m = tan(θ/2) n, eq. 2.40 as printed, then translation 2.6.2
+  Quaternion,          // eigenvector of the 4×4 matrix of eq. 2.41 as printed, then 2.6.2
+  Nonlinear,           // simultaneous rotation+translation, eq. 2.43, Ceres + quaternion manifold
+  NonlinearReduced,    // the same objective summed exactly into 12 residuals (cf. eq. 2.44)
+  TsaiLenzWeighted,    // eq. 2.40, each motion's rows weighted by its axis' inverse σ
+  QuaternionWeighted,  // eq. 2.41, weighted likewise (OpenCV's Horaud weights implicitly)
+  MaximumLikelihood    // errors in variables over the absolute poses (MaximumLikelihood.h)
 };
-const char* methodName(Method m);  // "tsai-lenz", "quaternion", "nonlinear", "nonlinear-reduced"
+// "tsai-lenz", "quaternion", "nonlinear", "nonlinear-reduced", "tsai-lenz-weighted",
+// "quaternion-weighted", "maximum-likelihood"
+const char* methodName(Method m);
 
 // One robot pose with the camera's view of the target at that pose.
 struct PoseSample {
@@ -122,6 +127,34 @@ struct FrameNames {
 };
 FrameNames frameNames(Setup s);
 
+// The prediction of one sample by the estimate from the other samples (validation): the
+// constant transform (base_from_target eye-in-hand, gripper_from_target eye-to-hand) the
+// others predict against the one this sample observes.
+struct SamplePrediction {
+  double rotationDeg = 0.0;
+  double translationM = 0.0;
+  double mahalanobis2 = -1.0;  // against the noise model (maximum likelihood only), else −1
+  Rigid3 handEye, world;       // estimated without the sample
+};
+
+// Summary of a method's leave-one-out predictions.
+struct PredictionSummary {
+  bool available = false;
+  std::string scheme;  // "leave-one-out", "10-fold", or why not computed
+  double rotationDegMean = 0.0, rotationDegRms = 0.0;
+  double translationMMean = 0.0, translationMRms = 0.0;
+};
+
+// Noise levels of the poses as the maximum-likelihood method estimated them (1σ per axis).
+struct NoiseEstimate {
+  bool available = false;
+  bool tied = false;  // robot and camera levels not separable (no images): reported together
+  double robotRotationDeg = 0.0, robotTranslationM = 0.0;
+  double cameraRotationDeg = 0.0, cameraTranslationM = 0.0;  // when no corners
+  double cornerSigmaPx = 0.0;                                 // when corners gave the camera part
+  std::string text;  // "robot ≈ 0.30 mm / 0.020°, corners ≈ 0.25 px"
+};
+
 struct MethodResult {
   Method method = Method::TsaiLenz;
   Setup setup = Setup::EyeInHand;
@@ -135,6 +168,9 @@ struct MethodResult {
   Uncertainty uncertainty;  // of handEye
   int iterations = 0;       // nonlinear methods
   double timeUs = 0.0;      // solve time (this method alone)
+  // Validation: each sample predicted from the others (empty when not computed).
+  std::vector<SamplePrediction> predictions;
+  PredictionSummary prediction;
 };
 
 }  // namespace hew::handeye

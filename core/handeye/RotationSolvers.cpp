@@ -23,6 +23,7 @@ void RotationTranslationProblem::reserve(size_t n) {
   angleK.reserve(n);
   angleV.reserve(n);
   useAxis.reserve(n);
+  weight.reserve(n);
 }
 
 void RotationTranslationProblem::appendFrom(const RotationTranslationProblem& o, size_t i) {
@@ -35,6 +36,7 @@ void RotationTranslationProblem::appendFrom(const RotationTranslationProblem& o,
   if (i < o.angleK.size()) angleK.push_back(o.angleK[i]);
   if (i < o.angleV.size()) angleV.push_back(o.angleV[i]);
   useAxis.push_back(o.useAxis[i]);
+  if (i < o.weight.size()) weight.push_back(o.weight[i]);
 }
 
 namespace {
@@ -47,8 +49,12 @@ double conditionRatio(const Eigen::Matrix3d& m) {
 }
 
 // One Tsai–Lenz least-squares pass for the residual rotation R' in v' = R' (R0 v).
+double rowWeight(const RotationTranslationProblem& pr, size_t i, bool weighted) {
+  return weighted && i < pr.weight.size() ? pr.weight[i] : 1.0;
+}
+
 Expected<Eigen::Matrix3d> tsaiPass(const RotationTranslationProblem& pr, const Eigen::Matrix3d& r0,
-                                   double minCondition) {
+                                   double minCondition, bool weighted) {
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   int used = 0;
@@ -57,9 +63,10 @@ Expected<Eigen::Matrix3d> tsaiPass(const RotationTranslationProblem& pr, const E
     const Eigen::Vector3d vi = r0 * pr.v[i];
     // Eq. (2.40), S(v + v') m = v' − v, where the thesis' S(a) m is m × a: with K(a) m = a × m
     // that reads K(v + v') m = v − v'.
+    const double w2 = std::pow(rowWeight(pr, i, weighted), 2);
     const Eigen::Matrix3d s = skew(vi + pr.vPrime[i]);
-    normal.noalias() += s.transpose() * s;
-    rhs.noalias() += s.transpose() * (vi - pr.vPrime[i]);
+    normal.noalias() += w2 * s.transpose() * s;
+    rhs.noalias() += w2 * s.transpose() * (vi - pr.vPrime[i]);
     ++used;
   }
   if (used < 2 || conditionRatio(normal) < minCondition)
@@ -73,7 +80,8 @@ Expected<Eigen::Matrix3d> tsaiPass(const RotationTranslationProblem& pr, const E
 
 }  // namespace
 
-Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem& problem) {
+Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem& problem,
+                                                bool weighted) {
   // The normal matrix is singular when the residual rotation is π (every v + v' is then
   // orthogonal to its axis). Start from the first of these pre-rotations that is well
   // conditioned, then re-solve about the estimate while it still rotates by more than 90°.
@@ -86,22 +94,23 @@ Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem
   Eigen::Matrix3d r0 = Eigen::Matrix3d::Identity();
   for (const Eigen::Matrix3d& start : starts) {
     r0 = start;
-    residual = tsaiPass(problem, r0, 1e-6);
+    residual = tsaiPass(problem, r0, 1e-6, weighted);
     if (residual) break;
   }
-  if (!residual) residual = tsaiPass(problem, r0 = starts[0], 1e-14);
+  if (!residual) residual = tsaiPass(problem, r0 = starts[0], 1e-14, weighted);
   if (!residual) return residual.status();
   for (int pass = 0; pass < 3; ++pass) {
     const Eigen::Matrix3d estimate = *residual * r0;
     if (geometry::rotationAngle(*residual) <= 0.5 * M_PI && pass > 0) return estimate;
     r0 = estimate;
-    residual = tsaiPass(problem, r0, 1e-14);
+    residual = tsaiPass(problem, r0, 1e-14, weighted);
     if (!residual) return residual.status();
   }
   return Eigen::Matrix3d(*residual * r0);
 }
 
-Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProblem& problem) {
+Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProblem& problem,
+                                                  bool weighted) {
   Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
   int used = 0;
   for (size_t i = 0; i < problem.size(); ++i) {
@@ -110,7 +119,7 @@ Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProbl
     const Eigen::Matrix4d d =
         geometry::quaternionLeftMatrix(geometry::pureQuaternion(problem.vPrime[i])) -
         geometry::quaternionRightMatrix(geometry::pureQuaternion(problem.v[i]));
-    a.noalias() += d.transpose() * d;
+    a.noalias() += std::pow(rowWeight(problem, i, weighted), 2) * d.transpose() * d;
     ++used;
   }
   if (used < 2)

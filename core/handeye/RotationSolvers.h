@@ -14,11 +14,15 @@ namespace hew::handeye {
 // v' = (R R0ᵀ)(R0 v) for the residual rotation, with R0 the first of I and 90° turns about
 // x, y, z whose system is well conditioned, then again with R0 = the estimate (at most three
 // times, until the residual rotation is below 90°), so that m stays well conditioned.
-Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem& problem);
+// weighted: motion i's rows scaled by problem.weight[i] (RotationTranslationProblem.h).
+Expected<Eigen::Matrix3d> solveRotationTsaiLenz(const RotationTranslationProblem& problem,
+                                                bool weighted = false);
 
 // Unit quaternion (eq. 2.41): the eigenvector of the smallest eigenvalue of
 // 𝒜 = Σ (Q(v'_i) − W(v_i))ᵀ (Q(v'_i) − W(v_i)).
-Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProblem& problem);
+// weighted: as for Tsai–Lenz; this is then the weighting OpenCV's Horaud form has implicitly.
+Expected<Eigen::Matrix3d> solveRotationQuaternion(const RotationTranslationProblem& problem,
+                                                  bool weighted = false);
 
 // Section 2.6.2: t = G† y with G = [K_i − I], y = [R p_i − p'_i], through the 3×3 normal
 // equations (accumulated, no 3n×3 matrix is formed).

@@ -1,6 +1,8 @@
 #include "jobs/Calibration.h"
 
+#include "handeye/Outliers.h"
 #include "session/Assessment.h"
+#include "session/CameraPoseNoise.h"
 #include "session/ReprojectionRefinement.h"
 
 namespace hew::jobs {
@@ -63,20 +65,80 @@ bool hasDetections(const session::Session& s) {
 
 }  // namespace
 
+namespace {
+
+// The hand-eye options of a session: its settings, and each image's camera-pose noise from its
+// corners when every used sample has them (the robot's levels are then what is estimated).
+handeye::HandEyeOptions sessionOptions(const session::Session& s,
+                                       const session::CalibrationSettings& settings) {
+  handeye::HandEyeOptions o = settings.handEyeOptions(s.setup);
+  if (auto noise = session::cameraPoseNoise(s)) {
+    o.noise.cameraAtOnePx = std::move(noise->covarianceAtOnePx);
+    o.noise.cornerSigmaPx = noise->cornerSigmaPx;
+    o.noiseEstimation = handeye::NoiseEstimation::RobotOnly;
+  }
+  return o;
+}
+
+// Drops the outliers from the samples (and their camera covariances).
+void keepInliers(const handeye::OutlierScreening& sc, std::vector<handeye::PoseSample>& samples,
+                 handeye::HandEyeOptions& o) {
+  std::vector<handeye::PoseSample> kept;
+  std::vector<handeye::Matrix6d> covariances;
+  size_t next = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (next < sc.outliers.size() && sc.outliers[next] == i) {
+      ++next;
+      continue;
+    }
+    kept.push_back(samples[i]);
+    if (!o.noise.cameraAtOnePx.empty()) covariances.push_back(o.noise.cameraAtOnePx[i]);
+  }
+  samples = std::move(kept);
+  if (!o.noise.cameraAtOnePx.empty()) o.noise.cameraAtOnePx = std::move(covariances);
+}
+
+// Screens the used samples for outliers (settings.rejectOutliers); the kept ones stay in
+// `samples`. A screening that cannot fit leaves every sample in (the solve then says why).
+Status screen(const session::Session& s, const session::CalibrationSettings& settings,
+              std::vector<handeye::PoseSample>& samples, handeye::HandEyeOptions& o,
+              session::CalibrationResult& out, const StopToken& stop) {
+  handeye::OutlierOptions oo;
+  for (const auto& x : s.samples)
+    if (x.keep) oo.keep.push_back(x.id);
+  if (!settings.rejectOutliers || samples.size() <= oo.minSamples) return Status::ok();
+  auto sc = handeye::screenOutliers(samples, o, oo, stop);
+  if (!sc) {
+    if (sc.status().code() == StatusCode::Cancelled) return sc.status();
+    return Status::ok();
+  }
+  out.sampleTests = sc->tests;
+  out.testThresholdMahalanobis2 = sc->threshold;
+  for (size_t i : sc->outliers) out.outliers.push_back({samples[i].id, sc->tests[i].reason});
+  keepInliers(*sc, samples, o);
+  return Status::ok();
+}
+
+}  // namespace
+
 Expected<session::CalibrationResult> solveSession(const session::Session& s,
                                                   const session::CalibrationSettings& settings,
                                                   ProgressSink& progress, const StopToken& stop) {
   std::string why;
   if (!settings.check(&why)) return Status::invalidInput(why);
-  const handeye::HandEyeOptions options = settings.handEyeOptions(s.setup);
+  handeye::HandEyeOptions options = sessionOptions(s, settings);
   session::CalibrationResult out;
   out.invariantAngleToleranceDeg = options.invariantAngleToleranceDeg;
   out.invariantPitchToleranceM = options.invariantPitchToleranceM;
   out.minMotionAngleDeg = options.minMotionAngleDeg;
   out.minAxisSpreadDeg = options.minAxisSpreadDeg;
-  const auto samples = session::poseSamples(s);
+  auto samples = session::poseSamples(s);
+  const size_t used = samples.size();
   const bool refine = settings.refine && s.target && s.camera && hasDetections(s);
-  ScaledProgress solveProgress(progress, 0.0, refine ? 0.8 : 0.95);
+  progress.report(0.0, "outlier screening");
+  if (Status st = screen(s, settings, samples, options, out, stop); !st) return st;
+  if (stop.stopRequested()) return Status::cancelled("cancelled");
+  ScaledProgress solveProgress(progress, 0.1, refine ? 0.8 : 0.95);
   auto report = handeye::solveHandEye(samples, options, solveProgress, stop);
   if (!report) {
     if (report.status().code() == StatusCode::Cancelled) return report.status();
@@ -91,6 +153,8 @@ Expected<session::CalibrationResult> solveSession(const session::Session& s,
     session::RefinementOptions ro;
     ro.refineIntrinsics = settings.refineIntrinsics;
     ro.stop = &stop;
+    ro.robotNoise = out.report->noise;
+    for (const auto& o : out.outliers) ro.excluded.push_back(o.id);
     const auto& best = out.report->results[static_cast<size_t>(out.report->selected)];
     auto ref = session::refineReprojection(s, best.handEye, best.world, ro);
     if (stop.stopRequested()) return Status::cancelled("cancelled");
@@ -100,8 +164,8 @@ Expected<session::CalibrationResult> solveSession(const session::Session& s,
       out.refinementError = ref.status().message();
   }
   progress.report(0.97, "assessment");
-  out.assessment = session::assessSamples(s, out.report ? &*out.report : nullptr, settings);
-  session::decideVerdict(out, samples.size());
+  out.assessment = session::assessSamples(s, &out, settings);
+  session::decideVerdict(out, used - out.outliers.size());
   progress.report(1.0, "done");
   return out;
 }

@@ -1,5 +1,8 @@
 #include "session/Assessment.h"
 
+#include "session/SessionPipeline.h"
+
+#include <algorithm>
 #include <iomanip>
 #include <map>
 #include <set>
@@ -15,34 +18,65 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-void judgeUsedSample(SampleAssessment& a, bool inconsistent, const CalibrationSettings& settings) {
+void judgeUsedSample(SampleAssessment& a, bool inconsistent, double threshold,
+                     const CalibrationSettings& settings) {
   std::string why;
+  auto add = [&](SampleVerdict v, const std::string& text) {
+    if (a.verdict == SampleVerdict::Good) a.verdict = v;
+    why += (why.empty() ? "" : "; ") + text;
+  };
   a.verdict = SampleVerdict::Good;
-  if (inconsistent) {
-    a.verdict = SampleVerdict::Inconsistent;
-    why = "its motions break the screw invariants (eq. 2.22-2.23): robot and camera disagree";
-  }
-  if (a.rotationResidualDeg && *a.rotationResidualDeg > settings.maxRotationResidualDeg) {
-    if (a.verdict == SampleVerdict::Good) a.verdict = SampleVerdict::OverThreshold;
-    why += (why.empty() ? "" : "; ") + std::string("rotation residual ") +
-           fixed(*a.rotationResidualDeg, 3) + " deg > " + fixed(settings.maxRotationResidualDeg, 3);
-  }
-  if (a.translationResidualMm && *a.translationResidualMm > settings.maxTranslationResidualMm) {
-    if (a.verdict == SampleVerdict::Good) a.verdict = SampleVerdict::OverThreshold;
-    why += (why.empty() ? "" : "; ") + std::string("translation residual ") +
-           fixed(*a.translationResidualMm, 2) + " mm > " +
-           fixed(settings.maxTranslationResidualMm, 2);
-  }
+  if (inconsistent)
+    add(SampleVerdict::Inconsistent,
+        "its motions break the screw invariants (eq. 2.22-2.23): robot and camera disagree");
+  if (a.testSigmas && threshold > 0.0 && *a.testSigmas > threshold)
+    add(SampleVerdict::OverThreshold, "the other samples predict its pose " +
+                                          fixed(*a.testSigmas, 1) + "σ away (the 3σ level for " +
+                                          "the set is " + fixed(threshold, 1) + "σ)");
+  // A tolerance applies to the prediction error, or to the spread when there is none.
+  const std::optional<double> rot = a.predictedRotationDeg ? a.predictedRotationDeg
+                                                           : a.rotationResidualDeg;
+  const std::optional<double> tr = a.predictedTranslationMm ? a.predictedTranslationMm
+                                                            : a.translationResidualMm;
+  const char* what = a.predictedRotationDeg ? "predicted" : "residual";
+  if (settings.maxRotationResidualDeg > 0.0 && rot && *rot > settings.maxRotationResidualDeg)
+    add(SampleVerdict::OverThreshold, std::string("rotation ") + what + " " + fixed(*rot, 3) +
+                                          " deg > " + fixed(settings.maxRotationResidualDeg, 3));
+  if (settings.maxTranslationResidualMm > 0.0 && tr && *tr > settings.maxTranslationResidualMm)
+    add(SampleVerdict::OverThreshold, std::string("translation ") + what + " " + fixed(*tr, 2) +
+                                          " mm > " + fixed(settings.maxTranslationResidualMm, 2));
   a.reason = why;
+}
+
+// Fills the residual, prediction and test of a used sample from the result.
+void measures(SampleAssessment& a, const CalibrationResult& r, const handeye::MethodResult* m,
+              size_t reportIndex) {
+  if (m != nullptr && reportIndex < m->spread.rotationDeg.size()) {
+    a.rotationResidualDeg = m->spread.rotationDeg[reportIndex];
+    a.translationResidualMm = m->spread.translationM[reportIndex] * 1000.0;
+  }
+  if (m != nullptr && reportIndex < m->predictions.size()) {
+    a.predictedRotationDeg = m->predictions[reportIndex].rotationDeg;
+    a.predictedTranslationMm = m->predictions[reportIndex].translationM * 1000.0;
+  }
+  for (const auto& t : r.sampleTests)
+    if (t.id == a.id) a.testSigmas = t.sigmas;
+  // Without a screening, the maximum likelihood's own leave-one-out test.
+  if (!a.testSigmas && r.report)
+    for (const auto& x : r.report->results)
+      if (x.ok && x.method == handeye::Method::MaximumLikelihood &&
+          reportIndex < x.predictions.size() && x.predictions[reportIndex].mahalanobis2 >= 0.0)
+        a.testSigmas = handeye::sigmasOfChiSquare6(x.predictions[reportIndex].mahalanobis2);
 }
 
 }  // namespace
 
-Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
+Assessment assessSamples(const Session& s, const CalibrationResult* r,
                          const CalibrationSettings& settings, int method) {
   Assessment out;
   out.maxRotationResidualDeg = settings.maxRotationResidualDeg;
   out.maxTranslationResidualMm = settings.maxTranslationResidualMm;
+  const handeye::HandEyeReport* report = r != nullptr && r->report ? &*r->report : nullptr;
   const handeye::MethodResult* result = nullptr;
   if (report != nullptr) {
     const int n = static_cast<int>(report->results.size());
@@ -50,13 +84,25 @@ Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
     if (out.method >= 0 && report->results[static_cast<size_t>(out.method)].ok)
       result = &report->results[static_cast<size_t>(out.method)];
   }
+  // The 3σ level of the whole set of used samples (screened ones included).
+  if (r != nullptr) {
+    const size_t used = poseSamples(s).size();
+    out.testThresholdSigmas =
+        r->testThresholdMahalanobis2 > 0.0
+            ? handeye::sigmasOfChiSquare6(r->testThresholdMahalanobis2)
+            : handeye::sigmasOfChiSquare6(handeye::chiSquare6Quantile(
+                  0.0027 / static_cast<double>(std::max<size_t>(used, 1))));
+  }
   std::map<std::string, size_t> reportIndex;
   std::set<std::string> inconsistent;
+  std::map<std::string, std::string> outliers;
   if (report != nullptr) {
     for (size_t k = 0; k < report->sampleIds.size(); ++k) reportIndex[report->sampleIds[k]] = k;
     inconsistent.insert(report->diagnostics.inconsistentSamples.begin(),
                         report->diagnostics.inconsistentSamples.end());
   }
+  if (r != nullptr)
+    for (const auto& o : r->outliers) outliers[o.id] = o.reason;
   for (const auto& smp : s.samples) {
     SampleAssessment a;
     a.id = smp.id;
@@ -73,21 +119,25 @@ Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
         a.verdict = SampleVerdict::Excluded;
         a.reason = smp.reason.empty() ? "excluded by the user" : smp.reason;
         break;
-      case SampleState::Detected:
+      case SampleState::Detected: {
         if (!smp.pose) {
           a.verdict = SampleVerdict::Rejected;
           a.reason = "no camera pose for this image";
           break;
         }
-        if (result != nullptr) {
-          auto it = reportIndex.find(smp.id);
-          if (it != reportIndex.end() && it->second < result->spread.rotationDeg.size()) {
-            a.rotationResidualDeg = result->spread.rotationDeg[it->second];
-            a.translationResidualMm = result->spread.translationM[it->second] * 1000.0;
-          }
+        if (auto o = outliers.find(smp.id); o != outliers.end()) {
+          a.verdict = SampleVerdict::Excluded;
+          a.reason = "excluded automatically, " + o->second +
+                     " (re-take it, or keep it to use it anyway)";
+          for (const auto& t : r->sampleTests)
+            if (t.id == smp.id) a.testSigmas = t.sigmas;
+          break;
         }
-        judgeUsedSample(a, inconsistent.count(smp.id) != 0, settings);
+        auto it = reportIndex.find(smp.id);
+        if (r != nullptr && it != reportIndex.end()) measures(a, *r, result, it->second);
+        judgeUsedSample(a, inconsistent.count(smp.id) != 0, out.testThresholdSigmas, settings);
         break;
+      }
     }
     out.samples.push_back(std::move(a));
   }
@@ -103,6 +153,14 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
     v.flagged.push_back(a.id + ": " + a.reason);
     v.retakes.push_back(a.id);
   }
+  for (const auto& o : r.outliers) {
+    v.outliers.push_back(o.id + ": " + o.reason);
+    v.retakes.push_back(o.id);
+  }
+  const std::string excluded =
+      r.outliers.empty() ? ""
+                         : "; " + std::to_string(r.outliers.size()) +
+                               " outlier sample(s) excluded automatically (re-take them)";
   if (!r.report) {
     v.exitCode = r.degenerate ? 1 : 2;
     v.text = (r.degenerate ? "degenerate data: " : "cannot solve: ") + r.solveError;
@@ -111,10 +169,11 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
     v.text = "no method produced a result";
   } else if (!v.flagged.empty()) {
     v.exitCode = 1;
-    v.text = std::to_string(v.flagged.size()) + " sample(s) beyond the thresholds or inconsistent";
+    v.text = std::to_string(v.flagged.size()) +
+             " sample(s) beyond the thresholds or inconsistent" + excluded;
   } else {
     v.exitCode = 0;
-    v.text = "all " + std::to_string(usedSamples) + " used samples within the thresholds";
+    v.text = "all " + std::to_string(usedSamples) + " used samples within the thresholds" + excluded;
   }
   v.passed = v.exitCode == 0;
 }

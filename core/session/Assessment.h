@@ -9,9 +9,12 @@
 
 namespace hew::session {
 
-// Assesses every sample of `s` under result `method` of `report` (−1: the recommended one).
-// `report` may be null (unsolved): used samples are then Good with no residual.
-Assessment assessSamples(const Session& s, const handeye::HandEyeReport* report,
+// Assesses every sample of `s` under result `method` of the result's report (−1: the
+// recommended one): residual, prediction error, statistical test (3σ of the estimated noise
+// for the whole set) and the settings' tolerances. The result's outliers are Excluded with
+// their reason. `result` may be null or without a report (unsolved): used samples are then
+// Good with no residual.
+Assessment assessSamples(const Session& s, const CalibrationResult* result,
                          const CalibrationSettings& settings, int method = -1);
 
 // The verdict of a finished calibration: degenerate or failed solves fail with the solver's

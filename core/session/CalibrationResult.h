@@ -7,6 +7,7 @@
 #include "camera/CameraIntrinsics.h"
 #include "geometry/Rigid3.h"
 #include "handeye/HandEye.h"
+#include "handeye/Outliers.h"
 
 #include <optional>
 #include <string>
@@ -49,6 +50,10 @@ struct SampleAssessment {
   // Residual of this sample under the assessed method (the spread of the transform that
   // must be constant, README "Result JSON"); empty when the sample was not used.
   std::optional<double> rotationResidualDeg, translationResidualMm;
+  // How far the other samples predict this one's constant transform (validation of the
+  // assessed method), and the statistical test against the estimated noise in σ
+  // (handeye/Outliers.h); empty when not computed.
+  std::optional<double> predictedRotationDeg, predictedTranslationMm, testSigmas;
 };
 
 struct Verdict {
@@ -56,12 +61,14 @@ struct Verdict {
   int exitCode = 1;  // 0 passed, 1 a threshold exceeded / degenerate / no result, 2 bad input
   std::string text;  // "all 12 used samples within the thresholds", ...
   std::vector<std::string> flagged;  // "id: reason" of every used sample that is not Good
-  std::vector<std::string> retakes;  // ids to take again (over threshold or inconsistent)
+  std::vector<std::string> retakes;  // ids to take again (over threshold, inconsistent, outlier)
+  std::vector<std::string> outliers;  // "id: reason" of every sample excluded automatically
 };
 
 struct Assessment {
   int method = -1;  // index into the report's results that was assessed (the recommended one)
-  double maxRotationResidualDeg = 0.5, maxTranslationResidualMm = 2.0;
+  double maxRotationResidualDeg = 0.0, maxTranslationResidualMm = 0.0;  // 0: no tolerance
+  double testThresholdSigmas = 0.0;  // the statistical flag's level (3σ for the whole set)
   std::vector<SampleAssessment> samples;  // every sample of the session, in session order
   Verdict verdict;
 };
@@ -76,6 +83,14 @@ struct CalibrationResult {
   double minMotionAngleDeg = 2.0, minAxisSpreadDeg = 2.0;
   std::optional<RefinementResult> refinement;
   std::string refinementError;  // when the refinement was asked for and failed
+  // Samples excluded automatically as outliers (handeye/Outliers.h), not in the report.
+  struct Outlier {
+    std::string id, reason;
+  };
+  std::vector<Outlier> outliers;
+  // Every used sample's test against the others (σ, as SampleAssessment::testSigmas).
+  std::vector<handeye::SampleTest> sampleTests;
+  double testThresholdMahalanobis2 = 0.0;
   Assessment assessment;
 };
 

@@ -58,7 +58,8 @@ json verdictToJson(const Verdict& v) {
           {"exit_code", v.exitCode},
           {"text", v.text},
           {"flagged", v.flagged},
-          {"retakes", v.retakes}};
+          {"retakes", v.retakes},
+          {"outliers", v.outliers}};
 }
 
 Verdict verdictFromJson(const json& j) {
@@ -68,7 +69,36 @@ Verdict verdictFromJson(const json& j) {
   v.text = j.value("text", std::string());
   v.flagged = j.value("flagged", std::vector<std::string>{});
   v.retakes = j.value("retakes", std::vector<std::string>{});
+  v.outliers = j.value("outliers", std::vector<std::string>{});
   return v;
+}
+
+void predictionFromJson(const json& j, handeye::MethodResult& r) {
+  r.prediction.available = j.value("available", false);
+  r.prediction.scheme = j.value("scheme", std::string());
+  if (!r.prediction.available) return;
+  r.prediction.rotationDegMean = j.value("rotation_deg_mean", 0.0);
+  r.prediction.rotationDegRms = j.value("rotation_deg_rms", 0.0);
+  r.prediction.translationMMean = j.value("translation_m_mean", 0.0);
+  r.prediction.translationMRms = j.value("translation_m_rms", 0.0);
+  const auto rot = numbers(j, "per_sample_rotation_deg");
+  const auto tr = numbers(j, "per_sample_translation_m");
+  const auto m2 = numbers(j, "per_sample_mahalanobis2");
+  for (size_t k = 0; k < rot.size() && k < tr.size(); ++k)
+    r.predictions.push_back({rot[k], tr[k], k < m2.size() ? m2[k] : -1.0, {}, {}});
+}
+
+handeye::NoiseEstimate noiseFromJson(const json& j) {
+  handeye::NoiseEstimate n;
+  n.text = j.value("text", std::string());
+  n.available = j.value("estimated", false);
+  n.tied = j.value("tied", false);
+  n.robotRotationDeg = j.value("robot_rotation_deg", 0.0);
+  n.robotTranslationM = j.value("robot_translation_m", 0.0);
+  n.cameraRotationDeg = j.value("camera_rotation_deg", 0.0);
+  n.cameraTranslationM = j.value("camera_translation_m", 0.0);
+  n.cornerSigmaPx = j.value("corner_px", 0.0);
+  return n;
 }
 
 }  // namespace
@@ -109,12 +139,14 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
         r.motionResiduals.rotationDeg = numbers(m, "per_motion_rotation_deg");
         r.motionResiduals.translationM = numbers(m, "per_motion_translation_m");
         r.uncertainty = uncertaintyFromJson(e.value("uncertainty", json::object()));
+        predictionFromJson(e.value("prediction", json::object()), r);
         r.iterations = e.value("iterations", 0);
       }
       if (r.ok && selected == methodName(r.method))
         report.selected = static_cast<int>(report.results.size());
       report.results.push_back(std::move(r));
     }
+    if (j.contains("noise")) report.noise = noiseFromJson(j["noise"]);
     const json d = j.value("diagnostics", json::object());
     Diagnostics& g = report.diagnostics;
     g.sampleCount = d.value("sample_count", report.sampleIds.size());
@@ -263,6 +295,10 @@ json calibrationResultToJson(const CalibrationResult& r, const Session& s) {
       if (!a.reason.empty()) e["verdict_reason"] = a.reason;
       if (a.rotationResidualDeg) e["rotation_residual_deg"] = finite(*a.rotationResidualDeg);
       if (a.translationResidualMm) e["translation_residual_mm"] = finite(*a.translationResidualMm);
+      if (a.predictedRotationDeg) e["predicted_rotation_deg"] = finite(*a.predictedRotationDeg);
+      if (a.predictedTranslationMm)
+        e["predicted_translation_mm"] = finite(*a.predictedTranslationMm);
+      if (a.testSigmas) e["test_sigmas"] = finite(*a.testSigmas);
     }
     per.push_back(e);
   }
@@ -273,7 +309,22 @@ json calibrationResultToJson(const CalibrationResult& r, const Session& s) {
     j["refinement"] = {{"ok", false}, {"error", r.refinementError}};
   j["assessment"] = {{"method_index", r.assessment.method},
                      {"max_rotation_residual_deg", r.assessment.maxRotationResidualDeg},
-                     {"max_translation_residual_mm", r.assessment.maxTranslationResidualMm}};
+                     {"max_translation_residual_mm", r.assessment.maxTranslationResidualMm},
+                     {"test_threshold_sigmas", finite(r.assessment.testThresholdSigmas)}};
+  json outliers = json::array();
+  for (const auto& o : r.outliers) outliers.push_back({{"id", o.id}, {"reason", o.reason}});
+  j["outliers"] = outliers;
+  json tests = json::array();
+  for (const auto& t : r.sampleTests)
+    tests.push_back({{"id", t.id},
+                     {"mahalanobis2", finite(t.mahalanobis2)},
+                     {"sigmas", finite(t.sigmas)},
+                     {"rotation_deg", finite(t.rotationDeg)},
+                     {"translation_m", finite(t.translationM)},
+                     {"outlier", t.outlier},
+                     {"breaks_invariants", t.breaksInvariants}});
+  j["sample_tests"] = tests;
+  j["test_threshold_mahalanobis2"] = finite(r.testThresholdMahalanobis2);
   j["verdict"] = verdictToJson(r.assessment.verdict);
   return j;
 }
@@ -309,8 +360,23 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
     }
     const json a = j.value("assessment", json::object());
     r.assessment.method = a.value("method_index", r.report ? r.report->selected : -1);
-    r.assessment.maxRotationResidualDeg = a.value("max_rotation_residual_deg", 0.5);
-    r.assessment.maxTranslationResidualMm = a.value("max_translation_residual_mm", 2.0);
+    r.assessment.maxRotationResidualDeg = a.value("max_rotation_residual_deg", 0.0);
+    r.assessment.maxTranslationResidualMm = a.value("max_translation_residual_mm", 0.0);
+    r.assessment.testThresholdSigmas = a.value("test_threshold_sigmas", 0.0);
+    for (const auto& o : j.value("outliers", json::array()))
+      r.outliers.push_back({o.at("id").get<std::string>(), o.value("reason", std::string())});
+    for (const auto& t : j.value("sample_tests", json::array())) {
+      handeye::SampleTest x;
+      x.id = t.at("id").get<std::string>();
+      x.mahalanobis2 = t.value("mahalanobis2", 0.0);
+      x.sigmas = t.value("sigmas", 0.0);
+      x.rotationDeg = t.value("rotation_deg", 0.0);
+      x.translationM = t.value("translation_m", 0.0);
+      x.outlier = t.value("outlier", false);
+      x.breaksInvariants = t.value("breaks_invariants", false);
+      r.sampleTests.push_back(x);
+    }
+    r.testThresholdMahalanobis2 = j.value("test_threshold_mahalanobis2", 0.0);
     for (const auto& e : j.value("samples", json::array())) {
       if (!e.contains("verdict")) continue;
       SampleAssessment s;
@@ -323,6 +389,11 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
         s.rotationResidualDeg = e["rotation_residual_deg"].get<double>();
       if (e.contains("translation_residual_mm"))
         s.translationResidualMm = e["translation_residual_mm"].get<double>();
+      if (e.contains("predicted_rotation_deg"))
+        s.predictedRotationDeg = e["predicted_rotation_deg"].get<double>();
+      if (e.contains("predicted_translation_mm"))
+        s.predictedTranslationMm = e["predicted_translation_mm"].get<double>();
+      if (e.contains("test_sigmas")) s.testSigmas = e["test_sigmas"].get<double>();
       r.assessment.samples.push_back(std::move(s));
     }
     if (j.contains("verdict")) r.assessment.verdict = verdictFromJson(j["verdict"]);

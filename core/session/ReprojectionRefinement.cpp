@@ -6,6 +6,8 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace hew::session {
@@ -74,21 +76,40 @@ void applyInverseRigid(const T* q, const T* t, const T in[3], T out[3]) {
 struct PointResidual {
   Eigen::Vector3d point;  // target frame
   Eigen::Vector2d pixel;
-  geometry::Rigid3 robot;  // eye-in-hand: gripper_from_base (B_i⁻¹); eye-to-hand: base_from_gripper
+  geometry::Rigid3 baseFromGripper;  // measured
+  bool inHand;
   bool rational;
 
+  // The true robot pose B = (R_B Exp(φ), t_B + ρ) with delta = (φ, ρ) applied to a point: eye-in-
+  // hand gripper_from_base · a = Exp(−φ) R_Bᵀ (a − t_B − ρ), eye-to-hand base_from_gripper · a.
   template <typename T>
-  bool operator()(const T* hq, const T* ht, const T* wq, const T* wt, const T* intr, T* res) const {
+  void robot(const T* delta, const T a[3], T out[3]) const {
+    const Eigen::Matrix<T, 3, 1> va(a[0], a[1], a[2]);
+    const Eigen::Matrix<T, 3, 1> rho(delta[3], delta[4], delta[5]);
+    if (inHand) {
+      const Eigen::Matrix<T, 3, 1> v = baseFromGripper.rotation().transpose().cast<T>() *
+                                       (va - baseFromGripper.translation().cast<T>() - rho);
+      const T minusPhi[3] = {-delta[0], -delta[1], -delta[2]}, in[3] = {v[0], v[1], v[2]};
+      ceres::AngleAxisRotatePoint(minusPhi, in, out);
+    } else {
+      T u[3];
+      ceres::AngleAxisRotatePoint(delta, a, u);
+      const Eigen::Matrix<T, 3, 1> v =
+          baseFromGripper.rotation().cast<T>() * Eigen::Matrix<T, 3, 1>(u[0], u[1], u[2]) +
+          baseFromGripper.translation().cast<T>() + rho;
+      out[0] = v[0];
+      out[1] = v[1];
+      out[2] = v[2];
+    }
+  }
+
+  template <typename T>
+  bool operator()(const T* hq, const T* ht, const T* wq, const T* wt, const T* intr,
+                  const T* delta, T* res) const {
     // point in the frame next to the robot: world · P
     T p[3] = {T(point.x()), T(point.y()), T(point.z())}, a[3], b[3], c[3];
     applyRigid(wq, wt, p, a);
-    // robot transform (constant)
-    const Eigen::Matrix<T, 3, 1> rb =
-        robot.rotation().cast<T>() * Eigen::Matrix<T, 3, 1>(a[0], a[1], a[2]) +
-        robot.translation().cast<T>();
-    b[0] = rb[0];
-    b[1] = rb[1];
-    b[2] = rb[2];
+    robot(delta, a, b);
     // camera_from_(gripper|base) = handEye⁻¹
     applyInverseRigid(hq, ht, b, c);
     if (c[2] <= T(1e-6)) {
@@ -100,6 +121,19 @@ struct PointResidual {
     projectPoint(intr, rational, c, uv);
     res[0] = uv[0] - T(pixel.x());
     res[1] = uv[1] - T(pixel.y());
+    return true;
+  }
+};
+
+// The prior of a sample's robot pose error, in pixel units: σ_px (φ/σ_r, ρ/σ_t).
+struct RobotPrior {
+  double rotationWeight, translationWeight;
+  template <typename T>
+  bool operator()(const T* delta, T* res) const {
+    for (int k = 0; k < 3; ++k) {
+      res[k] = T(rotationWeight) * delta[k];
+      res[3 + k] = T(translationWeight) * delta[3 + k];
+    }
     return true;
   }
 };
@@ -134,20 +168,40 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
   std::vector<size_t> sampleOf;
   for (const auto& x : s.samples) {
     if (x.state != SampleState::Detected || !x.detection || !x.detection->found) continue;
-    const geometry::Rigid3 robot = inHand ? x.baseFromGripper.inverse() : x.baseFromGripper;
+    if (std::find(o.excluded.begin(), o.excluded.end(), x.id) != o.excluded.end()) continue;
     for (size_t k = 0; k < x.detection->size(); ++k) {
-      all.push_back({x.detection->objectPoints[k], x.detection->imagePoints[k], robot, rational});
+      all.push_back({x.detection->objectPoints[k], x.detection->imagePoints[k], x.baseFromGripper,
+                     inHand, rational});
       sampleOf.push_back(used.size());
     }
     used.push_back({&x, x.detection->size()});
   }
   if (used.size() < 2)
     return Status::degenerate("refinement needs at least 2 samples with detections");
-  for (const auto& r : all) {
-    auto* cost =
-        new ceres::AutoDiffCostFunction<PointResidual, 2, 4, 3, 4, 3, kIntr>(new PointResidual(r));
+  // One robot-pose correction per sample, free against its prior when the noise is known.
+  std::vector<std::array<double, 6>> deltas(used.size(), std::array<double, 6>{});
+  const auto& rn = o.robotNoise;
+  const bool robotFree = rn.available && rn.cornerSigmaPx > 0.0 && rn.robotRotationDeg > 0.0 &&
+                         rn.robotTranslationM > 0.0;
+  for (size_t k = 0; k < all.size(); ++k) {
+    auto* cost = new ceres::AutoDiffCostFunction<PointResidual, 2, 4, 3, 4, 3, kIntr, 6>(
+        new PointResidual(all[k]));
     problem.AddResidualBlock(cost, o.huberPx > 0 ? new ceres::HuberLoss(o.huberPx) : nullptr, hQ,
-                             hT, wQ, wT, intr);
+                             hT, wQ, wT, intr, deltas[sampleOf[k]].data());
+  }
+  ceres::ParameterBlockOrdering* ordering = nullptr;
+  if (robotFree) {
+    const RobotPrior prior{rn.cornerSigmaPx / (rn.robotRotationDeg * M_PI / 180.0),
+                           rn.cornerSigmaPx / rn.robotTranslationM};
+    ordering = new ceres::ParameterBlockOrdering;
+    for (auto& d : deltas) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RobotPrior, 6, 6>(new RobotPrior(prior)),
+                               nullptr, d.data());
+      ordering->AddElementToGroup(d.data(), 0);
+    }
+    for (double* b : {hQ, hT, wQ, wT, intr}) ordering->AddElementToGroup(b, 1);
+  } else {
+    for (auto& d : deltas) problem.SetParameterBlockConstant(d.data());
   }
   problem.SetManifold(hQ, new ceres::EigenQuaternionManifold());
   problem.SetManifold(wQ, new ceres::EigenQuaternionManifold());
@@ -166,7 +220,7 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
     std::vector<double> ss(used.size(), 0.0);
     for (size_t k = 0; k < all.size(); ++k) {
       double res[2];
-      all[k](hQ, hT, wQ, wT, intr, res);
+      all[k](hQ, hT, wQ, wT, intr, deltas[sampleOf[k]].data(), res);
       const double e = res[0] * res[0] + res[1] * res[1];
       sum += e;
       ss[sampleOf[k]] += e;
@@ -180,7 +234,8 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
   };
   out.rmsBeforePx = rms(nullptr);
   ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
+  so.linear_solver_type = robotFree ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+  if (ordering != nullptr) so.linear_solver_ordering.reset(ordering);
   so.max_num_iterations = o.maxIterations;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;

@@ -7,6 +7,11 @@
 //   · gripper_from_target
 // The pose-based solvers minimise errors of the per-image PnP poses; this minimises what the
 // camera measured, the pixels, so the target's depth error no longer dominates.
+// The robot poses are not exact: with robotNoise (the maximum likelihood's estimate), each
+// sample's true base_from_gripper is a nuisance parameter (rotation error right-multiplied,
+// translation error added, as handeye::PoseNoiseModel) with its prior, weighed against the
+// corners at their estimated noise, and eliminated per sample (Schur complement). Without
+// them, robot error is pushed into the hand-eye transform (degrees on real data).
 
 #include "base/Progress.h"
 #include "base/Status.h"
@@ -23,6 +28,9 @@ struct RefinementOptions {
   double huberPx = 2.0;  // robust loss scale (0: plain least squares)
   int maxIterations = 100;
   const StopToken* stop = nullptr;  // cancel, checked at every iteration
+  // Robot pose noise and corner noise (1σ per axis); unavailable: robot poses taken as exact.
+  handeye::NoiseEstimate robotNoise;
+  std::vector<std::string> excluded;  // sample ids left out (the automatic outliers)
   bool check(std::string* why) const;
 };
 

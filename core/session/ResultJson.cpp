@@ -175,6 +175,27 @@ std::string robotWorldReportToText(const handeye::RobotWorldReport& report) {
   return s.str();
 }
 
+// Validation by prediction (handeye/Validation.h), per sample in the report's sample order.
+nlohmann::json predictionToJson(const handeye::MethodResult& r) {
+  const auto& p = r.prediction;
+  nlohmann::json j = {{"available", p.available}, {"scheme", p.scheme}};
+  if (!p.available) return j;
+  std::vector<double> rot, tr, m2;
+  for (const auto& s : r.predictions) {
+    rot.push_back(finite(s.rotationDeg));
+    tr.push_back(finite(s.translationM));
+    m2.push_back(finite(s.mahalanobis2));
+  }
+  j["rotation_deg_mean"] = finite(p.rotationDegMean);
+  j["rotation_deg_rms"] = finite(p.rotationDegRms);
+  j["translation_m_mean"] = finite(p.translationMMean);
+  j["translation_m_rms"] = finite(p.translationMRms);
+  j["per_sample_rotation_deg"] = rot;
+  j["per_sample_translation_m"] = tr;
+  j["per_sample_mahalanobis2"] = m2;
+  return j;
+}
+
 nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
                                    const handeye::HandEyeOptions& options) {
   using namespace handeye;
@@ -208,6 +229,7 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
                              {"per_motion_rotation_deg", r.motionResiduals.rotationDeg},
                              {"per_motion_translation_m", r.motionResiduals.translationM}};
     e["uncertainty"] = uncertaintyToJson(r.uncertainty, names.handEye);
+    e["prediction"] = predictionToJson(r);
     e["iterations"] = r.iterations;
     e["time_us"] = finite(r.timeUs);
     j["results"].push_back(e);
@@ -216,6 +238,15 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
       report.selected >= 0
           ? nlohmann::json(methodName(report.results[static_cast<size_t>(report.selected)].method))
           : nlohmann::json(nullptr);
+  if (report.noise.available || !report.noise.text.empty())
+    j["noise"] = {{"text", report.noise.text},
+                  {"estimated", report.noise.available},
+                  {"tied", report.noise.tied},
+                  {"robot_rotation_deg", finite(report.noise.robotRotationDeg)},
+                  {"robot_translation_m", finite(report.noise.robotTranslationM)},
+                  {"camera_rotation_deg", finite(report.noise.cameraRotationDeg)},
+                  {"camera_translation_m", finite(report.noise.cameraTranslationM)},
+                  {"corner_px", finite(report.noise.cornerSigmaPx)}};
   const auto& d = report.diagnostics;
   nlohmann::json inv = nlohmann::json::array();
   for (const auto& m : d.invariants)
@@ -254,26 +285,31 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report) {
   const bool inHand = report.setup == Setup::EyeInHand;
   s << "setup " << setupName(report.setup) << ", " << report.diagnostics.sampleCount << " samples, "
     << report.diagnostics.motionCount << " motions (" << report.diagnostics.motionSet << ")\n";
-  s << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "rot mean°"
-    << std::setw(13) << "trans mean mm" << std::setw(12) << "1σ rot°" << std::setw(11) << "1σ mm"
-    << std::setw(11) << "time µs"
+  s << std::left << std::setw(21) << "method" << std::right << std::setw(11) << "spread°"
+    << std::setw(11) << "spread mm" << std::setw(11) << "predict°" << std::setw(11) << "predict mm"
+    << std::setw(10) << "1σ rot°" << std::setw(9) << "1σ mm" << std::setw(11) << "time µs"
     << "\n";
   for (size_t i = 0; i < report.results.size(); ++i) {
     const auto& r = report.results[i];
-    s << std::left << std::setw(19)
+    s << std::left << std::setw(21)
       << (std::string(methodName(r.method)) + (static_cast<int>(i) == report.selected ? " *" : ""));
     if (!r.ok) {
       s << "failed: " << r.error << "\n";
       continue;
     }
-    s << std::right << std::fixed << std::setprecision(4) << std::setw(12)
-      << r.spread.rotationDegMean << std::setw(13) << std::setprecision(3)
+    s << std::right << std::fixed << std::setprecision(4) << std::setw(11)
+      << r.spread.rotationDegMean << std::setw(11) << std::setprecision(3)
       << r.spread.translationMMean * 1000.0;
+    if (r.prediction.available)
+      s << std::setw(11) << std::setprecision(4) << r.prediction.rotationDegMean << std::setw(11)
+        << std::setprecision(3) << r.prediction.translationMMean * 1000.0;
+    else
+      s << std::setw(11) << "-" << std::setw(11) << "-";
     if (r.uncertainty.available)
-      s << std::setw(12) << std::setprecision(4) << r.uncertainty.rotationDeg << std::setw(11)
+      s << std::setw(10) << std::setprecision(4) << r.uncertainty.rotationDeg << std::setw(9)
         << std::setprecision(3) << r.uncertainty.translationM * 1000.0;
     else
-      s << std::setw(12) << "-" << std::setw(11) << "-";
+      s << std::setw(10) << "-" << std::setw(9) << "-";
     s << std::setw(11) << std::setprecision(0) << r.timeUs << "\n";
   }
   if (report.selected >= 0) {
@@ -287,6 +323,8 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report) {
     s << (inHand ? "base_from_target" : "gripper_from_target") << ": t = ["
       << z.translation().transpose() << "] m, q_xyzw = [" << qz.transpose() << "]\n";
   }
+  s << "* recommended: the lowest error predicting each sample from the others (predict)\n";
+  if (!report.noise.text.empty()) s << "noise: " << report.noise.text << "\n";
   for (const auto& w : report.diagnostics.warnings) s << "warning: " << w << "\n";
   return s.str();
 }

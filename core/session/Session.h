@@ -19,7 +19,9 @@
 namespace hew::session {
 
 // 2: typed "settings" (schema 1 kept the workbench's under notes.workbench) and a typed "result".
-inline constexpr int kSessionSchemaVersion = 2;
+// 3: statistical thresholds (the fixed 0.5° / 2 mm defaults of schema 2 become "no tolerance"),
+//    automatic outlier rejection and the samples' "keep" flag.
+inline constexpr int kSessionSchemaVersion = 3;
 
 enum class SampleState {
   Pending,   // not detected yet
@@ -50,6 +52,8 @@ struct Sample {
   std::string reason;  // for rejected / excluded
   std::optional<targets::TargetDetection> detection;
   std::optional<SamplePose> pose;
+  // The user included it again after an automatic exclusion: never excluded automatically.
+  bool keep = false;
 };
 
 struct CameraInfo {
@@ -62,11 +66,14 @@ struct CameraInfo {
 // CLI, the report and the GUI use the same settings for the same file.
 struct CalibrationSettings {
   handeye::MotionSet motions = handeye::MotionSet::Auto;
-  std::vector<handeye::Method> methods = {handeye::Method::TsaiLenz, handeye::Method::Quaternion,
-                                          handeye::Method::Nonlinear,
-                                          handeye::Method::NonlinearReduced};
-  double maxRotationResidualDeg = 0.5;  // a used sample beyond is flagged (verdict: fail)
-  double maxTranslationResidualMm = 2.0;
+  std::vector<handeye::Method> methods = handeye::HandEyeOptions::defaultMethods();
+  // The flags are statistical: a used sample beyond 3σ of the estimated noise (for the whole
+  // set, handeye/Outliers.h) is flagged. A tolerance, when given (> 0), also flags a sample
+  // whose pose the other samples predict farther than it (leave-one-out prediction error of
+  // the recommended method). 0: no tolerance.
+  double maxRotationResidualDeg = 0.0;
+  double maxTranslationResidualMm = 0.0;
+  bool rejectOutliers = true;  // exclude samples beyond 3σ automatically (listed, with reasons)
   double invariantAngleToleranceDeg = 1.0;  // screw invariants, eq. 2.22–2.23
   double invariantPitchToleranceMm = 10.0;
   bool refine = true;  // image-space refinement when the session has images

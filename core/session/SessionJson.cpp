@@ -169,6 +169,7 @@ nlohmann::json settingsToJson(const CalibrationSettings& c) {
           {"max_translation_residual_mm", c.maxTranslationResidualMm},
           {"invariant_angle_tolerance_deg", c.invariantAngleToleranceDeg},
           {"invariant_pitch_tolerance_mm", c.invariantPitchToleranceMm},
+          {"reject_outliers", c.rejectOutliers},
           {"refine", c.refine},
           {"refine_intrinsics", c.refineIntrinsics}};
 }
@@ -204,7 +205,9 @@ Expected<CalibrationSettings> settingsFromJson(const json& j) {
       handeye::Method method;
       if (!m.is_string() || !handeye::parseMethod(m.get<std::string>(), &method))
         return Status::invalidInput("settings: unknown method " + m.dump() +
-                                    " (tsai-lenz, quaternion, nonlinear, nonlinear-reduced)");
+                                    " (tsai-lenz, tsai-lenz-weighted, quaternion, "
+                                    "quaternion-weighted, nonlinear, nonlinear-reduced, "
+                                    "maximum-likelihood)");
       c.methods.push_back(method);
     }
   }
@@ -212,7 +215,8 @@ Expected<CalibrationSettings> settingsFromJson(const json& j) {
                     number("max_translation_residual_mm", &c.maxTranslationResidualMm),
                     number("invariant_angle_tolerance_deg", &c.invariantAngleToleranceDeg),
                     number("invariant_pitch_tolerance_mm", &c.invariantPitchToleranceMm),
-                    flag("refine", &c.refine), flag("refine_intrinsics", &c.refineIntrinsics)})
+                    flag("reject_outliers", &c.rejectOutliers), flag("refine", &c.refine),
+                    flag("refine_intrinsics", &c.refineIntrinsics)})
     if (!st) return st;
   std::string why;
   if (!c.check(&why)) return Status::invalidInput(why);
@@ -238,6 +242,7 @@ nlohmann::json sessionToJson(const Session& s) {
               {"base_from_gripper", rigidToJson16(x.baseFromGripper)},
               {"state", sampleStateName(x.state)}};
     if (!x.reason.empty()) e["reason"] = x.reason;
+    if (x.keep) e["keep"] = true;
     if (x.detection) e["detection"] = detectionToJson(*x.detection);
     if (x.pose) {
       json res = json::array();
@@ -309,6 +314,17 @@ Status migrateSessionJson(json& j) {
     }
     version = 2;
   }
+  if (version == 2) {
+    // Schema 2's fixed thresholds were 0.5° / 2 mm by default; those defaults become "no
+    // tolerance" (the statistical flags decide), a value the user chose stays a tolerance.
+    if (j.contains("settings") && j["settings"].is_object()) {
+      json& st = j["settings"];
+      if (st.value("max_rotation_residual_deg", -1.0) == 0.5) st["max_rotation_residual_deg"] = 0.0;
+      if (st.value("max_translation_residual_mm", -1.0) == 2.0)
+        st["max_translation_residual_mm"] = 0.0;
+    }
+    version = 3;
+  }
   j["schema_version"] = version;
   j["format"] = "handeye-workbench-session";
   return Status::ok();
@@ -352,6 +368,9 @@ Expected<Session> sessionFromJson(const json& in) {
       if (!st) return Status::invalidInput("sample " + x.id + ": unknown state");
       x.state = *st;
       x.reason = e.value("reason", std::string());
+      if (e.contains("keep") && !e["keep"].is_boolean())
+        return Status::invalidInput("sample " + x.id + ": keep must be true or false");
+      x.keep = e.value("keep", false);
       if (e.contains("detection")) {
         auto d = detectionFromJson(e["detection"], layout ? &*layout : nullptr);
         if (!d) return Status::invalidInput("sample " + x.id + ": " + d.status().message());

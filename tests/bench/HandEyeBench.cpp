@@ -90,6 +90,21 @@ void BM_OursWithUncertainty(benchmark::State& state, handeye::Method method) {
   }
 }
 
+// The maximum-likelihood estimate as a user gets it (consecutive motions for its closed-form
+// start, noise levels estimated, no validation); n up to 10 000 shows it linear in n.
+void BM_MaximumLikelihood(benchmark::State& state) {
+  const auto samples = makeSamples(static_cast<int>(state.range(0)));
+  handeye::HandEyeOptions o;
+  o.methods = {handeye::Method::MaximumLikelihood};
+  o.motions = handeye::MotionSet::Consecutive;
+  o.validate = false;
+  for (auto _ : state) {
+    auto r = handeye::solveHandEye(samples, o);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetComplexityN(state.range(0));
+}
+
 void BM_OpenCV(benchmark::State& state, cv::HandEyeCalibrationMethod method) {
   const auto d = toCv(makeSamples(static_cast<int>(state.range(0))));
   cv::Mat r, t;
@@ -146,6 +161,14 @@ OURS(tsai_default, TsaiLenz, Auto);
 OURS(quaternion_default, Quaternion, Auto);
 OURS(nonlinear_default, Nonlinear, Auto);
 OURS(nonlinear_reduced_default, NonlinearReduced, Auto);
+BENCHMARK(BM_MaximumLikelihood)
+    ->Name("BM_Ours/maximum_likelihood")
+    ->Unit(benchmark::kMicrosecond)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Complexity(benchmark::oN);
 BENCHMARK_CAPTURE(BM_OursWithUncertainty, nonlinear_with_jackknife, handeye::Method::Nonlinear)
     ->Unit(benchmark::kMicrosecond)
     ->Arg(10)
@@ -247,6 +270,13 @@ int main(int argc, char** argv) {
   std::cout << "\nAX = XB. Ratio = CPU time of OpenCV's fastest calibrateHandEye method at the "
                "same n / ours\n";
   printRatios(reporter.times, "BM_Ours/", "BM_OpenCV/");
+  std::cout << "\nMaximum likelihood, CPU time per sample (linear in n when constant):\n";
+  for (int n : {10, 100, 1000, 10000}) {
+    const auto it = reporter.times.find("BM_Ours/maximum_likelihood/" + std::to_string(n));
+    if (it != reporter.times.end())
+      std::cout << "  n = " << std::setw(5) << n << ": " << std::setprecision(3)
+                << it->second / n << " us per sample\n";
+  }
   std::cout << "\nAX = ZB. Ratio = CPU time of OpenCV's fastest calibrateRobotWorldHandEye method "
                "/ ours\n";
   printRatios(reporter.times, "BM_RW_Ours/", "BM_RW_OpenCV/");

@@ -55,23 +55,25 @@ TEST_F(SessionDocumentTest, ExcludeClearsTheResultAndUndoGivesItBack) {
 
 TEST_F(SessionDocumentTest, ThresholdsKeepTheResultButReDecideTheVerdict) {
   ASSERT_TRUE(doc.result().has_value());
+  // The two corrupted samples of the synthetic set are excluded automatically, and listed.
+  EXPECT_EQ(doc.result()->assessment.verdict.outliers.size(), 2u);
   const auto flaggedBefore = doc.result()->assessment.verdict.flagged;
-  EXPECT_EQ(flaggedBefore.size(), 2u);  // the two corrupted samples of the synthetic set
+  EXPECT_TRUE(flaggedBefore.empty());
   SolverSettings s = doc.settings();
-  s.calibration.maxRotationResidualDeg = 90;
-  s.calibration.maxTranslationResidualMm = 1000;
   s.calibration.invariantAngleToleranceDeg = 90;
   doc.undoStack()->push(new SetSettingsCommand(&doc, s, "Change thresholds"));
   // The invariant tolerance changes what a solve computes: the result is cleared.
   EXPECT_EQ(doc.report(), nullptr);
   doc.undoStack()->undo();
   s = doc.settings();
-  s.calibration.maxRotationResidualDeg = 90;
-  s.calibration.maxTranslationResidualMm = 1000;
+  s.calibration.maxRotationResidualDeg = 0.001;  // a tolerance no real sample meets
   doc.undoStack()->push(new SetSettingsCommand(&doc, s, "Change thresholds"));
-  ASSERT_NE(doc.report(), nullptr);  // thresholds only re-judge the result
+  ASSERT_NE(doc.report(), nullptr);  // tolerances only re-judge the result
+  int over = 0;
   for (const auto& a : doc.result()->assessment.samples)
-    EXPECT_NE(a.verdict, session::SampleVerdict::OverThreshold) << a.id << ": " << a.reason;
+    over += a.verdict == session::SampleVerdict::OverThreshold ? 1 : 0;
+  EXPECT_GT(over, 0);
+  EXPECT_FALSE(doc.result()->assessment.verdict.passed);
   doc.undoStack()->undo();
   EXPECT_EQ(doc.result()->assessment.verdict.flagged, flaggedBefore);
 }

@@ -237,10 +237,12 @@ TEST(NonlinearSolver, NoisyDataFullAndReducedAgreeAndCovarianceIsSane) {
                                         0.002 * Eigen::Vector3d(g(rng), g(rng), g(rng))),
                                     0.001 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
   }
-  auto report = solveHandEye(scene.samples, HandEyeOptions{});
+  HandEyeOptions o;
+  o.methods = {Method::Nonlinear, Method::NonlinearReduced};
+  auto report = solveHandEye(scene.samples, o);
   ASSERT_TRUE(report);
-  const auto& full = report->results[2];
-  const auto& reduced = report->results[3];
+  const auto& full = report->results[0];
+  const auto& reduced = report->results[1];
   ASSERT_TRUE(full.ok && reduced.ok);
   EXPECT_LT((full.handEye.matrix() - reduced.handEye.matrix()).norm(), 1e-7);
   ASSERT_TRUE(full.uncertainty.available) << full.uncertainty.note;

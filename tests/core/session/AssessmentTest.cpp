@@ -42,10 +42,18 @@ Session corruptedSession() {
   return s;
 }
 
-CalibrationResult solved(const Session& s) {
+// Fixed tolerances on the spread residuals (the prediction errors and the statistical test,
+// which would take precedence, are removed: this tests the tolerance rules alone).
+CalibrationResult solved(Session& s) {
+  s.settings.maxRotationResidualDeg = 0.5;
+  s.settings.maxTranslationResidualMm = 2.0;
   CalibrationResult r;
   auto report = handeye::solveHandEye(poseSamples(s), s.settings.handEyeOptions(s.setup));
   EXPECT_TRUE(report.hasValue()) << report.status().toString();
+  for (auto& m : report->results) {
+    m.predictions.clear();
+    m.prediction = {};
+  }
   for (size_t k = 0; k < report->sampleIds.size(); ++k)
     for (auto& m : report->results) {
       if (report->sampleIds[k] == "s3") m.spread.rotationDeg[k] = 2.0;
@@ -55,13 +63,13 @@ CalibrationResult solved(const Session& s) {
     if (s.find(id) && s.find(id)->state == SampleState::Detected)
       report->diagnostics.inconsistentSamples.push_back(id);
   r.report = *report;
-  r.assessment = assessSamples(s, &*r.report, s.settings);
+  r.assessment = assessSamples(s, &r, s.settings);
   decideVerdict(r, poseSamples(s).size());
   return r;
 }
 
 TEST(Assessment, FlagsTheCorruptedSamplesAndKeepsTheStatesOfTheOthers) {
-  const Session s = corruptedSession();
+  Session s = corruptedSession();
   const CalibrationResult r = solved(s);
   ASSERT_EQ(r.assessment.samples.size(), s.samples.size());
   for (size_t i = 0; i < 12; ++i) {
@@ -97,11 +105,11 @@ TEST(Assessment, ThresholdsDecideTheVerdict) {
   // A residual of 1.5 mm passes the default 2 mm and fails a 1 mm threshold.
   auto& best = r.report->results[static_cast<size_t>(r.report->selected)];
   best.spread.translationM[0] = 0.0015;
-  r.assessment = assessSamples(s, &*r.report, s.settings);
+  r.assessment = assessSamples(s, &r, s.settings);
   decideVerdict(r, 9);
   EXPECT_TRUE(r.assessment.verdict.passed) << r.assessment.verdict.text;
   s.settings.maxTranslationResidualMm = 1.0;
-  r.assessment = assessSamples(s, &*r.report, s.settings);
+  r.assessment = assessSamples(s, &r, s.settings);
   decideVerdict(r, 12);
   EXPECT_FALSE(r.assessment.verdict.passed);
 }
@@ -119,7 +127,7 @@ TEST(Assessment, FailedSolvesAreVerdictsWithTheSolversMessage) {
 }
 
 TEST(ResultJson, RoundTripIsExact) {
-  const Session s = corruptedSession();
+  Session s = corruptedSession();
   CalibrationResult r = solved(s);
   RefinementResult ref;
   ref.handEye = r.report->results[2].handEye;
@@ -180,7 +188,7 @@ TEST(ResultJson, EyeToHandWritesOnlyTheFramesThatAreTrue) {
 TEST(SessionSchema, MigratesSchemaOneSettingsAndResult) {
   // A schema-1 file as `calibrate` and the GUI wrote them: thresholds under notes.workbench,
   // the result as untyped JSON.
-  const Session s = corruptedSession();
+  Session s = corruptedSession();
   const CalibrationResult r = solved(s);
   nlohmann::json j = sessionToJson(s);
   j["schema_version"] = 1;
