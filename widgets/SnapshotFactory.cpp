@@ -117,15 +117,7 @@ MethodView methodView(const handeye::MethodResult& r, const session::Session& s,
 
 }  // namespace
 
-camera::CameraIntrinsics nominalCamera() {
-  camera::CameraIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 600;
-  k.cx = 320;
-  k.cy = 240;
-  return k;
-}
+camera::CameraIntrinsics nominalCamera() { return camera::nominalIntrinsics(); }
 
 SceneSnapshot makeSnapshot(const SnapshotInput& in) {
   SceneSnapshot snap;

@@ -118,6 +118,16 @@ std::string CameraIntrinsics::describe() const {
   return s.str();
 }
 
+CameraIntrinsics nominalIntrinsics() {
+  CameraIntrinsics k;
+  k.width = 640;
+  k.height = 480;
+  k.fx = k.fy = 600;
+  k.cx = 320;
+  k.cy = 240;
+  return k;
+}
+
 Expected<CameraIntrinsics> intrinsicsFromList(const std::string& list) {
   std::vector<double> v;
   std::stringstream ss(list);

@@ -45,4 +45,8 @@ struct CameraIntrinsics {
 // From the command-line form "fx,fy,cx,cy[,k1,k2,p1,p2[,k3[,k4,k5,k6]]]".
 Expected<CameraIntrinsics> intrinsicsFromList(const std::string& list);
 
+// What is assumed while a session has no intrinsics (the drawings, the guided policy):
+// 640×480, f = 600 px, centred, no distortion.
+CameraIntrinsics nominalIntrinsics();
+
 }  // namespace hew::camera

@@ -1,3 +1,3 @@
 hew_core_library(jobs
-  SOURCES Calibration.cpp Report.cpp
-  DEPS hew::session hew::handeye)
+  SOURCES Calibration.cpp Report.cpp GuidedAcquisition.cpp SimulatedCellLink.cpp
+  DEPS hew::session hew::handeye hew::targets hew::acquisition)
