@@ -1,25 +1,31 @@
 // `handeye-workbench acquire SESSION --camera URI --robot URI [--count N] [--auto-poses] ...`:
 // records samples headless into a core session (SESSION.json + images/), creating it or
-// extending it. With the simulated cell (--camera sim --robot sim --auto-poses) the robot
-// visits the guided mode's next-pose suggestions: the first moves use a nominal mount guess
-// (the camera along the flange), from the third sample on the hand-eye estimate of
-// core/handeye; the hidden truth is never used, only written to ground_truth.json next to the
-// session for checking. With a real robot the suggestions are printed and the technician
-// moves the robot (the workbench never commands it), then presses Enter.
+// extending it. The guided policy is core/jobs/GuidedAcquisition, the same as the GUI's:
+// with the simulated cell (--camera sim --robot sim --auto-poses) the robot visits its
+// proposals, backing off down its ladder when a pose is refused or the preview misses the
+// board (the first moves use a nominal mount guess, from the third sample on a hand-eye
+// estimate); the hidden truth is never used, only written to ground_truth.json next to the
+// session for checking. With a real robot the proposals are printed and the technician moves
+// the robot (the workbench never commands it), then presses Enter. With --auto-poses each
+// new sample is detected and posed at once (the policy's view of it). `--suggest FILE`
+// writes the proposal and the retakes for the session as it is, and records nothing.
 #include "acquisition/CameraSource.h"
 #include "acquisition/ManualRobot.h"
-#include "acquisition/NextPoseAdvisor.h"
 #include "acquisition/RobotPoseSource.h"
 #include "acquisition/SampleRecorder.h"
 #include "acquisition/SimulatedCell.h"
 #include "camera/IntrinsicsIo.h"
-#include "camera/TargetPose.h"
 #include "cli/Command.h"
+#include "cli/JsonOutput.h"
 #include "cli/TargetArgs.h"
 #include "geometry/Rotation.h"
-#include "handeye/HandEye.h"
+#include "geometry/Units.h"
+#include "jobs/Calibration.h"
+#include "jobs/GuidedAcquisition.h"
+#include "jobs/SimulatedCellLink.h"
 #include "session/PoseCsv.h"
 #include "session/SessionJson.h"
+#include "session/SessionPipeline.h"
 #include "targets/TargetDetector.h"
 
 #include <chrono>
@@ -35,6 +41,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using acquisition::SimulatedCell;
+using geometry::kDegPerRad;
+const acquisition::AdvisorLimits kPolicyLimits = jobs::GuidedAcquisitionOptions{}.limits;
 
 struct AcquireArgs {
   std::string session, camera, robot, setup, intrinsics;
@@ -43,38 +51,18 @@ struct AcquireArgs {
   bool autoPoses = false, listCameras = false;
   unsigned simSeed = 1;
   double imageNoisePx = 0.3, robotNoiseMm = 0.1, robotNoiseDeg = 0.01;
-  double minTiltDeg = 20.0, maxTiltDeg = 45.0, maxMoveDeg = 90.0;
+  double minTiltDeg = kPolicyLimits.minTiltDeg, maxTiltDeg = kPolicyLimits.maxTiltDeg,
+         maxMoveDeg = kPolicyLimits.maxMoveDeg;
   double maxMotionDeg = 0.05, maxMotionMm = 0.2, frameTimeout = 2.0, interval = -1;
   std::string preset, robotDirection, units, rotation;
   double exposureUs = 0, gain = std::nan("");
   std::string pixelFormat, region;
+  std::string suggest;  // --suggest FILE
 };
 
 std::string sessionFile(const std::string& arg) {
   if (fs::path(arg).extension() == ".json") return arg;
   return (fs::path(arg) / "session.json").string();
-}
-
-// The advisor's view of one recorded sample: detection and camera_from_target.
-std::optional<handeye::PoseSample> viewOf(const acquisition::RecordedSample& r,
-                                          const targets::TargetDetector& detector,
-                                          const camera::CameraIntrinsics& k) {
-  const targets::TargetDetection d = detector.detect(r.image);
-  if (!d.found) return std::nullopt;
-  auto pose = camera::estimateTargetPose(d, k);
-  if (!pose) return std::nullopt;
-  return handeye::PoseSample{r.sample.id, r.sample.baseFromGripper, pose->cameraFromTarget};
-}
-
-std::optional<geometry::Rigid3> estimateHandEye(const std::vector<handeye::PoseSample>& views) {
-  if (views.size() < 3) return std::nullopt;
-  handeye::HandEyeOptions o;
-  o.methods = {handeye::Method::TsaiLenz, handeye::Method::Nonlinear};
-  o.computeUncertainty = false;
-  auto rep = handeye::solveHandEye(views, o);
-  if (!rep || rep->selected < 0) return std::nullopt;
-  return rep->results[static_cast<size_t>(rep->selected)]
-      .handEye;  // eye-in-hand (o.setup): gripper_from_camera
 }
 
 Expected<session::RobotPoseFormat> robotFormat(const AcquireArgs& a) {
@@ -122,6 +110,367 @@ std::string describeMove(const geometry::Rigid3& from, const geometry::Rigid3& t
   return b;
 }
 
+// Everything a run works with: the session, its sources and the detector.
+struct Run {
+  std::string path;  // the session file
+  fs::path dir, truthPath;
+  bool existed = false, sim = false;
+  double frameTimeoutS = 2.0;
+  session::Session s;
+  handeye::Setup setup = handeye::Setup::EyeInHand;
+  std::optional<targets::TargetSpec> target;
+  std::optional<camera::CameraIntrinsics> intrinsics;
+  session::RobotPoseFormat format;
+  acquisition::CameraSettings settings;
+  std::unique_ptr<SimulatedCell> cell;
+  std::unique_ptr<acquisition::CameraSource> ownCamera;
+  std::unique_ptr<acquisition::RobotPoseSource> ownRobot;
+  std::unique_ptr<targets::TargetDetector> detector;  // with --auto-poses
+  nlohmann::json truth;                               // the simulated cell's
+  acquisition::CameraSource* camera = nullptr;
+  acquisition::RobotPoseSource* robot = nullptr;
+};
+
+// Prints the error; input and set-up errors exit 2.
+int fail(const Status& st, int code = 2) {
+  std::cerr << "error: " << st.message() << "\n";
+  return code;
+}
+
+Status checkArgs(const AcquireArgs& a) {
+  if (a.session.empty() || a.camera.empty() || a.robot.empty())
+    return Status::invalidInput("acquire needs SESSION, --camera and --robot (or --list-cameras)");
+  const bool sim = a.camera == "sim";
+  if (sim != (a.robot == "sim"))
+    return Status::invalidInput("the simulated cell gives both: use --camera sim with --robot sim");
+  if (sim && !a.autoPoses)
+    return Status::invalidInput(
+        "nobody jogs the simulated robot here: add --auto-poses (or use the GUI's live view)");
+  if (a.count == 0 || a.count < -1 || a.count > 500)
+    return Status::invalidInput("--count must be 1..500");
+  return Status::ok();
+}
+
+Status parseInputs(const AcquireArgs& a, Run& r) {
+  auto format = robotFormat(a);
+  if (!format) return format.status();
+  r.format = *format;
+  auto settings = cameraSettings(a);
+  if (!settings) return settings.status();
+  r.settings = *settings;
+  if (!a.setup.empty() && !handeye::parseSetup(a.setup, &r.setup))
+    return Status::invalidInput("--setup must be eye-in-hand or eye-to-hand");
+  if (a.target.given()) {
+    auto t = a.target.spec();
+    if (!t) return t.status();
+    r.target = *t;
+  }
+  if (!a.intrinsics.empty()) {
+    std::error_code ec;
+    auto k = fs::exists(a.intrinsics, ec) ? camera::loadIntrinsics(a.intrinsics)
+                                          : camera::intrinsicsFromList(a.intrinsics);
+    if (!k) return Status::invalidInput("--intrinsics: " + k.status().message());
+    r.intrinsics = *k;
+  }
+  return Status::ok();
+}
+
+// The session: extended when it exists, else created.
+Status openSession(const AcquireArgs& a, Run& r) {
+  r.path = sessionFile(a.session);
+  r.dir = fs::absolute(fs::path(r.path)).parent_path();
+  r.truthPath = r.dir / "ground_truth.json";
+  std::error_code ec;
+  r.existed = fs::exists(r.path, ec);
+  if (!r.existed) {
+    fs::create_directories(r.dir, ec);
+    if (ec) return Status::ioError("cannot create " + r.dir.string() + ": " + ec.message());
+    r.s.setup = r.setup;
+    return Status::ok();
+  }
+  auto loaded = session::loadSession(r.path);
+  if (!loaded) return loaded.status();
+  r.s = std::move(*loaded);
+  if (!a.setup.empty() && r.s.setup != r.setup)
+    return Status::invalidInput(r.path + " is a " + handeye::setupName(r.s.setup) +
+                                " session, not " + a.setup);
+  r.setup = r.s.setup;
+  if (r.target && r.s.target &&
+      session::targetToJson(*r.target) != session::targetToJson(*r.s.target))
+    return Status::invalidInput(r.path + " was recorded with another target (" +
+                                r.s.target->describe() + ")");
+  if (!r.target && r.s.target) r.target = r.s.target;
+  return Status::ok();
+}
+
+// The truth of an extended simulated session must be that of this cell; its samples carry on.
+Status continueTruth(Run& r) {
+  r.truth = r.cell->groundTruth();
+  r.truth["samples"] = nlohmann::json::array();
+  std::error_code ec;
+  if (!r.existed || !fs::exists(r.truthPath, ec)) return Status::ok();
+  std::ifstream f(r.truthPath);
+  nlohmann::json old = nlohmann::json::parse(f, nullptr, false);
+  nlohmann::json oldCell = old.is_discarded() ? nlohmann::json() : old;
+  if (oldCell.is_object()) oldCell.erase("samples");
+  nlohmann::json newCell = r.truth;
+  newCell.erase("samples");
+  if (oldCell != newCell)
+    return Status::invalidInput(r.truthPath.string() +
+                                " belongs to another simulated cell: extend it with the same "
+                                "options");
+  if (old.contains("samples")) r.truth["samples"] = old["samples"];
+  return Status::ok();
+}
+
+Status openSimulatedCell(const AcquireArgs& a, Run& r) {
+  if (r.setup != handeye::Setup::EyeInHand)
+    return Status::invalidInput(
+        "--auto-poses moves the camera about the board: the simulated cell supports eye-in-hand "
+        "here");
+  acquisition::SimulatedCellOptions o = acquisition::defaultSimulatedCell(r.setup);
+  if (r.target) o.target = *r.target;
+  if (r.intrinsics) o.camera = *r.intrinsics;
+  if (o.camera.width <= 0 || o.camera.height <= 0) {
+    o.camera.width = 640;
+    o.camera.height = 480;
+  }
+  o.seed = a.simSeed;
+  o.imageNoisePx = a.imageNoisePx;
+  o.robotNoiseM = a.robotNoiseMm * 1e-3;
+  o.robotNoiseDeg = a.robotNoiseDeg;
+  auto c = SimulatedCell::create(o);
+  if (!c) return c.status();
+  r.cell = std::move(*c);
+  if (Status st = continueTruth(r); !st) return st;
+  if (!r.target) r.target = o.target;
+  if (!r.s.target) r.s.target = o.target;
+  if (!r.s.camera) r.s.camera = session::CameraInfo{o.camera, "ground-truth", 0.0};
+  if (!r.s.notes.is_object()) r.s.notes = nlohmann::json::object();
+  r.s.notes["ground_truth"] = "ground_truth.json";
+  r.s.notes["generator"] = "handeye-workbench acquire (simulated cell)";
+  r.camera = &r.cell->camera();
+  r.robot = &r.cell->robot();
+  return Status::ok();
+}
+
+Status openDevices(const AcquireArgs& a, Run& r) {
+  auto c = acquisition::openCamera(a.camera);
+  if (!c) return c.status();
+  r.ownCamera = std::move(*c);
+  auto rob = acquisition::openRobot(a.robot, r.format);
+  if (!rob) return rob.status();
+  r.ownRobot = std::move(*rob);
+  if (!r.s.target && r.target) r.s.target = r.target;
+  if (r.intrinsics) r.s.camera = session::CameraInfo{*r.intrinsics, "given", 0.0};
+  if (!r.s.notes.is_object()) r.s.notes = nlohmann::json::object();
+  r.s.notes["acquired_with"] = {
+      {"camera", a.camera}, {"robot", a.robot}, {"camera_description", r.ownCamera->description()}};
+  r.camera = r.ownCamera.get();
+  r.robot = r.ownRobot.get();
+  return Status::ok();
+}
+
+// Camera settings, and the detector the guided policy needs (the target and intrinsics).
+Status configure(const AcquireArgs& a, Run& r) {
+  const acquisition::CameraSettings& cs = r.settings;
+  if (cs.exposureUs || cs.gain || !cs.pixelFormat.empty() || cs.region) {
+    if (Status st = r.camera->configure(cs); !st)
+      return Status::invalidInput("camera settings: " + st.message());
+  }
+  std::cerr << "camera: " << r.camera->description() << "\nrobot: " << r.robot->status() << "\n";
+  if (!a.autoPoses) return Status::ok();
+  if (!r.target || !r.s.camera)
+    return Status::invalidInput(
+        "--auto-poses needs the target (--target ...) and the intrinsics (--intrinsics) to see "
+        "the board");
+  auto d = targets::TargetDetector::create(*r.target);
+  if (!d) return d.status();
+  r.detector = std::move(*d);
+  return Status::ok();
+}
+
+jobs::GuidedAcquisitionOptions guidedOptions(const AcquireArgs& a) {
+  jobs::GuidedAcquisitionOptions o;
+  o.limits.minTiltDeg = a.minTiltDeg;
+  o.limits.maxTiltDeg = a.maxTiltDeg;
+  o.limits.maxMoveDeg = a.maxMoveDeg;
+  return o;
+}
+
+// Detection and camera_from_target of the new sample (the guided policy's view of it).
+Status prepareAndSave(Run& r) {
+  NullProgress progress;
+  session::PipelineReport report;
+  if (Status st =
+          jobs::prepareSession(r.s, r.path, session::PipelineOptions{}, report, progress, {});
+      !st)
+    return st;
+  return session::saveSession(r.path, r.s);
+}
+
+// Sends the simulated arm to the policy's next pose (backing off down its ladder).
+Status moveToNextPose(Run& r, const jobs::GuidedAcquisition& policy, int move) {
+  const jobs::GuidedInput in = jobs::guidedInput(r.s);
+  auto from = r.robot->currentPose();
+  if (!from) return from.status();
+  jobs::SimulatedCellLink link(*r.cell, *r.detector, r.frameTimeoutS);
+  auto visit = policy.visit(in, policy.propose(in), link, from->baseFromGripper, StopToken{});
+  if (!visit) return visit.status();
+  const jobs::Proposal& p = visit->reached;
+  std::fprintf(stderr,
+               "move %d: %s, orbit %.0f deg about (%.2f, %.2f, %.2f) in the camera, axis "
+               "sigma_min %.3f -> %.3f (X: %s, rung %zu)\n",
+               move, describeMove(from->baseFromGripper, *p.next().baseFromGripper).c_str(),
+               p.next().angleDeg, p.next().axisInCamera.x(), p.next().axisInCamera.y(),
+               p.next().axisInCamera.z(), p.coverage.singularValues.minCoeff(),
+               p.next().predictedSigmaMin, jobs::mountSourceName(p.mount), p.rung);
+  return Status::ok();
+}
+
+enum class Wait { Take, Skip, Stop };
+
+// A real robot: the technician moves it (after the policy's suggestion), then says so.
+Wait waitForTechnician(const AcquireArgs& a, Run& r, const jobs::GuidedAcquisition& policy,
+                       int taken) {
+  if (a.autoPoses) {
+    const jobs::GuidedInput in = jobs::guidedInput(r.s);
+    if (!in.views.empty()) std::cerr << policy.propose(in).next().message << "\n";
+  }
+  std::string line;
+  if (auto* manual = dynamic_cast<acquisition::ManualRobot*>(r.robot)) {
+    std::cerr << "sample " << taken + 1 << ": paste the robot pose (" << r.format.expectedColumns()
+              << " without the id, or 16 numbers of a 4x4), empty line to stop:\n";
+    if (!std::getline(std::cin, line) || line.empty()) return Wait::Stop;
+    if (Status st = manual->setPoseText(line); !st) {
+      std::cerr << "error: " << st.message() << "\n";
+      return Wait::Skip;
+    }
+  } else if (a.interval >= 0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(a.interval));
+  } else {
+    std::cerr << "sample " << taken + 1
+              << ": move the robot, let it settle, press Enter (q to stop)\n";
+    if (!std::getline(std::cin, line) || line == "q") return Wait::Stop;
+  }
+  return Wait::Take;
+}
+
+void printSample(const acquisition::RecordedSample& rec, bool targetMissed) {
+  const auto& t = rec.sample.baseFromGripper;
+  const auto rpy = geometry::rollPitchYawFromRotation(t.rotation());
+  std::fprintf(stderr,
+               "sample %s: %s, base_from_gripper at (%.1f, %.1f, %.1f) mm, roll/pitch/yaw (%.2f, "
+               "%.2f, %.2f) deg (frame %.0f ms after the pose, robot still within %.3f deg / "
+               "%.3f mm)%s\n",
+               rec.sample.id.c_str(), rec.sample.image.c_str(), 1e3 * t.translation().x(),
+               1e3 * t.translation().y(), 1e3 * t.translation().z(), rpy.roll * kDegPerRad,
+               rpy.pitch * kDegPerRad, rpy.yaw * kDegPerRad,
+               (rec.frameStampS - rec.poseStampS) * 1e3, rec.motionDeg, rec.motionMm,
+               targetMissed ? " - target not found in this view" : "");
+}
+
+// Drops the sample just recorded (its frame missed the target) from the session and disk.
+Status dropLastSample(Run& r, const acquisition::RecordedSample& rec) {
+  std::error_code ec;
+  r.s.samples.pop_back();
+  fs::remove(rec.imagePath, ec);
+  r.truth["samples"].erase(r.truth["samples"].size() - 1);
+  return session::saveSession(r.path, r.s);
+}
+
+// What became of one recorded sample.
+enum class Recorded { Kept, TakeAgain, Lost };
+
+Expected<Recorded> afterRecording(Run& r, const acquisition::RecordedSample& rec,
+                                  const jobs::GuidedAcquisition& policy, int& frameRetakes) {
+  if (r.sim) {
+    r.truth["samples"].push_back(r.cell->truthSample(rec.sample.id));
+    if (Status st = session::writeFileAtomically(r.truthPath.string(), r.truth.dump(1) + "\n"); !st)
+      return st;
+  }
+  bool missed = false;
+  if (r.detector) {
+    if (Status st = prepareAndSave(r); !st) return st;
+    const session::Sample* smp = r.s.find(rec.sample.id);
+    missed = smp == nullptr || smp->state != session::SampleState::Detected || !smp->pose;
+  }
+  if (r.sim && missed && policy.retakeFrame(frameRetakes)) {
+    // The frame of the sample was worse than the preview (image noise): take it again.
+    ++frameRetakes;
+    if (Status st = dropLastSample(r, rec); !st) return st;
+    std::fprintf(stderr, "sample %s: board not found in the frame, taken again\n",
+                 rec.sample.id.c_str());
+    return Recorded::TakeAgain;
+  }
+  printSample(rec, missed);
+  if (r.sim && missed) {
+    std::cerr << "error: the simulated camera lost the board; stopping\n";
+    return Recorded::Lost;
+  }
+  return Recorded::Kept;
+}
+
+struct Tally {
+  int taken = 0;
+  bool interrupted = false;
+};
+
+// Records up to `count` samples; a failure of the run itself (a file) is an error.
+Expected<Tally> recordSamples(const AcquireArgs& a, Run& r, const acquisition::RecorderOptions& ro,
+                              const jobs::GuidedAcquisition& policy, int count) {
+  Tally t;
+  int failures = 0, frameRetakes = 0;
+  while (t.taken < count) {
+    // 1. Get the robot where the next sample should be.
+    if (r.sim && !session::poseSamples(r.s).empty()) {
+      if (Status st = moveToNextPose(r, policy, t.taken + 1); !st) {
+        std::cerr << "error: " << st.message() << "\n";
+        break;
+      }
+    } else if (!r.sim) {
+      const Wait w = waitForTechnician(a, r, policy, t.taken);
+      if (w == Wait::Stop) {
+        t.interrupted = true;
+        break;
+      }
+      if (w == Wait::Skip) continue;
+    }
+    // 2. Take it.
+    auto rec = acquisition::takeSample(r.s, r.path, *r.camera, *r.robot, ro);
+    if (!rec) {
+      std::cerr << "error: " << rec.status().message() << "\n";
+      if (!r.camera->connected() || !r.robot->connected()) {
+        std::cerr << "reconnecting...\n";
+        if (!r.camera->connected()) (void)r.camera->reconnect();
+        if (!r.robot->connected()) (void)r.robot->reconnect();
+      }
+      if (++failures >= 5) break;
+      continue;
+    }
+    failures = 0;
+    auto what = afterRecording(r, *rec, policy, frameRetakes);
+    if (!what) return what.status();
+    if (*what == Recorded::TakeAgain) continue;
+    ++t.taken;
+    if (*what == Recorded::Lost) break;
+  }
+  return t;
+}
+
+// `acquire SESSION --suggest FILE`: the policy's next pose and retakes for the session as
+// it is, nothing recorded.
+int runSuggest(const AcquireArgs& a, const jobs::GuidedAcquisition& policy) {
+  auto s = session::loadSession(sessionFile(a.session));
+  if (!s) return fail(s.status());
+  const jobs::Proposal p = policy.propose(jobs::guidedInput(*s));
+  std::cout << p.next().message << "\n";
+  for (const jobs::Retake& x : p.retakes)
+    std::cout << "take again: " << x.id << " (" << x.reason << ")\n";
+  if (!writeJsonOutput(a.suggest, jobs::proposalToJson(p))) return 2;
+  return p.found() ? 0 : 1;
+}
+
 int runAcquire(const AcquireArgs& a) {
   if (a.listCameras) {
     for (const auto& d : acquisition::listCameras(false))
@@ -129,384 +478,43 @@ int runAcquire(const AcquireArgs& a) {
     std::cout << "sim  the simulated cell (with --robot sim)\n";
     return 0;
   }
-  if (a.session.empty() || a.camera.empty() || a.robot.empty()) {
-    std::cerr << "error: acquire needs SESSION, --camera and --robot (or --list-cameras)\n";
-    return 2;
+  const jobs::GuidedAcquisition policy(guidedOptions(a));
+  if (std::string why; !policy.check(&why)) return fail(Status::invalidInput(why));
+  if (!a.suggest.empty()) {
+    if (a.session.empty()) return fail(Status::invalidInput("--suggest needs SESSION"));
+    return runSuggest(a, policy);
   }
-  const bool sim = a.camera == "sim";
-  if (sim != (a.robot == "sim")) {
-    std::cerr << "error: the simulated cell gives both: use --camera sim with --robot sim\n";
-    return 2;
-  }
-  if (sim && !a.autoPoses) {
-    std::cerr << "error: nobody jogs the simulated robot here: add --auto-poses (or use the GUI's "
-                 "live view)\n";
-    return 2;
-  }
-  if (a.count == 0 || a.count < -1 || a.count > 500) {
-    std::cerr << "error: --count must be 1..500\n";
-    return 2;
-  }
-  auto format = robotFormat(a);
-  if (!format) {
-    std::cerr << "error: " << format.status().message() << "\n";
-    return 2;
-  }
-  auto settings = cameraSettings(a);
-  if (!settings) {
-    std::cerr << "error: " << settings.status().message() << "\n";
-    return 2;
-  }
-  handeye::Setup setup = handeye::Setup::EyeInHand;
-  if (!a.setup.empty() && !handeye::parseSetup(a.setup, &setup)) {
-    std::cerr << "error: --setup must be eye-in-hand or eye-to-hand\n";
-    return 2;
-  }
-  std::optional<targets::TargetSpec> target;
-  if (a.target.given()) {
-    auto t = a.target.spec();
-    if (!t) {
-      std::cerr << "error: " << t.status().message() << "\n";
-      return 2;
-    }
-    target = *t;
-  }
-  std::optional<camera::CameraIntrinsics> intrinsics;
-  if (!a.intrinsics.empty()) {
-    std::error_code ec;
-    auto k = fs::exists(a.intrinsics, ec) ? camera::loadIntrinsics(a.intrinsics)
-                                          : camera::intrinsicsFromList(a.intrinsics);
-    if (!k) {
-      std::cerr << "error: --intrinsics: " << k.status().message() << "\n";
-      return 2;
-    }
-    intrinsics = *k;
-  }
-
-  // The session: extend it when it exists, else create it.
-  const std::string path = sessionFile(a.session);
-  const fs::path dir = fs::absolute(fs::path(path)).parent_path();
-  session::Session s;
-  std::error_code ec;
-  const bool existed = fs::exists(path, ec);
-  if (existed) {
-    auto loaded = session::loadSession(path);
-    if (!loaded) {
-      std::cerr << "error: " << loaded.status().message() << "\n";
-      return 2;
-    }
-    s = std::move(*loaded);
-    if (!a.setup.empty() && s.setup != setup) {
-      std::cerr << "error: " << path << " is a " << handeye::setupName(s.setup) << " session, not "
-                << a.setup << "\n";
-      return 2;
-    }
-    setup = s.setup;
-    if (target && s.target && session::targetToJson(*target) != session::targetToJson(*s.target)) {
-      std::cerr << "error: " << path << " was recorded with another target ("
-                << s.target->describe() << ")\n";
-      return 2;
-    }
-    if (!target && s.target) target = s.target;
-  } else {
-    fs::create_directories(dir, ec);
-    if (ec) {
-      std::cerr << "error: cannot create " << dir.string() << ": " << ec.message() << "\n";
-      return 2;
-    }
-    s.setup = setup;
-  }
-
-  // Sources.
-  std::unique_ptr<SimulatedCell> cell;
-  std::unique_ptr<acquisition::CameraSource> ownCamera;
-  std::unique_ptr<acquisition::RobotPoseSource> ownRobot;
-  nlohmann::json truth;
-  const fs::path truthPath = dir / "ground_truth.json";
-  if (sim) {
-    if (setup != handeye::Setup::EyeInHand) {
-      std::cerr << "error: --auto-poses moves the camera about the board: the simulated cell "
-                   "supports eye-in-hand here\n";
-      return 2;
-    }
-    acquisition::SimulatedCellOptions o = acquisition::defaultSimulatedCell(setup);
-    if (target) o.target = *target;
-    if (intrinsics) o.camera = *intrinsics;
-    if (o.camera.width <= 0 || o.camera.height <= 0) {
-      o.camera.width = 640;
-      o.camera.height = 480;
-    }
-    o.seed = a.simSeed;
-    o.imageNoisePx = a.imageNoisePx;
-    o.robotNoiseM = a.robotNoiseMm * 1e-3;
-    o.robotNoiseDeg = a.robotNoiseDeg;
-    auto c = SimulatedCell::create(o);
-    if (!c) {
-      std::cerr << "error: " << c.status().message() << "\n";
-      return 2;
-    }
-    cell = std::move(*c);
-    truth = cell->groundTruth();
-    truth["samples"] = nlohmann::json::array();
-    if (existed && fs::exists(truthPath, ec)) {
-      std::ifstream f(truthPath);
-      nlohmann::json old = nlohmann::json::parse(f, nullptr, false);
-      nlohmann::json oldCell = old.is_discarded() ? nlohmann::json() : old;
-      if (oldCell.is_object()) oldCell.erase("samples");
-      nlohmann::json newCell = truth;
-      newCell.erase("samples");
-      if (oldCell != newCell) {
-        std::cerr << "error: " << truthPath.string()
-                  << " belongs to another simulated cell: extend it with the same options\n";
-        return 2;
-      }
-      if (old.contains("samples")) truth["samples"] = old["samples"];
-    }
-    if (!target) target = o.target;
-    if (!s.target) s.target = o.target;
-    if (!s.camera) s.camera = session::CameraInfo{o.camera, "ground-truth", 0.0};
-    if (!s.notes.is_object()) s.notes = nlohmann::json::object();
-    s.notes["ground_truth"] = "ground_truth.json";
-    s.notes["generator"] = "handeye-workbench acquire (simulated cell)";
-  } else {
-    auto c = acquisition::openCamera(a.camera);
-    if (!c) {
-      std::cerr << "error: " << c.status().message() << "\n";
-      return 2;
-    }
-    ownCamera = std::move(*c);
-    auto r = acquisition::openRobot(a.robot, *format);
-    if (!r) {
-      std::cerr << "error: " << r.status().message() << "\n";
-      return 2;
-    }
-    ownRobot = std::move(*r);
-    if (!s.target && target) s.target = target;
-    if (intrinsics) s.camera = session::CameraInfo{*intrinsics, "given", 0.0};
-    if (!s.notes.is_object()) s.notes = nlohmann::json::object();
-    s.notes["acquired_with"] = {
-        {"camera", a.camera}, {"robot", a.robot}, {"camera_description", ownCamera->description()}};
-  }
-  acquisition::CameraSource& cameraSource = sim ? cell->camera() : *ownCamera;
-  acquisition::RobotPoseSource& robot = sim ? cell->robot() : *ownRobot;
-  auto* manual = dynamic_cast<acquisition::ManualRobot*>(&robot);
-  if (settings->exposureUs || settings->gain || !settings->pixelFormat.empty() ||
-      settings->region) {
-    if (Status st = cameraSource.configure(*settings); !st) {
-      std::cerr << "error: camera settings: " << st.message() << "\n";
-      return 2;
-    }
-  }
-  std::cerr << "camera: " << cameraSource.description() << "\nrobot: " << robot.status() << "\n";
-
-  // Detection for the advisor (needs the target and intrinsics).
-  std::unique_ptr<targets::TargetDetector> detector;
-  if (a.autoPoses) {
-    if (!target || !s.camera) {
-      std::cerr << "error: --auto-poses needs the target (--target ...) and the intrinsics "
-                   "(--intrinsics) to see the board\n";
-      return 2;
-    }
-    auto d = targets::TargetDetector::create(*target);
-    if (!d) {
-      std::cerr << "error: " << d.status().message() << "\n";
-      return 2;
-    }
-    detector = std::move(*d);
-  }
-  const camera::CameraIntrinsics k = s.camera ? s.camera->intrinsics : camera::CameraIntrinsics{};
-
+  if (Status st = checkArgs(a); !st) return fail(st);
+  Run r;
+  r.sim = a.camera == "sim";
+  r.frameTimeoutS = a.frameTimeout;
+  for (auto step : {parseInputs, openSession})
+    if (Status st = step(a, r); !st) return fail(st);
+  if (Status st = r.sim ? openSimulatedCell(a, r) : openDevices(a, r); !st) return fail(st);
+  if (Status st = configure(a, r); !st) return fail(st);
   acquisition::RecorderOptions ro;
   ro.maxMotionDeg = a.maxMotionDeg;
   ro.maxMotionMm = a.maxMotionMm;
   ro.frameTimeoutS = a.frameTimeout;
-  std::string why;
-  if (!ro.check(&why)) {
-    std::cerr << "error: " << why << "\n";
-    return 2;
+  if (std::string why; !ro.check(&why)) return fail(Status::invalidInput(why));
+  const int count = a.count > 0 ? a.count : r.sim ? 15 : 100000;
+  for (const jobs::Retake& x : jobs::retakesOf(r.s))
+    std::cerr << "the assessment asks to take again: " << x.id << " (" << x.reason << ")\n";
+  if (r.sim) {
+    if (Status st = r.cell->moveTo(r.cell->homePose()); !st) return fail(st, 1);
   }
-  const int count = a.count > 0 ? a.count : sim ? 15 : 100000;
-  // Nominal mount guess (eye-in-hand): the camera looks along the flange's z, 5 cm ahead.
-  const geometry::Rigid3 nominalGripperFromCamera(Eigen::Matrix3d::Identity(),
-                                                  Eigen::Vector3d(0, 0, 0.05));
-  // The advisor keeps these in the image: the target's points and the outline a detector
-  // needs (the outer squares of a chessboard).
-  std::vector<Eigen::Vector3d> printPoints;
-  if (detector) {
-    const auto& l = detector->layout();
-    printPoints = l.points;
-    for (const Eigen::Vector2d& c : acquisition::detectableCorners(l))
-      printPoints.emplace_back(c.x(), c.y(), 0.0);
+  if (r.detector && jobs::needsPreparation(r.s)) {
+    if (Status st = prepareAndSave(r); !st) return fail(st, 1);
   }
-  std::vector<handeye::PoseSample> views;
-  int taken = 0, failures = 0, sim_retakes = 0;
-  bool interrupted = false;
-  if (sim) {
-    if (Status st = cell->moveTo(cell->homePose()); !st) {
-      std::cerr << "error: " << st.message() << "\n";
-      return 1;
-    }
-  }
-  while (taken < count) {
-    // 1. Get the robot where the next sample should be.
-    if (sim && !views.empty()) {
-      const std::optional<geometry::Rigid3> estimate = estimateHandEye(views);
-      acquisition::AdvisorInput in;
-      in.samples = views;
-      in.camera = k;
-      in.boardPoints = printPoints;
-      in.gripperFromCamera = estimate ? *estimate : nominalGripperFromCamera;
-      in.limits.maxTiltDeg = a.maxTiltDeg;
-      in.limits.orbitFromAnySample = estimate.has_value();
-      bool moved = false;
-      std::string last;
-      // Largest moves first; when no move keeps the tilt inside its range (the nominal mount
-      // guess can land far from the intended view), drop the lower tilt bound.
-      const std::pair<double, double> attempts[] = {{estimate ? a.maxMoveDeg : 20.0, a.minTiltDeg},
-                                                    {25.0, a.minTiltDeg},
-                                                    {15.0, a.minTiltDeg},
-                                                    {40.0, 0.0},
-                                                    {20.0, 0.0},
-                                                    {8.0, 0.0}};
-      for (const auto& [maxMove, minTilt] : attempts) {
-        in.limits.maxMoveDeg = maxMove;
-        in.limits.minTiltDeg = minTilt;
-        // Once X is estimated, spread the views (not within 10° of one taken) while the
-        // tilt bound holds; the fallbacks drop both.
-        in.limits.minViewSeparationDeg = estimate && minTilt > 0 ? 10.0 : 0.0;
-        const acquisition::CoverageReport report = acquisition::adviseNextPose(in);
-        if (!report.next.found || !report.next.baseFromGripper) {
-          last = report.next.message;
-          continue;
-        }
-        const geometry::Rigid3 from = views.back().baseFromGripper;
-        if (Status st = cell->moveTo(*report.next.baseFromGripper); !st) {
-          last = st.message();
-          continue;
-        }
-        // Look before taking, as a technician watching the live view would: when the board
-        // is not found from there, go back and try a smaller move.
-        auto preview = cameraSource.grab(a.frameTimeout);
-        if (!preview || !detector->detect(preview->image).found) {
-          last = preview ? "the board was not found from the suggested pose"
-                         : preview.status().message();
-          (void)cell->moveTo(from);
-          continue;
-        }
-        std::fprintf(stderr,
-                     "move %d: %s, orbit %.0f deg about (%.2f, %.2f, %.2f) in the camera, axis "
-                     "sigma_min %.3f -> %.3f (X: %s)\n",
-                     taken + 1, describeMove(from, *report.next.baseFromGripper).c_str(),
-                     report.next.angleDeg, report.next.axisInCamera.x(),
-                     report.next.axisInCamera.y(), report.next.axisInCamera.z(),
-                     report.singularValues.minCoeff(), report.next.predictedSigmaMin,
-                     estimate ? "estimate" : "nominal mount");
-        moved = true;
-        break;
-      }
-      if (!moved) {
-        std::cerr << "error: no suggested pose could be reached: " << last << "\n";
-        break;
-      }
-    } else if (!sim) {
-      if (a.autoPoses && !views.empty() && detector) {
-        acquisition::AdvisorInput in;
-        in.samples = views;
-        in.camera = k;
-        in.boardPoints = printPoints;
-        if (setup == handeye::Setup::EyeInHand) in.gripperFromCamera = estimateHandEye(views);
-        std::cerr << acquisition::adviseNextPose(in).next.message << "\n";
-      }
-      if (manual) {
-        std::cerr << "sample " << taken + 1 << ": paste the robot pose ("
-                  << format->expectedColumns()
-                  << " without the id, or 16 numbers of a 4x4), empty line to stop:\n";
-        std::string line;
-        if (!std::getline(std::cin, line) || line.empty()) {
-          interrupted = true;
-          break;
-        }
-        if (Status st = manual->setPoseText(line); !st) {
-          std::cerr << "error: " << st.message() << "\n";
-          continue;
-        }
-      } else if (a.interval >= 0) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(a.interval));
-      } else {
-        std::cerr << "sample " << taken + 1
-                  << ": move the robot, let it settle, press Enter (q to stop)\n";
-        std::string line;
-        if (!std::getline(std::cin, line) || line == "q") {
-          interrupted = true;
-          break;
-        }
-      }
-    }
-    // 2. Take it.
-    auto r = acquisition::takeSample(s, path, cameraSource, robot, ro);
-    if (!r) {
-      std::cerr << "error: " << r.status().message() << "\n";
-      ++failures;
-      if (!cameraSource.connected() || !robot.connected()) {
-        std::cerr << "reconnecting...\n";
-        if (!cameraSource.connected()) (void)cameraSource.reconnect();
-        if (!robot.connected()) (void)robot.reconnect();
-      }
-      if (failures >= 5) break;
-      continue;
-    }
-    failures = 0;
-    ++taken;
-    if (sim) {
-      truth["samples"].push_back(cell->truthSample(r->sample.id));
-      if (Status st = session::writeFileAtomically(truthPath.string(), truth.dump(1) + "\n"); !st) {
-        std::cerr << "error: " << st.message() << "\n";
-        return 1;
-      }
-    }
-    std::optional<handeye::PoseSample> v;
-    if (detector && s.camera) v = viewOf(*r, *detector, k);
-    if (v) views.push_back(*v);
-    if (sim && !v && sim_retakes < 5) {
-      // The frame of the sample was worse than the preview (image noise): take it again.
-      ++sim_retakes;
-      s.samples.pop_back();
-      fs::remove(r->imagePath, ec);
-      truth["samples"].erase(truth["samples"].size() - 1);
-      if (Status st = session::saveSession(path, s); !st) {
-        std::cerr << "error: " << st.message() << "\n";
-        return 1;
-      }
-      --taken;
-      std::fprintf(stderr, "sample %s: board not found in the frame, taken again\n",
-                   r->sample.id.c_str());
-      continue;
-    }
-    const auto rpy = geometry::rollPitchYawFromRotation(r->sample.baseFromGripper.rotation());
-    std::fprintf(stderr,
-                 "sample %s: %s, base_from_gripper at (%.1f, %.1f, %.1f) mm, roll/pitch/yaw (%.2f, "
-                 "%.2f, %.2f) deg (frame %.0f ms "
-                 "after the pose, robot still within %.3f deg / %.3f mm)%s\n",
-                 r->sample.id.c_str(), r->sample.image.c_str(),
-                 1e3 * r->sample.baseFromGripper.translation().x(),
-                 1e3 * r->sample.baseFromGripper.translation().y(),
-                 1e3 * r->sample.baseFromGripper.translation().z(), rpy.roll * 180 / M_PI,
-                 rpy.pitch * 180 / M_PI, rpy.yaw * 180 / M_PI,
-                 (r->frameStampS - r->poseStampS) * 1e3, r->motionDeg, r->motionMm,
-                 detector && !v ? " - target not found in this view" : "");
-    if (sim && !v) {
-      std::cerr << "error: the simulated camera lost the board; stopping\n";
-      break;
-    }
-  }
-  std::cout << "recorded " << taken << " sample(s) into " << path << " (" << s.samples.size()
+  auto t = recordSamples(a, r, ro, policy, count);
+  if (!t) return fail(t.status(), 1);
+  std::cout << "recorded " << t->taken << " sample(s) into " << r.path << " (" << r.s.samples.size()
             << " in the session)";
-  if (sim) std::cout << ", truth in " << truthPath.string();
-  std::cout << "\nnext: handeye-workbench calibrate " << path << "\n";
-  if (interrupted || a.count < 0) return taken > 0 || interrupted ? 0 : 1;
-  return taken == count ? 0 : 1;
+  if (r.sim) std::cout << ", truth in " << r.truthPath.string();
+  std::cout << "\nnext: handeye-workbench calibrate " << r.path << "\n";
+  if (t->interrupted || a.count < 0) return t->taken > 0 || t->interrupted ? 0 : 1;
+  return t->taken == count ? 0 : 1;
 }
-
 }  // namespace
 
 void registerAcquireCommand(CLI::App& app, CommandContext& context) {
@@ -526,6 +534,9 @@ void registerAcquireCommand(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--auto-poses", a->autoPoses,
                 "visit the guided mode's next-pose suggestions (sim), or print them before each "
                 "sample (real robot)");
+  cmd->add_option("--suggest", a->suggest,
+                  "write the guided policy's next pose and retakes for SESSION as it is (JSON) "
+                  "and exit, recording nothing (uses the --*-tilt-deg and --max-move-deg limits)");
   cmd->add_flag("--list-cameras", a->listCameras,
                 "list the GenICam and V4L2 cameras found and exit");
   cmd->add_option("--setup", a->setup, "eye-in-hand (default) or eye-to-hand (new sessions)");
