@@ -46,7 +46,7 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &GuidedPanel::limitsChanged);
     return s;
   };
-  const AdvisorLimits d;
+  const acquisition::AdvisorLimits d = jobs::GuidedAcquisitionOptions{}.limits;
   maxTilt_ = spin(5, 85, d.maxTiltDeg, " °");
   maxMove_ = spin(2, 120, d.maxMoveDeg, " °");
   maxHeight_ = spin(0.05, 5, d.maxHeightM, " m");
@@ -67,13 +67,15 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   });
 }
 
-AdvisorLimits GuidedPanel::limits() const {
-  AdvisorLimits l;
-  l.maxTiltDeg = maxTilt_->value();
-  l.maxMoveDeg = maxMove_->value();
-  l.maxHeightM = maxHeight_->value();
-  l.maxRadiusM = maxRadius_->value();
-  return l;
+jobs::GuidedAcquisitionOptions GuidedPanel::options() const {
+  jobs::GuidedAcquisitionOptions o;
+  o.limits.maxTiltDeg = maxTilt_->value();
+  o.limits.maxMoveDeg = maxMove_->value();
+  o.limits.maxHeightM = maxHeight_->value();
+  o.limits.maxRadiusM = maxRadius_->value();
+  // The lower tilt bound stays below the upper one the user may lower.
+  o.limits.minTiltDeg = std::min(o.limits.minTiltDeg, 0.5 * o.limits.maxTiltDeg);
+  return o;
 }
 
 QString GuidedPanel::suggestionText() const { return suggestion_->text(); }
@@ -95,24 +97,10 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
     return;
   }
   stale_ = false;
-  size_t flagged = 0;
-  retake_->clear();
-  retakeIndex_.clear();
-  for (size_t i = 0; i < snap.samples.size(); ++i) {
-    const auto& s = snap.samples[i];
-    if (s.state != widgets::SampleState::OverThreshold &&
-        s.state != widgets::SampleState::Inconsistent)
-      continue;
-    ++flagged;
-    auto* item = new QListWidgetItem(SampleTableModel::stateIcon(s.state),
-                                     QString::fromStdString(s.id + ": " + s.reason));
-    retake_->addItem(item);
-    retakeIndex_.push_back(static_cast<int>(i));
-  }
   // The advisor searches hundreds of candidate moves: in a worker; the newest request wins.
   Context c;
-  c.in = advisorInput(doc, snap, limits());
-  c.flagged = flagged;
+  c.in = jobs::guidedInput(doc.session());
+  listRetakes(c.in.retakes, snap);
   const handeye::HandEyeReport* report = doc.report();
   c.solved = report != nullptr && report->selected >= 0;
   c.exported = c.solved && !doc.isModified() && !doc.filePath().isEmpty();
@@ -133,16 +121,35 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
     c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);
   const int generation = ++generation_;
   QPointer<GuidedPanel> self(this);
-  (void)QtConcurrent::run([in = c.in] {
-    return acquisition::adviseNextPose(in);
-  }).then(this, [self, generation, c](const CoverageReport& cov) {
-    if (self && generation == self->generation_) self->apply(c, cov);
+  (void)QtConcurrent::run([in = c.in, policy = jobs::GuidedAcquisition(options())] {
+    return policy.propose(in);
+  }).then(this, [self, generation, c](const jobs::Proposal& p) {
+    if (!self || generation != self->generation_) return;
+    self->applied_ = generation;
+    self->proposal_ = p;
+    self->apply(c, p);
   });
 }
 
-void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
-  const AdvisorInput& in = c.in;
-  const size_t flagged = c.flagged;
+// The retake list is the assessment's (core/session), in its order.
+void GuidedPanel::listRetakes(const std::vector<jobs::Retake>& retakes,
+                              const widgets::SceneSnapshot& snap) {
+  retake_->clear();
+  retakeIndex_.clear();
+  for (const jobs::Retake& r : retakes) {
+    const widgets::SampleState state = r.index < snap.samples.size()
+                                           ? snap.samples[r.index].state
+                                           : widgets::SampleState::OverThreshold;
+    retake_->addItem(new QListWidgetItem(SampleTableModel::stateIcon(state),
+                                         QString::fromStdString(r.id + ": " + r.reason)));
+    retakeIndex_.push_back(static_cast<int>(r.index));
+  }
+}
+
+void GuidedPanel::apply(const Context& c, const jobs::Proposal& p) {
+  const jobs::GuidedInput& in = c.in;
+  const acquisition::CoverageReport& cov = p.coverage;
+  const size_t flagged = in.retakes.size();
   coverage_->setAxes(cov.axes, cov.anglesDeg, cov.next.found, cov.next.axisInCamera);
 
   // Steps and the current one.
@@ -158,7 +165,7 @@ void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
       {tr("Target"), c.hasTarget, c.target},
       {tr("Intrinsics"), c.cameraKnown, c.camera},
       {tr("Collect samples"), enoughAxes,
-       tr("%1 samples, %2 motions with an axis").arg(in.samples.size()).arg(cov.axes.size())},
+       tr("%1 samples, %2 motions with an axis").arg(in.views.size()).arg(cov.axes.size())},
       {tr("Solve"), c.solved, c.solved ? tr("done") : tr("F5")},
       {tr("Verify"), verified, c.solved ? tr("%1 sample(s) to re-take").arg(flagged) : QString()},
       {tr("Export"), c.exported, tr("save and export the result")}};
@@ -197,8 +204,7 @@ void GuidedPanel::apply(const Context& c, const CoverageReport& cov) {
   m += tr("Usable board distance for these intrinsics: %1–%2 m. ")
            .arg(cov.minDistanceM, 0, 'f', 2)
            .arg(cov.maxDistanceM, 0, 'f', 2);
-  if (in.currentRotationSigmaDeg > 0)
-    m += tr("1σ of X now: %1°.").arg(in.currentRotationSigmaDeg, 0, 'f', 4);
+  if (in.rotationSigmaDeg > 0) m += tr("1σ of X now: %1°.").arg(in.rotationSigmaDeg, 0, 'f', 4);
   if (!c.degenerateReason.isEmpty())
     m += "<br><b style='color:#c00000'>" + c.degenerateReason.toHtmlEscaped() + "</b>";
   metrics_->setText(m);

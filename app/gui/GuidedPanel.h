@@ -2,13 +2,16 @@
 // Guided calibration: setup → target → intrinsics → collect samples → solve → verify →
 // export. While collecting it shows what the data constrains (axis coverage, angles, the
 // smallest singular value of the stacked axes, the predicted uncertainty of X) and
-// suggests the next pose (NextPoseAdvisor) within limits the user sets; while verifying it
-// lists the samples to re-take with the reason core/ gives.
+// suggests the next pose within limits the user sets; while verifying it lists the samples
+// to re-take. Both come from the one guided policy, core/jobs/GuidedAcquisition (run in a
+// worker), whose limits this panel edits for the live panel too.
 
-#include "gui/NextPoseAdvisor.h"
 #include "gui/SessionDocument.h"
+#include "jobs/GuidedAcquisition.h"
 
 #include <QWidget>
+
+#include <optional>
 
 class QLabel;
 class QListWidget;
@@ -25,6 +28,12 @@ class GuidedPanel : public QWidget {
   void setFrom(const SessionDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> snapshot);
   QString suggestionText() const;
   int currentStep() const { return currentStep_; }
+  // The policy's options with the limits the user set (the live panel uses them too).
+  jobs::GuidedAcquisitionOptions options() const;
+  // The proposal on display (computed in a worker; empty before the first answer).
+  const std::optional<jobs::Proposal>& proposal() const { return proposal_; }
+  // True while the newest request is still being computed.
+  bool advicePending() const { return applied_ != generation_; }
 
  signals:
   void retakeSampleActivated(int sampleIndex);
@@ -37,16 +46,17 @@ class GuidedPanel : public QWidget {
   const SessionDocument* pendingDoc_ = nullptr;  // the window's document (outlives the panel)
   std::shared_ptr<const widgets::SceneSnapshot> pendingSnapshot_;
   bool stale_ = false;
-  AdvisorLimits limits() const;
-  // What the steps and texts need besides the advisor's answer (taken on the GUI thread).
+  // What the steps and texts need besides the policy's answer (taken on the GUI thread).
   struct Context {
-    AdvisorInput in;
-    size_t flagged = 0;
+    jobs::GuidedInput in;
     bool solved = false, exported = false, hasTarget = false, cameraKnown = false;
     QString setup, target, camera, degenerateReason;
   };
-  void apply(const Context& c, const CoverageReport& cov);
+  void apply(const Context& c, const jobs::Proposal& p);
+  void listRetakes(const std::vector<jobs::Retake>& retakes, const widgets::SceneSnapshot& snap);
   int generation_ = 0;
+  int applied_ = 0;
+  std::optional<jobs::Proposal> proposal_;
   QListWidget* steps_;
   AxisCoverageWidget* coverage_;
   QLabel* metrics_;

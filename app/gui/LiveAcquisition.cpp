@@ -7,6 +7,7 @@
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
 #include "jobs/Calibration.h"
+#include "jobs/SimulatedCellLink.h"
 #include "session/SessionJson.h"
 #include "targets/TargetDetector.h"
 
@@ -291,39 +292,33 @@ void LiveAcquisition::setManualPose(const QString& text) {
       Qt::QueuedConnection);
 }
 
-void LiveAcquisition::moveSimulatedRobot(const geometry::Rigid3& baseFromGripper) {
+void LiveAcquisition::visitSuggestion(const jobs::GuidedAcquisition& policy,
+                                      const jobs::GuidedInput& in, const jobs::Proposal& proposal) {
   LiveWorker* w = worker_;
   QPointer<LiveAcquisition> self(this);
   QMetaObject::invokeMethod(
       w,
-      [w, baseFromGripper, self] {
-        if (!w->cell) {
+      [w, policy, in, proposal, self] {
+        if (!w->cell || !w->detector) {
           reportOutcome(self,
                         Status::invalidInput(
                             "only the simulated robot can be sent; move a real robot yourself"),
                         {});
           return;
         }
-        // Where the arm would lose the board (the suggestion assumed a nominal mount), back off
-        // along the way: 3/4, 1/2, 1/3, 1/5, 1/10 of the move.
         auto from = w->cell->robot().currentPose();
-        Status st = w->cell->moveTo(baseFromGripper);
-        double done = 1.0;
-        for (double f : {0.75, 0.5, 0.33, 0.2, 0.1}) {
-          if (st || !from) break;
-          const geometry::Rigid3 d = from->baseFromGripper.inverse() * baseFromGripper;
-          const auto aa = geometry::axisAngleFromRotation(d.rotation());
-          const geometry::Rigid3 part(geometry::rotationFromAxisAngle(aa.axis, f * aa.angle),
-                                      f * d.translation());
-          st = w->cell->moveTo(from->baseFromGripper * part);
-          done = f;
-        }
-        if (st) w->pollPose();
-        const QString note = done < 1.0 && st
-                                 ? QString(" (%1 % of the way: the full move would lose the board)")
-                                       .arg(done * 100, 0, 'f', 0)
-                                 : QString();
-        reportOutcome(self, st, tr("simulated robot moved") + note);
+        if (!from) return reportOutcome(self, from.status(), {});
+        jobs::SimulatedCellLink link(*w->cell, *w->detector, 2.0);
+        auto visit = policy.visit(in, proposal, link, from->baseFromGripper, StopToken());
+        w->pollPose();
+        if (!visit) return reportOutcome(self, visit.status(), {});
+        const size_t backOffs = visit->reached.rung - proposal.rung;
+        const QString note = backOffs == 0
+                                 ? QString()
+                                 : QString(" (backed off %1 rung(s): %2)")
+                                       .arg(backOffs)
+                                       .arg(QString::fromStdString(visit->refusals.back()));
+        reportOutcome(self, Status::ok(), tr("simulated robot moved") + note);
       },
       Qt::QueuedConnection);
 }

@@ -7,6 +7,7 @@
 
 #include "acquisition/CameraSource.h"
 #include "geometry/Rigid3.h"
+#include "jobs/GuidedAcquisition.h"
 #include "session/Session.h"
 
 #include <QImage>
@@ -58,8 +59,11 @@ class LiveAcquisition : public QObject {
   void reconnect();
   void configureCamera(const acquisition::CameraSettings& settings);
   void setManualPose(const QString& text);
-  // Simulated cell only: sends the virtual arm (a real robot is never commanded).
-  void moveSimulatedRobot(const geometry::Rigid3& baseFromGripper);
+  // Simulated cell only (a real robot is never commanded): sends the virtual arm to
+  // `proposal` (of `policy` for `in`) and previews, backing off down the policy's ladder
+  // when the pose is refused or the target is not seen (GuidedAcquisition::visit).
+  void visitSuggestion(const jobs::GuidedAcquisition& policy, const jobs::GuidedInput& in,
+                       const jobs::Proposal& proposal);
   // Records one sample into a copy of `s` (saved at `sessionFile`), then detects it and
   // estimates its pose; sampleTaken delivers the session with it.
   void takeSample(const session::Session& s, const QString& sessionFile);

@@ -1,11 +1,8 @@
 #include "gui/LivePanel.h"
 
-#include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
-#include "handeye/HandEye.h"
 #include "session/SessionJson.h"
-#include "targets/TargetLayout.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -264,72 +261,29 @@ void LivePanel::onPose(const LivePose& p) {
   updateDistance();
 }
 
+void LivePanel::setGuidedOptions(const jobs::GuidedAcquisitionOptions& options) {
+  guidedOptions_ = options;
+  if (isVisible()) documentChanged();
+}
+
 void LivePanel::documentChanged() {
-  const widgets::SceneSnapshot snap = doc_->snapshot(-1);
-  AdvisorInput in = advisorInput(*doc_, snap, AdvisorLimits{});
-  in.gripperFromCamera.reset();
-  if (doc_->session().target) {
-    // The whole print must stay in view (a detector needs the outer squares too), not only
-    // the inner corners.
-    if (auto layout = targets::makeLayout(*doc_->session().target))
-      for (const auto& c : acquisition::detectableCorners(*layout))
-        in.boardPoints.emplace_back(c.x(), c.y(), 0.0);
-  }
-  if (info_.intrinsics && !doc_->session().camera)
-    in.camera = *info_.intrinsics;  // the simulated cell's
-  const handeye::HandEyeReport* report = doc_->report();
-  nominalMount_ = false;
-  if (report != nullptr && report->selected >= 0 &&
-      doc_->session().setup == handeye::Setup::EyeInHand) {
-    const auto& r = report->results[static_cast<size_t>(report->selected)];
-    if (r.ok) in.gripperFromCamera = r.handEye;
-  }
-  // Moves the board survives even when X is a guess or a first estimate (a bigger move
-  // conditions X better, thesis §2.6, but a lost board costs a retake).
-  in.limits.maxMoveDeg = 30.0;
-  in.limits.imageMarginFraction = 0.05;
-  // Views near fronto-parallel determine the board's tilt poorly; steep ones blur corners.
-  in.limits.minTiltDeg = 15.0;
-  in.limits.maxTiltDeg = 45.0;
-  const bool eyeInHand = doc_->session().setup == handeye::Setup::EyeInHand;
-  const handeye::HandEyeOptions quick = [&] {
-    handeye::HandEyeOptions o = doc_->session().settings.handEyeOptions(doc_->session().setup);
-    o.methods = {handeye::Method::TsaiLenz};
-    o.computeUncertainty = false;
-    return o;
-  }();
-  // The quick estimate and the advisor's search run in a worker; the newest request wins.
+  // The simulated cell's intrinsics stand in until the session has its own.
+  jobs::GuidedInput in = jobs::guidedInput(doc_->session(), info_.intrinsics);
+  // The policy (a quick estimate of X and the advisor's search) runs in a worker; the
+  // newest request wins.
   const int generation = ++adviceGeneration_;
   QPointer<LivePanel> self(this);
-  struct Advice {
-    CoverageReport cov;
-    bool nominalMount = false;
-  };
-  (void)QtConcurrent::run([in, eyeInHand, quick]() mutable {
-    Advice a;
-    if (!in.gripperFromCamera && eyeInHand && in.samples.size() >= 3) {
-      // No solve yet: a quick Tsai–Lenz estimate (a millisecond) maps the camera orbit to
-      // the arm better than a nominal mount once three views with distinct axes exist.
-      if (auto r = handeye::solveHandEye(in.samples, quick); r && r->selected >= 0)
-        in.gripperFromCamera = r->results[static_cast<size_t>(r->selected)].handEye;
-    }
-    if (!in.gripperFromCamera && eyeInHand) {
-      // Until a solve: a nominal mount (the camera looking along the flange, 5 cm ahead)
-      // turns the suggested camera orbit into a robot pose; the board stays in view regardless.
-      in.gripperFromCamera =
-          geometry::Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.05));
-      a.nominalMount = true;
-    }
-    a.cov = acquisition::adviseNextPose(in);
-    return a;
-  }).then(this, [self, generation](const Advice& a) {
+  (void)QtConcurrent::run([in, policy = jobs::GuidedAcquisition(guidedOptions_)] {
+    return policy.propose(in);
+  }).then(this, [self, generation, in](const jobs::Proposal& p) {
     if (!self || generation != self->adviceGeneration_) return;
     self->adviceApplied_ = generation;
-    self->nominalMount_ = a.nominalMount;
+    self->nominalMount_ = p.mount == jobs::MountSource::Nominal;
+    self->proposal_ = p;
+    self->proposalInput_ = in;
     self->suggestion_.reset();
-    if (a.cov.next.found) self->suggestion_ = a.cov.next;
-    self->nextLabel_->setText(
-        a.cov.next.message.empty() ? QString() : QString::fromStdString(a.cov.next.message));
+    if (p.found()) self->suggestion_ = p.next();
+    self->nextLabel_->setText(QString::fromStdString(p.next().message));
     self->updateDistance();
     emit self->adviceUpdated();
   });
@@ -410,11 +364,11 @@ void LivePanel::takeSample() {
 
 void LivePanel::moveSimulatedRobotToSuggestion() {
   if (!live_.isSimulated()) return;
-  if (!suggestion_ || !suggestion_->baseFromGripper) {
+  if (!proposal_ || !suggestion_ || !suggestion_->baseFromGripper) {
     emit statusMessage(tr("No suggestion yet: take a first sample"), true);
     return;
   }
-  live_.moveSimulatedRobot(*suggestion_->baseFromGripper);
+  live_.visitSuggestion(jobs::GuidedAcquisition(guidedOptions_), proposalInput_, *proposal_);
 }
 
 }  // namespace hew::gui

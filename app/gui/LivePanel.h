@@ -3,11 +3,13 @@
 // stream with the target detection overlaid at frame rate, the robot's pose and status,
 // camera settings, "Take sample" (F9), and the guided mode's next pose against the live
 // pose (distance to go in degrees and millimetres). Only the simulated arm can be sent to
-// the suggestion; a real robot is moved by the technician.
+// the suggestion; a real robot is moved by the technician. The suggestion, the back-off and
+// the limits are those of the one guided policy, core/jobs/GuidedAcquisition, with the
+// options the guided panel edits (setGuidedOptions), so both panels show the same pose.
 
 #include "gui/LiveAcquisition.h"
-#include "gui/NextPoseAdvisor.h"
 #include "gui/SessionDocument.h"
+#include "jobs/GuidedAcquisition.h"
 
 #include <QWidget>
 
@@ -46,7 +48,10 @@ class LivePanel : public QWidget {
   LiveAcquisition* acquisition() { return &live_; }
   long long framesShown() const { return frames_; }
   bool lastFrameHadTarget() const { return lastFound_; }
-  const std::optional<PoseSuggestion>& suggestion() const { return suggestion_; }
+  const std::optional<acquisition::PoseSuggestion>& suggestion() const { return suggestion_; }
+  // The policy's answer on display (found or not), and the options it was asked with.
+  const std::optional<jobs::Proposal>& proposal() const { return proposal_; }
+  void setGuidedOptions(const jobs::GuidedAcquisitionOptions& options);
   // True while the newest next-pose request is still being computed.
   bool advicePending() const { return adviceApplied_ != adviceGeneration_; }
 
@@ -90,11 +95,13 @@ class LivePanel : public QWidget {
   QLabel* nextLabel_;
   LiveSourceInfo info_;
   std::optional<LivePose> pose_;
-  std::optional<PoseSuggestion> suggestion_;
-  bool nominalMount_ = false;
-  int adviceGeneration_ = 0;  // the newest advice request (older answers are dropped)
-  int adviceApplied_ = 0;     // the request whose answer is on display  // the suggestion assumes a
-                              // nominal camera mount (not solved yet)
+  jobs::GuidedAcquisitionOptions guidedOptions_;
+  std::optional<acquisition::PoseSuggestion> suggestion_;
+  std::optional<jobs::Proposal> proposal_;
+  jobs::GuidedInput proposalInput_;  // what proposal_ was computed from (for the back-off)
+  bool nominalMount_ = false;  // the suggestion assumes a nominal camera mount (not solved yet)
+  int adviceGeneration_ = 0;   // the newest advice request (older answers are dropped)
+  int adviceApplied_ = 0;      // the request whose answer is on display
   bool taking_ = false;
   bool lastFound_ = false;
   long long frames_ = 0;

@@ -185,6 +185,8 @@ void MainWindow::buildDocks() {
   connect(guided_, &GuidedPanel::limitsChanged, this, &MainWindow::scheduleRefresh);
 
   live_ = new LivePanel(&doc_);
+  connect(guided_, &GuidedPanel::limitsChanged, live_,
+          [this] { live_->setGuidedOptions(guided_->options()); });
   auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea);
   connect(live_, &LivePanel::statusMessage, this,
           [this](const QString& t, bool error) { setMessage(t, error); });

@@ -313,9 +313,10 @@ class MainWindowTest : public QObject {
       if (error) qWarning("live: %s", qPrintable(t));
     });
     // The technician's loop: take a sample, send the (simulated) arm to the suggestion, take
-    // the next one when the overlay shows the board. The suggestions assume a nominal mount
-    // for the first views, then a quick Tsai–Lenz estimate. A view the detector misses is
-    // kept, rejected with its reason, and the next one is taken.
+    // the next one when the overlay shows the board. The suggestions (core/jobs'
+    // GuidedAcquisition, the same policy as `acquire`) assume a nominal mount for the first
+    // views, then a quick estimate; a refused pose backs off down the policy's ladder. A view
+    // the detector misses is kept, rejected with its reason, and the next one is taken.
     const size_t wanted = 8;
     size_t usable = 0, taken = 0, moved = 0;
     while (usable < wanted && taken < wanted + 4) {
@@ -362,8 +363,9 @@ class MainWindowTest : public QObject {
     const double transMm = (x.translation() - truth.translation()).norm() * 1000.0;
     qInfo("live simulated cell, %zu samples taken, %zu usable: X error %.3f deg / %.2f mm", taken,
           usable, rotDeg, transMm);
-    // 8 views, moves of 30° at most, corners σ 0.3 px (measured: 0.21° / 1.4 mm). The headless
-    // `acquire --auto-poses` (15 views, larger moves) is the 0.1° / 1 mm test; this one checks
+    // 8 views, the policy's moves (up to 90° once X is estimated), corners σ 0.3 px (measured:
+    // 0.05° / 0.3 mm). The headless `acquire --auto-poses` (15 views) is the 0.1° / 1 mm test;
+    // this one checks
     // the chain GUI → recorder → detection → solve (a frame paired with the wrong pose costs
     // degrees).
     QVERIFY2(rotDeg < 0.5 && transMm < 5.0, "X within 0.5 deg / 5 mm of the hidden truth");
