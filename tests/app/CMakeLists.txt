@@ -14,4 +14,14 @@ if(HEW_BUILD_GUI AND TARGET hew_gui)
   add_test(NAME SessionDocumentTest COMMAND SessionDocumentTest)
   set_tests_properties(SessionDocumentTest PROPERTIES LABELS unit TIMEOUT 120
                        ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen")
+  # The guided and live panels against `acquire --suggest` (the CLI executable, simulated cell).
+  add_executable(GuidedPanelsTest gui/GuidedPanelsTest.cpp)
+  set_target_properties(GuidedPanelsTest PROPERTIES AUTOMOC ON)
+  target_link_libraries(GuidedPanelsTest PRIVATE hew_gui Qt6::Test)
+  target_compile_definitions(GuidedPanelsTest PRIVATE
+    HEW_WORKBENCH_EXE="$<TARGET_FILE:handeye-workbench>")
+  add_dependencies(GuidedPanelsTest handeye-workbench)
+  add_test(NAME gui_guided_acquisition COMMAND GuidedPanelsTest)
+  set_tests_properties(gui_guided_acquisition PROPERTIES LABELS "gui;e2e" TIMEOUT 300
+                       ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen;HEW_NO_DIALOGS=1")
 endif()
