@@ -8,16 +8,13 @@
 // session for checking. With a real robot the proposals are printed and the technician moves
 // the robot (the workbench never commands it), then presses Enter. With --auto-poses each
 // new sample is detected and posed at once (the policy's view of it). `--suggest FILE`
-// writes the proposal and the retakes for the session as it is, and records nothing.
-#include "acquisition/CameraSource.h"
+// writes the proposal and the retakes for the session as it is, and records nothing. The
+// flags and the set-up of the session and sources are in AcquireSetup.{h,cpp}.
 #include "acquisition/ManualRobot.h"
-#include "acquisition/RobotPoseSource.h"
 #include "acquisition/SampleRecorder.h"
-#include "acquisition/SimulatedCell.h"
-#include "camera/IntrinsicsIo.h"
+#include "cli/AcquireSetup.h"
 #include "cli/Command.h"
 #include "cli/JsonOutput.h"
-#include "cli/TargetArgs.h"
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
 #include "jobs/Calibration.h"
@@ -26,12 +23,10 @@
 #include "session/PoseCsv.h"
 #include "session/SessionJson.h"
 #include "session/SessionPipeline.h"
-#include "targets/TargetDetector.h"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -40,67 +35,7 @@ namespace hew::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using acquisition::SimulatedCell;
 using geometry::kDegPerRad;
-const acquisition::AdvisorLimits kPolicyLimits = jobs::GuidedAcquisitionOptions{}.limits;
-
-struct AcquireArgs {
-  std::string session, camera, robot, setup, intrinsics;
-  TargetArgs target;
-  int count = -1;  // -1: 15 with the simulated cell, until stopped otherwise
-  bool autoPoses = false, listCameras = false;
-  unsigned simSeed = 1;
-  double imageNoisePx = 0.3, robotNoiseMm = 0.1, robotNoiseDeg = 0.01;
-  double minTiltDeg = kPolicyLimits.minTiltDeg, maxTiltDeg = kPolicyLimits.maxTiltDeg,
-         maxMoveDeg = kPolicyLimits.maxMoveDeg;
-  double maxMotionDeg = 0.05, maxMotionMm = 0.2, frameTimeout = 2.0, interval = -1;
-  std::string preset, robotDirection, units, rotation;
-  double exposureUs = 0, gain = std::nan("");
-  std::string pixelFormat, region;
-  std::string suggest;  // --suggest FILE
-};
-
-std::string sessionFile(const std::string& arg) {
-  if (fs::path(arg).extension() == ".json") return arg;
-  return (fs::path(arg) / "session.json").string();
-}
-
-Expected<session::RobotPoseFormat> robotFormat(const AcquireArgs& a) {
-  session::RobotPoseFormat f;
-  if (!a.preset.empty()) {
-    auto p = session::RobotPoseFormat::preset(a.preset);
-    if (!p) return p.status();
-    f = *p;
-  }
-  if (!a.robotDirection.empty() &&
-      !session::RobotPoseFormat::parseDirection(a.robotDirection, &f.direction))
-    return Status::invalidInput("--robot-direction must be base_from_gripper or gripper_from_base");
-  if (!a.units.empty() && !session::RobotPoseFormat::parseUnits(a.units, &f.units))
-    return Status::invalidInput("--units must be m or mm");
-  if (!a.rotation.empty() && !session::RobotPoseFormat::parseRotation(a.rotation, &f.rotation))
-    return Status::invalidInput(
-        "--rotation must be quaternion-xyzw, quaternion-wxyz, rotvec, euler-xyz-deg, "
-        "euler-zyx-deg, "
-        "euler-intrinsic-xyz-deg, matrix-row-major, matrix4-row-major or matrix4-column-major");
-  return f;
-}
-
-Expected<acquisition::CameraSettings> cameraSettings(const AcquireArgs& a) {
-  acquisition::CameraSettings s;
-  if (a.exposureUs > 0) s.exposureUs = a.exposureUs;
-  if (std::isfinite(a.gain)) s.gain = a.gain;
-  s.pixelFormat = a.pixelFormat;
-  if (!a.region.empty()) {
-    auto v = acquisition::numbersFromText(a.region);
-    if (!v || v->size() != 4)
-      return Status::invalidInput("--region must be x,y,width,height (pixels)");
-    s.region = cv::Rect(static_cast<int>((*v)[0]), static_cast<int>((*v)[1]),
-                        static_cast<int>((*v)[2]), static_cast<int>((*v)[3]));
-  }
-  std::string why;
-  if (!s.check(&why)) return Status::invalidInput(why);
-  return s;
-}
 
 std::string describeMove(const geometry::Rigid3& from, const geometry::Rigid3& to) {
   const geometry::Rigid3 d = from.inverse() * to;
@@ -110,184 +45,10 @@ std::string describeMove(const geometry::Rigid3& from, const geometry::Rigid3& t
   return b;
 }
 
-// Everything a run works with: the session, its sources and the detector.
-struct Run {
-  std::string path;  // the session file
-  fs::path dir, truthPath;
-  bool existed = false, sim = false;
-  double frameTimeoutS = 2.0;
-  session::Session s;
-  handeye::Setup setup = handeye::Setup::EyeInHand;
-  std::optional<targets::TargetSpec> target;
-  std::optional<camera::CameraIntrinsics> intrinsics;
-  session::RobotPoseFormat format;
-  acquisition::CameraSettings settings;
-  std::unique_ptr<SimulatedCell> cell;
-  std::unique_ptr<acquisition::CameraSource> ownCamera;
-  std::unique_ptr<acquisition::RobotPoseSource> ownRobot;
-  std::unique_ptr<targets::TargetDetector> detector;  // with --auto-poses
-  nlohmann::json truth;                               // the simulated cell's
-  acquisition::CameraSource* camera = nullptr;
-  acquisition::RobotPoseSource* robot = nullptr;
-};
-
 // Prints the error; input and set-up errors exit 2.
 int fail(const Status& st, int code = 2) {
   std::cerr << "error: " << st.message() << "\n";
   return code;
-}
-
-Status checkArgs(const AcquireArgs& a) {
-  if (a.session.empty() || a.camera.empty() || a.robot.empty())
-    return Status::invalidInput("acquire needs SESSION, --camera and --robot (or --list-cameras)");
-  const bool sim = a.camera == "sim";
-  if (sim != (a.robot == "sim"))
-    return Status::invalidInput("the simulated cell gives both: use --camera sim with --robot sim");
-  if (sim && !a.autoPoses)
-    return Status::invalidInput(
-        "nobody jogs the simulated robot here: add --auto-poses (or use the GUI's live view)");
-  if (a.count == 0 || a.count < -1 || a.count > 500)
-    return Status::invalidInput("--count must be 1..500");
-  return Status::ok();
-}
-
-Status parseInputs(const AcquireArgs& a, Run& r) {
-  auto format = robotFormat(a);
-  if (!format) return format.status();
-  r.format = *format;
-  auto settings = cameraSettings(a);
-  if (!settings) return settings.status();
-  r.settings = *settings;
-  if (!a.setup.empty() && !handeye::parseSetup(a.setup, &r.setup))
-    return Status::invalidInput("--setup must be eye-in-hand or eye-to-hand");
-  if (a.target.given()) {
-    auto t = a.target.spec();
-    if (!t) return t.status();
-    r.target = *t;
-  }
-  if (!a.intrinsics.empty()) {
-    std::error_code ec;
-    auto k = fs::exists(a.intrinsics, ec) ? camera::loadIntrinsics(a.intrinsics)
-                                          : camera::intrinsicsFromList(a.intrinsics);
-    if (!k) return Status::invalidInput("--intrinsics: " + k.status().message());
-    r.intrinsics = *k;
-  }
-  return Status::ok();
-}
-
-// The session: extended when it exists, else created.
-Status openSession(const AcquireArgs& a, Run& r) {
-  r.path = sessionFile(a.session);
-  r.dir = fs::absolute(fs::path(r.path)).parent_path();
-  r.truthPath = r.dir / "ground_truth.json";
-  std::error_code ec;
-  r.existed = fs::exists(r.path, ec);
-  if (!r.existed) {
-    fs::create_directories(r.dir, ec);
-    if (ec) return Status::ioError("cannot create " + r.dir.string() + ": " + ec.message());
-    r.s.setup = r.setup;
-    return Status::ok();
-  }
-  auto loaded = session::loadSession(r.path);
-  if (!loaded) return loaded.status();
-  r.s = std::move(*loaded);
-  if (!a.setup.empty() && r.s.setup != r.setup)
-    return Status::invalidInput(r.path + " is a " + handeye::setupName(r.s.setup) +
-                                " session, not " + a.setup);
-  r.setup = r.s.setup;
-  if (r.target && r.s.target &&
-      session::targetToJson(*r.target) != session::targetToJson(*r.s.target))
-    return Status::invalidInput(r.path + " was recorded with another target (" +
-                                r.s.target->describe() + ")");
-  if (!r.target && r.s.target) r.target = r.s.target;
-  return Status::ok();
-}
-
-// The truth of an extended simulated session must be that of this cell; its samples carry on.
-Status continueTruth(Run& r) {
-  r.truth = r.cell->groundTruth();
-  r.truth["samples"] = nlohmann::json::array();
-  std::error_code ec;
-  if (!r.existed || !fs::exists(r.truthPath, ec)) return Status::ok();
-  std::ifstream f(r.truthPath);
-  nlohmann::json old = nlohmann::json::parse(f, nullptr, false);
-  nlohmann::json oldCell = old.is_discarded() ? nlohmann::json() : old;
-  if (oldCell.is_object()) oldCell.erase("samples");
-  nlohmann::json newCell = r.truth;
-  newCell.erase("samples");
-  if (oldCell != newCell)
-    return Status::invalidInput(r.truthPath.string() +
-                                " belongs to another simulated cell: extend it with the same "
-                                "options");
-  if (old.contains("samples")) r.truth["samples"] = old["samples"];
-  return Status::ok();
-}
-
-Status openSimulatedCell(const AcquireArgs& a, Run& r) {
-  if (r.setup != handeye::Setup::EyeInHand)
-    return Status::invalidInput(
-        "--auto-poses moves the camera about the board: the simulated cell supports eye-in-hand "
-        "here");
-  acquisition::SimulatedCellOptions o = acquisition::defaultSimulatedCell(r.setup);
-  if (r.target) o.target = *r.target;
-  if (r.intrinsics) o.camera = *r.intrinsics;
-  if (o.camera.width <= 0 || o.camera.height <= 0) {
-    o.camera.width = 640;
-    o.camera.height = 480;
-  }
-  o.seed = a.simSeed;
-  o.imageNoisePx = a.imageNoisePx;
-  o.robotNoiseM = a.robotNoiseMm * 1e-3;
-  o.robotNoiseDeg = a.robotNoiseDeg;
-  auto c = SimulatedCell::create(o);
-  if (!c) return c.status();
-  r.cell = std::move(*c);
-  if (Status st = continueTruth(r); !st) return st;
-  if (!r.target) r.target = o.target;
-  if (!r.s.target) r.s.target = o.target;
-  if (!r.s.camera) r.s.camera = session::CameraInfo{o.camera, "ground-truth", 0.0};
-  if (!r.s.notes.is_object()) r.s.notes = nlohmann::json::object();
-  r.s.notes["ground_truth"] = "ground_truth.json";
-  r.s.notes["generator"] = "handeye-workbench acquire (simulated cell)";
-  r.camera = &r.cell->camera();
-  r.robot = &r.cell->robot();
-  return Status::ok();
-}
-
-Status openDevices(const AcquireArgs& a, Run& r) {
-  auto c = acquisition::openCamera(a.camera);
-  if (!c) return c.status();
-  r.ownCamera = std::move(*c);
-  auto rob = acquisition::openRobot(a.robot, r.format);
-  if (!rob) return rob.status();
-  r.ownRobot = std::move(*rob);
-  if (!r.s.target && r.target) r.s.target = r.target;
-  if (r.intrinsics) r.s.camera = session::CameraInfo{*r.intrinsics, "given", 0.0};
-  if (!r.s.notes.is_object()) r.s.notes = nlohmann::json::object();
-  r.s.notes["acquired_with"] = {
-      {"camera", a.camera}, {"robot", a.robot}, {"camera_description", r.ownCamera->description()}};
-  r.camera = r.ownCamera.get();
-  r.robot = r.ownRobot.get();
-  return Status::ok();
-}
-
-// Camera settings, and the detector the guided policy needs (the target and intrinsics).
-Status configure(const AcquireArgs& a, Run& r) {
-  const acquisition::CameraSettings& cs = r.settings;
-  if (cs.exposureUs || cs.gain || !cs.pixelFormat.empty() || cs.region) {
-    if (Status st = r.camera->configure(cs); !st)
-      return Status::invalidInput("camera settings: " + st.message());
-  }
-  std::cerr << "camera: " << r.camera->description() << "\nrobot: " << r.robot->status() << "\n";
-  if (!a.autoPoses) return Status::ok();
-  if (!r.target || !r.s.camera)
-    return Status::invalidInput(
-        "--auto-poses needs the target (--target ...) and the intrinsics (--intrinsics) to see "
-        "the board");
-  auto d = targets::TargetDetector::create(*r.target);
-  if (!d) return d.status();
-  r.detector = std::move(*d);
-  return Status::ok();
 }
 
 jobs::GuidedAcquisitionOptions guidedOptions(const AcquireArgs& a) {
@@ -299,7 +60,7 @@ jobs::GuidedAcquisitionOptions guidedOptions(const AcquireArgs& a) {
 }
 
 // Detection and camera_from_target of the new sample (the guided policy's view of it).
-Status prepareAndSave(Run& r) {
+Status prepareAndSave(AcquireRun& r) {
   NullProgress progress;
   session::PipelineReport report;
   if (Status st =
@@ -310,7 +71,7 @@ Status prepareAndSave(Run& r) {
 }
 
 // Sends the simulated arm to the policy's next pose (backing off down its ladder).
-Status moveToNextPose(Run& r, const jobs::GuidedAcquisition& policy, int move) {
+Status moveToNextPose(AcquireRun& r, const jobs::GuidedAcquisition& policy, int move) {
   const jobs::GuidedInput in = jobs::guidedInput(r.s);
   auto from = r.robot->currentPose();
   if (!from) return from.status();
@@ -331,11 +92,19 @@ Status moveToNextPose(Run& r, const jobs::GuidedAcquisition& policy, int move) {
 enum class Wait { Take, Skip, Stop };
 
 // A real robot: the technician moves it (after the policy's suggestion), then says so.
-Wait waitForTechnician(const AcquireArgs& a, Run& r, const jobs::GuidedAcquisition& policy,
+Wait waitForTechnician(const AcquireArgs& a, AcquireRun& r, const jobs::GuidedAcquisition& policy,
                        int taken) {
   if (a.autoPoses) {
     const jobs::GuidedInput in = jobs::guidedInput(r.s);
-    if (!in.views.empty()) std::cerr << policy.propose(in).next().message << "\n";
+    if (!in.views.empty()) {
+      const jobs::Proposal p = policy.propose(in);
+      std::cerr << p.next().message
+                << (p.found() && p.mount == jobs::MountSource::Nominal
+                        ? " (The robot pose assumes a nominal mount, the camera along the flange, "
+                          "until three views give an estimate.)"
+                        : "")
+                << "\n";
+    }
   }
   std::string line;
   if (auto* manual = dynamic_cast<acquisition::ManualRobot*>(r.robot)) {
@@ -371,7 +140,7 @@ void printSample(const acquisition::RecordedSample& rec, bool targetMissed) {
 }
 
 // Drops the sample just recorded (its frame missed the target) from the session and disk.
-Status dropLastSample(Run& r, const acquisition::RecordedSample& rec) {
+Status dropLastSample(AcquireRun& r, const acquisition::RecordedSample& rec) {
   std::error_code ec;
   r.s.samples.pop_back();
   fs::remove(rec.imagePath, ec);
@@ -382,7 +151,7 @@ Status dropLastSample(Run& r, const acquisition::RecordedSample& rec) {
 // What became of one recorded sample.
 enum class Recorded { Kept, TakeAgain, Lost };
 
-Expected<Recorded> afterRecording(Run& r, const acquisition::RecordedSample& rec,
+Expected<Recorded> afterRecording(AcquireRun& r, const acquisition::RecordedSample& rec,
                                   const jobs::GuidedAcquisition& policy, int& frameRetakes) {
   if (r.sim) {
     r.truth["samples"].push_back(r.cell->truthSample(rec.sample.id));
@@ -417,7 +186,8 @@ struct Tally {
 };
 
 // Records up to `count` samples; a failure of the run itself (a file) is an error.
-Expected<Tally> recordSamples(const AcquireArgs& a, Run& r, const acquisition::RecorderOptions& ro,
+Expected<Tally> recordSamples(const AcquireArgs& a, AcquireRun& r,
+                              const acquisition::RecorderOptions& ro,
                               const jobs::GuidedAcquisition& policy, int count) {
   Tally t;
   int failures = 0, frameRetakes = 0;
@@ -484,14 +254,8 @@ int runAcquire(const AcquireArgs& a) {
     if (a.session.empty()) return fail(Status::invalidInput("--suggest needs SESSION"));
     return runSuggest(a, policy);
   }
-  if (Status st = checkArgs(a); !st) return fail(st);
-  Run r;
-  r.sim = a.camera == "sim";
-  r.frameTimeoutS = a.frameTimeout;
-  for (auto step : {parseInputs, openSession})
-    if (Status st = step(a, r); !st) return fail(st);
-  if (Status st = r.sim ? openSimulatedCell(a, r) : openDevices(a, r); !st) return fail(st);
-  if (Status st = configure(a, r); !st) return fail(st);
+  AcquireRun r;
+  if (Status st = setUpAcquisition(a, r); !st) return fail(st);
   acquisition::RecorderOptions ro;
   ro.maxMotionDeg = a.maxMotionDeg;
   ro.maxMotionMm = a.maxMotionMm;
