@@ -6,13 +6,8 @@
 // Exit: 0 ok, 1 degenerate motions or data / not converged, 2 bad input.
 #include "cli/Command.h"
 #include "cli/JsonOutput.h"
+#include "selfcalib/SelfCalibInput.h"
 #include "selfcalib/SelfCalibration.h"
-#include "selfcalib/Tracks.h"
-#include "session/SessionImport.h"
-#include "session/SessionJson.h"
-#include "session/SessionPipeline.h"
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <iostream>
@@ -27,12 +22,7 @@ struct SelfCalibArgs {
   double pixelSigma = 0.3, robotSigmaDeg = 0.2, robotSigmaMm = 2.0;
 };
 
-struct Input {
-  selfcalib::TrackSet tracks;
-  std::vector<geometry::Rigid3> baseFromGripper;
-  std::vector<std::string> ids;
-  int width = 0, height = 0;
-};
+using Input = selfcalib::SelfCalibInput;
 
 nlohmann::json intrinsicsJson(const selfcalib::Intrinsics5& c) {
   return {{"alpha_u_px", c.alphaU},
@@ -40,65 +30,6 @@ nlohmann::json intrinsicsJson(const selfcalib::Intrinsics5& c) {
           {"skew_px", c.skew},
           {"u_c_px", c.uc},
           {"v_c_px", c.vc}};
-}
-
-// Usable samples: not excluded, with an image; target corners need a detection.
-int loadInput(const SelfCalibArgs& a, session::Session& s, Input* in) {
-  const bool corners = a.features == "target-corners";
-  selfcalib::FeatureTrackOptions fo;
-  if (!corners && !selfcalib::parseFeatureKind(a.features, &fo.kind)) {
-    std::cerr << "error: --features must be orb, sift, akaze or target-corners\n";
-    return 2;
-  }
-  if (corners) {
-    bool needDetect = false;
-    for (const auto& x : s.samples)
-      needDetect = needDetect ||
-                   (!x.image.empty() && x.state != session::SampleState::Excluded && !x.detection);
-    session::PipelineOptions po;
-    session::PipelineReport pr;
-    NullProgress progress;
-    if (needDetect) {
-      if (Status st = session::detectSession(s, a.session, po, pr, progress, StopToken()); !st) {
-        std::cerr << "error: " << st.message() << "\n";
-        return 2;
-      }
-    }
-  }
-  std::vector<std::optional<targets::TargetDetection>> detections;
-  std::vector<cv::Mat> images;
-  for (const auto& x : s.samples) {
-    if (x.state == session::SampleState::Excluded || x.image.empty()) continue;
-    if (corners) {
-      if (!x.detection || !x.detection->found) continue;
-      detections.push_back(x.detection);
-      in->width = x.detection->imageWidth;
-      in->height = x.detection->imageHeight;
-    } else {
-      cv::Mat img = cv::imread(session::resolveImage(x.image, a.session), cv::IMREAD_GRAYSCALE);
-      if (img.empty()) {
-        std::cerr << "error: cannot read image " << x.image << " of sample " << x.id << "\n";
-        return 2;
-      }
-      in->width = img.cols;
-      in->height = img.rows;
-      images.push_back(img);
-    }
-    in->baseFromGripper.push_back(x.baseFromGripper);
-    in->ids.push_back(x.id);
-  }
-  if (corners) {
-    in->tracks = selfcalib::cornerTracks(detections);
-    return 0;
-  }
-  NullProgress progress;
-  auto t = selfcalib::featureTracks(images, fo, progress, StopToken());
-  if (!t) {
-    std::cerr << "error: " << t.status().message() << "\n";
-    return t.status().code() == StatusCode::InvalidInput ? 2 : 1;
-  }
-  in->tracks = std::move(*t);
-  return 0;
 }
 
 nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in,
@@ -166,31 +97,21 @@ nlohmann::json resultJson(const selfcalib::SelfCalibResult& r, const Input& in,
 }
 
 int runSelfCalibrate(const SelfCalibArgs& a) {
-  auto loaded = session::loadSession(a.session);
-  if (!loaded) {
-    std::cerr << "error: " << loaded.status().message() << "\n";
-    return 2;
-  }
-  if (loaded->setup != handeye::Setup::EyeInHand) {
-    std::cerr
-        << "error: self-calibration needs an eye-in-hand session (the camera on the gripper)\n";
-    return 2;
-  }
-  Input in;
-  if (int rc = loadInput(a, *loaded, &in); rc != 0) return rc;
-  std::cout << in.tracks.imageCount << " images, " << in.tracks.tracks.size() << " tracks ("
-            << a.features << ")\n";
-  selfcalib::SelfCalibOptions o;
-  o.imageWidth = in.width;
-  o.imageHeight = in.height;
-  o.euclideanBundle = !a.noBundle;
-  o.bundle.huberPx = a.features == "target-corners" ? 0.0 : 2.0;
-  o.bundle.pixelSigma = a.pixelSigma;
-  o.bundle.robotRotationSigmaDeg = a.robotSigmaDeg;
-  o.bundle.robotTranslationSigmaM = a.robotSigmaMm / 1000.0;
-  o.projective.huberPx = o.bundle.huberPx;
   NullProgress progress;
-  auto r = selfcalib::runSelfCalibration(o, in.tracks, in.baseFromGripper, progress, StopToken());
+  auto in = selfcalib::loadSessionInput(a.session, a.features, progress, StopToken());
+  if (!in) {
+    std::cerr << "error: " << in.status().message() << "\n";
+    return in.status().code() == StatusCode::InvalidInput ? 2 : 1;
+  }
+  std::cout << in->tracks.imageCount << " images, " << in->tracks.tracks.size() << " tracks ("
+            << a.features << ")\n";
+  selfcalib::SelfCalibSettings settings;
+  settings.euclideanBundle = !a.noBundle;
+  settings.pixelSigmaPx = a.pixelSigma;
+  settings.robotSigmaDeg = a.robotSigmaDeg;
+  settings.robotSigmaMm = a.robotSigmaMm;
+  const selfcalib::SelfCalibOptions o = selfcalib::selfCalibOptionsFor(*in, settings);
+  auto r = selfcalib::runSelfCalibration(o, in->tracks, in->baseFromGripper, progress, StopToken());
   if (!r) {
     std::cerr << "error: " << r.status().message() << "\n";
     return r.status().code() == StatusCode::InvalidInput ? 2 : 1;
@@ -200,9 +121,9 @@ int runSelfCalibrate(const SelfCalibArgs& a) {
             << c.alphaV << " skew " << c.skew << " u_c " << c.uc << " v_c " << c.vc << " px\n"
             << "gripper_from_camera t = "
             << r->cameraFromGripper.inverse().translation().transpose() << " m\n"
-            << "reprojection RMS " << r->rmsPx << " px over " << in.tracks.tracks.size()
+            << "reprojection RMS " << r->rmsPx << " px over " << in->tracks.tracks.size()
             << " tracks\n";
-  return writeJsonOutput(a.json, resultJson(*r, in, a)) ? 0 : 2;
+  return writeJsonOutput(a.json, resultJson(*r, *in, a)) ? 0 : 2;
 }
 
 }  // namespace

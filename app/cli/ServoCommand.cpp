@@ -3,15 +3,11 @@
 // JSON (units in the keys). Exit codes: 0 converged, 1 not converged, 2 bad input.
 #include "cli/Command.h"
 #include "cli/JsonOutput.h"
-#include "servo/GoalPattern.h"
-#include "servo/RenderedBlobCamera.h"
-#include "servo/Servo.h"
-#include "servo/ServoScenario.h"
+#include "servo/ServoSimulation.h"
 
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <sstream>
 
 namespace hew::cli {
@@ -26,12 +22,8 @@ struct ServoArgs {
   int maxIterations = 1000, imageSize = 768;
 };
 
-struct Trajectory {
-  std::vector<servo::ServoState> states;
-  std::vector<geometry::Rigid3> truth;
-};
-
-nlohmann::json stateToJson(const servo::ServoState& s, const geometry::Rigid3& truth) {
+nlohmann::json stateToJson(const servo::ServoSimStep& step) {
+  const servo::ServoState& s = step.state;
   nlohmann::json px = nlohmann::json::array(), e = nlohmann::json::array();
   for (const auto& p : s.featuresPx) px.push_back({p.x(), p.y()});
   for (int i = 0; i < s.errorPx.size(); ++i) e.push_back(s.errorPx(i));
@@ -42,145 +34,107 @@ nlohmann::json stateToJson(const servo::ServoState& s, const geometry::Rigid3& t
           {"error_px", e},
           {"twist_gripper",
            {{"v_m_per_s", {t(0), t(1), t(2)}}, {"omega_rad_per_s", {t(3), t(4), t(5)}}}},
-          {"camera_from_gripper_true", rigidToJson(truth)},
+          {"camera_from_gripper_true", rigidToJson(step.trueCameraFromGripper)},
           {"camera_from_gripper_estimated", rigidToJson(s.estimatedCameraFromGripper)},
           {"converged", s.converged}};
 }
 
-std::string trajectoryCsv(const Trajectory& t) {
+std::string trajectoryCsv(const std::vector<servo::ServoSimStep>& steps) {
   std::ostringstream csv;
   csv << std::setprecision(10) << "iteration,error_norm_px";
-  const size_t n = t.states.empty() ? 0 : t.states.front().featuresPx.size();
+  const size_t n = steps.empty() ? 0 : steps.front().state.featuresPx.size();
   for (size_t i = 1; i <= n; ++i) csv << ",u" << i << "_px,v" << i << "_px";
   csv << ",vx_m_per_s,vy_m_per_s,vz_m_per_s,wx_rad_per_s,wy_rad_per_s,wz_rad_per_s,x_true_m,y_true_"
          "m,z_true_m\n";
-  for (size_t k = 0; k < t.states.size(); ++k) {
-    const auto& s = t.states[k];
+  for (const auto& step : steps) {
+    const auto& s = step.state;
     csv << s.iteration << ',' << s.errorNormPx;
     for (const auto& p : s.featuresPx) csv << ',' << p.x() << ',' << p.y();
     for (int i = 0; i < 6; ++i) csv << ',' << s.twistInGripper(i);
-    const Eigen::Vector3d x = t.truth[k].translation();
+    const Eigen::Vector3d x = step.trueCameraFromGripper.translation();
     csv << ',' << x.x() << ',' << x.y() << ',' << x.z() << '\n';
   }
   return csv.str();
 }
 
-bool parseArgs(const ServoArgs& a, servo::ServoOptions* o, servo::ErrorCase* c,
-               geometry::Rigid3* goal, geometry::Rigid3* start, std::string* why) {
+bool parseArgs(const ServoArgs& a, servo::ServoSimOptions* sim, std::string* why) {
   if (!a.sim) return *why = "only the simulated cell is supported: pass --sim", false;
+  servo::ServoOptions* o = &sim->servo;
   if (a.jacobian != "variable" && a.jacobian != "constant")
     return *why = "--jacobian must be variable or constant", false;
   o->jacobian =
       a.jacobian == "variable" ? servo::JacobianMode::Variable : servo::JacobianMode::Constant;
   if (a.errorCase.size() != 1 || a.errorCase[0] < 'a' || a.errorCase[0] > 'f')
     return *why = "--case must be one of a b c d e f (§5.7)", false;
-  *c = static_cast<servo::ErrorCase>(a.errorCase[0] - 'a');
+  sim->errorCase = static_cast<servo::ErrorCase>(a.errorCase[0] - 'a');
   if (a.window != "fixed" && a.window != "depth-adapted")
     return *why = "--window must be fixed or depth-adapted", false;
+  sim->window = a.window == "fixed" ? servo::WindowMode::Fixed : servo::WindowMode::DepthAdapted;
+  sim->images = a.images, sim->imageSize = a.imageSize, sim->noiseGrey = a.noise;
   o->gain = a.gain, o->periodS = a.periodS, o->tolerancePx = a.tolerancePx,
   o->maxIterations = a.maxIterations;
-  if (!o->check(why)) return false;
+  if (!sim->check(why)) return false;
   auto vec3 = [](const std::vector<double>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); };
   for (const auto* v : {&a.goalDeg, &a.goalCm, &a.startDeg, &a.startCm})
     if (!v->empty() && v->size() != 3)
       return *why = "poses take three numbers: --goal-deg A,B,C --goal-cm X,Y,Z", false;
   if (a.experiment < 1 || a.experiment > 3) return *why = "--experiment must be 1, 2 or 3", false;
-  *goal = servo::thesisExperiments()[a.experiment - 1].goalCameraFromGripper;
+  sim->goalCameraFromGripper = servo::thesisExperiments()[a.experiment - 1].goalCameraFromGripper;
   if (!a.goalDeg.empty() || !a.goalCm.empty()) {
     if (a.goalDeg.empty() || a.goalCm.empty())
       return *why = "give both --goal-deg and --goal-cm", false;
-    *goal = servo::poseFromDegCm(vec3(a.goalDeg), vec3(a.goalCm));
+    sim->goalCameraFromGripper = servo::poseFromDegCm(vec3(a.goalDeg), vec3(a.goalCm));
   }
-  *start = servo::poseFromDegCm(vec3(a.startDeg), vec3(a.startCm));
+  sim->startCameraFromGripper = servo::poseFromDegCm(vec3(a.startDeg), vec3(a.startCm));
+  if (a.printTwists) sim->twistStream = &std::cout;
   return true;
 }
 
 int runServoCommand(const ServoArgs& a) {
-  servo::ServoOptions o;
-  servo::ErrorCase c;
-  geometry::Rigid3 goal, start;
+  servo::ServoSimOptions o;
   std::string why;
-  if (!parseArgs(a, &o, &c, &goal, &start, &why)) {
+  if (!parseArgs(a, &o, &why)) {
     std::cerr << "error: " << why << "\n";
     return 2;
   }
-  servo::ServoSetup setup;
-  setup.startCameraFromGripper = start;
-  const servo::Perturbation p = servo::perturbationFor(c);
-  servo::SimulatedArm arm(goal, p.twistScale);
-  servo::BlobRenderOptions render;
-  render.width = render.height = a.imageSize;
-  render.noiseSigma = a.noise;
-  servo::BlobTrackerOptions tracking;
-  tracking.mode = a.window == "fixed" ? servo::WindowMode::Fixed : servo::WindowMode::DepthAdapted;
-  auto makeSensor = [&](const geometry::Rigid3& at,
-                        unsigned seed) -> std::unique_ptr<servo::FeatureSensor> {
-    if (!a.images)
-      return std::make_unique<servo::SimulatedCamera>(arm, setup.intrinsics, setup.pointsInGripper);
-    auto guess = servo::goalFromModel(setup.intrinsics, at, setup.pointsInGripper);
-    return std::make_unique<servo::RenderedBlobCamera>(
-        arm, setup.intrinsics, setup.pointsInGripper, render, tracking,
-        guess ? *guess : std::vector<Eigen::Vector2d>{}, seed);
-  };
-  auto goalPx = servo::goalByTeaching(*makeSensor(goal, 1));  // s* taught at the goal (§5.5)
-  if (!goalPx) {
-    std::cerr << "error: " << goalPx.status().message() << "\n";
+  auto sim = servo::ServoSimulation::create(o);
+  if (!sim) {
+    std::cerr << "error: " << sim.status().message() << "\n";
     return 2;
   }
-  arm.setCameraFromGripper(start);
-  auto sensor = makeSensor(start, 2);
-  servo::TwistStream stream(std::cout, &arm);
-  servo::ServoRobot& robot = a.printTwists ? static_cast<servo::ServoRobot&>(stream) : arm;
-  auto servo = servo::Servo::create(o, servo::perturbedModel(setup, p), *goalPx, *sensor, robot);
-  if (!servo) {
-    std::cerr << "error: " << servo.status().message() << "\n";
-    return 2;
-  }
-  Trajectory t;
-  std::string reason = "converged";
-  while (true) {
-    const geometry::Rigid3 at = arm.cameraFromGripper();
-    auto state = (*servo)->step();
-    if (!state) {
-      reason = state.status().toString();
-      break;
-    }
-    t.states.push_back(*state);
-    t.truth.push_back(at);
-    if (state->converged) break;
-  }
-  const bool ok = (*servo)->converged();
-  // The last image is in the history even when the step ended the run (not converged).
-  const auto& history = (*servo)->history();
-  const double finalPx = history.empty() ? -1 : history.back().errorNormPx;
-  std::cerr << (ok ? "converged" : "not converged") << " after " << (*servo)->iterations()
+  NullProgress progress;
+  (void)(*sim)->run(progress, StopToken());
+  const bool ok = (*sim)->converged();
+  const double finalPx = (*sim)->finalErrorPx();
+  const std::string& reason = (*sim)->stopReason();
+  std::cerr << (ok ? "converged" : "not converged") << " after " << (*sim)->iterations()
             << " iterations, ‖s* − s‖ = " << finalPx << " px (" << reason << ")\n";
   if (!a.csv.empty()) {
     std::ofstream f(a.csv);
-    if (!(f << trajectoryCsv(t))) {
+    if (!(f << trajectoryCsv((*sim)->steps()))) {
       std::cerr << "error: cannot write " << a.csv << "\n";
       return 2;
     }
     std::cerr << "wrote " << a.csv << "\n";
   }
   nlohmann::json traj = nlohmann::json::array();
-  for (size_t k = 0; k < t.states.size(); ++k) traj.push_back(stateToJson(t.states[k], t.truth[k]));
+  for (const auto& step : (*sim)->steps()) traj.push_back(stateToJson(step));
   nlohmann::json goalJson = nlohmann::json::array();
-  for (const auto& g : *goalPx) goalJson.push_back({g.x(), g.y()});
+  for (const auto& g : (*sim)->goalPx()) goalJson.push_back({g.x(), g.y()});
   const nlohmann::json j = {{"converged", ok},
-                            {"iterations", (*servo)->iterations()},
+                            {"iterations", (*sim)->iterations()},
                             {"final_error_px", finalPx},
                             {"stop_reason", reason},
                             {"jacobian", a.jacobian},
                             {"error_case", a.errorCase},
-                            {"gain", o.gain},
-                            {"period_s", o.periodS},
-                            {"tolerance_px", o.tolerancePx},
+                            {"gain", o.servo.gain},
+                            {"period_s", o.servo.periodS},
+                            {"tolerance_px", o.servo.tolerancePx},
                             {"images", a.images},
                             {"window", a.images ? a.window : "none"},
                             {"goal_px", goalJson},
-                            {"camera_from_gripper_goal", rigidToJson(goal)},
-                            {"camera_from_gripper_start", rigidToJson(start)},
+                            {"camera_from_gripper_goal", rigidToJson(o.goalCameraFromGripper)},
+                            {"camera_from_gripper_start", rigidToJson(o.startCameraFromGripper)},
                             {"trajectory", traj}};
   // With --print-twists stdout carries the twist stream only: "wrote PATH" goes to stderr.
   if (!a.json.empty()) {

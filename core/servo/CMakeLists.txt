@@ -4,7 +4,7 @@
 # the §5.7 simulation protocol and the §5.7–5.8 study. Qt-free.
 hew_core_library(servo
   SOURCES Twist.cpp InteractionMatrix.cpp ServoRobot.cpp Servo.cpp GoalPattern.cpp
-          BlobRenderer.cpp BlobTracker.cpp RenderedBlobCamera.cpp ServoScenario.cpp ServoStudy.cpp ServoStudySummary.cpp
+          BlobRenderer.cpp BlobTracker.cpp RenderedBlobCamera.cpp ServoScenario.cpp ServoSimulation.cpp ServoStudy.cpp ServoStudySummary.cpp
   DEPS hew::base hew::geometry hew::pose opencv_core)
 # The servo on acquisition's simulated cell (its arm and camera), kept apart so that
 # hew_servo stays free of acquisition's dependencies.

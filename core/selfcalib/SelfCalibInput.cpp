@@ -1,0 +1,145 @@
+#include "selfcalib/SelfCalibInput.h"
+
+#include "geometry/Rotation.h"
+#include "selfcalib/Tracks.h"
+#include "session/SessionImport.h"
+#include "session/SessionJson.h"
+#include "session/SessionPipeline.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+
+namespace hew::selfcalib {
+
+bool isSelfCalibFeatures(const std::string& features) {
+  FeatureKind kind;
+  return features == "target-corners" || parseFeatureKind(features, &kind);
+}
+
+namespace {
+
+bool usable(const session::Sample& x) {
+  return x.state != session::SampleState::Excluded && !x.image.empty();
+}
+
+// Target corners as anonymous points: detect first where a usable sample has none.
+Status cornerInput(session::Session& s, const std::string& sessionPath, ProgressSink& progress,
+                   const StopToken& stop, SelfCalibInput* in) {
+  bool needDetect = false;
+  for (const auto& x : s.samples) needDetect = needDetect || (usable(x) && !x.detection);
+  if (needDetect) {
+    session::PipelineReport report;
+    if (Status st = session::detectSession(s, sessionPath, session::PipelineOptions(), report,
+                                           progress, stop);
+        !st)
+      return st.code() == StatusCode::Cancelled ? st : Status::invalidInput(st.message());
+  }
+  std::vector<std::optional<targets::TargetDetection>> detections;
+  for (const auto& x : s.samples) {
+    if (!usable(x) || !x.detection || !x.detection->found) continue;
+    detections.push_back(x.detection);
+    in->width = x.detection->imageWidth;
+    in->height = x.detection->imageHeight;
+    in->baseFromGripper.push_back(x.baseFromGripper);
+    in->ids.push_back(x.id);
+  }
+  in->tracks = cornerTracks(detections);
+  return Status::ok();
+}
+
+Status featureInput(const session::Session& s, const std::string& sessionPath, FeatureKind kind,
+                    ProgressSink& progress, const StopToken& stop, SelfCalibInput* in) {
+  std::vector<cv::Mat> images;
+  for (const auto& x : s.samples) {
+    if (!usable(x)) continue;
+    cv::Mat img = cv::imread(session::resolveImage(x.image, sessionPath), cv::IMREAD_GRAYSCALE);
+    if (img.empty())
+      return Status::invalidInput("cannot read image " + x.image + " of sample " + x.id);
+    in->width = img.cols;
+    in->height = img.rows;
+    images.push_back(img);
+    in->baseFromGripper.push_back(x.baseFromGripper);
+    in->ids.push_back(x.id);
+  }
+  FeatureTrackOptions fo;
+  fo.kind = kind;
+  auto t = featureTracks(images, fo, progress, stop);
+  if (!t) return t.status();
+  in->tracks = std::move(*t);
+  return Status::ok();
+}
+
+}  // namespace
+
+Expected<SelfCalibInput> loadSessionInput(const std::string& sessionPath,
+                                          const std::string& features, ProgressSink& progress,
+                                          const StopToken& stop) {
+  FeatureKind kind = FeatureKind::Sift;
+  const bool corners = features == "target-corners";
+  if (!corners && !parseFeatureKind(features, &kind))
+    return Status::invalidInput("--features must be orb, sift, akaze or target-corners");
+  auto loaded = session::loadSession(sessionPath);
+  if (!loaded) return Status::invalidInput(loaded.status().message());
+  if (loaded->setup != handeye::Setup::EyeInHand)
+    return Status::invalidInput(
+        "self-calibration needs an eye-in-hand session (the camera on the gripper)");
+  SelfCalibInput in;
+  in.features = features;
+  const Status st = corners ? cornerInput(*loaded, sessionPath, progress, stop, &in)
+                            : featureInput(*loaded, sessionPath, kind, progress, stop, &in);
+  if (!st) return st;
+  return in;
+}
+
+SelfCalibInput syntheticInput(const SceneOptions& options) {
+  SyntheticScene scene = makeScene(options);
+  SelfCalibInput in;
+  in.tracks = std::move(scene.tracks);
+  in.baseFromGripper = std::move(scene.baseFromGripper);
+  for (size_t i = 0; i < in.baseFromGripper.size(); ++i)
+    in.ids.push_back("p" + std::to_string(i + 1));
+  in.width = scene.width;
+  in.height = scene.height;
+  in.features = "synthetic";
+  in.trueIntrinsics = scene.intrinsics;
+  in.trueCameraFromGripper = scene.cameraFromGripper;
+  return in;
+}
+
+SelfCalibOptions selfCalibOptionsFor(const SelfCalibInput& input, const SelfCalibSettings& s) {
+  SelfCalibOptions o;
+  o.imageWidth = input.width;
+  o.imageHeight = input.height;
+  o.euclideanBundle = s.euclideanBundle;
+  // Feature matches keep some outliers; corners and synthetic tracks have none.
+  const bool exactTracks = input.features == "target-corners" || input.features == "synthetic";
+  o.bundle.huberPx = exactTracks ? 0.0 : 2.0;
+  o.bundle.pixelSigma = s.pixelSigmaPx;
+  o.bundle.robotRotationSigmaDeg = s.robotSigmaDeg;
+  o.bundle.robotTranslationSigmaM = s.robotSigmaMm / 1000.0;
+  o.projective.huberPx = o.bundle.huberPx;
+  return o;
+}
+
+std::optional<TruthComparison> compareToTruth(const SelfCalibInput& input,
+                                              const SelfCalibResult& result) {
+  if (!input.trueIntrinsics || !input.trueCameraFromGripper) return std::nullopt;
+  TruthComparison c;
+  const geometry::Rigid3& truth = *input.trueCameraFromGripper;
+  c.rotationErrorDeg =
+      geometry::angleBetween(result.cameraFromGripper.rotation(), truth.rotation());
+  c.translationErrorMm =
+      (result.cameraFromGripper.translation() - truth.translation()).norm() * 1000.0;
+  const Intrinsics5& t = *input.trueIntrinsics;
+  const Intrinsics5& e = result.intrinsics;
+  auto pct = [](double est, double tru, double scale) {
+    return std::abs(est - tru) / std::abs(scale) * 100.0;
+  };
+  c.intrinsicsErrorPercent = {pct(e.alphaU, t.alphaU, t.alphaU), pct(e.alphaV, t.alphaV, t.alphaV),
+                              pct(e.skew, t.skew, t.alphaV), pct(e.uc, t.uc, t.alphaV),
+                              pct(e.vc, t.vc, t.alphaV)};
+  return c;
+}
+
+}  // namespace hew::selfcalib
