@@ -1,10 +1,10 @@
 #include "widgets/PlotView.h"
 
+#include "widgets/detail/ChartParts.h"
 #include "widgets/detail/PlotBuilder.h"
 #include "widgets/detail/VtkWindow.h"
 
 #include <vtkContextActor.h>
-#include <vtkContextInteractorStyle.h>
 #include <vtkContextScene.h>
 
 #include <atomic>
@@ -13,8 +13,7 @@ namespace hew::widgets {
 
 // The render thread's side of a plot (only touched by jobs).
 struct PlotView::Work {
-  vtkSmartPointer<vtkContextActor> actor;
-  vtkSmartPointer<vtkContextInteractorStyle> style;
+  detail::ContextChart chart;
   SceneSnapshot snapshot;
   std::atomic<long long> latest{0};
 };
@@ -23,17 +22,7 @@ PlotView::PlotView(PlotKind kind, QWidget* parent)
     : VtkView(parent), work_(std::make_shared<Work>()), kind_(kind) {
   setObjectName(QString("plot_") + plotKindName(kind));
   auto work = work_;
-  post(
-      [work](detail::VtkWindow& w) {
-        work->actor = vtkSmartPointer<vtkContextActor>::New();
-        work->style = vtkSmartPointer<vtkContextInteractorStyle>::New();
-        w.renderer->SetBackground(1, 1, 1);
-        work->actor->GetScene()->SetRenderer(w.renderer);
-        w.renderer->AddActor(work->actor);
-        work->style->SetScene(work->actor->GetScene());
-        w.interactor->SetInteractorStyle(work->style);
-      },
-      false);
+  post([work](detail::VtkWindow& w) { work->chart.attach(w); }, false);
 }
 
 PlotView::~PlotView() = default;
@@ -53,7 +42,7 @@ void PlotView::setSnapshot(std::shared_ptr<const SceneSnapshot> snapshot) {
   post([work, copy, generation, kind](detail::VtkWindow&) {
     if (work->latest.load() != generation) return;  // a newer snapshot is queued
     work->snapshot = *copy;
-    detail::buildPlot(work->actor->GetScene(), kind, work->snapshot);
+    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot);
   });
 }
 
@@ -64,7 +53,7 @@ void PlotView::setSelectedSample(int index) {
   const PlotKind kind = kind_;
   post([work, index, kind](detail::VtkWindow&) {
     work->snapshot.selectedSample = index;
-    detail::buildPlot(work->actor->GetScene(), kind, work->snapshot);
+    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot);
   });
 }
 

@@ -99,6 +99,9 @@ struct SceneSnapshot {
   std::optional<Rigid3> baseFromCamera;     // eye-to-hand
   std::optional<Rigid3> gripperFromTarget;  // eye-to-hand
   std::vector<MotionView> motions;
+  // Scene points without a target (self-calibration's metric reconstruction, thesis
+  // chapter 3), in the base frame; drawn as dots.
+  std::vector<Eigen::Vector3d> pointsInBase;
   std::vector<MethodView> methods;
   int selectedMethod = -1;
   int selectedSample = -1;

@@ -13,5 +13,7 @@ target_link_libraries(hew_gui PUBLIC hew_widgets hew_jobs hew_acquisition hew_si
 if(TARGET hew_session)
   target_link_libraries(hew_gui PUBLIC hew_session)
 endif()
+# The self-calibration and servo pages (issues 13, 14) run the same core code as their commands.
+target_link_libraries(hew_gui PUBLIC hew_selfcalib_session hew_servo)
 target_compile_definitions(hew_gui PUBLIC HEW_PROJECTS_DIR="${PROJECT_SOURCE_DIR}/projects"
   HEW_INSTALLED_PROJECTS_DIR="${CMAKE_INSTALL_PREFIX}/share/handeye-workbench/projects")

@@ -48,7 +48,9 @@ JobRunner::JobRunner(QObject* parent) : QObject(parent) {
     else
       out.status = Status::cancelled("cancelled");
     stop_.reset();
-    setState(out.status ? JobState::Done : JobState::Failed);
+    // A cancelled job made nothing and failed at nothing: the runner is idle again.
+    const bool cancelled = out.status.code() == StatusCode::Cancelled;
+    setState(out.status ? JobState::Done : cancelled ? JobState::Idle : JobState::Failed);
     emit finished(out);
   });
 }

@@ -4,7 +4,7 @@
 // GUI thread only receives progress and the finished output (queued, through the watcher).
 // Used for opening (prepare), solving, the report and the advisor. Never blocks: cancel
 // requests a stop and returns; the job ends at its next check and delivers a Cancelled
-// status.
+// status, and the runner goes back to Idle (Done and Failed are for jobs that ran to an end).
 
 #include "base/Progress.h"
 #include "base/Status.h"

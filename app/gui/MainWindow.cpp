@@ -47,7 +47,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks |
                  QMainWindow::AllowNestedDocks);
   scene_ = new widgets::SceneView;
-  setCentralWidget(scene_);
+  buildPages();  // the central stack: the 3D view, then the pages
   buildDocks();
   buildMenus();
 
@@ -282,11 +282,17 @@ void MainWindow::buildMenus() {
   viewMenu_->addSeparator();
   viewMenu_->addAction(tr("Reset &Camera"), QKeySequence(tr("Ctrl+R")), this,
                        [this] { scene_->resetCamera(); });
-  viewMenu_->addAction(tr("Reset &Layout"), this, [this] { restoreState(defaultState_); });
+  viewMenu_->addAction(tr("Reset &Layout"), this, [this] {
+    showPage(Page::HandEye);
+    restoreState(defaultState_);
+  });
+  viewMenu_->addSeparator();
+  for (QAction* a : pageActions_) viewMenu_->addAction(a);
 
   QMenu* calib = menuBar()->addMenu(tr("&Calibrate"));
-  calib->addAction(tr("&Solve"), QKeySequence(tr("F5")), this, &MainWindow::solve);
-  calib->addAction(tr("&Cancel"), QKeySequence(tr("Esc")), this, &MainWindow::cancelSolve);
+  calib->addAction(tr("&Solve / Run Page"), QKeySequence(tr("F5")), this,
+                   &MainWindow::runCurrentPage);
+  calib->addAction(tr("&Cancel"), QKeySequence(tr("Esc")), this, &MainWindow::cancelCurrentPage);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Guided Calibration"), QKeySequence::HelpContents, this, [this] {

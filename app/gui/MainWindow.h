@@ -5,7 +5,9 @@
 // solving and the report run as core jobs (core/jobs) in one JobRunner with progress and
 // cancel; undo/redo; atomic save, autosave and recovery, recent files, drag and drop.
 // Selection is linked across every view. The file lifecycle, solving and import live in
-// MainWindowDocument.cpp.
+// MainWindowDocument.cpp. Two more pages share the window through a mode switch (toolbar,
+// View menu, Ctrl+1/2/3; MainWindowPages.cpp): self-calibration without a target (thesis
+// chapter 3) and visual servoing (chapter 5); each runs its own jobs and hides the docks.
 
 #include "base/Progress.h"
 #include "gui/JobRunner.h"
@@ -22,6 +24,8 @@ class QMenu;
 class QDockWidget;
 class QTabWidget;
 class QDoubleSpinBox;
+class QStackedWidget;
+class QAction;
 
 namespace hew::widgets {
 class SceneView;
@@ -36,6 +40,11 @@ class SolverPanel;
 class ResultPanel;
 class GuidedPanel;
 class LivePanel;
+class SelfCalibPanel;
+class ServoPanel;
+
+// What the central area shows: the hand-eye workbench (3D view and its docks) or a page.
+enum class Page { HandEye = 0, SelfCalibration = 1, Servo = 2 };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -63,6 +72,12 @@ class MainWindow : public QMainWindow {
   LivePanel* livePanel() { return live_; }
   const widgets::SceneSnapshot& snapshot() const { return *snapshot_; }
   QString lastMessage() const { return lastMessage_; }
+  // The mode switch: a page takes the central area and hides the hand-eye docks, which come
+  // back as they were when the hand-eye page returns.
+  void showPage(Page page);
+  Page page() const { return page_; }
+  SelfCalibPanel* selfCalibPanel() { return selfCalib_; }
+  ServoPanel* servoPanel() { return servo_; }
 
  signals:
   void solveFinished(bool ok);
@@ -83,6 +98,9 @@ class MainWindow : public QMainWindow {
   void onJobFinished(const JobOutput& out);
   void buildMenus();
   void buildDocks();
+  void buildPages();
+  void runCurrentPage();     // F5: solve, or the page's run
+  void cancelCurrentPage();  // Esc: cancel the solve, or the page's run
   void scheduleRefresh();
   void refresh();
   void updateTitle();
@@ -131,6 +149,12 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   QTimer autosave_;
   QByteArray defaultState_;
+  QStackedWidget* pages_ = nullptr;
+  SelfCalibPanel* selfCalib_ = nullptr;
+  ServoPanel* servo_ = nullptr;
+  QAction* pageActions_[3] = {nullptr, nullptr, nullptr};
+  Page page_ = Page::HandEye;
+  QByteArray handEyeState_;  // the docks as they were when a page took over
 };
 
 }  // namespace hew::gui

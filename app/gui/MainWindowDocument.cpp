@@ -493,6 +493,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
+  showPage(Page::HandEye);  // the saved layout is the hand-eye one, with its docks
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());

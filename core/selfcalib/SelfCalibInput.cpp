@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
+#include <random>
 
 namespace hew::selfcalib {
 
@@ -104,6 +105,9 @@ SelfCalibInput syntheticInput(const SceneOptions& options) {
   in.features = "synthetic";
   in.trueIntrinsics = scene.intrinsics;
   in.trueCameraFromGripper = scene.cameraFromGripper;
+  std::mt19937 rng(options.seed + 1);
+  in.initialIntrinsics = tab31Initialisation();
+  in.initialCameraFromGripper = perturb(scene.cameraFromGripper, 5.0, 0.02, rng);
   return in;
 }
 
@@ -112,6 +116,8 @@ SelfCalibOptions selfCalibOptionsFor(const SelfCalibInput& input, const SelfCali
   o.imageWidth = input.width;
   o.imageHeight = input.height;
   o.euclideanBundle = s.euclideanBundle;
+  o.initialIntrinsics = input.initialIntrinsics;
+  o.initialCameraFromGripper = input.initialCameraFromGripper;
   // Feature matches keep some outliers; corners and synthetic tracks have none.
   const bool exactTracks = input.features == "target-corners" || input.features == "synthetic";
   o.bundle.huberPx = exactTracks ? 0.0 : 2.0;

@@ -27,6 +27,11 @@ struct SelfCalibInput {
   // The truth when the input is simulated: intrinsics and X = camera_from_gripper.
   std::optional<Intrinsics5> trueIntrinsics;
   std::optional<geometry::Rigid3> trueCameraFromGripper;
+  // The start of the linear step (§3.4.2) when the input brings one (synthetic: Tab. 3.1's
+  // initialisation and X̃ off the truth by 5° and 2 cm, as in the study); otherwise the
+  // controller's rough start.
+  std::optional<Intrinsics5> initialIntrinsics;
+  std::optional<geometry::Rigid3> initialCameraFromGripper;
 };
 
 // "orb", "sift", "akaze" or "target-corners".
@@ -50,8 +55,8 @@ struct SelfCalibSettings {
   double robotSigmaMm = 2.0;
 };
 
-// The controller's options for `input`: image size, bundle, a Huber loss for feature tracks
-// (outliers) and none for target corners or synthetic tracks.
+// The controller's options for `input`: image size, its start, bundle, a Huber loss for
+// feature tracks (outliers) and none for target corners or synthetic tracks.
 SelfCalibOptions selfCalibOptionsFor(const SelfCalibInput& input, const SelfCalibSettings& s);
 
 // Errors of a result against the input's truth (nullopt without a truth).

@@ -25,3 +25,14 @@ endif()
 # call between our threads synchronises inside Qt where TSan cannot see it, so it reports
 # each hand-off as a race in our own code (docs/dev/TESTING.md).
 set_tests_properties(MainWindowTest PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "HEW_NO_DIALOGS=1")
+
+# The self-calibration and visual-servoing pages (issues 13, 14), same set-up as MainWindowTest.
+add_executable(PagesTest PagesTest.cpp)
+set_target_properties(PagesTest PROPERTIES AUTOMOC ON)
+target_link_libraries(PagesTest PRIVATE hew_gui Qt6::Test)
+if(HEW_XVFB_RUN)
+  add_test(NAME PagesTest COMMAND ${HEW_XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:PagesTest>)
+else()
+  add_test(NAME PagesTest COMMAND PagesTest)
+endif()
+set_tests_properties(PagesTest PROPERTIES LABELS gui TIMEOUT 600 ENVIRONMENT "HEW_NO_DIALOGS=1")

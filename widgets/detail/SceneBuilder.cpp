@@ -196,6 +196,27 @@ vtkSmartPointer<vtkActor> tubes(LineBatch& lines, double radius) {
   return a;
 }
 
+// Reconstructed scene points as screen-sized dots.
+vtkSmartPointer<vtkActor> pointCloud(const std::vector<Vector3d>& points, const Rgb& c) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> verts;
+  for (const auto& p : points) {
+    const vtkIdType id = pts->InsertNextPoint(p.data());
+    verts->InsertNextCell(1, &id);
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetVerts(verts);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(pd);
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(m);
+  a->GetProperty()->SetColor(c.r, c.g, c.b);
+  a->GetProperty()->SetPointSize(4.0f);
+  a->PickableOff();
+  return a;
+}
+
 }  // namespace
 
 void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out,
@@ -219,6 +240,11 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   for (const auto& s : snap.samples) anchors.push_back(s.baseFromGripper.translation());
   if (snap.baseFromTarget) anchors.push_back(snap.baseFromTarget->translation());
   if (snap.baseFromCamera) anchors.push_back(snap.baseFromCamera->translation());
+  if (!snap.pointsInBase.empty()) {
+    Vector3d mean = Vector3d::Zero();
+    for (const auto& p : snap.pointsInBase) mean += p;
+    anchors.push_back(mean / static_cast<double>(snap.pointsInBase.size()));
+  }
   for (const auto& a : anchors) centre += a;
   centre /= static_cast<double>(anchors.size());
   for (const auto& a : anchors) extent = std::max(extent, (a - centre).norm());
@@ -273,6 +299,7 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   if (!frusta.empty()) add(frusta.actor(1.5));
   if (!chain.empty()) add(chain.actor(1.0));
   if (!observations.empty()) add(observations.actor(2.5));
+  if (!snap.pointsInBase.empty()) add(pointCloud(snap.pointsInBase, {0.80, 0.35, 0.10}));
 
   // Sample markers: one sphere per sample at the gripper origin, coloured by state; the
   // cell array "sample" lets a click find which sample it hit.

@@ -1,0 +1,151 @@
+#include "gui/SelfCalibViews.h"
+
+#include "gui/SelfCalibPanel.h"
+#include "jobs/Report.h"
+
+#include <cmath>
+
+namespace hew::gui {
+
+namespace {
+
+QString num(double v, int decimals) { return QString::number(v, 'f', decimals); }
+
+// Intrinsics: estimate, 1σ (bundle), and against the truth when there is one.
+QString intrinsicsTable(const SelfCalibOutcome& o,
+                        const std::optional<selfcalib::TruthComparison>& cmp) {
+  const auto& r = o.result;
+  const bool truth = o.input.trueIntrinsics.has_value();
+  const bool sigma = r.bundle && r.bundle->covarianceOk;
+  QString h =
+      "<table border=1 cellspacing=0 cellpadding=3><tr><th>intrinsic (px)</th><th>recovered</th>";
+  if (sigma) h += "<th>1σ</th>";
+  h += "<th>start</th>";
+  if (truth) h += "<th>truth</th><th>error (%)</th>";
+  h += "</tr>";
+  const char* names[] = {"α_u", "α_v", "skew", "u_c", "v_c"};
+  const auto est = r.intrinsics.vector();
+  const auto start = r.startIntrinsics.vector();
+  for (int k = 0; k < 5; ++k) {
+    h += QString("<tr><td>%1</td><td align=right>%2</td>").arg(names[k], num(est(k), 2));
+    if (sigma)
+      h += QString("<td align=right>%1</td>")
+               .arg(num(std::sqrt(std::max(0.0, r.bundle->covariance(k, k))), 2));
+    h += QString("<td align=right>%1</td>").arg(num(start(k), 1));
+    if (truth)
+      h += QString("<td align=right>%1</td><td align=right>%2</td>")
+               .arg(num(o.input.trueIntrinsics->vector()(k), 2),
+                    num(cmp->intrinsicsErrorPercent.vector()(k), 3));
+    h += "</tr>";
+  }
+  return h + "</table>";
+}
+
+QString residualsHtml(const SelfCalibOutcome& o) {
+  const auto& r = o.result;
+  QString h = QString("<p><b>Residuals.</b> Reprojection RMS %1 px over %2 tracks in %3 images")
+                  .arg(num(r.rmsPx, 3))
+                  .arg(o.input.tracks.tracks.size())
+                  .arg(o.input.tracks.imageCount);
+  if (r.path == "projective")
+    h += QString(
+             "; projective reconstruction %1 px; eq. 3.6 residual %2 (linear) → %3 "
+             "(nonlinear)")
+             .arg(num(r.projective.rmsPx, 3))
+             .arg(r.collineation.linearResidual, 0, 'g', 3)
+             .arg(r.collineation.finalResidual, 0, 'g', 3);
+  if (r.bundle)
+    h += QString("; Euclidean bundle %1 → %2 px in %3 iterations")
+             .arg(num(r.bundle->rmsBeforePx, 3), num(r.bundle->rmsAfterPx, 3))
+             .arg(r.bundle->iterations);
+  return h + ".</p>";
+}
+
+}  // namespace
+
+QString selfCalibHtml(const SelfCalibOutcome& o) {
+  const auto& r = o.result;
+  const auto cmp = selfcalib::compareToTruth(o.input, r);
+  QString h =
+      QString(
+          "<p><b>%1</b> path (%2) — motions: rotation axes spread %3°, largest screw "
+          "pitch %4 mm.</p>")
+          .arg(r.path == "projective" ? "Projective" : "Planar",
+               r.path == "projective" ? "projective reconstruction, eq. 3.6, RQ of eq. 3.16"
+                                      : "homography start, Euclidean bundle",
+               num(r.uniqueness.axisSpreadDeg, 1), num(r.uniqueness.largestPitchM * 1000, 1));
+  if (cmp)
+    h += QString(
+             "<p style='background:#eef4fb;padding:4px'><b>Against the simulated truth:</b> "
+             "camera_from_gripper rotation error <b>%1°</b>, translation error <b>%2 mm</b>; "
+             "α_u %3 %, α_v %4 %.</p>")
+             .arg(num(cmp->rotationErrorDeg, 4), num(cmp->translationErrorMm, 3),
+                  num(cmp->intrinsicsErrorPercent.alphaU, 3),
+                  num(cmp->intrinsicsErrorPercent.alphaV, 3));
+  h += intrinsicsTable(o, cmp);
+  if (r.intrinsics.alphaU < 0)
+    h += "<p><i>α_u &lt; 0: a left-handed image frame (as in thesis Tab. 3.1).</i></p>";
+  h += residualsHtml(o);
+  h += QString::fromStdString(jobs::transformHtml("camera_from_gripper (X of eq. 3.4, recovered)",
+                                                  r.cameraFromGripper, nullptr));
+  h += QString::fromStdString(jobs::transformHtml("gripper_from_camera (recovered)",
+                                                  r.cameraFromGripper.inverse(), nullptr));
+  if (o.input.trueCameraFromGripper)
+    h += QString::fromStdString(jobs::transformHtml("gripper_from_camera (simulated truth)",
+                                                    o.input.trueCameraFromGripper->inverse(),
+                                                    nullptr));
+  return h;
+}
+
+widgets::SceneSnapshot selfCalibSnapshot(const SelfCalibOutcome& o) {
+  widgets::SceneSnapshot s;
+  s.eyeInHand = true;
+  s.title = "self-calibration";
+  for (size_t i = 0; i < o.input.baseFromGripper.size(); ++i) {
+    widgets::SampleView v;
+    v.id = i < o.input.ids.size() ? o.input.ids[i] : std::to_string(i + 1);
+    v.baseFromGripper = o.input.baseFromGripper[i];
+    v.hasCameraPose = false;
+    s.samples.push_back(v);
+  }
+  const auto& c = o.result.intrinsics;
+  s.camera.width = o.input.width;
+  s.camera.height = o.input.height;
+  s.camera.fx =
+      std::abs(c.alphaU);  // the frustum's shape (a left-handed image is drawn unmirrored)
+  s.camera.fy = std::abs(c.alphaV);
+  s.camera.cx = c.uc;
+  s.camera.cy = c.vc;
+  s.cameraKnown = true;
+  s.gripperFromCamera = o.result.cameraFromGripper.inverse();
+  // The points are in the gripper frame of position 1 (P_j = Y₁⁻¹ S_j).
+  if (!o.input.baseFromGripper.empty())
+    for (const auto& p : o.result.pointsInGripper)
+      s.pointsInBase.push_back(o.input.baseFromGripper[0] * p);
+  return s;
+}
+
+widgets::ChartSpec selfCalibResidualChart(const SelfCalibOutcome& o) {
+  widgets::ChartSpec c;
+  c.title = "Reprojection RMS per image (final values)";
+  c.xTitle = "image (position i)";
+  c.yTitle = "RMS (px)";
+  widgets::ChartSeries bars;
+  bars.name = "per image";
+  bars.style = widgets::ChartSeries::Style::Bars;
+  bars.colour = {0.45, 0.55, 0.70};
+  for (size_t i = 0; i < o.result.perImageRmsPx.size(); ++i) {
+    bars.x.push_back(static_cast<double>(i + 1));
+    bars.y.push_back(o.result.perImageRmsPx[i]);
+  }
+  widgets::ChartSeries all;
+  all.name = "all images";
+  all.colour = {0.86, 0.12, 0.14};
+  const double n = static_cast<double>(o.result.perImageRmsPx.size());
+  all.x = {0.5, n + 0.5};
+  all.y = {o.result.rmsPx, o.result.rmsPx};
+  c.series = {bars, all};
+  return c;
+}
+
+}  // namespace hew::gui

@@ -1,0 +1,342 @@
+#include "gui/ServoPanel.h"
+
+#include "gui/ServoImageView.h"
+#include "widgets/ChartView.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include <mutex>
+
+namespace hew::gui {
+
+// The worker's side of the trace: appended under the mutex, read by the GUI's timer.
+struct ServoPanel::Shared {
+  std::mutex mutex;
+  std::vector<Eigen::Vector2d> goalPx;
+  std::vector<servo::ServoSimStep> steps;
+};
+
+namespace {
+
+QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, double step,
+                     const QString& suffix, const QString& name) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setDecimals(decimals);
+  s->setSingleStep(step);
+  s->setValue(value);
+  s->setSuffix(suffix);
+  s->setObjectName(name);
+  return s;
+}
+
+const widgets::Rgb kColours[] = {{0.12, 0.47, 0.71}, {0.17, 0.63, 0.17}, {0.58, 0.40, 0.74},
+                                 {1.00, 0.50, 0.05}, {0.09, 0.75, 0.81}, {0.55, 0.34, 0.29}};
+
+widgets::ChartSpec errorChart(const ServoTrace& t, double tolerancePx) {
+  widgets::ChartSpec c;
+  c.title = "Image error ||s* - s|| per iteration (log scale)";
+  c.xTitle = "iteration k (one command every t_e)";
+  c.yTitle = "||s* - s|| (px)";
+  c.logY = true;
+  widgets::ChartSeries e;
+  e.name = "||s* - s||";
+  for (const auto& s : t.steps) {
+    e.x.push_back(s.state.iteration);
+    e.y.push_back(s.state.errorNormPx);
+  }
+  widgets::ChartSeries tol;
+  tol.name = "stop below";
+  tol.colour = {0.86, 0.12, 0.14};
+  tol.width = 1.5f;
+  tol.x = {0.0, std::max(1.0, e.x.empty() ? 1.0 : e.x.back())};
+  tol.y = {tolerancePx, tolerancePx};
+  c.series = {e, tol};
+  return c;
+}
+
+widgets::ChartSpec componentChart(const ServoTrace& t) {
+  widgets::ChartSpec c;
+  c.title = "Components of s* - s per iteration";
+  c.xTitle = "iteration k";
+  c.yTitle = "error (px)";
+  const size_t n = t.steps.empty() ? 0 : static_cast<size_t>(t.steps.front().state.errorPx.size());
+  for (size_t i = 0; i < n; ++i) {
+    widgets::ChartSeries s;
+    s.name = (i % 2 == 0 ? "u" : "v") + std::to_string(i / 2 + 1);
+    s.colour = kColours[(i / 2) % 6];
+    s.width = i % 2 == 0 ? 2.0f : 1.0f;
+    for (const auto& st : t.steps) {
+      s.x.push_back(st.state.iteration);
+      s.y.push_back(st.state.errorPx(static_cast<Eigen::Index>(i)));
+    }
+    c.series.push_back(std::move(s));
+  }
+  return c;
+}
+
+}  // namespace
+
+ServoPanel::ServoPanel(QWidget* parent) : QWidget(parent), shared_(std::make_shared<Shared>()) {
+  setObjectName("servoPanel");
+  image_ = new ServoImageView;
+  errorNorm_ = new widgets::ChartView;
+  errorNorm_->setObjectName("servoErrorNorm");
+  components_ = new widgets::ChartView;
+  components_->setObjectName("servoErrorComponents");
+  auto* charts = new QTabWidget;
+  charts->setObjectName("servoCharts");
+  charts->addTab(errorNorm_, tr("‖s* − s‖"));
+  charts->addTab(components_, tr("Error components"));
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(image_);
+  split->addWidget(charts);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  auto* layout = new QHBoxLayout(this);
+  layout->addWidget(buildSettings());
+  layout->addWidget(split, 1);
+
+  poll_.setInterval(100);
+  connect(&poll_, &QTimer::timeout, this, &ServoPanel::pullTrace);
+  connect(&job_, &JobRunner::finished, this, &ServoPanel::onFinished);
+  connect(start_, &QPushButton::clicked, this, &ServoPanel::start);
+  connect(stop_, &QPushButton::clicked, this, &ServoPanel::stop);
+  auto* runKey = new QShortcut(QKeySequence(tr("Ctrl+Return")), this);
+  runKey->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(runKey, &QShortcut::activated, this, &ServoPanel::start);
+  auto* stopKey = new QShortcut(QKeySequence(tr("Ctrl+.")), this);
+  stopKey->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(stopKey, &QShortcut::activated, this, &ServoPanel::stop);
+  redraw();
+}
+
+ServoPanel::~ServoPanel() = default;
+
+QWidget* ServoPanel::buildSettings() {
+  auto* w = new QWidget;
+  auto* l = new QVBoxLayout(w);
+  l->setContentsMargins(0, 0, 0, 0);
+  auto* intro =
+      new QLabel(tr("Image-based <b>visual servoing</b> with a fixed camera (thesis "
+                    "chapter 5, §5.7 simulated cell): T = g Ĵ⁺ (s* − s), eq. 5.34."));
+  intro->setWordWrap(true);
+  l->addWidget(intro);
+  auto* task = new QGroupBox(tr("Task"));
+  auto* tf = new QFormLayout(task);
+  experiment_ = new QComboBox;
+  experiment_->setObjectName("servoExperiment");
+  for (const auto& e : servo::thesisExperiments())
+    experiment_->addItem(QString("%1: %2").arg(e.id).arg(QString::fromStdString(e.name)));
+  tf->addRow(tr("Goal (§5.7 experiment)"), experiment_);
+  errorCase_ = new QComboBox;
+  errorCase_->setObjectName("servoErrorCase");
+  for (servo::ErrorCase c : servo::allErrorCases())
+    errorCase_->addItem(
+        QString("%1: %2").arg(servo::errorCaseLetter(c)).arg(servo::errorCaseDescription(c)));
+  tf->addRow(tr("Model errors (case)"), errorCase_);
+  l->addWidget(task);
+
+  auto* control = new QGroupBox(tr("Controller"));
+  auto* cf = new QFormLayout(control);
+  const servo::ServoOptions d;
+  jacobian_ = new QComboBox;
+  jacobian_->setObjectName("servoJacobian");
+  jacobian_->addItems({tr("variable (pose every step)"), tr("constant (at the goal)")});
+  cf->addRow(tr("Jacobian Ĵ"), jacobian_);
+  gain_ = spin(0.01, 5, d.gain, 2, 0.05, QString(), "servoGain");
+  cf->addRow(tr("Gain g"), gain_);
+  period_ = spin(0.001, 1, d.periodS, 3, 0.01, tr(" s"), "servoPeriod");
+  cf->addRow(tr("Period t_e"), period_);
+  tolerance_ = spin(0.01, 50, d.tolerancePx, 2, 0.1, tr(" px"), "servoTolerance");
+  cf->addRow(tr("Stop at ‖s* − s‖ <"), tolerance_);
+  maxIterations_ = new QSpinBox;
+  maxIterations_->setObjectName("servoMaxIterations");
+  maxIterations_->setRange(1, 100000);
+  maxIterations_->setValue(d.maxIterations);
+  cf->addRow(tr("Max iterations"), maxIterations_);
+  l->addWidget(control);
+
+  auto* sensing = new QGroupBox(tr("Camera"));
+  auto* sf = new QFormLayout(sensing);
+  sensor_ = new QComboBox;
+  sensor_->setObjectName("servoSensor");
+  sensor_->addItems({tr("exact projections"), tr("rendered blobs + tracker (§5.9)")});
+  sf->addRow(tr("Image points"), sensor_);
+  window_ = new QComboBox;
+  window_->setObjectName("servoWindow");
+  window_->addItems({tr("fixed"), tr("depth-adapted")});
+  sf->addRow(tr("Tracking windows"), window_);
+  noise_ = spin(0, 50, 1.0, 1, 0.5, tr(" grey"), "servoNoise");
+  sf->addRow(tr("Image noise σ"), noise_);
+  l->addWidget(sensing);
+  auto enableImages = [this](int i) {
+    window_->setEnabled(i == 1);
+    noise_->setEnabled(i == 1);
+  };
+  connect(sensor_, &QComboBox::currentIndexChanged, this, enableImages);
+  enableImages(0);
+
+  auto* buttons = new QHBoxLayout;
+  start_ = new QPushButton(tr("&Start"));
+  start_->setObjectName("servoStart");
+  start_->setToolTip(tr("Ctrl+Return"));
+  stop_ = new QPushButton(tr("S&top"));
+  stop_->setObjectName("servoStop");
+  stop_->setToolTip(tr("Ctrl+."));
+  stop_->setEnabled(false);
+  buttons->addWidget(start_);
+  buttons->addWidget(stop_);
+  l->addLayout(buttons);
+  summary_ = new QLabel;
+  summary_->setObjectName("servoSummary");
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  l->addWidget(summary_);
+  l->addStretch(1);
+  w->setMinimumWidth(330);
+  w->setMaximumWidth(400);
+  return w;
+}
+
+servo::ServoSimOptions ServoPanel::simOptions() const {
+  servo::ServoSimOptions o;
+  const auto experiments = servo::thesisExperiments();
+  o.goalCameraFromGripper =
+      experiments[static_cast<size_t>(std::max(0, experiment_->currentIndex()))]
+          .goalCameraFromGripper;
+  o.errorCase =
+      servo::allErrorCases()[static_cast<size_t>(std::max(0, errorCase_->currentIndex()))];
+  o.servo.jacobian = jacobian_->currentIndex() == 1 ? servo::JacobianMode::Constant
+                                                    : servo::JacobianMode::Variable;
+  o.servo.gain = gain_->value();
+  o.servo.periodS = period_->value();
+  o.servo.tolerancePx = tolerance_->value();
+  o.servo.maxIterations = maxIterations_->value();
+  o.images = sensor_->currentIndex() == 1;
+  o.window =
+      window_->currentIndex() == 1 ? servo::WindowMode::DepthAdapted : servo::WindowMode::Fixed;
+  o.noiseGrey = noise_->value();
+  return o;
+}
+
+void ServoPanel::start() {
+  if (job_.isBusy()) return;
+  const servo::ServoSimOptions o = simOptions();
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->goalPx.clear();
+    shared_->steps.clear();
+  }
+  shown_ = ServoTrace();
+  auto shared = shared_;
+  job_.start("servo", [o, shared](ProgressSink& progress, const StopToken& stop) -> JobOutput {
+    auto sim = servo::ServoSimulation::create(o);
+    if (!sim) return {sim.status(), {}};
+    {
+      std::lock_guard<std::mutex> lock(shared->mutex);
+      shared->goalPx = (*sim)->goalPx();
+    }
+    const Status st = (*sim)->run(progress, stop, [&shared](const servo::ServoSimStep& s) {
+      std::lock_guard<std::mutex> lock(shared->mutex);
+      shared->steps.push_back(s);
+    });
+    auto t = std::make_shared<ServoTrace>();
+    t->goalPx = (*sim)->goalPx();
+    t->steps = (*sim)->steps();
+    t->finished = true;
+    t->converged = (*sim)->converged();
+    t->iterations = (*sim)->iterations();
+    t->finalErrorPx = (*sim)->finalErrorPx();
+    t->stopReason = (*sim)->stopReason();
+    return {st, std::shared_ptr<const ServoTrace>(std::move(t))};
+  });
+  image_->setImageSize(o.images ? o.imageSize : 512, o.images ? o.imageSize : 512);
+  setRunning(true);
+  summary_->setText(tr("Running…"));
+  poll_.start();
+}
+
+void ServoPanel::stop() {
+  if (!job_.isBusy()) return;
+  job_.cancel();
+  summary_->setText(tr("Stopping…"));
+}
+
+void ServoPanel::setRunning(bool running) {
+  start_->setEnabled(!running);
+  stop_->setEnabled(running);
+}
+
+void ServoPanel::pullTrace() {
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    if (shared_->steps.size() == shown_.steps.size()) return;
+    shown_.goalPx = shared_->goalPx;
+    shown_.steps.insert(shown_.steps.end(),
+                        shared_->steps.begin() + static_cast<std::ptrdiff_t>(shown_.steps.size()),
+                        shared_->steps.end());
+  }
+  const auto& last = shown_.steps.back().state;
+  summary_->setText(tr("Running: iteration %1, ‖s* − s‖ = %2 px")
+                        .arg(last.iteration)
+                        .arg(last.errorNormPx, 0, 'f', 3));
+  redraw();
+}
+
+void ServoPanel::redraw() {
+  std::vector<std::vector<Eigen::Vector2d>> images;
+  images.reserve(shown_.steps.size());
+  for (const auto& s : shown_.steps) images.push_back(s.state.featuresPx);
+  image_->setData(shown_.goalPx, std::move(images));
+  errorNorm_->setChart(errorChart(shown_, tolerance_->value()));
+  components_->setChart(componentChart(shown_));
+}
+
+void ServoPanel::onFinished(const JobOutput& out) {
+  poll_.stop();
+  setRunning(false);
+  const bool cancelled = out.status.code() == StatusCode::Cancelled;
+  if (out.value.has_value()) shown_ = *std::any_cast<std::shared_ptr<const ServoTrace>>(out.value);
+  redraw();
+  if (!out.status && !cancelled) {
+    summary_->setText(QString("<span style='color:#b00000'>%1</span>")
+                          .arg(QString::fromStdString(out.status.message()).toHtmlEscaped()));
+    emit statusMessage(QString::fromStdString(out.status.message()), true);
+    emit runFinished(false);
+    return;
+  }
+  const QString verdict = shown_.converged ? tr("<b style='color:#116611'>Converged</b>")
+                          : cancelled      ? tr("<b>Stopped by the user</b>")
+                                           : tr("<b style='color:#b00000'>Not converged</b>");
+  summary_->setText(tr("%1 after %2 iterations (%3 s of robot motion).<br>Final ‖s* − s‖ = "
+                       "<b>%4 px</b> (tolerance %5 px).<br>Stop: %6")
+                        .arg(verdict)
+                        .arg(shown_.iterations)
+                        .arg(shown_.iterations * period_->value(), 0, 'f', 1)
+                        .arg(shown_.finalErrorPx, 0, 'f', 4)
+                        .arg(tolerance_->value(), 0, 'f', 2)
+                        .arg(QString::fromStdString(shown_.stopReason).toHtmlEscaped()));
+  emit statusMessage(QString("Servo: %1 after %2 iterations, ‖s* − s‖ = %3 px")
+                         .arg(shown_.converged ? "converged" : "not converged")
+                         .arg(shown_.iterations)
+                         .arg(shown_.finalErrorPx, 0, 'f', 4),
+                     false);
+  emit runFinished(shown_.converged);
+}
+
+ServoTrace ServoPanel::trace() const { return shown_; }
+QString ServoPanel::summaryText() const { return summary_->text(); }
+
+}  // namespace hew::gui
