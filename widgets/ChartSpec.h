@@ -23,6 +23,7 @@ struct ChartSpec {
   std::vector<ChartSeries> series;
   bool logY = false;  // logarithmic left axis (values ≤ 0 are dropped)
   bool showLegend = true;
+  bool integerX = false;  // x ticks at whole numbers only (image or sample indices)
 };
 
 }  // namespace hew::widgets

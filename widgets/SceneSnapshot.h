@@ -102,6 +102,8 @@ struct SceneSnapshot {
   // Scene points without a target (self-calibration's metric reconstruction, thesis
   // chapter 3), in the base frame; drawn as dots.
   std::vector<Eigen::Vector3d> pointsInBase;
+  // Legend lines replacing the hand-eye one (sample states, screw axes) when not empty.
+  std::vector<std::string> legend;
   std::vector<MethodView> methods;
   int selectedMethod = -1;
   int selectedSample = -1;

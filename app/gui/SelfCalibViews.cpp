@@ -118,6 +118,9 @@ widgets::SceneSnapshot selfCalibSnapshot(const SelfCalibOutcome& o) {
   s.camera.cy = c.vc;
   s.cameraKnown = true;
   s.gripperFromCamera = o.result.cameraFromGripper.inverse();
+  s.legend = {"spheres + axes: gripper at each robot position (base_from_gripper)",
+              "frusta: camera = base_from_gripper * gripper_from_camera (recovered)",
+              "orange dots: reconstructed scene points (metric, base frame)"};
   // The points are in the gripper frame of position 1 (P_j = Y₁⁻¹ S_j).
   if (!o.input.baseFromGripper.empty())
     for (const auto& p : o.result.pointsInGripper)
@@ -130,6 +133,7 @@ widgets::ChartSpec selfCalibResidualChart(const SelfCalibOutcome& o) {
   c.title = "Reprojection RMS per image (final values)";
   c.xTitle = "image (position i)";
   c.yTitle = "RMS (px)";
+  c.integerX = true;
   widgets::ChartSeries bars;
   bars.name = "per image";
   bars.style = widgets::ChartSeries::Style::Bars;

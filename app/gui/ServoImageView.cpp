@@ -57,31 +57,36 @@ void ServoImageView::paintEvent(QPaintEvent*) {
     for (const auto& x : img) grow(x);
   const double margin = 0.05 * std::max(u1 - u0, v1 - v0);
   u0 -= margin, v0 -= margin, u1 += margin, v1 += margin;
-  const QRectF area = QRectF(rect()).adjusted(48, 34, -12, -30);
+  const QRectF area = QRectF(rect()).adjusted(52, 40, -12, -44);
   const double scale = std::min(area.width() / (u1 - u0), area.height() / (v1 - v0));
   const QPointF origin(area.left() + 0.5 * (area.width() - scale * (u1 - u0)) - scale * u0,
                        area.top() + 0.5 * (area.height() - scale * (v1 - v0)) - scale * v0);
   auto at = [&](const Eigen::Vector2d& x) {
     return QPointF(origin.x() + scale * x.x(), origin.y() + scale * x.y());
   };
-  // The image frame, then ticks along its top and left edges.
+  // The image frame, then ticks along the top and left of the drawn region.
   p.setPen(QPen(QColor(90, 90, 90), 1.5));
   p.setBrush(Qt::white);
   p.drawRect(QRectF(at({0, 0}), at({double(width_), double(height_)})));
   p.setPen(QColor(70, 70, 70));
-  const double step = tickStep(u1 - u0);
+  const QPointF topLeft = at({u0, v0});
+  const double step = tickStep(std::max(u1 - u0, v1 - v0));
   for (double u = std::ceil(u0 / step) * step; u <= u1; u += step) {
-    const QPointF q = at({u, v0});
-    p.drawLine(QPointF(q.x(), area.top() - 4), QPointF(q.x(), area.top()));
-    p.drawText(QRectF(q.x() - 30, area.top() - 20, 60, 14), Qt::AlignCenter, QString::number(u));
+    const double x = at({u, v0}).x();
+    p.drawLine(QPointF(x, topLeft.y() - 4), QPointF(x, topLeft.y()));
+    p.drawText(QRectF(x - 30, topLeft.y() - 20, 60, 14), Qt::AlignCenter, QString::number(u));
   }
   for (double v = std::ceil(v0 / step) * step; v <= v1; v += step) {
-    const QPointF q = at({u0, v});
-    p.drawText(QRectF(2, q.y() - 7, 40, 14), Qt::AlignRight | Qt::AlignVCenter, QString::number(v));
+    const double y = at({u0, v}).y();
+    p.drawLine(QPointF(topLeft.x() - 4, y), QPointF(topLeft.x(), y));
+    p.drawText(QRectF(topLeft.x() - 48, y - 7, 42, 14), Qt::AlignRight | Qt::AlignVCenter,
+               QString::number(v));
   }
-  p.drawText(QRectF(area.left(), 0, area.width(), 14), Qt::AlignCenter, tr("u (px) →"));
-  p.drawText(QRectF(0, area.bottom() + 6, width(), 20), Qt::AlignLeft | Qt::AlignVCenter,
-             tr("  v (px) ↓    ✕ goal s*   ○ start   ● now   — trajectory   (frame: %1 × %2 image)")
+  p.drawText(QRectF(topLeft.x(), topLeft.y() - 36, 200, 14), Qt::AlignLeft | Qt::AlignVCenter,
+             tr("u (px) →    v (px) ↓"));
+  p.drawText(QRectF(8, height() - 40, width() - 16, 36), Qt::AlignLeft | Qt::TextWordWrap,
+             tr("✕ goal s*   ○ start   ● now   — trajectory of each point b_j\n"
+                "frame: the %1 × %2 px image (u_c = v_c = 256)")
                  .arg(width_)
                  .arg(height_));
   // Trajectories, start and current points.

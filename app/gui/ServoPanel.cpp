@@ -46,7 +46,7 @@ const widgets::Rgb kColours[] = {{0.12, 0.47, 0.71}, {0.17, 0.63, 0.17}, {0.58, 
 
 widgets::ChartSpec errorChart(const ServoTrace& t, double tolerancePx) {
   widgets::ChartSpec c;
-  c.title = "Image error ||s* - s|| per iteration (log scale)";
+  c.title = "||s* - s|| per iteration (log scale)";
   c.xTitle = "iteration k (one command every t_e)";
   c.yTitle = "||s* - s|| (px)";
   c.logY = true;
@@ -104,6 +104,7 @@ ServoPanel::ServoPanel(QWidget* parent) : QWidget(parent), shared_(std::make_sha
   split->addWidget(charts);
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);
+  split->setSizes({1000, 1000});  // half each: the charts' titles need the width
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(buildSettings());
   layout->addWidget(split, 1);

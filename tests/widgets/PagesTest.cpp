@@ -9,6 +9,7 @@
 #include "gui/ServoPanel.h"
 #include "selfcalib/SelfCalibInput.h"
 #include "servo/ServoSimulation.h"
+#include "widgets/VtkView.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -25,11 +26,17 @@ using namespace hew;
 
 namespace {
 
+// The window at the screen's size (a page has no docks to widen it), after every visible
+// VTK view has drawn its latest frame.
 void screenshot(QWidget* w, const QString& name) {
   const QString dir = qEnvironmentVariable("HEW_SCREENSHOT_DIR");
   if (dir.isEmpty()) return;
-  QTest::qWait(400);  // the VTK views' frames arrive from the render thread
   const QSize size = w->screen()->size();
+  w->resize(w->screen()->availableGeometry().size());
+  QTest::qWait(200);
+  for (auto* v : w->findChildren<widgets::VtkView*>())
+    if (v->isVisible()) v->renderNow();
+  QTest::qWait(200);
   w->grab().save(QString("%1/%2-%3x%4.png").arg(dir, name).arg(size.width()).arg(size.height()));
 }
 
@@ -178,6 +185,8 @@ class PagesTest : public QObject {
     QVERIFY2(summary.contains(QString("after %1 iterations").arg((*sim)->iterations())),
              qPrintable(summary));
     screenshot(&w, "servo-case-f");
+    w.findChild<QTabWidget*>("servoCharts")->setCurrentIndex(1);
+    screenshot(&w, "servo-case-f-components");
   }
 
   void servoStopReturnsToIdle() {

@@ -240,11 +240,6 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   for (const auto& s : snap.samples) anchors.push_back(s.baseFromGripper.translation());
   if (snap.baseFromTarget) anchors.push_back(snap.baseFromTarget->translation());
   if (snap.baseFromCamera) anchors.push_back(snap.baseFromCamera->translation());
-  if (!snap.pointsInBase.empty()) {
-    Vector3d mean = Vector3d::Zero();
-    for (const auto& p : snap.pointsInBase) mean += p;
-    anchors.push_back(mean / static_cast<double>(snap.pointsInBase.size()));
-  }
   for (const auto& a : anchors) centre += a;
   centre /= static_cast<double>(anchors.size());
   for (const auto& a : anchors) extent = std::max(extent, (a - centre).norm());
@@ -420,13 +415,17 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       Rgb colour;
     };
     std::vector<Entry> entries;
-    for (SampleState st : {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
-                           SampleState::Excluded, SampleState::Rejected})
-      entries.push_back({std::string("sample ") + sampleStateName(st), stateColor(st)});
-    entries.push_back({"selected sample", kSelectedColour});
-    entries.push_back({"\u2014 screw axes agree", agreementColor(0.0)});
-    entries.push_back({"\u2014 at tolerance", agreementColor(1.0)});
-    entries.push_back({"\u2014 2x tolerance or more", agreementColor(2.0)});
+    for (const auto& text : snap.legend) entries.push_back({text, {0.15, 0.15, 0.20}});
+    if (snap.legend.empty()) {
+      for (SampleState st :
+           {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
+            SampleState::Excluded, SampleState::Rejected})
+        entries.push_back({std::string("sample ") + sampleStateName(st), stateColor(st)});
+      entries.push_back({"selected sample", kSelectedColour});
+      entries.push_back({"\u2014 screw axes agree", agreementColor(0.0)});
+      entries.push_back({"\u2014 at tolerance", agreementColor(1.0)});
+      entries.push_back({"\u2014 2x tolerance or more", agreementColor(2.0)});
+    }
     for (size_t k = 0; k < entries.size(); ++k) {
       auto line = vtkSmartPointer<vtkTextActor>::New();
       line->SetInput(entries[k].text.c_str());
@@ -479,7 +478,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     cam->SetViewAngle(30);
     // Fit the frames, then come closer: the bounds include long screw-axis segments.
     renderer->ResetCamera();
-    cam->Zoom(1.6);
+    // A reconstructed point cloud is what the view is for: keep all of it in view.
+    cam->Zoom(snap.pointsInBase.empty() ? 1.6 : 1.05);
     renderer->ResetCameraClippingRange();
   }
 }
