@@ -11,17 +11,21 @@ namespace {
 
 QString num(double v, int decimals) { return QString::number(v, 'f', decimals); }
 
-// Intrinsics: estimate, 1σ (bundle), and against the truth when there is one.
+// Intrinsics: estimate, 1σ (bundle), start, and the reference (simulated truth, or the
+// session's target-based intrinsics) when there is one.
 QString intrinsicsTable(const SelfCalibOutcome& o,
                         const std::optional<selfcalib::TruthComparison>& cmp) {
   const auto& r = o.result;
-  const bool truth = o.input.trueIntrinsics.has_value();
+  const std::optional<selfcalib::Intrinsics5>& ref =
+      o.input.trueIntrinsics ? o.input.trueIntrinsics : o.input.targetIntrinsics;
   const bool sigma = r.bundle && r.bundle->covarianceOk;
   QString h =
       "<table border=1 cellspacing=0 cellpadding=3><tr><th>intrinsic (px)</th><th>recovered</th>";
   if (sigma) h += "<th>1σ</th>";
   h += "<th>start</th>";
-  if (truth) h += "<th>truth</th><th>error (%)</th>";
+  if (ref)
+    h += o.input.trueIntrinsics ? "<th>truth</th><th>error (%)</th>"
+                                : "<th>target-based</th><th>difference (%)</th>";
   h += "</tr>";
   const char* names[] = {"α_u", "α_v", "skew", "u_c", "v_c"};
   const auto est = r.intrinsics.vector();
@@ -32,13 +36,35 @@ QString intrinsicsTable(const SelfCalibOutcome& o,
       h += QString("<td align=right>%1</td>")
                .arg(num(std::sqrt(std::max(0.0, r.bundle->covariance(k, k))), 2));
     h += QString("<td align=right>%1</td>").arg(num(start(k), 1));
-    if (truth)
+    if (ref && cmp)
       h += QString("<td align=right>%1</td><td align=right>%2</td>")
-               .arg(num(o.input.trueIntrinsics->vector()(k), 2),
-                    num(cmp->intrinsicsErrorPercent.vector()(k), 3));
+               .arg(num(ref->vector()(k), 2), num(cmp->intrinsicsErrorPercent.vector()(k), 3));
     h += "</tr>";
   }
   return h + "</table>";
+}
+
+// The run's result against the truth (simulated) or the session's target-based values.
+QString comparisonHtml(const SelfCalibOutcome& o, const selfcalib::TruthComparison& c) {
+  QString h = QString("<p style='background:#eef4fb;padding:4px'><b>%1</b> ")
+                  .arg(c.againstTruth ? "Against the simulated truth:"
+                                      : "Against the session's target-based values:");
+  if (c.hasCameraFromGripper)
+    h += QString("camera_from_gripper rotation %1 <b>%2°</b>, translation %1 <b>%3 mm</b>; ")
+             .arg(c.againstTruth ? "error" : "difference", num(c.rotationErrorDeg, 4),
+                  num(c.translationErrorMm, 3));
+  else
+    h += "no target-based hand-eye result in the session to compare X with; ";
+  if (std::isfinite(c.intrinsicsErrorPercent.alphaU))
+    h += QString("α_u %1 %, α_v %2 %.")
+             .arg(num(c.intrinsicsErrorPercent.alphaU, 3), num(c.intrinsicsErrorPercent.alphaV, 3));
+  h += "</p>";
+  if (!c.againstTruth && o.input.targetIntrinsics)
+    h += QString(
+             "<p><i>Target-based intrinsics from the session (%1); the run does not use them."
+             "</i></p>")
+             .arg(QString::fromStdString(o.input.targetIntrinsicsSource).toHtmlEscaped());
+  return h;
 }
 
 QString residualsHtml(const SelfCalibOutcome& o) {
@@ -74,14 +100,7 @@ QString selfCalibHtml(const SelfCalibOutcome& o) {
                r.path == "projective" ? "projective reconstruction, eq. 3.6, RQ of eq. 3.16"
                                       : "homography start, Euclidean bundle",
                num(r.uniqueness.axisSpreadDeg, 1), num(r.uniqueness.largestPitchM * 1000, 1));
-  if (cmp)
-    h += QString(
-             "<p style='background:#eef4fb;padding:4px'><b>Against the simulated truth:</b> "
-             "camera_from_gripper rotation error <b>%1°</b>, translation error <b>%2 mm</b>; "
-             "α_u %3 %, α_v %4 %.</p>")
-             .arg(num(cmp->rotationErrorDeg, 4), num(cmp->translationErrorMm, 3),
-                  num(cmp->intrinsicsErrorPercent.alphaU, 3),
-                  num(cmp->intrinsicsErrorPercent.alphaV, 3));
+  if (cmp) h += comparisonHtml(o, *cmp);
   h += intrinsicsTable(o, cmp);
   if (r.intrinsics.alphaU < 0)
     h += "<p><i>α_u &lt; 0: a left-handed image frame (as in thesis Tab. 3.1).</i></p>";
@@ -94,6 +113,10 @@ QString selfCalibHtml(const SelfCalibOutcome& o) {
     h += QString::fromStdString(jobs::transformHtml("gripper_from_camera (simulated truth)",
                                                     o.input.trueCameraFromGripper->inverse(),
                                                     nullptr));
+  else if (o.input.targetCameraFromGripper)
+    h += QString::fromStdString(
+        jobs::transformHtml("gripper_from_camera (target-based calibration of the session)",
+                            o.input.targetCameraFromGripper->inverse(), nullptr));
   return h;
 }
 

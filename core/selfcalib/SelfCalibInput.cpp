@@ -71,6 +71,19 @@ Status featureInput(const session::Session& s, const std::string& sessionPath, F
   return Status::ok();
 }
 
+// The session's own target-based values, for the comparison only.
+void targetKnowledge(const session::Session& s, SelfCalibInput* in) {
+  if (s.camera) {
+    const auto& k = s.camera->intrinsics;
+    in->targetIntrinsics = Intrinsics5{k.fx, k.fy, k.skew, k.cx, k.cy};
+    in->targetIntrinsicsSource = s.camera->source;
+  }
+  if (s.result && s.result->report && s.result->report->selected >= 0) {
+    const auto& r = s.result->report->results[static_cast<size_t>(s.result->report->selected)];
+    if (r.ok) in->targetCameraFromGripper = r.handEye.inverse();  // handEye: gripper_from_camera
+  }
+}
+
 }  // namespace
 
 Expected<SelfCalibInput> loadSessionInput(const std::string& sessionPath,
@@ -87,6 +100,7 @@ Expected<SelfCalibInput> loadSessionInput(const std::string& sessionPath,
         "self-calibration needs an eye-in-hand session (the camera on the gripper)");
   SelfCalibInput in;
   in.features = features;
+  targetKnowledge(*loaded, &in);
   const Status st = corners ? cornerInput(*loaded, sessionPath, progress, stop, &in)
                             : featureInput(*loaded, sessionPath, kind, progress, stop, &in);
   if (!st) return st;
@@ -130,21 +144,35 @@ SelfCalibOptions selfCalibOptionsFor(const SelfCalibInput& input, const SelfCali
 
 std::optional<TruthComparison> compareToTruth(const SelfCalibInput& input,
                                               const SelfCalibResult& result) {
-  if (!input.trueIntrinsics || !input.trueCameraFromGripper) return std::nullopt;
+  const bool truth = input.trueIntrinsics.has_value();
+  const std::optional<Intrinsics5>& refK = truth ? input.trueIntrinsics : input.targetIntrinsics;
+  const std::optional<geometry::Rigid3>& refX =
+      truth ? input.trueCameraFromGripper : input.targetCameraFromGripper;
+  if (!refK && !refX) return std::nullopt;
   TruthComparison c;
-  const geometry::Rigid3& truth = *input.trueCameraFromGripper;
-  c.rotationErrorDeg =
-      geometry::angleBetween(result.cameraFromGripper.rotation(), truth.rotation());
-  c.translationErrorMm =
-      (result.cameraFromGripper.translation() - truth.translation()).norm() * 1000.0;
-  const Intrinsics5& t = *input.trueIntrinsics;
-  const Intrinsics5& e = result.intrinsics;
-  auto pct = [](double est, double tru, double scale) {
-    return std::abs(est - tru) / std::abs(scale) * 100.0;
-  };
-  c.intrinsicsErrorPercent = {pct(e.alphaU, t.alphaU, t.alphaU), pct(e.alphaV, t.alphaV, t.alphaV),
-                              pct(e.skew, t.skew, t.alphaV), pct(e.uc, t.uc, t.alphaV),
-                              pct(e.vc, t.vc, t.alphaV)};
+  c.againstTruth = truth;
+  c.hasCameraFromGripper = refX.has_value();
+  if (refX) {
+    c.rotationErrorDeg =
+        geometry::angleBetween(result.cameraFromGripper.rotation(), refX->rotation()) * 180.0 /
+        M_PI;
+    c.translationErrorMm =
+        (result.cameraFromGripper.translation() - refX->translation()).norm() * 1000.0;
+  }
+  if (refK) {
+    const Intrinsics5& t = *refK;
+    const Intrinsics5& e = result.intrinsics;
+    // A session's fx is positive; α_u < 0 only says the image frame is left-handed.
+    const double au = truth ? e.alphaU : std::abs(e.alphaU);
+    auto pct = [](double est, double tru, double scale) {
+      return std::abs(est - tru) / std::abs(scale) * 100.0;
+    };
+    c.intrinsicsErrorPercent = {pct(au, t.alphaU, t.alphaU), pct(e.alphaV, t.alphaV, t.alphaV),
+                                pct(e.skew, t.skew, t.alphaV), pct(e.uc, t.uc, t.alphaV),
+                                pct(e.vc, t.vc, t.alphaV)};
+  } else {
+    c.intrinsicsErrorPercent = {NAN, NAN, NAN, NAN, NAN};
+  }
   return c;
 }
 

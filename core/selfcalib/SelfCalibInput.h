@@ -27,6 +27,11 @@ struct SelfCalibInput {
   // The truth when the input is simulated: intrinsics and X = camera_from_gripper.
   std::optional<Intrinsics5> trueIntrinsics;
   std::optional<geometry::Rigid3> trueCameraFromGripper;
+  // What the session already knows from its target (never used by the run, only shown next
+  // to the result): its intrinsics, and the hand-eye X of its last target-based calibration.
+  std::optional<Intrinsics5> targetIntrinsics;
+  std::string targetIntrinsicsSource;  // the session's "calibrated", "given", "file:…"
+  std::optional<geometry::Rigid3> targetCameraFromGripper;
   // The start of the linear step (§3.4.2) when the input brings one (synthetic: Tab. 3.1's
   // initialisation and X̃ off the truth by 5° and 2 cm, as in the study); otherwise the
   // controller's rough start.
@@ -59,11 +64,14 @@ struct SelfCalibSettings {
 // feature tracks (outliers) and none for target corners or synthetic tracks.
 SelfCalibOptions selfCalibOptionsFor(const SelfCalibInput& input, const SelfCalibSettings& s);
 
-// Errors of a result against the input's truth (nullopt without a truth).
+// Errors of a result against the input's truth, or else against the session's target-based
+// values (nullopt without either; `againstTruth` tells which).
 struct TruthComparison {
   double rotationErrorDeg = 0, translationErrorMm = 0;  // of camera_from_gripper
   Intrinsics5 intrinsicsErrorPercent;                   // |est − true| / |true| · 100
                                                         // (skew and centre: / α_v)
+  bool againstTruth = true;
+  bool hasCameraFromGripper = true;  // false: only the intrinsics could be compared
 };
 std::optional<TruthComparison> compareToTruth(const SelfCalibInput& input,
                                               const SelfCalibResult& result);

@@ -30,6 +30,9 @@ set_tests_properties(MainWindowTest PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMEN
 add_executable(PagesTest PagesTest.cpp)
 set_target_properties(PagesTest PROPERTIES AUTOMOC ON)
 target_link_libraries(PagesTest PRIVATE hew_gui Qt6::Test)
+target_compile_definitions(PagesTest PRIVATE HEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEW_WORKBENCH_EXE="$<TARGET_FILE:handeye-workbench>")
+add_dependencies(PagesTest handeye-workbench)
 if(HEW_XVFB_RUN)
   add_test(NAME PagesTest COMMAND ${HEW_XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:PagesTest>)
 else()

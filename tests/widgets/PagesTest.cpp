@@ -15,11 +15,14 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QProcess>
 #include <QPushButton>
 #include <QScreen>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace hew;
@@ -123,6 +126,55 @@ class PagesTest : public QObject {
     screenshot(&w, "selfcalib-synthetic");
     w.findChild<QTabWidget*>("selfCalibViews")->setCurrentIndex(1);
     screenshot(&w, "selfcalib-residuals");
+  }
+
+  void selfCalibrationOfTheVispSessionMatchesTheCore() {
+    // The real ViSP Franka set with its chessboard corners as anonymous tracks, imported and
+    // calibrated with the target by the command line, so that the page shows both.
+    QTemporaryDir dir;
+    const QString session = dir.filePath("visp.json");
+    const QString data =
+        QStringLiteral(HEW_SOURCE_DIR "/../shared/datasets/visp-franka-eye-in-hand");
+    if (!QFileInfo::exists(data)) QSKIP("../shared/datasets/visp-franka-eye-in-hand is not here");
+    QCOMPARE(
+        QProcess::execute(HEW_WORKBENCH_EXE, {"import", "visp", data, "--setup", "eye-in-hand",
+                                              "--target", "chessboard", "--cols", "9", "--rows",
+                                              "6", "--square", "0.0236", "-o", session}),
+        0);
+    QCOMPARE(
+        QProcess::execute(HEW_WORKBENCH_EXE, {"calibrate", session, "--max-rotation-residual-deg",
+                                              "1", "--max-translation-residual-mm", "10"}),
+        0);
+    gui::MainWindow w;
+    QVERIFY(showFullSize(w));
+    w.showPage(gui::Page::SelfCalibration);
+    gui::SelfCalibPanel* page = w.selfCalibPanel();
+    page->setSessionPath(session);
+    QSignalSpy finished(page, &gui::SelfCalibPanel::runFinished);
+    QTest::mouseClick(w.findChild<QPushButton*>("selfCalibRun"), Qt::LeftButton);
+    QVERIFY(finished.wait(240000));
+    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(page->resultText()));
+    QCOMPARE(page->jobRunner()->state(), gui::JobState::Done);
+
+    NullProgress progress;
+    auto in =
+        selfcalib::loadSessionInput(session.toStdString(), "target-corners", progress, StopToken());
+    QVERIFY2(in.hasValue(), in.status().message().c_str());
+    const selfcalib::SelfCalibOptions o = selfcalib::selfCalibOptionsFor(*in, page->settings());
+    auto r =
+        selfcalib::runSelfCalibration(o, in->tracks, in->baseFromGripper, progress, StopToken());
+    QVERIFY2(r.hasValue(), r.status().message().c_str());
+    const auto& got = page->outcome()->result;
+    QCOMPARE(QString::fromStdString(got.path), QString::fromStdString(r->path));
+    QVERIFY((got.intrinsics.vector() - r->intrinsics.vector()).norm() < 1e-6);
+    QVERIFY((got.cameraFromGripper.matrix() - r->cameraFromGripper.matrix()).norm() < 1e-9);
+    const QString text = page->resultText();
+    QVERIFY(text.contains(QString::number(r->intrinsics.alphaV, 'f', 2)));
+    QVERIFY(text.contains("target-based"));
+    const auto cmp = selfcalib::compareToTruth(*in, *r);
+    QVERIFY(cmp && !cmp->againstTruth && cmp->hasCameraFromGripper);
+    QVERIFY(text.contains(QString::number(cmp->rotationErrorDeg, 'f', 4)));
+    screenshot(&w, "selfcalib-visp");
   }
 
   void selfCalibrationRefusesParallelAxes() {
