@@ -1,5 +1,6 @@
 #include "gui/SelfCalibPanel.h"
 
+#include "gui/FormWidgets.h"
 #include "gui/SelfCalibViews.h"
 #include "widgets/ChartView.h"
 #include "widgets/SceneView.h"
@@ -24,19 +25,6 @@
 #include <QVBoxLayout>
 
 namespace hew::gui {
-
-namespace {
-QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QString& suffix,
-                     const QString& name) {
-  auto* s = new QDoubleSpinBox;
-  s->setRange(lo, hi);
-  s->setDecimals(decimals);
-  s->setValue(value);
-  s->setSuffix(suffix);
-  s->setObjectName(name);
-  return s;
-}
-}  // namespace
 
 SelfCalibPanel::SelfCalibPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("selfCalibPanel");
@@ -125,7 +113,7 @@ QWidget* SelfCalibPanel::buildInputBox() {
   positions_->setRange(3, 7);
   positions_->setValue(7);
   sf->addRow(tr("Robot positions"), positions_);
-  noise_ = spin(0, 5, 0.2, 2, tr(" px"), "selfCalibNoise");
+  noise_ = doubleSpin(0, 5, 0.2, 2, 0.1, tr(" px"), "selfCalibNoise");
   sf->addRow(tr("Image noise σ"), noise_);
   motions_ = new QComboBox;
   motions_->setObjectName("selfCalibMotions");
@@ -176,9 +164,9 @@ QWidget* SelfCalibPanel::buildBundleBox() {
   bundle_->setChecked(true);
   f->addRow(bundle_);
   const selfcalib::SelfCalibSettings d;
-  pixelSigma_ = spin(0.01, 10, d.pixelSigmaPx, 2, tr(" px"), "selfCalibPixelSigma");
-  robotSigmaDeg_ = spin(0, 10, d.robotSigmaDeg, 2, tr(" °"), "selfCalibRobotSigmaDeg");
-  robotSigmaMm_ = spin(0, 100, d.robotSigmaMm, 1, tr(" mm"), "selfCalibRobotSigmaMm");
+  pixelSigma_ = doubleSpin(0.01, 10, d.pixelSigmaPx, 2, 0.1, tr(" px"), "selfCalibPixelSigma");
+  robotSigmaDeg_ = doubleSpin(0, 10, d.robotSigmaDeg, 2, 0.1, tr(" °"), "selfCalibRobotSigmaDeg");
+  robotSigmaMm_ = doubleSpin(0, 100, d.robotSigmaMm, 1, 0.5, tr(" mm"), "selfCalibRobotSigmaMm");
   f->addRow(tr("Image noise σ"), pixelSigma_);
   f->addRow(tr("Robot rotation σ"), robotSigmaDeg_);
   f->addRow(tr("Robot translation σ"), robotSigmaMm_);

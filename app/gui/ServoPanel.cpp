@@ -1,5 +1,6 @@
 #include "gui/ServoPanel.h"
 
+#include "gui/FormWidgets.h"
 #include "gui/ServoImageView.h"
 #include "widgets/ChartView.h"
 
@@ -28,18 +29,6 @@ struct ServoPanel::Shared {
 };
 
 namespace {
-
-QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, double step,
-                     const QString& suffix, const QString& name) {
-  auto* s = new QDoubleSpinBox;
-  s->setRange(lo, hi);
-  s->setDecimals(decimals);
-  s->setSingleStep(step);
-  s->setValue(value);
-  s->setSuffix(suffix);
-  s->setObjectName(name);
-  return s;
-}
 
 const widgets::Rgb kColours[] = {{0.12, 0.47, 0.71}, {0.17, 0.63, 0.17}, {0.58, 0.40, 0.74},
                                  {1.00, 0.50, 0.05}, {0.09, 0.75, 0.81}, {0.55, 0.34, 0.29}};
@@ -156,11 +145,11 @@ QWidget* ServoPanel::buildSettings() {
   jacobian_->setObjectName("servoJacobian");
   jacobian_->addItems({tr("variable (pose every step)"), tr("constant (at the goal)")});
   cf->addRow(tr("Jacobian Ĵ"), jacobian_);
-  gain_ = spin(0.01, 5, d.gain, 2, 0.05, QString(), "servoGain");
+  gain_ = doubleSpin(0.01, 5, d.gain, 2, 0.05, QString(), "servoGain");
   cf->addRow(tr("Gain g"), gain_);
-  period_ = spin(0.001, 1, d.periodS, 3, 0.01, tr(" s"), "servoPeriod");
+  period_ = doubleSpin(0.001, 1, d.periodS, 3, 0.01, tr(" s"), "servoPeriod");
   cf->addRow(tr("Period t_e"), period_);
-  tolerance_ = spin(0.01, 50, d.tolerancePx, 2, 0.1, tr(" px"), "servoTolerance");
+  tolerance_ = doubleSpin(0.01, 50, d.tolerancePx, 2, 0.1, tr(" px"), "servoTolerance");
   cf->addRow(tr("Stop at ‖s* − s‖ <"), tolerance_);
   maxIterations_ = new QSpinBox;
   maxIterations_->setObjectName("servoMaxIterations");
@@ -179,7 +168,7 @@ QWidget* ServoPanel::buildSettings() {
   window_->setObjectName("servoWindow");
   window_->addItems({tr("fixed"), tr("depth-adapted")});
   sf->addRow(tr("Tracking windows"), window_);
-  noise_ = spin(0, 50, 1.0, 1, 0.5, tr(" grey"), "servoNoise");
+  noise_ = doubleSpin(0, 50, 1.0, 1, 0.5, tr(" grey"), "servoNoise");
   sf->addRow(tr("Image noise σ"), noise_);
   l->addWidget(sensing);
   auto enableImages = [this](int i) {

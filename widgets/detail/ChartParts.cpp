@@ -59,29 +59,33 @@ void styleChart(vtkChartXY* chart, const std::string& title, const std::string& 
   chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::AUTO);
 }
 
-vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
-                 const Rgb& c, float width, const std::string& name) {
+namespace {
+// One plot of `type` with the data and colour; null when no finite pair is left.
+vtkPlot* addPlot(vtkChartXY* chart, int type, const std::vector<double>& x,
+                 const std::vector<double>& y, const Rgb& c, const std::string& name) {
   auto t = xyTable(x, y);
   if (t->GetNumberOfRows() == 0) return nullptr;
-  vtkPlot* p = chart->AddPlot(vtkChart::LINE);
+  vtkPlot* p = chart->AddPlot(type);
   p->SetInputData(t, 0, 1);
   p->SetColor(static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
               static_cast<unsigned char>(c.b * 255), 255);
-  p->SetWidth(width);
   p->SetLabel(name);
+  return p;
+}
+}  // namespace
+
+vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
+                 const Rgb& c, float width, const std::string& name) {
+  vtkPlot* p = addPlot(chart, vtkChart::LINE, x, y, c, name);
+  if (p == nullptr) return nullptr;
+  p->SetWidth(width);
   if (auto* line = vtkPlotLine::SafeDownCast(p)) line->SetMarkerStyle(vtkPlotPoints::NONE);
   return p;
 }
 
 vtkPlot* addPoints(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
                    const Rgb& c, float size, const std::string& name) {
-  auto t = xyTable(x, y);
-  if (t->GetNumberOfRows() == 0) return nullptr;
-  vtkPlot* p = chart->AddPlot(vtkChart::POINTS);
-  p->SetInputData(t, 0, 1);
-  p->SetColor(static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
-              static_cast<unsigned char>(c.b * 255), 255);
-  p->SetLabel(name);
+  vtkPlot* p = addPlot(chart, vtkChart::POINTS, x, y, c, name);
   if (auto* pts = vtkPlotPoints::SafeDownCast(p)) {
     pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
     pts->SetMarkerSize(size);
@@ -91,14 +95,7 @@ vtkPlot* addPoints(vtkChartXY* chart, const std::vector<double>& x, const std::v
 
 vtkPlot* addBars(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
                  const Rgb& c, const std::string& name) {
-  auto t = xyTable(x, y);
-  if (t->GetNumberOfRows() == 0) return nullptr;
-  vtkPlot* p = chart->AddPlot(vtkChart::BAR);
-  p->SetInputData(t, 0, 1);
-  p->SetColor(static_cast<unsigned char>(c.r * 255), static_cast<unsigned char>(c.g * 255),
-              static_cast<unsigned char>(c.b * 255), 255);
-  p->SetLabel(name);
-  return p;
+  return addPlot(chart, vtkChart::BAR, x, y, c, name);
 }
 
 }  // namespace hew::widgets::detail
