@@ -4,3 +4,8 @@ hew_add_gtest(selfcalib_test
 hew_add_gtest(selfcalib_study_test
   SOURCES SelfCalibStudyTest.cpp
   DEPS hew::selfcalib LABELS slow TIMEOUT 300)
+# The inputs shared by `selfcalibrate` and the GUI page (library hew_selfcalib_session).
+if(TARGET hew_selfcalib_session)
+  hew_add_gtest(selfcalib_session_test SOURCES SelfCalibInputTest.cpp
+                DEPS hew::selfcalib_session LABELS unit)
+endif()
