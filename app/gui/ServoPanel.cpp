@@ -3,6 +3,7 @@
 #include "gui/FormWidgets.h"
 #include "gui/ServoImageView.h"
 #include "widgets/ChartView.h"
+#include "widgets/SceneView.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -75,6 +76,39 @@ widgets::ChartSpec componentChart(const ServoTrace& t) {
   return c;
 }
 
+// The cell in the fixed camera's frame (drawn as the "base"): the camera's frustum at the
+// origin, the gripper frame at about 25 images of the run (its true pose), the gripper points
+// at the last image. Eye-to-hand, as in chapter 5.
+widgets::SceneSnapshot gripperScene(const ServoTrace& t) {
+  widgets::SceneSnapshot s;
+  s.eyeInHand = false;
+  s.title = "servo: gripper path in the camera frame";
+  const size_t n = t.steps.size();
+  const size_t stride = std::max<size_t>(1, n / 25);
+  std::vector<size_t> shown;
+  for (size_t k = 0; k < n; k += stride) shown.push_back(k);
+  if (n > 0 && shown.back() != n - 1) shown.push_back(n - 1);  // the last image too
+  for (size_t k : shown) {
+    widgets::SampleView v;
+    v.id = "k" + std::to_string(t.steps[k].state.iteration);
+    v.baseFromGripper = t.steps[k].trueCameraFromGripper;
+    v.hasCameraPose = false;
+    s.samples.push_back(v);
+  }
+  const pose::PinholeIntrinsics k = servo::ServoSetup::thesisIntrinsics();
+  s.camera.width = s.camera.height = 512;
+  s.camera.fx = k.fx, s.camera.fy = k.fy, s.camera.cx = k.cx, s.camera.cy = k.cy;
+  s.cameraKnown = true;
+  s.baseFromCamera = geometry::Rigid3::identity();
+  if (n > 0)
+    for (const auto& p : servo::ServoSetup::thesisPoints())
+      s.pointsInBase.push_back(t.steps.back().trueCameraFromGripper * p);
+  s.legend = {"frame 'base' here = the fixed camera (camera frame, m)",
+              "spheres + axes: the gripper's true pose along the run",
+              "orange dots: the gripper points b_j at the last image"};
+  return s;
+}
+
 }  // namespace
 
 ServoPanel::ServoPanel(QWidget* parent) : QWidget(parent), shared_(std::make_shared<Shared>()) {
@@ -88,6 +122,9 @@ ServoPanel::ServoPanel(QWidget* parent) : QWidget(parent), shared_(std::make_sha
   charts->setObjectName("servoCharts");
   charts->addTab(errorNorm_, tr("‖s* − s‖"));
   charts->addTab(components_, tr("Error components"));
+  scene_ = new widgets::SceneView;
+  scene_->setObjectName("servoScene");
+  charts->addTab(scene_, tr("3D: gripper path"));
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(image_);
   split->addWidget(charts);
@@ -300,6 +337,8 @@ void ServoPanel::onFinished(const JobOutput& out) {
   const bool cancelled = out.status.code() == StatusCode::Cancelled;
   if (out.value.has_value()) shown_ = *std::any_cast<std::shared_ptr<const ServoTrace>>(out.value);
   redraw();
+  scene_->setSnapshot(gripperScene(shown_));  // at the end: a growing scene would re-frame
+  scene_->resetCamera();
   if (!out.status && !cancelled) {
     summary_->setText(QString("<span style='color:#b00000'>%1</span>")
                           .arg(QString::fromStdString(out.status.message()).toHtmlEscaped()));

@@ -5,7 +5,8 @@
 // experiment, exact projections or rendered blobs with the windowed tracker) are edited
 // here; Start runs the loop in this page's JobRunner, Stop cancels it. While it runs, the
 // worker appends each step to a shared trace that a GUI timer reads (no view is touched
-// from the worker), so the image-plane trajectories and the ‖s* − s‖ curve grow live.
+// from the worker), so the image-plane trajectories and the ‖s* − s‖ curve grow live; the
+// 3D view of the gripper's path is drawn when the run ends.
 
 #include "gui/JobRunner.h"
 #include "servo/ServoSimulation.h"
@@ -23,7 +24,8 @@ class QSpinBox;
 
 namespace hew::widgets {
 class ChartView;
-}
+class SceneView;
+}  // namespace hew::widgets
 
 namespace hew::gui {
 
@@ -84,6 +86,7 @@ class ServoPanel : public QWidget {
   ServoImageView* image_ = nullptr;
   widgets::ChartView* errorNorm_ = nullptr;
   widgets::ChartView* components_ = nullptr;
+  widgets::SceneView* scene_ = nullptr;
 };
 
 }  // namespace hew::gui

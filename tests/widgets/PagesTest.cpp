@@ -239,6 +239,8 @@ class PagesTest : public QObject {
     screenshot(&w, "servo-case-f");
     w.findChild<QTabWidget*>("servoCharts")->setCurrentIndex(1);
     screenshot(&w, "servo-case-f-components");
+    w.findChild<QTabWidget*>("servoCharts")->setCurrentIndex(2);
+    screenshot(&w, "servo-case-f-3d");
   }
 
   void servoStopReturnsToIdle() {
