@@ -245,6 +245,7 @@ class PagesTest : public QObject {
 
   void servoStopReturnsToIdle() {
     gui::MainWindow w;
+    QVERIFY(showFullSize(w));
     w.showPage(gui::Page::Servo);
     gui::ServoPanel* page = w.servoPanel();
     // A slow servo (g = 0.05 needs about 2000 rendered images) so that it is still running.
@@ -254,12 +255,18 @@ class PagesTest : public QObject {
     QSignalSpy finished(page, &gui::ServoPanel::runFinished);
     page->start();
     QCOMPARE(page->jobRunner()->state(), gui::JobState::Running);
-    QTest::qWait(300);  // some steps ran: the stop comes mid-run
+    // The page shows the run while it goes (the timer reads the worker's trace).
+    QTRY_VERIFY(page->trace().steps.size() >= 5);
+    QCOMPARE(page->jobRunner()->state(), gui::JobState::Running);
+    screenshot(&w, "servo-running");
     QTest::mouseClick(w.findChild<QPushButton*>("servoStop"), Qt::LeftButton);
     QVERIFY(finished.wait(120000));
     QCOMPARE(finished.at(0).at(0).toBool(), false);
     QCOMPARE(page->jobRunner()->state(), gui::JobState::Idle);
-    QVERIFY(!page->trace().converged);
+    const gui::ServoTrace t = page->trace();
+    QVERIFY(!t.converged);
+    QVERIFY(t.steps.size() >= 5);  // what ran before the stop is kept and shown
+    QCOMPARE(static_cast<int>(t.steps.size()), t.iterations);  // each image sent a command
     QVERIFY(page->summaryText().contains("Stopped"));
     QVERIFY(w.findChild<QPushButton*>("servoStart")->isEnabled());
   }
