@@ -175,25 +175,7 @@ QWidget* ServoPanel::buildSettings() {
   tf->addRow(tr("Model errors (case)"), errorCase_);
   l->addWidget(task);
 
-  auto* control = new QGroupBox(tr("Controller"));
-  auto* cf = new QFormLayout(control);
-  const servo::ServoOptions d;
-  jacobian_ = new QComboBox;
-  jacobian_->setObjectName("servoJacobian");
-  jacobian_->addItems({tr("variable (pose every step)"), tr("constant (at the goal)")});
-  cf->addRow(tr("Jacobian Ĵ"), jacobian_);
-  gain_ = doubleSpin(0.01, 5, d.gain, 2, 0.05, QString(), "servoGain");
-  cf->addRow(tr("Gain g"), gain_);
-  period_ = doubleSpin(0.001, 1, d.periodS, 3, 0.01, tr(" s"), "servoPeriod");
-  cf->addRow(tr("Period t_e"), period_);
-  tolerance_ = doubleSpin(0.01, 50, d.tolerancePx, 2, 0.1, tr(" px"), "servoTolerance");
-  cf->addRow(tr("Stop at ‖s* − s‖ <"), tolerance_);
-  maxIterations_ = new QSpinBox;
-  maxIterations_->setObjectName("servoMaxIterations");
-  maxIterations_->setRange(1, 100000);
-  maxIterations_->setValue(d.maxIterations);
-  cf->addRow(tr("Max iterations"), maxIterations_);
-  l->addWidget(control);
+  l->addWidget(buildControllerBox());
 
   auto* sensing = new QGroupBox(tr("Camera"));
   auto* sf = new QFormLayout(sensing);
@@ -235,6 +217,28 @@ QWidget* ServoPanel::buildSettings() {
   w->setMinimumWidth(330);
   w->setMaximumWidth(400);
   return w;
+}
+
+QWidget* ServoPanel::buildControllerBox() {
+  auto* control = new QGroupBox(tr("Controller"));
+  auto* cf = new QFormLayout(control);
+  const servo::ServoOptions d;
+  jacobian_ = new QComboBox;
+  jacobian_->setObjectName("servoJacobian");
+  jacobian_->addItems({tr("variable (pose every step)"), tr("constant (at the goal)")});
+  cf->addRow(tr("Jacobian Ĵ"), jacobian_);
+  gain_ = doubleSpin(0.01, 5, d.gain, 2, 0.05, QString(), "servoGain");
+  cf->addRow(tr("Gain g"), gain_);
+  period_ = doubleSpin(0.001, 1, d.periodS, 3, 0.01, tr(" s"), "servoPeriod");
+  cf->addRow(tr("Period t_e"), period_);
+  tolerance_ = doubleSpin(0.01, 50, d.tolerancePx, 2, 0.1, tr(" px"), "servoTolerance");
+  cf->addRow(tr("Stop at ‖s* − s‖ <"), tolerance_);
+  maxIterations_ = new QSpinBox;
+  maxIterations_->setObjectName("servoMaxIterations");
+  maxIterations_->setRange(1, 100000);
+  maxIterations_->setValue(d.maxIterations);
+  cf->addRow(tr("Max iterations"), maxIterations_);
+  return control;
 }
 
 servo::ServoSimOptions ServoPanel::simOptions() const {

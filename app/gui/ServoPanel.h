@@ -61,6 +61,7 @@ class ServoPanel : public QWidget {
  private:
   struct Shared;
   QWidget* buildSettings();
+  QWidget* buildControllerBox();  // g, t_e, tolerance, Jacobian, iterations
   void onFinished(const JobOutput& out);
   void pullTrace();  // GUI thread: copies the worker's new steps and redraws
   void redraw();
