@@ -3,6 +3,7 @@
 #include "gui/FormWidgets.h"
 #include "gui/SelfCalibViews.h"
 #include "widgets/ChartView.h"
+#include "widgets/ImageView.h"
 #include "widgets/SceneView.h"
 
 #include <QCheckBox>
@@ -63,6 +64,8 @@ SelfCalibPanel::SelfCalibPanel(QWidget* parent) : QWidget(parent) {
 
   text_ = new QTextBrowser;
   text_->setObjectName("selfCalibResult");
+  // Break lines between words only (QTextEdit's default also breaks inside "0.64").
+  text_->setWordWrapMode(QTextOption::WordWrap);
   text_->setHtml(tr("<p>Choose an input and press <b>Run self-calibration</b> (Ctrl+Return).</p>"));
   auto* views = new QTabWidget;
   views->setObjectName("selfCalibViews");
@@ -70,13 +73,18 @@ SelfCalibPanel::SelfCalibPanel(QWidget* parent) : QWidget(parent) {
   scene_->setObjectName("selfCalibScene");
   residuals_ = new widgets::ChartView;
   residuals_->setObjectName("selfCalibResiduals");
-  views->addTab(scene_, tr("3D: gripper and camera frames, reconstructed points"));
+  views->setUsesScrollButtons(true);  // the tab bar must not widen the page
+  views->addTab(scene_, tr("3D: frames and points"));
+  views->setTabToolTip(0, tr("Gripper frames, camera frusta through the recovered X and the "
+                             "reconstructed points"));
   views->addTab(residuals_, tr("Residuals per image"));
+  views->addTab(buildTrackView(), tr("Tracks on the images"));
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(text_);
   split->addWidget(views);
   split->setStretchFactor(0, 2);
   split->setStretchFactor(1, 3);
+  split->setSizes({440, 560});  // the result's tables need about 440 px
 
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(settings);
@@ -234,6 +242,7 @@ void SelfCalibPanel::run() {
                                            progress, stop);
     if (!r) return {r.status(), {}};
     out->result = std::move(*r);
+    out->residuals = selfcalib::imageResiduals(out->input, out->result);
     return {Status::ok(), std::shared_ptr<const SelfCalibOutcome>(std::move(out))};
   });
   setRunning(true);
@@ -286,6 +295,55 @@ void SelfCalibPanel::showOutcome(const SelfCalibOutcome& o) {
   scene_->setSnapshot(selfCalibSnapshot(o));
   scene_->resetCamera();
   residuals_->setChart(selfCalibResidualChart(o));
+  imageIndex_->setRange(1, std::max(1, static_cast<int>(o.residuals.size())));
+  imageIndex_->setValue(1);
+  showImage(0);
+}
+
+QWidget* SelfCalibPanel::buildTrackView() {
+  auto* w = new QWidget;
+  auto* l = new QVBoxLayout(w);
+  l->setContentsMargins(2, 2, 2, 2);
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel(tr("Image")));
+  imageIndex_ = new QSpinBox;
+  imageIndex_->setObjectName("selfCalibImageIndex");
+  imageIndex_->setRange(1, 1);
+  row->addWidget(imageIndex_);
+  imageNote_ = new QLabel(tr("Run to see each image's tracks."));
+  imageNote_->setWordWrap(true);
+  row->addWidget(imageNote_, 1);
+  l->addLayout(row);
+  image_ = new widgets::ImageView;
+  image_->setObjectName("selfCalibImage");
+  l->addWidget(image_, 1);
+  connect(imageIndex_, &QSpinBox::valueChanged, this, [this](int v) { showImage(v - 1); });
+  return w;
+}
+
+void SelfCalibPanel::showImage(int index) {
+  if (!outcome_ || index < 0 || index >= static_cast<int>(outcome_->residuals.size())) {
+    image_->setSample(nullptr, widgets::CameraIntrinsics(), 1.0);
+    return;
+  }
+  const auto& in = outcome_->input;
+  const auto i = static_cast<size_t>(index);
+  widgets::SampleView v;
+  v.id = i < in.ids.size() ? in.ids[i] : std::to_string(i + 1);
+  v.imagePath = i < in.imagePaths.size() ? in.imagePaths[i] : std::string();
+  v.detectedCorners = outcome_->residuals[i].observedPx;
+  v.reprojectedCorners = outcome_->residuals[i].predictedPx;
+  widgets::CameraIntrinsics camera;
+  camera.width = in.width;
+  camera.height = in.height;
+  image_->setSample(&v, camera, 1.0);
+  imageNote_->setText(
+      tr("%1 tracks seen: green circles the observed pixels, red crosses their "
+         "reprojection, yellow the residual ×%2. RMS %3 px.")
+          .arg(v.detectedCorners.size())
+          .arg(image_->magnification(), 0, 'f', 0)
+          .arg(i < outcome_->result.perImageRmsPx.size() ? outcome_->result.perImageRmsPx[i] : 0.0,
+               0, 'f', 3));
 }
 
 }  // namespace hew::gui

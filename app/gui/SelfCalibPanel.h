@@ -5,7 +5,8 @@
 // `selfcalibrate` takes (selfcalib/SelfCalibInput.h). The run is a core controller in this
 // page's own JobRunner (progress, cancel); the page shows the recovered intrinsics and
 // X = camera_from_gripper, their errors against the truth when the input is simulated, the
-// residuals, the cameras and the reconstructed points in 3D and the per-image RMS.
+// residuals, the cameras and the reconstructed points in 3D, the per-image RMS and each
+// image's tracks beside their reprojections.
 
 #include "gui/JobRunner.h"
 #include "selfcalib/SelfCalibInput.h"
@@ -27,6 +28,7 @@ class QTextBrowser;
 
 namespace hew::widgets {
 class ChartView;
+class ImageView;
 class SceneView;
 }  // namespace hew::widgets
 
@@ -36,6 +38,7 @@ namespace hew::gui {
 struct SelfCalibOutcome {
   selfcalib::SelfCalibInput input;
   selfcalib::SelfCalibResult result;
+  std::vector<selfcalib::ImageResiduals> residuals;  // per image: tracks and reprojections
 };
 
 class SelfCalibPanel : public QWidget {
@@ -65,6 +68,8 @@ class SelfCalibPanel : public QWidget {
   void onFinished(const JobOutput& out);
   void showOutcome(const SelfCalibOutcome& o);
   void setRunning(bool running);
+  QWidget* buildTrackView();
+  void showImage(int index);  // the tracks of image `index` (0-based) and their reprojections
 
   JobRunner job_;
   std::shared_ptr<const SelfCalibOutcome> outcome_;
@@ -87,6 +92,9 @@ class SelfCalibPanel : public QWidget {
   QTextBrowser* text_ = nullptr;
   widgets::SceneView* scene_ = nullptr;
   widgets::ChartView* residuals_ = nullptr;
+  QSpinBox* imageIndex_ = nullptr;
+  QLabel* imageNote_ = nullptr;
+  widgets::ImageView* image_ = nullptr;
 };
 
 }  // namespace hew::gui

@@ -1,6 +1,7 @@
 #include "selfcalib/SelfCalibInput.h"
 
 #include "geometry/Rotation.h"
+#include "selfcalib/EuclideanBundle.h"
 #include "selfcalib/Tracks.h"
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"
@@ -44,6 +45,7 @@ Status cornerInput(session::Session& s, const std::string& sessionPath, Progress
     in->height = x.detection->imageHeight;
     in->baseFromGripper.push_back(x.baseFromGripper);
     in->ids.push_back(x.id);
+    in->imagePaths.push_back(session::resolveImage(x.image, sessionPath));
   }
   in->tracks = cornerTracks(detections);
   return Status::ok();
@@ -62,6 +64,7 @@ Status featureInput(const session::Session& s, const std::string& sessionPath, F
     images.push_back(img);
     in->baseFromGripper.push_back(x.baseFromGripper);
     in->ids.push_back(x.id);
+    in->imagePaths.push_back(session::resolveImage(x.image, sessionPath));
   }
   FeatureTrackOptions fo;
   fo.kind = kind;
@@ -174,6 +177,26 @@ std::optional<TruthComparison> compareToTruth(const SelfCalibInput& input,
     c.intrinsicsErrorPercent = {NAN, NAN, NAN, NAN, NAN};
   }
   return c;
+}
+
+std::vector<ImageResiduals> imageResiduals(const SelfCalibInput& input,
+                                           const SelfCalibResult& result) {
+  std::vector<geometry::Rigid3> motions = gripperMotionsFromFirst(input.baseFromGripper);
+  // The bundle's robot corrections, as it applied them (EuclideanBundle.cpp).
+  if (result.bundle && result.bundle->robotCorrections.size() == motions.size())
+    for (size_t i = 0; i < motions.size(); ++i)
+      motions[i] = result.bundle->robotCorrections[i].inverse() * motions[i];
+  std::vector<ImageResiduals> out(motions.size());
+  const auto& tracks = input.tracks.tracks;
+  for (size_t j = 0; j < tracks.size() && j < result.pointsInGripper.size(); ++j)
+    for (size_t o = 0; o < tracks[j].images.size(); ++o) {
+      const auto i = static_cast<size_t>(tracks[j].images[o]);
+      if (i >= out.size()) continue;
+      out[i].observedPx.push_back(tracks[j].pixels[o]);
+      out[i].predictedPx.push_back(projectGripperPoint(result.intrinsics, result.cameraFromGripper,
+                                                       motions[i], result.pointsInGripper[j]));
+    }
+  return out;
 }
 
 }  // namespace hew::selfcalib

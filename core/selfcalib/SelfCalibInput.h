@@ -22,6 +22,7 @@ struct SelfCalibInput {
   TrackSet tracks;
   std::vector<geometry::Rigid3> baseFromGripper;  // one per image
   std::vector<std::string> ids;                   // sample ids (synthetic: "p1", "p2", …)
+  std::vector<std::string> imagePaths;            // resolved image files (synthetic: none)
   int width = 0, height = 0;                      // image size (px)
   std::string features;                           // how the tracks were made
   // The truth when the input is simulated: intrinsics and X = camera_from_gripper.
@@ -75,5 +76,13 @@ struct TruthComparison {
 };
 std::optional<TruthComparison> compareToTruth(const SelfCalibInput& input,
                                               const SelfCalibResult& result);
+
+// Every observation of image i beside its reprojection through the result (C, X, the points
+// and, after the bundle, the robot corrections Δ_i): what the per-image RMS is made of.
+struct ImageResiduals {
+  std::vector<Eigen::Vector2d> observedPx, predictedPx;
+};
+std::vector<ImageResiduals> imageResiduals(const SelfCalibInput& input,
+                                           const SelfCalibResult& result);
 
 }  // namespace hew::selfcalib

@@ -126,6 +126,8 @@ class PagesTest : public QObject {
     screenshot(&w, "selfcalib-synthetic");
     w.findChild<QTabWidget*>("selfCalibViews")->setCurrentIndex(1);
     screenshot(&w, "selfcalib-residuals");
+    w.findChild<QTabWidget*>("selfCalibViews")->setCurrentIndex(2);
+    screenshot(&w, "selfcalib-tracks");
   }
 
   void selfCalibrationOfTheVispSessionMatchesTheCore() {
@@ -175,6 +177,10 @@ class PagesTest : public QObject {
     QVERIFY(cmp && !cmp->againstTruth && cmp->hasCameraFromGripper);
     QVERIFY(text.contains(QString::number(cmp->rotationErrorDeg, 'f', 4)));
     screenshot(&w, "selfcalib-visp");
+    w.findChild<QTabWidget*>("selfCalibViews")->setCurrentIndex(2);
+    w.findChild<QSpinBox*>("selfCalibImageIndex")->setValue(3);
+    QTest::qWait(500);  // the image is decoded in a worker
+    screenshot(&w, "selfcalib-visp-tracks");
   }
 
   void selfCalibrationRefusesParallelAxes() {

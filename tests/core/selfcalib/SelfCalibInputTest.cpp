@@ -58,6 +58,27 @@ TEST(SelfCalibInput, ComparesInDegreesAndMillimetres) {
   EXPECT_FALSE(compareToTruth(none, r).has_value());
 }
 
+TEST(SelfCalibInput, ImageResidualsMakeThePerImageRms) {
+  SceneOptions so;
+  so.noisePx = 0.3;
+  const SelfCalibInput in = syntheticInput(so);
+  SelfCalibSettings s;  // with robot-pose corrections in the bundle
+  NullProgress quiet;
+  auto r = runSelfCalibration(selfCalibOptionsFor(in, s), in.tracks, in.baseFromGripper, quiet,
+                              StopToken());
+  ASSERT_TRUE(r.hasValue()) << r.status().message();
+  const auto res = imageResiduals(in, *r);
+  ASSERT_EQ(res.size(), r->perImageRmsPx.size());
+  for (size_t i = 0; i < res.size(); ++i) {
+    ASSERT_EQ(res[i].observedPx.size(), res[i].predictedPx.size());
+    double sum = 0;
+    for (size_t k = 0; k < res[i].observedPx.size(); ++k)
+      sum += (res[i].observedPx[k] - res[i].predictedPx[k]).squaredNorm();
+    EXPECT_NEAR(std::sqrt(sum / static_cast<double>(res[i].observedPx.size())), r->perImageRmsPx[i],
+                1e-9);
+  }
+}
+
 TEST(SelfCalibInput, RefusesABadSessionOrFeatureName) {
   NullProgress quiet;
   auto missing =
