@@ -196,6 +196,27 @@ vtkSmartPointer<vtkActor> tubes(LineBatch& lines, double radius) {
   return a;
 }
 
+// Reconstructed scene points as screen-sized dots.
+vtkSmartPointer<vtkActor> pointCloud(const std::vector<Vector3d>& points, const Rgb& c) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> verts;
+  for (const auto& p : points) {
+    const vtkIdType id = pts->InsertNextPoint(p.data());
+    verts->InsertNextCell(1, &id);
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetVerts(verts);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(pd);
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(m);
+  a->GetProperty()->SetColor(c.r, c.g, c.b);
+  a->GetProperty()->SetPointSize(4.0f);
+  a->PickableOff();
+  return a;
+}
+
 }  // namespace
 
 void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out,
@@ -273,6 +294,7 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   if (!frusta.empty()) add(frusta.actor(1.5));
   if (!chain.empty()) add(chain.actor(1.0));
   if (!observations.empty()) add(observations.actor(2.5));
+  if (!snap.pointsInBase.empty()) add(pointCloud(snap.pointsInBase, {0.80, 0.35, 0.10}));
 
   // Sample markers: one sphere per sample at the gripper origin, coloured by state; the
   // cell array "sample" lets a click find which sample it hit.
@@ -393,13 +415,17 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       Rgb colour;
     };
     std::vector<Entry> entries;
-    for (SampleState st : {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
-                           SampleState::Excluded, SampleState::Rejected})
-      entries.push_back({std::string("sample ") + sampleStateName(st), stateColor(st)});
-    entries.push_back({"selected sample", kSelectedColour});
-    entries.push_back({"\u2014 screw axes agree", agreementColor(0.0)});
-    entries.push_back({"\u2014 at tolerance", agreementColor(1.0)});
-    entries.push_back({"\u2014 2x tolerance or more", agreementColor(2.0)});
+    for (const auto& text : snap.legend) entries.push_back({text, {0.15, 0.15, 0.20}});
+    if (snap.legend.empty()) {
+      for (SampleState st :
+           {SampleState::Good, SampleState::OverThreshold, SampleState::Inconsistent,
+            SampleState::Excluded, SampleState::Rejected})
+        entries.push_back({std::string("sample ") + sampleStateName(st), stateColor(st)});
+      entries.push_back({"selected sample", kSelectedColour});
+      entries.push_back({"\u2014 screw axes agree", agreementColor(0.0)});
+      entries.push_back({"\u2014 at tolerance", agreementColor(1.0)});
+      entries.push_back({"\u2014 2x tolerance or more", agreementColor(2.0)});
+    }
     for (size_t k = 0; k < entries.size(); ++k) {
       auto line = vtkSmartPointer<vtkTextActor>::New();
       line->SetInput(entries[k].text.c_str());
@@ -452,7 +478,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     cam->SetViewAngle(30);
     // Fit the frames, then come closer: the bounds include long screw-axis segments.
     renderer->ResetCamera();
-    cam->Zoom(1.6);
+    // A reconstructed point cloud is what the view is for: keep all of it in view.
+    cam->Zoom(snap.pointsInBase.empty() ? 1.6 : 1.05);
     renderer->ResetCameraClippingRange();
   }
 }
