@@ -111,6 +111,8 @@ int runCalibrate(const CalibrateArgs& a) {
   else if (!r.refinementError.empty())
     std::cerr << "warning: reprojection refinement: " << r.refinementError << "\n";
   for (const auto& f : r.assessment.verdict.flagged) std::cout << "  flagged " << f << "\n";
+  for (const auto& o : r.assessment.verdict.outliers)
+    std::cout << "  excluded automatically " << o << "\n";
   const int code = r.assessment.verdict.exitCode;
   (code == 0 ? std::cout : std::cerr)
       << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";

@@ -67,7 +67,7 @@ bool sameSolve(const SolverSettings& a, const SolverSettings& b) {
   return a.setup == b.setup && x.motions == y.motions && x.methods == y.methods &&
          x.invariantAngleToleranceDeg == y.invariantAngleToleranceDeg &&
          x.invariantPitchToleranceMm == y.invariantPitchToleranceMm && x.refine == y.refine &&
-         x.refineIntrinsics == y.refineIntrinsics;
+         x.refineIntrinsics == y.refineIntrinsics && x.rejectOutliers == y.rejectOutliers;
 }
 
 // The same result judged with other thresholds (the assessment and verdict are re-decided

@@ -268,6 +268,8 @@ void MainWindow::buildMenus() {
                   [this] { excludeSelected(true); });
   edit->addAction(tr("I&nclude Selected Samples"), QKeySequence(tr("Shift+X")), this,
                   [this] { excludeSelected(false); });
+  edit->addAction(tr("&Keep Selected Samples (never exclude them automatically)"),
+                  QKeySequence(tr("Ctrl+K")), this, [this] { keepSelected(true); });
   edit->addAction(tr("&Remove Selected Samples"), QKeySequence::Delete, this,
                   &MainWindow::removeSelected);
   edit->addAction(tr("Select &Next Sample"), QKeySequence(tr("J")), this, [this] {

@@ -108,6 +108,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void setMessage(const QString& text, bool error = false);
   void excludeSelected(bool exclude);
+  void keepSelected(bool keep);
   void removeSelected();
   bool maybeSave();
   std::vector<size_t> selectedRows() const;

@@ -268,6 +268,18 @@ void MainWindow::excludeSelected(bool exclude) {
       new SetExcludedCommand(&doc_, rows, exclude, exclude ? "excluded by the user" : ""));
 }
 
+// Keep: the automatic outlier rejection never excludes these samples (undoable; the result,
+// computed without them, is cleared until the next solve).
+void MainWindow::keepSelected(bool keep) {
+  const auto rows = selectedRows();
+  if (rows.empty()) return;
+  std::vector<session::Sample> samples = doc_.samples();
+  for (size_t i : rows)
+    if (i < samples.size()) samples[i].keep = keep;
+  doc_.undoStack()->push(
+      new SetSamplesCommand(&doc_, samples, tr("Keep %1 sample(s)").arg(rows.size())));
+}
+
 void MainWindow::removeSelected() {
   const auto rows = selectedRows();
   if (rows.empty()) return;

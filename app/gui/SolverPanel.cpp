@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -15,8 +16,12 @@
 namespace hew::gui {
 
 namespace {
-const handeye::Method kMethods[4] = {handeye::Method::TsaiLenz, handeye::Method::Quaternion,
-                                     handeye::Method::Nonlinear, handeye::Method::NonlinearReduced};
+constexpr int kMethodCount = 7;
+const handeye::Method kMethods[kMethodCount] = {
+    handeye::Method::TsaiLenzWeighted, handeye::Method::QuaternionWeighted,
+    handeye::Method::Nonlinear,        handeye::Method::MaximumLikelihood,
+    handeye::Method::TsaiLenz,         handeye::Method::Quaternion,
+    handeye::Method::NonlinearReduced};
 const handeye::MotionSet kMotionSets[4] = {handeye::MotionSet::Auto, handeye::MotionSet::First,
                                            handeye::MotionSet::Consecutive,
                                            handeye::MotionSet::AllPairs};
@@ -35,13 +40,15 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   motions_->setObjectName("motionSetCombo");
   motions_->addItems({tr("auto"), tr("first (eq. 2.9)"), tr("consecutive"), tr("all pairs")});
   form->addRow(tr("Motions"), motions_);
-  auto* methodsBox = new QHBoxLayout;
-  const char* labels[4] = {"Tsai–Lenz (2.40)", "quaternion (2.41)", "nonlinear (2.43)",
-                           "nonlinear, exact reduced (2.43)"};
-  for (int i = 0; i < 4; ++i) {
+  auto* methodsBox = new QGridLayout;
+  const char* labels[kMethodCount] = {"Tsai–Lenz, weighted (2.40)", "quaternion, weighted (2.41)",
+                                      "nonlinear (2.43)",           "maximum likelihood",
+                                      "Tsai–Lenz as printed",       "quaternion as printed",
+                                      "nonlinear, exact reduced"};
+  for (int i = 0; i < kMethodCount; ++i) {
     methods_[i] = new QCheckBox(tr(labels[i]));
     methods_[i]->setObjectName(QString("method_%1").arg(handeye::methodName(kMethods[i])));
-    methodsBox->addWidget(methods_[i]);
+    methodsBox->addWidget(methods_[i], i / 4, i % 4);
     connect(methods_[i], &QCheckBox::toggled, this, [this] { emitEdit(tr("Change methods")); });
   }
   auto* methodsWidget = new QWidget;
@@ -50,18 +57,29 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Methods"), methodsWidget);
   maxRot_ = new QDoubleSpinBox;
   maxRot_->setObjectName("maxRotation");
-  maxRot_->setRange(0.001, 45);
+  maxRot_->setRange(0.0, 45);
+  maxRot_->setSpecialValueText(tr("none (3σ test)"));
+  maxRot_->setToolTip(
+      tr("Flag a sample the other samples predict farther than this. "
+         "None: only the statistical test (3σ of the estimated noise)."));
   maxRot_->setDecimals(3);
   maxRot_->setSingleStep(0.05);
   maxRot_->setSuffix(" °");
   maxTrans_ = new QDoubleSpinBox;
   maxTrans_->setObjectName("maxTranslation");
-  maxTrans_->setRange(0.01, 500);
+  maxTrans_->setRange(0.0, 500);
+  maxTrans_->setSpecialValueText(tr("none (3σ test)"));
+  maxTrans_->setToolTip(maxRot_->toolTip());
   maxTrans_->setDecimals(2);
   maxTrans_->setSingleStep(0.1);
   maxTrans_->setSuffix(" mm");
-  form->addRow(tr("Max rotation residual"), maxRot_);
-  form->addRow(tr("Max translation residual"), maxTrans_);
+  form->addRow(tr("Rotation tolerance"), maxRot_);
+  form->addRow(tr("Translation tolerance"), maxTrans_);
+  rejectOutliers_ = new QCheckBox(tr("Exclude outliers automatically (beyond 3σ, listed)"));
+  rejectOutliers_->setObjectName("rejectOutliers");
+  form->addRow(QString(), rejectOutliers_);
+  connect(rejectOutliers_, &QCheckBox::toggled, this,
+          [this] { emitEdit(tr("Change outlier rejection")); });
   layout->addLayout(form);
   connect(setup_, &QComboBox::currentIndexChanged, this, [this] { emitEdit(tr("Change setup")); });
   connect(motions_, &QComboBox::currentIndexChanged, this,
@@ -87,11 +105,14 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   status_->setWordWrap(true);
   status_->setObjectName("solverStatus");
   layout->addWidget(status_);
-  table_ = new QTableWidget(0, 7);
+  table_ = new QTableWidget(0, 9);
   table_->setObjectName("comparisonTable");
-  table_->setHorizontalHeaderLabels({tr("Method"), tr("Status"), tr("Rot. RMS (°)"),
-                                     tr("Trans. RMS (mm)"), tr("1σ rot. (°)"), tr("1σ trans. (mm)"),
-                                     tr("Time (ms)")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Method"), tr("Status"), tr("Predicted (°)"), tr("Predicted (mm)"), tr("Rot. RMS (°)"),
+       tr("Trans. RMS (mm)"), tr("1σ rot. (°)"), tr("1σ trans. (mm)"), tr("Time (ms)")});
+  table_->setToolTip(
+      tr("Predicted: mean error predicting each sample from the others "
+         "(leave-one-out); the recommended method predicts best."));
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -108,10 +129,11 @@ SolverSettings SolverPanel::collect() const {
   s.setup = setup_->currentIndex() == 1 ? handeye::Setup::EyeToHand : handeye::Setup::EyeInHand;
   s.calibration.motions = kMotionSets[std::max(0, motions_->currentIndex())];
   s.calibration.methods.clear();
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < kMethodCount; ++i)
     if (methods_[i]->isChecked()) s.calibration.methods.push_back(kMethods[i]);
   s.calibration.maxRotationResidualDeg = maxRot_->value();
   s.calibration.maxTranslationResidualMm = maxTrans_->value();
+  s.calibration.rejectOutliers = rejectOutliers_->isChecked();
   return s;
 }
 
@@ -128,12 +150,13 @@ void SolverPanel::setFrom(const SessionDocument& doc) {
   setup_->setCurrentIndex(current_.setup == handeye::Setup::EyeToHand ? 1 : 0);
   for (int i = 0; i < 4; ++i)
     if (kMotionSets[i] == current_.calibration.motions) motions_->setCurrentIndex(i);
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < kMethodCount; ++i)
     methods_[i]->setChecked(std::find(current_.calibration.methods.begin(),
                                       current_.calibration.methods.end(),
                                       kMethods[i]) != current_.calibration.methods.end());
   maxRot_->setValue(current_.calibration.maxRotationResidualDeg);
   maxTrans_->setValue(current_.calibration.maxTranslationResidualMm);
+  rejectOutliers_->setChecked(current_.calibration.rejectOutliers);
   table_->setRowCount(0);
   if (const handeye::HandEyeReport* r = doc.report()) {
     table_->setRowCount(static_cast<int>(r->results.size()));
@@ -149,21 +172,32 @@ void SolverPanel::setFrom(const SessionDocument& doc) {
       set(0, QString(handeye::methodName(m.method)) +
                  (row == r->selected ? tr("  (recommended)") : QString()));
       set(1, m.ok ? tr("ok") : QString::fromStdString(m.error));
-      set(2, m.ok ? QString::number(m.spread.rotationDegRms, 'f', 4) : "–");
-      set(3, m.ok ? QString::number(m.spread.translationMRms * 1000, 'f', 3) : "–");
-      set(4, m.uncertainty.available ? QString::number(m.uncertainty.rotationDeg, 'f', 4) : "–");
-      set(5, m.uncertainty.available ? QString::number(m.uncertainty.translationM * 1000, 'f', 3)
+      const bool p = m.ok && m.prediction.available;
+      set(2, p ? QString::number(m.prediction.rotationDegMean, 'f', 4) : "–");
+      set(3, p ? QString::number(m.prediction.translationMMean * 1000, 'f', 3) : "–");
+      set(4, m.ok ? QString::number(m.spread.rotationDegRms, 'f', 4) : "–");
+      set(5, m.ok ? QString::number(m.spread.translationMRms * 1000, 'f', 3) : "–");
+      set(6, m.uncertainty.available ? QString::number(m.uncertainty.rotationDeg, 'f', 4) : "–");
+      set(7, m.uncertainty.available ? QString::number(m.uncertainty.translationM * 1000, 'f', 3)
                                      : "–");
-      set(6, QString::number(m.timeUs / 1000.0, 'f', 2));
+      set(8, QString::number(m.timeUs / 1000.0, 'f', 2));
     }
     if (shown >= 0) table_->selectRow(shown);
-    status_->setText(tr("%1 samples, %2 motions (%3). %4")
-                         .arg(r->diagnostics.sampleCount)
-                         .arg(r->diagnostics.motionCount)
-                         .arg(QString::fromStdString(r->diagnostics.motionSet))
-                         .arg(r->diagnostics.warnings.empty()
-                                  ? QString()
-                                  : QString::fromStdString(r->diagnostics.warnings.front())));
+    QString text = tr("%1 samples, %2 motions (%3).")
+                       .arg(r->diagnostics.sampleCount)
+                       .arg(r->diagnostics.motionCount)
+                       .arg(QString::fromStdString(r->diagnostics.motionSet));
+    if (!r->noise.text.empty())
+      text += " " + tr("Noise: %1.").arg(QString::fromStdString(r->noise.text));
+    if (doc.result() && !doc.result()->outliers.empty()) {
+      QStringList ids;
+      for (const auto& o : doc.result()->outliers) ids << QString::fromStdString(o.id);
+      text += " " + tr("Excluded automatically: %1 (see the sample table; Keep sample to use it).")
+                        .arg(ids.join(", "));
+    }
+    if (!r->diagnostics.warnings.empty())
+      text += " " + QString::fromStdString(r->diagnostics.warnings.front());
+    status_->setText(text);
   } else {
     status_->setText(doc.samples().empty() ? tr("Open a session to solve.")
                                            : tr("Not solved: press Solve (F5)."));

@@ -33,7 +33,8 @@ class SolverPanel : public QWidget {
   void emitEdit(const QString& what);
   QComboBox* setup_;
   QComboBox* motions_;
-  QCheckBox* methods_[4];
+  QCheckBox* methods_[7];
+  QCheckBox* rejectOutliers_ = nullptr;
   QDoubleSpinBox* maxRot_;
   QDoubleSpinBox* maxTrans_;
   QPushButton* solve_;

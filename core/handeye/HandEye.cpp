@@ -165,8 +165,8 @@ std::vector<MotionInvariants> invariantsOf(const std::vector<Motion>& motions,
 }
 
 // A sample is inconsistent when more than half of its motions break the invariants.
-std::vector<std::string> samplesBreakingInvariants(const std::vector<PoseSample>& samples,
-                                                   const std::vector<MotionInvariants>& invariants) {
+std::vector<std::string> samplesBreakingInvariants(
+    const std::vector<PoseSample>& samples, const std::vector<MotionInvariants>& invariants) {
   std::vector<int> flaggedPerSample(samples.size(), 0), motionsPerSample(samples.size(), 0);
   for (const auto& inv : invariants)
     for (size_t s : {inv.from, inv.to}) {
@@ -350,7 +350,6 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
   NullProgress progress;
   return solveHandEye(samples, options, progress, StopToken());
 }
-
 
 namespace {
 

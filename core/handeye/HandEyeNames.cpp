@@ -47,9 +47,9 @@ const char* methodName(Method m) {
 }
 
 bool parseMethod(const std::string& name, Method* out) {
-  for (Method m : {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear,
-                   Method::NonlinearReduced, Method::TsaiLenzWeighted, Method::QuaternionWeighted,
-                   Method::MaximumLikelihood})
+  for (Method m :
+       {Method::TsaiLenz, Method::Quaternion, Method::Nonlinear, Method::NonlinearReduced,
+        Method::TsaiLenzWeighted, Method::QuaternionWeighted, Method::MaximumLikelihood})
     if (name == methodName(m)) {
       *out = m;
       return true;

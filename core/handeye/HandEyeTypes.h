@@ -151,7 +151,7 @@ struct NoiseEstimate {
   bool tied = false;  // robot and camera levels not separable (no images): reported together
   double robotRotationDeg = 0.0, robotTranslationM = 0.0;
   double cameraRotationDeg = 0.0, cameraTranslationM = 0.0;  // when no corners
-  double cornerSigmaPx = 0.0;                                 // when corners gave the camera part
+  double cornerSigmaPx = 0.0;                                // when corners gave the camera part
   std::string text;  // "robot ≈ 0.30 mm / 0.020°, corners ≈ 0.25 px"
 };
 

@@ -150,8 +150,7 @@ FactorGroups factorGroups(NoiseEstimation mode) {
   if (mode == NoiseEstimation::Tied) {
     f.count = 2;
     f.members[0][0] = kRobotRotation, f.members[0][1] = kCameraRotation, f.members[0][2] = -1;
-    f.members[1][0] = kRobotTranslation, f.members[1][1] = kCameraTranslation,
-    f.members[1][2] = -1;
+    f.members[1][0] = kRobotTranslation, f.members[1][1] = kCameraTranslation, f.members[1][2] = -1;
   } else if (mode == NoiseEstimation::RobotOnly) {
     f.count = 2;
     f.members[0][0] = kRobotRotation, f.members[0][1] = -1;
@@ -197,8 +196,8 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
       Matrix6d d = Matrix6d::Zero();
       for (const int* g = groups.members[f]; *g >= 0; ++g)
         if (v[*g] > 0.0) d.noalias() += v[*g] * t.m[*g];
-      const Matrix6d half = l.solve(d);                          // L⁻¹ D
-      const Matrix6d dw = l.solve(half.transpose());             // L⁻¹ D L⁻ᵀ
+      const Matrix6d half = l.solve(d);               // L⁻¹ D
+      const Matrix6d dw = l.solve(half.transpose());  // L⁻¹ D L⁻ᵀ
       pass.num[f] += ew.dot(dw * ew);
       pass.den[f] += dw.trace();
       pass.k[f].noalias() += jw.transpose() * dw * jw;
@@ -288,12 +287,9 @@ double predictionMahalanobis2(const PoseSample& s, const MaximumLikelihoodResult
                               const Matrix6d* cameraAtOnePx) {
   const bool eyeToHand = setup == Setup::EyeToHand;
   const Rigid3 pose = eyeToHand ? s.baseFromGripper.inverse() : s.baseFromGripper;
-  const Prepared prepared{pose.rotation(),
-                          s.cameraFromTarget.rotation(),
-                          s.baseFromGripper.rotation(),
-                          pose.translation(),
-                          s.cameraFromTarget.translation(),
-                          s.baseFromGripper.translation()};
+  const Prepared prepared{
+      pose.rotation(),    s.cameraFromTarget.rotation(),    s.baseFromGripper.rotation(),
+      pose.translation(), s.cameraFromTarget.translation(), s.baseFromGripper.translation()};
   State x;
   x.rG = fit.handEye.rotation();
   x.tG = fit.handEye.translation();
@@ -328,8 +324,7 @@ double chiSquare6Quantile(double p) {
 Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseSample>& samples,
                                                          const Rigid3& handEye0,
                                                          const MaximumLikelihoodOptions& o) {
-  if (samples.size() < 3)
-    return Status::degenerate("maximum likelihood: needs at least 3 samples");
+  if (samples.size() < 3) return Status::degenerate("maximum likelihood: needs at least 3 samples");
   const bool pnp = !o.noise.cameraAtOnePx.empty();
   if (pnp && o.noise.cameraAtOnePx.size() != samples.size())
     return Status::invalidInput("maximum likelihood: one camera covariance per sample is needed");

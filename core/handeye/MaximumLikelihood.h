@@ -77,7 +77,7 @@ struct LeaveOneOutPrediction {
   geometry::Rigid3 handEye, world;  // estimated without sample i
   double rotationDeg = 0.0;         // angle between predicted and observed constant transform
   double translationM = 0.0;        // distance between them
-  double mahalanobis2 = 0.0;        // e_(−i)ᵀ (C_i + J_i N_(−i)⁻¹ J_iᵀ)⁻¹ e_(−i), ~ χ²(6)
+  double mahalanobis2 = 0.0;  // e_(−i)ᵀ (C_i + J_i N_(−i)⁻¹ J_iᵀ)⁻¹ e_(−i), ~ χ²(6)
 };
 
 struct MaximumLikelihoodResult {

@@ -41,7 +41,8 @@ struct Fitter {
     mo.stop = &stop;
     for (size_t i : use) {
       subset.push_back(samples[i]);
-      if (!o.noise.cameraAtOnePx.empty()) mo.noise.cameraAtOnePx.push_back(o.noise.cameraAtOnePx[i]);
+      if (!o.noise.cameraAtOnePx.empty())
+        mo.noise.cameraAtOnePx.push_back(o.noise.cameraAtOnePx[i]);
     }
     return solveMaximumLikelihood(subset, handEye0, mo);
   }
@@ -118,7 +119,8 @@ Expected<OutlierScreening> screenOutliers(const std::vector<PoseSample>& samples
   if (!oo.check(&why)) return Status::invalidInput(why);
   const size_t n = samples.size();
   OutlierScreening out;
-  out.threshold = chiSquare6Quantile(oo.familyTailProbability / static_cast<double>(std::max<size_t>(n, 1)));
+  out.threshold =
+      chiSquare6Quantile(oo.familyTailProbability / static_cast<double>(std::max<size_t>(n, 1)));
   auto start = closedFormStart(samples, o, stop);
   if (!start) return start.status();
   const std::set<std::string> keep(oo.keep.begin(), oo.keep.end());
@@ -198,8 +200,8 @@ Expected<OutlierScreening> screenOutliers(const std::vector<PoseSample>& samples
     SampleTest& t = tests[i];
     t.outlier = true;
     t.reason = "outlier: the other " + std::to_string(kept) + " samples predict its pose " +
-               fixed(t.rotationDeg, 2) + "° / " + fixed(t.translationM * 1000.0, 1) +
-               " mm away, " + fixed(t.sigmas, 1) + "σ of the estimated noise (threshold " +
+               fixed(t.rotationDeg, 2) + "° / " + fixed(t.translationM * 1000.0, 1) + " mm away, " +
+               fixed(t.sigmas, 1) + "σ of the estimated noise (threshold " +
                fixed(sigmasOfChiSquare6(out.threshold), 1) + "σ for " + std::to_string(n) +
                " samples)";
     if (t.breaksInvariants) t.reason += "; its motions also break the screw invariants";

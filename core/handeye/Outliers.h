@@ -45,10 +45,10 @@ struct SampleTest {
 };
 
 struct OutlierScreening {
-  double threshold = 0.0;          // on mahalanobis2
-  std::vector<SampleTest> tests;   // every sample, in input order
-  std::vector<size_t> outliers;    // indices into the samples
-  PoseNoiseModel noise;            // estimated on the kept samples
+  double threshold = 0.0;         // on mahalanobis2
+  std::vector<SampleTest> tests;  // every sample, in input order
+  std::vector<size_t> outliers;   // indices into the samples
+  PoseNoiseModel noise;           // estimated on the kept samples
 };
 
 // `o` as for solveHandEye (setup, noise model; o.noise.cameraAtOnePx, when given, one per

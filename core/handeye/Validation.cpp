@@ -70,7 +70,8 @@ void validateMethod(const std::vector<PoseSample>& samples, const HandEyeOptions
     std::vector<PoseSample> train;
     std::vector<size_t> test;
     train.reserve(n);
-    for (size_t i = 0; i < n; ++i) (i % folds == f ? test.push_back(i) : train.push_back(samples[i]));
+    for (size_t i = 0; i < n; ++i)
+      (i % folds == f ? test.push_back(i) : train.push_back(samples[i]));
     auto fit = solveHandEye(train, fo, quiet, stop);
     if (stop.stopRequested()) return;
     if (!fit || fit->results.empty() || !fit->results[0].ok) {

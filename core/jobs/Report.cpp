@@ -125,6 +125,8 @@ std::string reportText(const session::Session& s, const session::CalibrationResu
     out << "reprojection refinement over " << r.refinement->sampleCount << " images: RMS "
         << r.refinement->rmsBeforePx << " -> " << r.refinement->rmsAfterPx << " px\n";
   for (const auto& f : r.assessment.verdict.flagged) out << "  flagged " << f << "\n";
+  for (const auto& o : r.assessment.verdict.outliers)
+    out << "  excluded automatically " << o << "\n";
   return out.str();
 }
 
@@ -150,25 +152,43 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
   h += "<p>Session <code>" + esc(c.sessionLabel) + "</code>, " + std::to_string(s.samples.size()) +
        " samples (" + std::to_string(used) + " used), setup " + handeye::setupName(s.setup) +
        ". Generated " + utcNow() + " by " + esc(c.generatedBy) + ".</p>";
+  std::string thresholds = "a sample is flagged beyond " +
+                           num(r.assessment.testThresholdSigmas, 1) +
+                           "σ of the estimated noise (3σ for the whole set)";
+  if (r.assessment.maxRotationResidualDeg > 0.0)
+    thresholds += ", or predicted more than " + num(r.assessment.maxRotationResidualDeg, 3) + "°";
+  if (r.assessment.maxTranslationResidualMm > 0.0)
+    thresholds +=
+        ", or predicted more than " + num(r.assessment.maxTranslationResidualMm, 3) + " mm";
   h += std::string("<p class='") + (v.passed ? "pass" : "fail") + "'><b>" +
-       (v.passed ? "PASS" : "FAIL") + "</b> " + esc(v.text) + " (thresholds: rotation " +
-       num(r.assessment.maxRotationResidualDeg, 3) + "°, translation " +
-       num(r.assessment.maxTranslationResidualMm, 3) + " mm per sample)</p>";
+       (v.passed ? "PASS" : "FAIL") + "</b> " + esc(v.text) + " (" + esc(thresholds) + ")</p>";
+  if (r.report && !r.report->noise.text.empty())
+    h += "<p>Noise estimated from the data: " + esc(r.report->noise.text) + ".</p>";
+  if (!v.outliers.empty()) {
+    h += "<h2>Excluded automatically</h2><ul>";
+    for (const auto& o : v.outliers) h += "<li>" + esc(o) + "</li>";
+    h += "</ul><p>Re-take these samples, or keep them (GUI: Keep sample) to use them anyway.</p>";
+  }
   if (r.report && r.report->selected >= 0) {
     const auto& best = r.report->results[static_cast<size_t>(r.report->selected)];
     h += transformHtml(
         std::string(names.handEye) + " (" + handeye::methodName(best.method) + ", recommended)",
         best.handEye, &best.uncertainty);
     h += transformHtml(names.world, best.world, nullptr);
-    h += "<h2>Methods</h2><table><tr><th>method</th><th>status</th><th>rotation RMS (°)</th>"
-         "<th>translation RMS (mm)</th><th>1σ rotation (°)</th><th>1σ translation "
+    h += "<h2>Methods</h2><p>Recommended: the method whose estimate from the other samples "
+         "predicts each sample best (leave-one-out).</p><table><tr><th>method</th><th>status</th>"
+         "<th>predicted (°, mean)</th><th>predicted (mm, mean)</th><th>spread RMS (°)</th>"
+         "<th>spread RMS (mm)</th><th>1σ rotation (°)</th><th>1σ translation "
          "(mm)</th><th>time (ms)</th></tr>";
     for (size_t i = 0; i < r.report->results.size(); ++i) {
       const auto& m = r.report->results[i];
       h += std::string("<tr><td>") + handeye::methodName(m.method) +
            (static_cast<int>(i) == r.report->selected ? " (recommended)" : "") + "</td><td>" +
-           (m.ok ? "ok" : esc(m.error)) + "</td><td>" + num(m.spread.rotationDegRms, 4) +
-           "</td><td>" + num(m.spread.translationMRms * 1000.0, 3) + "</td><td>" +
+           (m.ok ? "ok" : esc(m.error)) + "</td><td>" +
+           (m.prediction.available ? num(m.prediction.rotationDegMean, 4) : "–") + "</td><td>" +
+           (m.prediction.available ? num(m.prediction.translationMMean * 1000.0, 3) : "–") +
+           "</td><td>" + num(m.spread.rotationDegRms, 4) + "</td><td>" +
+           num(m.spread.translationMRms * 1000.0, 3) + "</td><td>" +
            (m.uncertainty.available ? num(m.uncertainty.rotationDeg, 4) : "–") + "</td><td>" +
            (m.uncertainty.available ? num(m.uncertainty.translationM * 1000.0, 3) : "–") +
            "</td><td>" + num(m.timeUs / 1000.0, 2) + "</td></tr>";
@@ -193,15 +213,18 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
   }
   for (const auto& f : c.figures)
     h += "<h2>" + esc(f) + "</h2><img src='" + esc(f) + "' alt='" + esc(f) + "'>";
-  h += "<h2>Samples</h2><table><tr><th>sample</th><th>state</th><th>rotation "
-       "(°)</th><th>translation (mm)</th>"
+  h += "<h2>Samples</h2><table><tr><th>sample</th><th>state</th><th>residual (°)</th>"
+       "<th>residual (mm)</th><th>predicted (°)</th><th>predicted (mm)</th><th>test (σ)</th>"
        "<th>why</th></tr>";
+  auto opt = [](const std::optional<double>& v, int digits) {
+    return v ? num(*v, digits) : std::string("–");
+  };
   for (const auto& a : r.assessment.samples)
     h += "<tr><td>" + esc(a.id) + "</td><td style='color:" + verdictColour(a.verdict) + "'><b>" +
-         session::sampleVerdictName(a.verdict) + "</b></td><td>" +
-         (a.rotationResidualDeg ? num(*a.rotationResidualDeg, 3) : "–") + "</td><td>" +
-         (a.translationResidualMm ? num(*a.translationResidualMm, 2) : "–") + "</td><td>" +
-         esc(a.reason) + "</td></tr>";
+         session::sampleVerdictName(a.verdict) + "</b></td><td>" + opt(a.rotationResidualDeg, 3) +
+         "</td><td>" + opt(a.translationResidualMm, 2) + "</td><td>" +
+         opt(a.predictedRotationDeg, 3) + "</td><td>" + opt(a.predictedTranslationMm, 2) +
+         "</td><td>" + opt(a.testSigmas, 1) + "</td><td>" + esc(a.reason) + "</td></tr>";
   h += "</table></body></html>\n";
   return h;
 }

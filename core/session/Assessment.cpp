@@ -34,10 +34,10 @@ void judgeUsedSample(SampleAssessment& a, bool inconsistent, double threshold,
                                           fixed(*a.testSigmas, 1) + "σ away (the 3σ level for " +
                                           "the set is " + fixed(threshold, 1) + "σ)");
   // A tolerance applies to the prediction error, or to the spread when there is none.
-  const std::optional<double> rot = a.predictedRotationDeg ? a.predictedRotationDeg
-                                                           : a.rotationResidualDeg;
-  const std::optional<double> tr = a.predictedTranslationMm ? a.predictedTranslationMm
-                                                            : a.translationResidualMm;
+  const std::optional<double> rot =
+      a.predictedRotationDeg ? a.predictedRotationDeg : a.rotationResidualDeg;
+  const std::optional<double> tr =
+      a.predictedTranslationMm ? a.predictedTranslationMm : a.translationResidualMm;
   const char* what = a.predictedRotationDeg ? "predicted" : "residual";
   if (settings.maxRotationResidualDeg > 0.0 && rot && *rot > settings.maxRotationResidualDeg)
     add(SampleVerdict::OverThreshold, std::string("rotation ") + what + " " + fixed(*rot, 3) +
@@ -87,11 +87,10 @@ Assessment assessSamples(const Session& s, const CalibrationResult* r,
   // The 3σ level of the whole set of used samples (screened ones included).
   if (r != nullptr) {
     const size_t used = poseSamples(s).size();
-    out.testThresholdSigmas =
-        r->testThresholdMahalanobis2 > 0.0
-            ? handeye::sigmasOfChiSquare6(r->testThresholdMahalanobis2)
-            : handeye::sigmasOfChiSquare6(handeye::chiSquare6Quantile(
-                  0.0027 / static_cast<double>(std::max<size_t>(used, 1))));
+    out.testThresholdSigmas = r->testThresholdMahalanobis2 > 0.0
+                                  ? handeye::sigmasOfChiSquare6(r->testThresholdMahalanobis2)
+                                  : handeye::sigmasOfChiSquare6(handeye::chiSquare6Quantile(
+                                        0.0027 / static_cast<double>(std::max<size_t>(used, 1))));
   }
   std::map<std::string, size_t> reportIndex;
   std::set<std::string> inconsistent;
@@ -127,8 +126,8 @@ Assessment assessSamples(const Session& s, const CalibrationResult* r,
         }
         if (auto o = outliers.find(smp.id); o != outliers.end()) {
           a.verdict = SampleVerdict::Excluded;
-          a.reason = "excluded automatically, " + o->second +
-                     " (re-take it, or keep it to use it anyway)";
+          a.reason =
+              "excluded automatically, " + o->second + " (re-take it, or keep it to use it anyway)";
           for (const auto& t : r->sampleTests)
             if (t.id == smp.id) a.testSigmas = t.sigmas;
           break;
@@ -157,10 +156,10 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
     v.outliers.push_back(o.id + ": " + o.reason);
     v.retakes.push_back(o.id);
   }
-  const std::string excluded =
-      r.outliers.empty() ? ""
-                         : "; " + std::to_string(r.outliers.size()) +
-                               " outlier sample(s) excluded automatically (re-take them)";
+  const std::string excluded = r.outliers.empty()
+                                   ? ""
+                                   : "; " + std::to_string(r.outliers.size()) +
+                                         " outlier sample(s) excluded automatically (re-take them)";
   if (!r.report) {
     v.exitCode = r.degenerate ? 1 : 2;
     v.text = (r.degenerate ? "degenerate data: " : "cannot solve: ") + r.solveError;
@@ -169,11 +168,12 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
     v.text = "no method produced a result";
   } else if (!v.flagged.empty()) {
     v.exitCode = 1;
-    v.text = std::to_string(v.flagged.size()) +
-             " sample(s) beyond the thresholds or inconsistent" + excluded;
+    v.text = std::to_string(v.flagged.size()) + " sample(s) beyond the thresholds or inconsistent" +
+             excluded;
   } else {
     v.exitCode = 0;
-    v.text = "all " + std::to_string(usedSamples) + " used samples within the thresholds" + excluded;
+    v.text =
+        "all " + std::to_string(usedSamples) + " used samples within the thresholds" + excluded;
   }
   v.passed = v.exitCode == 0;
 }

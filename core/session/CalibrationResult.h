@@ -60,15 +60,15 @@ struct Verdict {
   bool passed = false;
   int exitCode = 1;  // 0 passed, 1 a threshold exceeded / degenerate / no result, 2 bad input
   std::string text;  // "all 12 used samples within the thresholds", ...
-  std::vector<std::string> flagged;  // "id: reason" of every used sample that is not Good
-  std::vector<std::string> retakes;  // ids to take again (over threshold, inconsistent, outlier)
+  std::vector<std::string> flagged;   // "id: reason" of every used sample that is not Good
+  std::vector<std::string> retakes;   // ids to take again (over threshold, inconsistent, outlier)
   std::vector<std::string> outliers;  // "id: reason" of every sample excluded automatically
 };
 
 struct Assessment {
   int method = -1;  // index into the report's results that was assessed (the recommended one)
   double maxRotationResidualDeg = 0.0, maxTranslationResidualMm = 0.0;  // 0: no tolerance
-  double testThresholdSigmas = 0.0;  // the statistical flag's level (3σ for the whole set)
+  double testThresholdSigmas = 0.0;       // the statistical flag's level (3σ for the whole set)
   std::vector<SampleAssessment> samples;  // every sample of the session, in session order
   Verdict verdict;
 };

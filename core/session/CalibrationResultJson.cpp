@@ -54,12 +54,8 @@ handeye::Uncertainty uncertaintyFromJson(const json& j) {
 }
 
 json verdictToJson(const Verdict& v) {
-  return {{"passed", v.passed},
-          {"exit_code", v.exitCode},
-          {"text", v.text},
-          {"flagged", v.flagged},
-          {"retakes", v.retakes},
-          {"outliers", v.outliers}};
+  return {{"passed", v.passed},   {"exit_code", v.exitCode}, {"text", v.text},
+          {"flagged", v.flagged}, {"retakes", v.retakes},    {"outliers", v.outliers}};
 }
 
 Verdict verdictFromJson(const json& j) {

@@ -40,8 +40,8 @@ std::optional<CameraPoseNoise> cameraPoseNoise(const Session& s) {
     if (x.pose->source != "estimated" || !x.detection || !x.detection->found ||
         x.detection->objectPoints.size() < 4 || x.pose->residualsPx.empty())
       return std::nullopt;
-    const handeye::Matrix6d info = information(*x.detection, x.pose->cameraFromTarget,
-                                               s.camera->intrinsics);
+    const handeye::Matrix6d info =
+        information(*x.detection, x.pose->cameraFromTarget, s.camera->intrinsics);
     const Eigen::LDLT<handeye::Matrix6d> ldlt(info);
     handeye::Matrix6d cov = ldlt.solve(handeye::Matrix6d::Identity());
     if (ldlt.info() != Eigen::Success || !cov.allFinite()) return std::nullopt;

@@ -104,8 +104,8 @@ struct PointResidual {
   }
 
   template <typename T>
-  bool operator()(const T* hq, const T* ht, const T* wq, const T* wt, const T* intr,
-                  const T* delta, T* res) const {
+  bool operator()(const T* hq, const T* ht, const T* wq, const T* wt, const T* intr, const T* delta,
+                  T* res) const {
     // point in the frame next to the robot: world · P
     T p[3] = {T(point.x()), T(point.y()), T(point.z())}, a[3], b[3], c[3];
     applyRigid(wq, wt, p, a);
@@ -195,8 +195,9 @@ Expected<RefinementResult> refineReprojection(const Session& s, const geometry::
                            rn.cornerSigmaPx / rn.robotTranslationM};
     ordering = new ceres::ParameterBlockOrdering;
     for (auto& d : deltas) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RobotPrior, 6, 6>(new RobotPrior(prior)),
-                               nullptr, d.data());
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<RobotPrior, 6, 6>(new RobotPrior(prior)), nullptr,
+          d.data());
       ordering->AddElementToGroup(d.data(), 0);
     }
     for (double* b : {hQ, hT, wQ, wT, intr}) ordering->AddElementToGroup(b, 1);

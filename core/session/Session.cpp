@@ -61,9 +61,10 @@ bool CalibrationSettings::check(std::string* why) const {
         "settings: max_rotation_residual_deg must be in [0, 180) degrees (0: no tolerance), got " +
         std::to_string(maxRotationResidualDeg));
   if (!(maxTranslationResidualMm >= 0.0 && maxTranslationResidualMm < 1e6))
-    return fail("settings: max_translation_residual_mm must be 0 (no tolerance) or positive (mm), "
-                "got " +
-                std::to_string(maxTranslationResidualMm));
+    return fail(
+        "settings: max_translation_residual_mm must be 0 (no tolerance) or positive (mm), "
+        "got " +
+        std::to_string(maxTranslationResidualMm));
   if (!(invariantAngleToleranceDeg > 0.0 && invariantAngleToleranceDeg < 180.0))
     return fail("settings: invariant_angle_tolerance_deg must be in (0, 180) degrees");
   if (!(invariantPitchToleranceMm > 0.0 && invariantPitchToleranceMm < 1e6))

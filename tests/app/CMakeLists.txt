@@ -6,6 +6,7 @@ foreach(src IN LISTS HEW_APP_TESTS)
   hew_add_gtest(app_${name} SOURCES ${src} DEPS hew_cli LABELS e2e)
   target_compile_definitions(app_${name} PRIVATE HEW_CLI_EXE="$<TARGET_FILE:handeye-workbench>")
   add_dependencies(app_${name} handeye-workbench)
+  target_include_directories(app_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()
 # tests/app/gui mirrors app/gui: the document and its undo commands, without a window.
 if(HEW_BUILD_GUI AND TARGET hew_gui)

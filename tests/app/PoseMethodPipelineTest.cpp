@@ -25,11 +25,8 @@ using hew::testcli::run;
 
 hew::geometry::Rigid3 from16(const json& j) { return *hew::session::rigidFromJson16(j, "t"); }
 
-// The ViSP set's per-sample spread (0.4° / 5 mm mean, measured) is beyond the default
-// thresholds of 0.5° / 2 mm, which flag all 8 of its good samples (issue 12 makes the
-// thresholds statistical); these tests check the pipeline, so they judge with wider ones.
-const std::string kVispThresholds =
-    " --max-rotation-residual-deg 1 --max-translation-residual-mm 10";
+// The ViSP set passes the default (statistical) thresholds: no tolerance is given.
+const std::string kVispThresholds;
 
 }  // namespace
 

@@ -32,12 +32,9 @@ TEST(SelfCalibrate, VispFrankaCornersAgainstTargetCalibration) {
             0)
       << readText(dir / "self.txt");
   // Judged with wider thresholds than the defaults, which flag this good set (issue 12).
-  ASSERT_EQ(
-      run("calibrate " + session +
-              " --dry-run --max-rotation-residual-deg 1 --max-translation-residual-mm 10 --json " +
-              (dir / "target.json").string(),
-          (dir / "cal.txt").string()),
-      0)
+  ASSERT_EQ(run("calibrate " + session + " --dry-run --json " + (dir / "target.json").string(),
+                (dir / "cal.txt").string()),
+            0)
       << readText(dir / "cal.txt");
   const json self = readJson(dir / "self.json"), target = readJson(dir / "target.json");
   EXPECT_EQ(self["path"], "planar");  // a chessboard: no projective reconstruction exists

@@ -274,8 +274,8 @@ int main(int argc, char** argv) {
   for (int n : {10, 100, 1000, 10000}) {
     const auto it = reporter.times.find("BM_Ours/maximum_likelihood/" + std::to_string(n));
     if (it != reporter.times.end())
-      std::cout << "  n = " << std::setw(5) << n << ": " << std::setprecision(3)
-                << it->second / n << " us per sample\n";
+      std::cout << "  n = " << std::setw(5) << n << ": " << std::setprecision(3) << it->second / n
+                << " us per sample\n";
   }
   std::cout << "\nAX = ZB. Ratio = CPU time of OpenCV's fastest calibrateRobotWorldHandEye method "
                "/ ours\n";

@@ -97,17 +97,21 @@ TEST(HeadlessReport, CleanSessionPassesAndWritesEveryFile) {
   EXPECT_NE(ss.str().find("gripper_from_camera"), std::string::npos);
 }
 
-TEST(HeadlessReport, CorruptedSamplesFailAndAreNamed) {
+// The two corrupted samples are outliers: excluded automatically, named with their reason and
+// in the retakes; the rest passes (never silently dropped).
+TEST(HeadlessReport, CorruptedSamplesAreExcludedAndNamed) {
   const fs::path dir = tempDir("corrupt");
   fs::create_directories(dir / "session");
   const fs::path session = writeSession(dir / "session", testdata::SyntheticOptions{});
   const RunResult r = runHeadless(session.string() + " --report " + (dir / "report").string() +
                                   " --figure-size 320x240");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("FAIL"), std::string::npos);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("excluded automatically s05"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("excluded automatically s12"), std::string::npos) << r.output;
   const auto j = readJson(dir / "report" / "result.json");
   ASSERT_FALSE(j.is_discarded());
-  EXPECT_FALSE(j.value("passed", true));
+  EXPECT_TRUE(j.value("passed", false));
+  EXPECT_EQ(j["verdict"]["outliers"].size(), 2u) << j["verdict"].dump();
   std::set<std::string> flagged;
   for (const auto& e : j["samples"])
     if (e.value("verdict", std::string()) != "good") flagged.insert(e["id"].get<std::string>());

@@ -441,7 +441,7 @@ class MainWindowTest : public QObject {
     // The verdict follows the thresholds (decided by core again): every sample is beyond 0.01°.
     QVERIFY(!doc->result()->assessment.verdict.passed);
     doc->undoStack()->undo();
-    QCOMPARE(doc->settings().calibration.maxRotationResidualDeg, 0.5);
+    QCOMPARE(doc->settings().calibration.maxRotationResidualDeg, 0.0);  // no tolerance: statistical
     // Undo past the solve: no result.
     doc->undoStack()->undo();
     QVERIFY(doc->report() == nullptr);

@@ -143,10 +143,7 @@ class PagesTest : public QObject {
                                               "--target", "chessboard", "--cols", "9", "--rows",
                                               "6", "--square", "0.0236", "-o", session}),
         0);
-    QCOMPARE(
-        QProcess::execute(HEW_WORKBENCH_EXE, {"calibrate", session, "--max-rotation-residual-deg",
-                                              "1", "--max-translation-residual-mm", "10"}),
-        0);
+    QCOMPARE(QProcess::execute(HEW_WORKBENCH_EXE, {"calibrate", session}), 0);
     gui::MainWindow w;
     QVERIFY(showFullSize(w));
     w.showPage(gui::Page::SelfCalibration);

@@ -39,6 +39,10 @@ widgets::SceneSnapshot solvedSnapshot(int count, session::CalibrationResult* kee
   auto result = jobs::solveSession(s, s.settings, progress, StopToken());
   EXPECT_TRUE(result.hasValue()) << result.status().toString();
   if (result.hasValue()) *keep = *result;
+  // Measured solve times vary from run to run: the plots get fixed ones.
+  if (keep->report)
+    for (size_t i = 0; i < keep->report->results.size(); ++i)
+      keep->report->results[i].timeUs = 1000.0 * static_cast<double>(i + 1);
   widgets::SnapshotInput in;
   in.session = &s;
   in.title = "synthetic eye-in-hand, " + std::to_string(count) + " samples";
@@ -171,9 +175,8 @@ TEST_F(RenderTest, OneSampleRecolouredIsCaught) {
   auto snap = solvedSnapshot(15, &report);
   auto before = renderer_->renderScene(snap, 800, 600);
   for (auto& s : snap.samples)
-    if (s.state == widgets::SampleState::OverThreshold ||
-        s.state == widgets::SampleState::Inconsistent) {
-      s.state = widgets::SampleState::Good;
+    if (s.state == widgets::SampleState::Good) {
+      s.state = widgets::SampleState::OverThreshold;
       break;
     }
   auto after = renderer_->renderScene(snap, 800, 600);

@@ -19,7 +19,8 @@ Rigid3 randomPose(std::mt19937& rng, double maxAngle, double t) {
   std::normal_distribution<double> g;
   std::uniform_real_distribution<double> u(0.2 * maxAngle, maxAngle);
   const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-  return {geometry::rotationFromAxisAngle(axis, u(rng)), t * Eigen::Vector3d(g(rng), g(rng), g(rng))};
+  return {geometry::rotationFromAxisAngle(axis, u(rng)),
+          t * Eigen::Vector3d(g(rng), g(rng), g(rng))};
 }
 
 struct Truth {

@@ -1,6 +1,7 @@
 // The calibration controller (core/jobs): the whole pipeline on a rendered session with a
 // hidden truth, a stop that is honoured, and the prepare step alone.
 #include "../handeye/SyntheticScene.h"
+#include "HandEyeProtocol.h"
 #include "RigidMatchers.h"
 #include "jobs/Calibration.h"
 #include "jobs/Report.h"
@@ -151,6 +152,68 @@ TEST(CalibrationJob, DegenerateDataIsAResultWithAVerdict) {
   EXPECT_EQ(r->assessment.verdict.exitCode, 1);
   EXPECT_NE(r->assessment.verdict.text.find("axis"), std::string::npos)
       << r->assessment.verdict.text;
+}
+
+}  // namespace
+}  // namespace hew::jobs
+
+namespace hew::jobs {
+namespace {
+
+session::Session sessionOf(const std::vector<handeye::PoseSample>& samples) {
+  session::Session s;
+  for (const auto& p : samples) {
+    session::Sample x;
+    x.id = p.id;
+    x.baseFromGripper = p.baseFromGripper;
+    x.state = session::SampleState::Detected;
+    x.pose = session::SamplePose{p.cameraFromTarget, "given"};
+    s.samples.push_back(x);
+  }
+  return s;
+}
+
+// Issue 12: two corrupted samples (robot pose off by 5° and 20 mm) injected into synthetic sets
+// are excluded automatically with their reason, and the result is the clean set's.
+TEST(CalibrationJob, InjectedCorruptedSamplesAreExcludedAndTheResultIsTheCleanOne) {
+  struct Case {
+    double sigmaRotation, sigmaTranslation;
+    int n;
+  };
+  for (const Case c : {Case{0.001, 0.0005, 15}, Case{0.01, 0.002, 30}}) {
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const auto scene = protocol::makeScene(seed, c.n, c.sigmaRotation, c.sigmaTranslation);
+      auto samples = scene.samples;
+      const session::Session clean = sessionOf(samples);
+      for (size_t k : {size_t{3}, size_t{9}}) {
+        handeye::PoseSample bad = samples[k];
+        bad.id = "corrupted-" + std::to_string(k);
+        bad.baseFromGripper = geometry::Rigid3(
+            bad.baseFromGripper.rotation() *
+                geometry::rotationFromAxisAngle(Eigen::Vector3d(0, 1, 1).normalized(),
+                                                5.0 * M_PI / 180.0),
+            bad.baseFromGripper.translation() + Eigen::Vector3d(0.0, 0.012, 0.016));
+        samples.push_back(bad);
+      }
+      const session::Session corrupted = sessionOf(samples);
+      NullProgress progress;
+      auto a = solveSession(clean, clean.settings, progress, StopToken());
+      auto b = solveSession(corrupted, corrupted.settings, progress, StopToken());
+      ASSERT_TRUE(a && b);
+      ASSERT_TRUE(a->report && b->report);
+      SCOPED_TRACE("noise " + std::to_string(c.sigmaRotation) + " seed " + std::to_string(seed));
+      EXPECT_TRUE(a->outliers.empty())
+          << a->outliers.front().id << ": " << a->outliers.front().reason;
+      ASSERT_EQ(b->outliers.size(), 2u);
+      EXPECT_EQ(b->outliers[0].id, "corrupted-3");
+      EXPECT_EQ(b->outliers[1].id, "corrupted-9");
+      EXPECT_NE(b->outliers[0].reason.find("σ of the estimated noise"), std::string::npos);
+      EXPECT_EQ(b->assessment.verdict.outliers.size(), 2u);
+      const auto& x = a->report->results[static_cast<size_t>(a->report->selected)].handEye;
+      const auto& y = b->report->results[static_cast<size_t>(b->report->selected)].handEye;
+      EXPECT_RIGID_NEAR(x, y, 1e-7, 1e-9);
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,162 @@
+// Issue 12's claims on the real ViSP Franka eye-in-hand set (../shared/datasets), through the
+// command line as a technician runs it, with OpenCV 4.6's calibrateHandEye on the same camera
+// poses in the same process:
+//   - the set passes the default (statistical) thresholds;
+//   - every estimate lies within the reported 3σ of every estimate that reports one (no
+//     degree-sized jump between the pose-based and the image-space results);
+//   - the recommended estimate predicts each sample from the others better than each OpenCV
+//     method does (leave-one-out, rotation and translation);
+//   - two corrupted samples (5° / 20 mm on the robot pose) injected into the set are excluded
+//     automatically, listed with their reason, and the result equals the clean one.
+#include "CliTestSupport.h"
+#include "HandEyeProtocol.h"
+#include "geometry/RotationMean.h"
+#include "handeye/Validation.h"
+#include "session/SessionJson.h"
+#include "session/SessionPipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+using hew::geometry::Rigid3;
+
+const std::string kData = HEW_DATASETS_DIR;
+
+Rigid3 from16(const json& j) { return *hew::session::rigidFromJson16(j, "t"); }
+
+double angleDeg(const Rigid3& a, const Rigid3& b) {
+  return hew::geometry::angleBetween(a.rotation(), b.rotation()) * 180.0 / M_PI;
+}
+
+struct Calibrated {
+  json out;
+  fs::path session;
+};
+
+Calibrated importAndCalibrate(const std::string& name) {
+  const fs::path dir = hew::testcli::tempDir("visp_accuracy", name);
+  Calibrated c{json(), dir / "visp.json"};
+  EXPECT_EQ(hew::testcli::run("import visp " + kData +
+                              "/visp-franka-eye-in-hand --setup eye-in-hand --target chessboard "
+                              "--cols 9 --rows 6 --square 0.0236 -o " +
+                              c.session.string()),
+            0);
+  EXPECT_EQ(hew::testcli::run("calibrate " + c.session.string() + " --json " +
+                              (dir / "out.json").string()),
+            0);
+  c.out = hew::testcli::readJson(dir / "out.json");
+  return c;
+}
+
+const json& selected(const json& out) {
+  for (const auto& r : out["results"])
+    if (r["method"] == out["selected_method"]) return r;
+  throw std::runtime_error("no selected method");
+}
+
+TEST(VispAccuracy, PassesTheDefaultThresholdsAndEveryEstimateAgreesWithinItsSigma) {
+  const Calibrated c = importAndCalibrate("agree");
+  EXPECT_TRUE(c.out["verdict"]["passed"].get<bool>()) << c.out["verdict"].dump();
+  EXPECT_TRUE(c.out["outliers"].empty()) << c.out["outliers"].dump();
+  std::vector<std::pair<std::string, Rigid3>> estimates;
+  for (const auto& r : c.out["results"])
+    estimates.emplace_back(r["method"].get<std::string>(),
+                           from16(r["transforms"]["gripper_from_camera"]));
+  ASSERT_TRUE(c.out["refinement"]["ok"].get<bool>());
+  estimates.emplace_back("refinement",
+                         from16(c.out["refinement"]["transforms"]["gripper_from_camera"]));
+  for (const auto& r : c.out["results"]) {
+    const json& u = r["uncertainty"];
+    if (!u.contains("rotation_deg_1sigma")) continue;
+    const Rigid3 x = from16(r["transforms"]["gripper_from_camera"]);
+    const double sr = u["rotation_deg_1sigma"].get<double>();
+    const double st = u["translation_m_1sigma"].get<double>();
+    for (const auto& [name, other] : estimates) {
+      std::printf("%-20s vs %-20s %.3f deg (3σ %.3f)  %.2f mm (3σ %.2f)\n",
+                  r["method"].get<std::string>().c_str(), name.c_str(), angleDeg(x, other),
+                  3 * sr, 1000 * (x.translation() - other.translation()).norm(), 3000 * st);
+      EXPECT_LE(angleDeg(x, other), 3 * sr) << name;
+      EXPECT_LE((x.translation() - other.translation()).norm(), 3 * st) << name;
+    }
+  }
+}
+
+TEST(VispAccuracy, RecommendedPredictsTheSamplesBetterThanEachOpenCvMethod) {
+  const Calibrated c = importAndCalibrate("predict");
+  auto s = hew::session::loadSession(c.session.string());
+  ASSERT_TRUE(s) << s.status().message();
+  const auto samples = hew::session::poseSamples(*s);
+  ASSERT_EQ(samples.size(), 8u);
+  const json& best = selected(c.out)["prediction"];
+  ASSERT_TRUE(best["available"].get<bool>());
+  const double ourRot = best["rotation_deg_mean"].get<double>();
+  const double ourTr = best["translation_m_mean"].get<double>();
+  std::printf("recommended %-18s leave-one-out %.4f deg %.3f mm\n",
+              c.out["selected_method"].get<std::string>().c_str(), ourRot, 1000 * ourTr);
+  for (const auto& [name, method] : hew::protocol::openCvMethods()) {
+    double rot = 0.0, tr = 0.0;
+    for (size_t i = 0; i < samples.size(); ++i) {
+      std::vector<hew::handeye::PoseSample> others;
+      for (size_t j = 0; j < samples.size(); ++j)
+        if (j != i) others.push_back(samples[j]);
+      auto x = hew::protocol::openCvHandEye(others, method);
+      ASSERT_TRUE(x) << name;
+      std::vector<Rigid3> chain;
+      for (const auto& o : others) chain.push_back(o.baseFromGripper * *x * o.cameraFromTarget);
+      const auto p = hew::handeye::predictSample(samples[i], hew::handeye::Setup::EyeInHand, *x,
+                                                 hew::geometry::meanTransform(chain));
+      rot += p.rotationDeg / static_cast<double>(samples.size());
+      tr += p.translationM / static_cast<double>(samples.size());
+    }
+    std::printf("%-30s leave-one-out %.4f deg %.3f mm\n", name.c_str(), rot, 1000 * tr);
+    EXPECT_LT(ourRot, rot) << name;
+    EXPECT_LT(ourTr, tr) << name;
+  }
+}
+
+TEST(VispAccuracy, TwoCorruptedSamplesAreExcludedAndTheResultIsTheCleanOne) {
+  const Calibrated clean = importAndCalibrate("clean");
+  // Two more samples: the images of s2 and s5 with their robot poses off by 5° and 20 mm.
+  json j = hew::testcli::readJson(clean.session);
+  j.erase("result");
+  const fs::path dir = clean.session.parent_path();
+  for (const char* id : {"2", "5"}) {
+    json copy;
+    for (const auto& e : j["samples"])
+      if (e["id"].get<std::string>().find(id) != std::string::npos) copy = e;
+    ASSERT_FALSE(copy.is_null());
+    const Rigid3 b = from16(copy["base_from_gripper"]);
+    const Rigid3 bad(hew::geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 1, 0).normalized(),
+                                                          5.0 * M_PI / 180.0) *
+                         b.rotation(),
+                     b.translation() + Eigen::Vector3d(0.012, -0.016, 0.0));
+    copy["id"] = std::string("corrupted-") + id;
+    copy["base_from_gripper"] = hew::session::rigidToJson16(bad);
+    j["samples"].push_back(copy);
+  }
+  const fs::path corrupted = dir / "corrupted.json";
+  std::ofstream(corrupted) << j.dump(2);
+  ASSERT_EQ(hew::testcli::run("calibrate " + corrupted.string() + " --json " +
+                                  (dir / "corrupted-out.json").string(),
+                              (dir / "log.txt").string()),
+            0)
+      << hew::testcli::readText(dir / "log.txt");
+  const json out = hew::testcli::readJson(dir / "corrupted-out.json");
+  std::vector<std::string> ids;
+  for (const auto& o : out["outliers"]) ids.push_back(o["id"].get<std::string>());
+  EXPECT_EQ(ids, (std::vector<std::string>{"corrupted-2", "corrupted-5"}));
+  const std::string log = hew::testcli::readText(dir / "log.txt");
+  EXPECT_NE(log.find("corrupted-2"), std::string::npos) << log;  // never silently dropped
+  const Rigid3 a = from16(selected(clean.out)["transforms"]["gripper_from_camera"]);
+  const Rigid3 b = from16(selected(out)["transforms"]["gripper_from_camera"]);
+  EXPECT_LT(angleDeg(a, b), 0.1);
+  EXPECT_LT((a.translation() - b.translation()).norm(), 0.001);
+}
+
+}  // namespace
