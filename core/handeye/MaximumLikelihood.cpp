@@ -168,27 +168,35 @@ struct Problem {
   }
 };
 
-// Whitened by C_i = L Lᵀ: J̃ = L⁻¹ J, ẽ = L⁻¹ e, D̃ = L⁻¹ D L⁻ᵀ, so that N = Σ J̃ᵀ J̃,
-// yᵀ D y = ẽᵀ D̃ ẽ, tr(D C⁻¹) = tr(D̃) and K = Σ J̃ᵀ D̃ J̃.
+// C_i⁻¹ column by column (vector solves stay fixed-size and unblocked in Eigen).
+bool inverseOf(const Matrix6d& c, Matrix6d* inv) {
+  const Eigen::LLT<Matrix6d> llt(c);
+  if (llt.info() != Eigen::Success) return false;
+  for (int k = 0; k < 6; ++k) inv->col(k) = llt.solve(Vector6d::Unit(k));
+  return true;
+}
+
+// N = Σ Jᵀ C⁻¹ J, g = Σ Jᵀ C⁻¹ e; with y = C⁻¹ e and W = C⁻¹ J the variance-component terms
+// yᵀ D y, tr(D C⁻¹) and K = Σ Wᵀ D W. Products are coefficient-based (lazyProduct): these
+// fixed sizes are too small for Eigen's blocked kernels to pay.
 Pass accumulate(const Problem& p, const State& x, const double* v, const FactorGroups& groups,
                 std::vector<double>* perSampleChi2 = nullptr) {
   Pass pass;
   const bool wantVce = groups.count > 0;
   for (auto& k : pass.k) k.setZero();
   Terms t;
+  Matrix6d cInv;
   for (size_t i = 0; i < p.samples.size(); ++i) {
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    const Eigen::LLT<Matrix6d> llt(covarianceOf(t, v));
-    if (llt.info() != Eigen::Success) {
+    if (!inverseOf(covarianceOf(t, v), &cInv)) {
       pass.ok = false;
       return pass;
     }
-    const auto l = llt.matrixL();
-    const Matrix6x12 jw = l.solve(t.j);
-    const Vector6d ew = l.solve(t.e);
-    pass.n.selfadjointView<Eigen::Lower>().rankUpdate(jw.transpose());
-    pass.g.noalias() += jw.transpose() * ew;
-    const double chi2 = ew.squaredNorm();
+    const Matrix6x12 w = cInv.lazyProduct(t.j);
+    const Vector6d y = cInv * t.e;
+    pass.n.noalias() += t.j.transpose().lazyProduct(w);
+    pass.g.noalias() += t.j.transpose() * y;
+    const double chi2 = t.e.dot(y);
     pass.chi2 += chi2;
     if (perSampleChi2) perSampleChi2->push_back(chi2);
     if (!wantVce) continue;
@@ -196,14 +204,12 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
       Matrix6d d = Matrix6d::Zero();
       for (const int* g = groups.members[f]; *g >= 0; ++g)
         if (v[*g] > 0.0) d.noalias() += v[*g] * t.m[*g];
-      const Matrix6d half = l.solve(d);               // L⁻¹ D
-      const Matrix6d dw = l.solve(half.transpose());  // L⁻¹ D L⁻ᵀ
-      pass.num[f] += ew.dot(dw * ew);
-      pass.den[f] += dw.trace();
-      pass.k[f].noalias() += jw.transpose() * dw * jw;
+      pass.num[f] += y.dot(d * y);
+      pass.den[f] += d.cwiseProduct(cInv).sum();
+      const Matrix6x12 dw = d.lazyProduct(w);
+      pass.k[f].noalias() += w.transpose().lazyProduct(dw);
     }
   }
-  pass.n = pass.n.selfadjointView<Eigen::Lower>();
   return pass;
 }
 

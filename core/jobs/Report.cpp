@@ -214,7 +214,8 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
   for (const auto& f : c.figures)
     h += "<h2>" + esc(f) + "</h2><img src='" + esc(f) + "' alt='" + esc(f) + "'>";
   h += "<h2>Samples</h2><table><tr><th>sample</th><th>state</th><th>residual (°)</th>"
-       "<th>residual (mm)</th><th>predicted (°)</th><th>predicted (mm)</th><th>test (σ)</th>"
+       "<th>residual (mm)</th><th>predicted (°)</th><th>predicted (mm)</th><th>predicted (px)</th>"
+       "<th>test (σ)</th>"
        "<th>why</th></tr>";
   auto opt = [](const std::optional<double>& v, int digits) {
     return v ? num(*v, digits) : std::string("–");
@@ -224,7 +225,7 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
          session::sampleVerdictName(a.verdict) + "</b></td><td>" + opt(a.rotationResidualDeg, 3) +
          "</td><td>" + opt(a.translationResidualMm, 2) + "</td><td>" +
          opt(a.predictedRotationDeg, 3) + "</td><td>" + opt(a.predictedTranslationMm, 2) +
-         "</td><td>" + opt(a.testSigmas, 1) + "</td><td>" + esc(a.reason) + "</td></tr>";
+         "</td><td>" + opt(a.predictedPx, 2) + "</td><td>" + opt(a.testSigmas, 1) + "</td><td>" + esc(a.reason) + "</td></tr>";
   h += "</table></body></html>\n";
   return h;
 }

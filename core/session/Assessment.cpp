@@ -3,6 +3,7 @@
 #include "session/SessionPipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <set>
@@ -46,6 +47,27 @@ void judgeUsedSample(SampleAssessment& a, bool inconsistent, double threshold,
     add(SampleVerdict::OverThreshold, std::string("translation ") + what + " " + fixed(*tr, 2) +
                                           " mm > " + fixed(settings.maxTranslationResidualMm, 2));
   a.reason = why;
+}
+
+// RMS px between the detected corners and the target at the camera pose that the sample's
+// robot pose and the estimate from the other samples predict.
+std::optional<double> predictedPixels(const Session& s, const Sample& x,
+                                      const handeye::SamplePrediction& p) {
+  if (!s.camera || !x.detection || !x.detection->found || x.detection->objectPoints.empty() ||
+      !p.handEye.allFinite() || p.handEye.matrix().isIdentity(0.0))
+    return std::nullopt;
+  const geometry::Rigid3 robot =
+      s.setup == handeye::Setup::EyeInHand ? x.baseFromGripper : x.baseFromGripper.inverse();
+  const geometry::Rigid3 cameraFromTarget = (robot * p.handEye).inverse() * p.world;
+  std::vector<Eigen::Vector3d> inCamera;
+  for (const auto& q : x.detection->objectPoints) inCamera.push_back(cameraFromTarget * q);
+  for (const auto& q : inCamera)
+    if (!(q.z() > 1e-6)) return std::nullopt;
+  const auto uv = s.camera->intrinsics.project(inCamera);
+  double sum = 0.0;
+  for (size_t k = 0; k < uv.size(); ++k)
+    sum += (Eigen::Vector2d(uv[k].x, uv[k].y) - x.detection->imagePoints[k]).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(uv.size()));
 }
 
 // Fills the residual, prediction and test of a used sample from the result.
@@ -133,7 +155,11 @@ Assessment assessSamples(const Session& s, const CalibrationResult* r,
           break;
         }
         auto it = reportIndex.find(smp.id);
-        if (r != nullptr && it != reportIndex.end()) measures(a, *r, result, it->second);
+        if (r != nullptr && it != reportIndex.end()) {
+          measures(a, *r, result, it->second);
+          if (result != nullptr && it->second < result->predictions.size())
+            a.predictedPx = predictedPixels(s, smp, result->predictions[it->second]);
+        }
         judgeUsedSample(a, inconsistent.count(smp.id) != 0, out.testThresholdSigmas, settings);
         break;
       }

@@ -54,6 +54,9 @@ struct SampleAssessment {
   // assessed method), and the statistical test against the estimated noise in σ
   // (handeye/Outliers.h); empty when not computed.
   std::optional<double> predictedRotationDeg, predictedTranslationMm, testSigmas;
+  // The same prediction as the camera sees it: RMS distance between the detected corners and
+  // the target projected at the predicted camera_from_target (px).
+  std::optional<double> predictedPx;
 };
 
 struct Verdict {

@@ -295,6 +295,7 @@ json calibrationResultToJson(const CalibrationResult& r, const Session& s) {
       if (a.predictedTranslationMm)
         e["predicted_translation_mm"] = finite(*a.predictedTranslationMm);
       if (a.testSigmas) e["test_sigmas"] = finite(*a.testSigmas);
+      if (a.predictedPx) e["predicted_px"] = finite(*a.predictedPx);
     }
     per.push_back(e);
   }
@@ -390,6 +391,7 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
       if (e.contains("predicted_translation_mm"))
         s.predictedTranslationMm = e["predicted_translation_mm"].get<double>();
       if (e.contains("test_sigmas")) s.testSigmas = e["test_sigmas"].get<double>();
+      if (e.contains("predicted_px")) s.predictedPx = e["predicted_px"].get<double>();
       r.assessment.samples.push_back(std::move(s));
     }
     if (j.contains("verdict")) r.assessment.verdict = verdictFromJson(j["verdict"]);

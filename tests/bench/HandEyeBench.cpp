@@ -73,6 +73,7 @@ void BM_Ours(benchmark::State& state, handeye::Method method, handeye::MotionSet
   o.methods = {method};
   o.motions = set;
   o.computeUncertainty = false;
+  o.validate = false;  // the solve alone (validation re-solves per sample or fold)
   for (auto _ : state) {
     auto r = handeye::solveHandEye(samples, o);
     benchmark::DoNotOptimize(r);
