@@ -36,6 +36,12 @@ struct SampleView {
   // must be constant (eye-in-hand: baseFromTarget), against its mean. NaN when unsolved.
   double rotationResidualDeg = std::numeric_limits<double>::quiet_NaN();
   double translationResidualMm = std::numeric_limits<double>::quiet_NaN();
+  // The prediction of this sample by the other samples (°, mm, px) and its statistical test
+  // against the estimated noise (σ); NaN when not computed.
+  double predictedRotationDeg = std::numeric_limits<double>::quiet_NaN();
+  double predictedTranslationMm = std::numeric_limits<double>::quiet_NaN();
+  double predictedPx = std::numeric_limits<double>::quiet_NaN();
+  double testSigmas = std::numeric_limits<double>::quiet_NaN();
   // Image evidence (pixels), when the session has it: detected corners and the corners
   // reprojected through the solved chain. Either may be empty.
   std::string imagePath;

@@ -53,6 +53,10 @@ SampleView sampleView(const session::Sample& smp, const session::SampleAssessmen
   v.hasCameraPose = smp.pose.has_value();
   if (smp.pose) v.cameraFromTarget = smp.pose->cameraFromTarget;
   if (a.rotationResidualDeg) v.rotationResidualDeg = *a.rotationResidualDeg;
+  if (a.predictedRotationDeg) v.predictedRotationDeg = *a.predictedRotationDeg;
+  if (a.predictedTranslationMm) v.predictedTranslationMm = *a.predictedTranslationMm;
+  if (a.predictedPx) v.predictedPx = *a.predictedPx;
+  if (a.testSigmas) v.testSigmas = *a.testSigmas;
   if (a.translationResidualMm) v.translationResidualMm = *a.translationResidualMm;
   if (!smp.image.empty()) {
     const std::filesystem::path p(smp.image);

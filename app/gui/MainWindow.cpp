@@ -121,6 +121,16 @@ void MainWindow::buildDocks() {
   table_->setAlternatingRowColors(true);
   sl->addWidget(table_);
   connect(model_, &SampleTableModel::includeToggled, this, [this](int row, bool include) {
+    const auto& samples = doc_.samples();
+    if (include && row >= 0 && static_cast<size_t>(row) < samples.size() &&
+        samples[static_cast<size_t>(row)].state == session::SampleState::Detected) {
+      // Excluded automatically as an outlier: keep it (the rejection then leaves it in).
+      auto kept = samples;
+      kept[static_cast<size_t>(row)].keep = true;
+      doc_.undoStack()->push(new SetSamplesCommand(
+          &doc_, kept, tr("Keep sample %1").arg(QString::fromStdString(kept[static_cast<size_t>(row)].id))));
+      return;
+    }
     doc_.undoStack()->push(
         new SetExcludedCommand(&doc_, {static_cast<size_t>(row)}, !include,
                                include ? std::string() : "excluded by the user"));

@@ -107,6 +107,18 @@ QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
                    : QString("–");
       if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
       break;
+    case Test:
+      if (role == Qt::DisplayRole)
+        return std::isfinite(s.testSigmas) ? QString::number(s.testSigmas, 'f', 1) : QString("–");
+      if (role == Qt::ToolTipRole && std::isfinite(s.predictedRotationDeg))
+        return tr("Predicted by the other samples %1° / %2 mm%3 away: %4σ of the estimated noise")
+            .arg(s.predictedRotationDeg, 0, 'f', 3)
+            .arg(s.predictedTranslationMm, 0, 'f', 2)
+            .arg(std::isfinite(s.predictedPx) ? tr(" / %1 px").arg(s.predictedPx, 0, 'f', 2)
+                                              : QString())
+            .arg(s.testSigmas, 0, 'f', 1);
+      if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
+      break;
     case Reason:
       if (role == Qt::DisplayRole || role == Qt::ToolTipRole)
         return QString::fromStdString(s.reason);
@@ -139,6 +151,8 @@ QVariant SampleTableModel::headerData(int section, Qt::Orientation o, int role) 
       return tr("Rot. (°)");
     case TranslationResidual:
       return tr("Trans. (mm)");
+    case Test:
+      return tr("Test (σ)");
     case Reason:
       return tr("Why");
     default:

@@ -15,7 +15,16 @@ namespace hew::gui {
 class SampleTableModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Include, Id, State, RotationResidual, TranslationResidual, Reason, ColumnCount };
+  enum Column {
+    Include,
+    Id,
+    State,
+    RotationResidual,
+    TranslationResidual,
+    Test,
+    Reason,
+    ColumnCount
+  };
   explicit SampleTableModel(QObject* parent = nullptr);
   void setSnapshot(std::shared_ptr<const widgets::SceneSnapshot> snapshot);
   int rowCount(const QModelIndex& parent = {}) const override;
