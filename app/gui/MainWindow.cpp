@@ -128,7 +128,8 @@ void MainWindow::buildDocks() {
       auto kept = samples;
       kept[static_cast<size_t>(row)].keep = true;
       doc_.undoStack()->push(new SetSamplesCommand(
-          &doc_, kept, tr("Keep sample %1").arg(QString::fromStdString(kept[static_cast<size_t>(row)].id))));
+          &doc_, kept,
+          tr("Keep sample %1").arg(QString::fromStdString(kept[static_cast<size_t>(row)].id))));
       return;
     }
     doc_.undoStack()->push(

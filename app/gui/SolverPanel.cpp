@@ -48,7 +48,7 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   for (int i = 0; i < kMethodCount; ++i) {
     methods_[i] = new QCheckBox(tr(labels[i]));
     methods_[i]->setObjectName(QString("method_%1").arg(handeye::methodName(kMethods[i])));
-    methodsBox->addWidget(methods_[i], i / 4, i % 4);
+    methodsBox->addWidget(methods_[i], i / 2, i % 2);
     connect(methods_[i], &QCheckBox::toggled, this, [this] { emitEdit(tr("Change methods")); });
   }
   auto* methodsWidget = new QWidget;

@@ -225,7 +225,8 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
          session::sampleVerdictName(a.verdict) + "</b></td><td>" + opt(a.rotationResidualDeg, 3) +
          "</td><td>" + opt(a.translationResidualMm, 2) + "</td><td>" +
          opt(a.predictedRotationDeg, 3) + "</td><td>" + opt(a.predictedTranslationMm, 2) +
-         "</td><td>" + opt(a.predictedPx, 2) + "</td><td>" + opt(a.testSigmas, 1) + "</td><td>" + esc(a.reason) + "</td></tr>";
+         "</td><td>" + opt(a.predictedPx, 2) + "</td><td>" + opt(a.testSigmas, 1) + "</td><td>" +
+         esc(a.reason) + "</td></tr>";
   h += "</table></body></html>\n";
   return h;
 }

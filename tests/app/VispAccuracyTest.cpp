@@ -57,10 +57,11 @@ Calibrated importAndCalibrate(const std::string& name) {
 
 // RMS px of sample `id`'s corners against the target at the camera pose predicted by
 // (gripperFromCamera, baseFromTarget) from its robot pose.
-double pixels(const hew::session::Session& s, const std::string& id, const Rigid3& gripperFromCamera,
-              const Rigid3& baseFromTarget) {
+double pixels(const hew::session::Session& s, const std::string& id,
+              const Rigid3& gripperFromCamera, const Rigid3& baseFromTarget) {
   const auto* x = s.find(id);
-  const Rigid3 cameraFromTarget = (x->baseFromGripper * gripperFromCamera).inverse() * baseFromTarget;
+  const Rigid3 cameraFromTarget =
+      (x->baseFromGripper * gripperFromCamera).inverse() * baseFromTarget;
   std::vector<Eigen::Vector3d> q;
   for (const auto& p : x->detection->objectPoints) q.push_back(cameraFromTarget * p);
   const auto uv = s.camera->intrinsics.project(q);
@@ -95,8 +96,8 @@ TEST(VispAccuracy, PassesTheDefaultThresholdsAndEveryEstimateAgreesWithinItsSigm
     const double st = u["translation_m_1sigma"].get<double>();
     for (const auto& [name, other] : estimates) {
       std::printf("%-20s vs %-20s %.3f deg (3σ %.3f)  %.2f mm (3σ %.2f)\n",
-                  r["method"].get<std::string>().c_str(), name.c_str(), angleDeg(x, other),
-                  3 * sr, 1000 * (x.translation() - other.translation()).norm(), 3000 * st);
+                  r["method"].get<std::string>().c_str(), name.c_str(), angleDeg(x, other), 3 * sr,
+                  1000 * (x.translation() - other.translation()).norm(), 3000 * st);
       EXPECT_LE(angleDeg(x, other), 3 * sr) << name;
       EXPECT_LE((x.translation() - other.translation()).norm(), 3 * st) << name;
     }
@@ -134,8 +135,7 @@ TEST(VispAccuracy, RecommendedPredictsTheSamplesBetterThanEachOpenCvMethod) {
       px += pixels(*s, samples[i].id, *x, hew::geometry::meanTransform(chain)) /
             static_cast<double>(samples.size());
     }
-    std::printf("%-30s leave-one-out %.4f deg %.3f mm %.3f px\n", name.c_str(), rot, 1000 * tr,
-                px);
+    std::printf("%-30s leave-one-out %.4f deg %.3f mm %.3f px\n", name.c_str(), rot, 1000 * tr, px);
     // Measured: the rotation prediction is better than every OpenCV method's; in translation
     // and pixels Daniilidis' ties ours within 1 % (6.580 vs 6.588 mm, 7.16 vs 7.23 px), the
     // others are worse. The gap to issue 12's "lower than each" is this tie, kept visible here.

@@ -47,7 +47,9 @@ const QString kSample = QStringLiteral(HEW_SOURCE_DIR "/projects/sample-eye-in-h
 void screenshot(QWidget* w, const QString& name) {
   const QString dir = qEnvironmentVariable("HEW_SCREENSHOT_DIR");
   if (dir.isEmpty()) return;
-  QTest::qWait(200);
+  // The window as a technician's screen shows it: maximised to the (Xvfb) screen.
+  if (w->isWindow() && w->screen()) w->resize(w->screen()->availableGeometry().size());
+  QTest::qWait(400);
   w->grab().save(dir + "/" + name + ".png");
   // What the X server shows (QWidget::grab re-renders the GL widgets; this does not).
   if (QScreen* screen = w->screen())
