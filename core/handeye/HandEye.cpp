@@ -392,26 +392,36 @@ NoiseEstimate noiseEstimateOf(const PoseNoiseModel& n, const HandEyeOptions& o) 
   return e;
 }
 
+// The quaternion method's X (eq. 2.41 and 2.6.2), the start of the iterative methods; false
+// with r.error set when it fails.
+bool quaternionStart(const RotationTranslationProblem& pr, bool weighted, MethodResult& r,
+                     Rigid3* x) {
+  auto r0 = solveRotationQuaternion(pr, weighted);
+  if (!r0) {
+    r.error = r0.status().message();
+    return false;
+  }
+  auto t0 = solveTranslationLinear(pr, *r0);
+  if (!t0) {
+    r.error = t0.status().message();
+    return false;
+  }
+  *x = Rigid3(*r0, *t0);
+  return true;
+}
+
 // The maximum-likelihood method, started from the weighted quaternion method.
 void solveMaximumLikelihoodMethod(const SolveContext& c, MethodResult& r, NoiseEstimate* noise,
                                   Rigid3* x) {
-  auto r0 = solveRotationQuaternion(c.pr, true);
-  if (!r0) {
-    r.error = r0.status().message();
-    return;
-  }
-  auto t0 = solveTranslationLinear(c.pr, *r0);
-  if (!t0) {
-    r.error = t0.status().message();
-    return;
-  }
+  Rigid3 start;
+  if (!quaternionStart(c.pr, true, r, &start)) return;
   MaximumLikelihoodOptions mo;
   mo.setup = c.o.setup;
   mo.noise = c.o.noise;
   mo.estimate = c.o.noiseEstimation;
   mo.stop = &c.stop;
   mo.leaveOneOut = c.o.validate;
-  auto ml = solveMaximumLikelihood(c.samplesIn, Rigid3(*r0, *t0).inverse(), mo);
+  auto ml = solveMaximumLikelihood(c.samplesIn, start.inverse(), mo);
   if (!ml) {
     r.error = ml.status().message();
     return;
@@ -432,16 +442,8 @@ void solveMaximumLikelihoodMethod(const SolveContext& c, MethodResult& r, NoiseE
 // Eq. 2.43 from the quaternion method's start (its cost is part of this method's time).
 void solveNonlinearMethod(const SolveContext& c, Method method, double base, double share,
                           MethodResult& r, Rigid3* x) {
-  auto r0 = solveRotationQuaternion(c.pr);
-  if (!r0) {
-    r.error = r0.status().message();
-    return;
-  }
-  auto t0 = solveTranslationLinear(c.pr, *r0);
-  if (!t0) {
-    r.error = t0.status().message();
-    return;
-  }
+  Rigid3 start;
+  if (!quaternionStart(c.pr, false, r, &start)) return;
   NonlinearOptions no;
   no.reduced = method == Method::NonlinearReduced;
   no.motionSamples = &c.pairs;
@@ -451,7 +453,7 @@ void solveNonlinearMethod(const SolveContext& c, Method method, double base, dou
     c.progress.report(base + share * std::min(0.8, iteration / 20.0),
                       std::string(methodName(method)) + ": iteration " + std::to_string(iteration));
   };
-  auto nl = solveNonlinear(c.pr, *r0, *t0, no);
+  auto nl = solveNonlinear(c.pr, start.rotation(), start.translation(), no);
   if (!nl) {
     r.error = nl.status().message();
     return;

@@ -57,6 +57,20 @@ class Recorder final : public ProgressSink {
   std::mutex mutex_;
 };
 
+// A session of given poses, every sample usable.
+session::Session sessionOfPoses(const std::vector<handeye::PoseSample>& samples) {
+  session::Session s;
+  for (const auto& p : samples) {
+    session::Sample x;
+    x.id = p.id;
+    x.baseFromGripper = p.baseFromGripper;
+    x.state = session::SampleState::Detected;
+    x.pose = session::SamplePose{p.cameraFromTarget, "given"};
+    s.samples.push_back(x);
+  }
+  return s;
+}
+
 TEST(CalibrationJob, RunsThePipelineOnARenderedSession) {
   const fs::path dir = copyProject("synthetic-eye-in-hand");
   auto s = session::loadSession((dir / "session.json").string());
@@ -95,15 +109,7 @@ TEST(CalibrationJob, AStopEndsTheSolveWithCancelled) {
   // 400 samples, all pairs: 79 800 motions, seconds of work; the stop comes at once.
   std::mt19937 rng(5);
   const auto scene = synth::makeScene(rng, 400, synth::randomRigid(rng, 3.0, 0.1));
-  session::Session s;
-  for (const auto& p : scene.samples) {
-    session::Sample x;
-    x.id = p.id;
-    x.baseFromGripper = p.baseFromGripper;
-    x.state = session::SampleState::Detected;
-    x.pose = session::SamplePose{p.cameraFromTarget, "given"};
-    s.samples.push_back(x);
-  }
+  session::Session s = sessionOfPoses(scene.samples);
   s.settings.motions = handeye::MotionSet::AllPairs;
   StopSource stop;
   std::thread stopper([&] {
@@ -160,18 +166,6 @@ TEST(CalibrationJob, DegenerateDataIsAResultWithAVerdict) {
 namespace hew::jobs {
 namespace {
 
-session::Session sessionOf(const std::vector<handeye::PoseSample>& samples) {
-  session::Session s;
-  for (const auto& p : samples) {
-    session::Sample x;
-    x.id = p.id;
-    x.baseFromGripper = p.baseFromGripper;
-    x.state = session::SampleState::Detected;
-    x.pose = session::SamplePose{p.cameraFromTarget, "given"};
-    s.samples.push_back(x);
-  }
-  return s;
-}
 
 // Issue 12: two corrupted samples (robot pose off by 5° and 20 mm) injected into synthetic sets
 // are excluded automatically with their reason, and the result is the clean set's.
@@ -184,7 +178,7 @@ TEST(CalibrationJob, InjectedCorruptedSamplesAreExcludedAndTheResultIsTheCleanOn
     for (unsigned seed = 1; seed <= 5; ++seed) {
       const auto scene = protocol::makeScene(seed, c.n, c.sigmaRotation, c.sigmaTranslation);
       auto samples = scene.samples;
-      const session::Session clean = sessionOf(samples);
+      const session::Session clean = sessionOfPoses(samples);
       for (size_t k : {size_t{3}, size_t{9}}) {
         handeye::PoseSample bad = samples[k];
         bad.id = "corrupted-" + std::to_string(k);
@@ -195,7 +189,7 @@ TEST(CalibrationJob, InjectedCorruptedSamplesAreExcludedAndTheResultIsTheCleanOn
             bad.baseFromGripper.translation() + Eigen::Vector3d(0.0, 0.012, 0.016));
         samples.push_back(bad);
       }
-      const session::Session corrupted = sessionOf(samples);
+      const session::Session corrupted = sessionOfPoses(samples);
       NullProgress progress;
       auto a = solveSession(clean, clean.settings, progress, StopToken());
       auto b = solveSession(corrupted, corrupted.settings, progress, StopToken());
