@@ -18,15 +18,30 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <chrono>
+#include <condition_variable>
 #include <mutex>
 
 namespace hew::gui {
 
 // The worker's side of the trace: appended under the mutex, read by the GUI's timer.
+// What the worker and the page share. Pause and step: after each recorded step the worker
+// waits while `paused` and no step is granted (`stepsGranted`), waking at every change and
+// every 50 ms to see a stop request, so the GUI thread never waits for it.
 struct ServoPanel::Shared {
   std::mutex mutex;
+  std::condition_variable changed;
   std::vector<Eigen::Vector2d> goalPx;
   std::vector<servo::ServoSimStep> steps;
+  bool paused = false;
+  int stepsGranted = 0;
+
+  void waitWhilePaused(const StopToken& stop) {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (paused && stepsGranted == 0 && !stop.stopRequested())
+      changed.wait_for(lock, std::chrono::milliseconds(50));
+    if (stepsGranted > 0) --stepsGranted;
+  }
 };
 
 namespace {
@@ -205,8 +220,19 @@ QWidget* ServoPanel::buildSettings() {
   stop_->setObjectName("servoStop");
   stop_->setToolTip(tr("Ctrl+."));
   stop_->setEnabled(false);
+  pause_ = new QPushButton(tr("&Pause"));
+  pause_->setObjectName("servoPause");
+  pause_->setEnabled(false);
+  step_ = new QPushButton(tr("St&ep"));
+  step_->setObjectName("servoStep");
+  step_->setToolTip(tr("While paused: one more command (one iteration of the loop)"));
+  step_->setEnabled(false);
   buttons->addWidget(start_);
+  buttons->addWidget(pause_);
+  buttons->addWidget(step_);
   buttons->addWidget(stop_);
+  connect(pause_, &QPushButton::clicked, this, [this] { setPaused(!isPaused()); });
+  connect(step_, &QPushButton::clicked, this, &ServoPanel::stepOnce);
   l->addLayout(buttons);
   summary_ = new QLabel;
   summary_->setObjectName("servoSummary");
@@ -269,7 +295,10 @@ void ServoPanel::start() {
     std::lock_guard<std::mutex> lock(shared_->mutex);
     shared_->goalPx.clear();
     shared_->steps.clear();
+    shared_->paused = false;
+    shared_->stepsGranted = 0;
   }
+  pause_->setText(tr("&Pause"));
   shown_ = ServoTrace();
   auto shared = shared_;
   job_.start("servo", [o, shared](ProgressSink& progress, const StopToken& stop) -> JobOutput {
@@ -279,9 +308,12 @@ void ServoPanel::start() {
       std::lock_guard<std::mutex> lock(shared->mutex);
       shared->goalPx = (*sim)->goalPx();
     }
-    const Status st = (*sim)->run(progress, stop, [&shared](const servo::ServoSimStep& s) {
-      std::lock_guard<std::mutex> lock(shared->mutex);
-      shared->steps.push_back(s);
+    const Status st = (*sim)->run(progress, stop, [&shared, &stop](const servo::ServoSimStep& s) {
+      {
+        std::lock_guard<std::mutex> lock(shared->mutex);
+        shared->steps.push_back(s);
+      }
+      shared->waitWhilePaused(stop);
     });
     auto t = std::make_shared<ServoTrace>();
     t->goalPx = (*sim)->goalPx();
@@ -302,12 +334,43 @@ void ServoPanel::start() {
 void ServoPanel::stop() {
   if (!job_.isBusy()) return;
   job_.cancel();
+  shared_->changed.notify_all();
   summary_->setText(tr("Stopping…"));
+}
+
+void ServoPanel::setPaused(bool paused) {
+  if (!job_.isBusy()) return;
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->paused = paused;
+  }
+  shared_->changed.notify_all();
+  pause_->setText(paused ? tr("&Resume") : tr("&Pause"));
+  step_->setEnabled(paused);
+  summary_->setText(paused ? tr("Paused: Step sends one command, Resume goes on.")
+                           : tr("Running…"));
+}
+
+bool ServoPanel::isPaused() const {
+  std::lock_guard<std::mutex> lock(shared_->mutex);
+  return shared_->paused;
+}
+
+void ServoPanel::stepOnce() {
+  if (!job_.isBusy() || !isPaused()) return;
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    ++shared_->stepsGranted;
+  }
+  shared_->changed.notify_all();
 }
 
 void ServoPanel::setRunning(bool running) {
   start_->setEnabled(!running);
   stop_->setEnabled(running);
+  pause_->setEnabled(running);
+  step_->setEnabled(false);
+  if (!running) pause_->setText(tr("&Pause"));
 }
 
 void ServoPanel::pullTrace() {

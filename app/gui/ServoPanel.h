@@ -49,6 +49,10 @@ class ServoPanel : public QWidget {
 
   void start();  // ignored while a run is going
   void stop();   // asks the loop to stop; the runner returns to Idle
+  // Pause holds the loop after its current step; Step, while paused, lets one more through.
+  void setPaused(bool paused);
+  bool isPaused() const;
+  void stepOnce();
   JobRunner* jobRunner() { return &job_; }
   servo::ServoSimOptions simOptions() const;  // the page's settings as the core takes them
   ServoTrace trace() const;                   // what the page shows now (a copy)
@@ -83,6 +87,8 @@ class ServoPanel : public QWidget {
   QDoubleSpinBox* noise_ = nullptr;
   QPushButton* start_ = nullptr;
   QPushButton* stop_ = nullptr;
+  QPushButton* pause_ = nullptr;
+  QPushButton* step_ = nullptr;
   QLabel* summary_ = nullptr;
   ServoImageView* image_ = nullptr;
   widgets::ChartView* errorNorm_ = nullptr;

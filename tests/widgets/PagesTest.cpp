@@ -246,6 +246,45 @@ class PagesTest : public QObject {
     screenshot(&w, "servo-case-f-3d");
   }
 
+  void servoPauseHoldsTheLoopAndStepAdvancesItByOne() {
+    gui::MainWindow w;
+    QVERIFY(showFullSize(w));
+    w.showPage(gui::Page::Servo);
+    gui::ServoPanel* page = w.servoPanel();
+    // Slow (g = 0.05, rendered images): still running below.
+    w.findChild<QDoubleSpinBox*>("servoGain")->setValue(0.05);
+    w.findChild<QSpinBox*>("servoMaxIterations")->setValue(100000);
+    w.findChild<QComboBox*>("servoSensor")->setCurrentIndex(1);
+    QSignalSpy finished(page, &gui::ServoPanel::runFinished);
+    page->start();
+    QTRY_VERIFY(page->trace().steps.size() >= 3);
+    QTest::mouseClick(w.findChild<QPushButton*>("servoPause"), Qt::LeftButton);
+    QVERIFY(page->isPaused());
+    // The step under way when Pause was pressed may still land: wait until the count holds.
+    size_t held = page->trace().steps.size();
+    for (int k = 0; k < 20; ++k) {
+      QTest::qWait(300);
+      const size_t now = page->trace().steps.size();
+      if (now == held) break;
+      held = now;
+    }
+    QTest::qWait(400);
+    QCOMPARE(page->trace().steps.size(), held);  // held: no step while paused
+    QCOMPARE(page->jobRunner()->state(), gui::JobState::Running);
+    auto* step = w.findChild<QPushButton*>("servoStep");
+    QVERIFY(step->isEnabled());
+    QTest::mouseClick(step, Qt::LeftButton);
+    QTRY_COMPARE(page->trace().steps.size(), held + 1);
+    QTest::qWait(300);
+    QCOMPARE(page->trace().steps.size(), held + 1);  // one step, then held again
+    QTest::mouseClick(w.findChild<QPushButton*>("servoPause"), Qt::LeftButton);  // resume
+    QVERIFY(!page->isPaused());
+    QTRY_VERIFY(page->trace().steps.size() > held + 5);
+    QTest::mouseClick(w.findChild<QPushButton*>("servoStop"), Qt::LeftButton);
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(page->jobRunner()->state(), gui::JobState::Idle);
+  }
+
   void servoStopReturnsToIdle() {
     gui::MainWindow w;
     QVERIFY(showFullSize(w));

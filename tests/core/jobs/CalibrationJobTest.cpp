@@ -166,7 +166,6 @@ TEST(CalibrationJob, DegenerateDataIsAResultWithAVerdict) {
 namespace hew::jobs {
 namespace {
 
-
 // Issue 12: two corrupted samples (robot pose off by 5° and 20 mm) injected into synthetic sets
 // are excluded automatically with their reason, and the result is the clean set's.
 TEST(CalibrationJob, InjectedCorruptedSamplesAreExcludedAndTheResultIsTheCleanOne) {
