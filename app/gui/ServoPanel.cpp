@@ -300,6 +300,8 @@ void ServoPanel::start() {
   }
   pause_->setText(tr("&Pause"));
   shown_ = ServoTrace();
+  sceneFramed_ = false;
+  sceneClock_.invalidate();
   auto shared = shared_;
   job_.start("servo", [o, shared](ProgressSink& progress, const StopToken& stop) -> JobOutput {
     auto sim = servo::ServoSimulation::create(o);
@@ -383,10 +385,19 @@ void ServoPanel::pullTrace() {
                         shared_->steps.end());
   }
   const auto& last = shown_.steps.back().state;
-  summary_->setText(tr("Running: iteration %1, ‖s* − s‖ = %2 px")
+  summary_->setText((isPaused() ? tr("Paused at iteration %1, ‖s* − s‖ = %2 px: Step sends one "
+                                     "command, Resume goes on")
+                                : tr("Running: iteration %1, ‖s* − s‖ = %2 px"))
                         .arg(last.iteration)
                         .arg(last.errorNormPx, 0, 'f', 3));
   redraw();
+  // The gripper moving in the 3D tab, twice a second while it is shown (framed once per run).
+  if (scene_->isVisible() && (!sceneClock_.isValid() || sceneClock_.elapsed() > 500)) {
+    scene_->setSnapshot(gripperScene(shown_));
+    if (!sceneFramed_) scene_->resetCamera();
+    sceneFramed_ = true;
+    sceneClock_.restart();
+  }
 }
 
 void ServoPanel::redraw() {

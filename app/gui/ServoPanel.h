@@ -11,6 +11,7 @@
 #include "gui/JobRunner.h"
 #include "servo/ServoSimulation.h"
 
+#include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
 
@@ -88,6 +89,8 @@ class ServoPanel : public QWidget {
   QPushButton* start_ = nullptr;
   QPushButton* stop_ = nullptr;
   QPushButton* pause_ = nullptr;
+  QElapsedTimer sceneClock_;  // the 3D tab's last update while running
+  bool sceneFramed_ = false;
   QPushButton* step_ = nullptr;
   QLabel* summary_ = nullptr;
   ServoImageView* image_ = nullptr;

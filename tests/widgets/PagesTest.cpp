@@ -273,8 +273,12 @@ class PagesTest : public QObject {
     QCOMPARE(page->jobRunner()->state(), gui::JobState::Running);
     auto* step = w.findChild<QPushButton*>("servoStep");
     QVERIFY(step->isEnabled());
+    // The 3D tab follows the gripper while the run goes (here: held by the pause).
+    w.findChild<QTabWidget*>("servoCharts")->setCurrentIndex(2);
     QTest::mouseClick(step, Qt::LeftButton);
     QTRY_COMPARE(page->trace().steps.size(), held + 1);
+    QTest::qWait(700);
+    screenshot(&w, "servo-paused-3d");
     QTest::qWait(300);
     QCOMPARE(page->trace().steps.size(), held + 1);  // one step, then held again
     QTest::mouseClick(w.findChild<QPushButton*>("servoPause"), Qt::LeftButton);  // resume
