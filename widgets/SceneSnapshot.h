@@ -108,6 +108,9 @@ struct SceneSnapshot {
   // Scene points without a target (self-calibration's metric reconstruction, thesis
   // chapter 3), in the base frame; drawn as dots.
   std::vector<Eigen::Vector3d> pointsInBase;
+  // A second cloud in another colour (violet), e.g. the projective reconstruction beside the
+  // metric one of self-calibration.
+  std::vector<Eigen::Vector3d> secondaryPointsInBase;
   // Legend lines replacing the hand-eye one (sample states, screw axes) when not empty.
   std::vector<std::string> legend;
   std::vector<MethodView> methods;

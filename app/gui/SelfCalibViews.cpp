@@ -120,6 +120,33 @@ QString selfCalibHtml(const SelfCalibOutcome& o) {
   return h;
 }
 
+namespace {
+
+// The projective points S_j, dehomogenised, moved and scaled so that their centroid and RMS
+// radius are the metric cloud's: the upgrade of eq. 3.6 is what turns the one into the other.
+std::vector<Eigen::Vector3d> projectiveCloudBeside(const std::vector<Eigen::Vector4d>& projective,
+                                                   const std::vector<Eigen::Vector3d>& metric) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& p : projective)
+    if (std::abs(p.w()) > 1e-12 && p.allFinite()) pts.push_back(p.head<3>() / p.w());
+  if (pts.size() < 2 || metric.size() < 2) return {};
+  auto centroidAndRadius = [](const std::vector<Eigen::Vector3d>& v, Eigen::Vector3d* c) {
+    *c = Eigen::Vector3d::Zero();
+    for (const auto& q : v) *c += q;
+    *c /= static_cast<double>(v.size());
+    double r2 = 0.0;
+    for (const auto& q : v) r2 += (q - *c).squaredNorm();
+    return std::sqrt(r2 / static_cast<double>(v.size()));
+  };
+  Eigen::Vector3d cp, cm;
+  const double rp = centroidAndRadius(pts, &cp), rm = centroidAndRadius(metric, &cm);
+  if (!(rp > 0.0) || !std::isfinite(rp)) return {};
+  for (auto& q : pts) q = cm + (q - cp) * (rm / rp);
+  return pts;
+}
+
+}  // namespace
+
 widgets::SceneSnapshot selfCalibSnapshot(const SelfCalibOutcome& o) {
   widgets::SceneSnapshot s;
   s.eyeInHand = true;
@@ -148,6 +175,10 @@ widgets::SceneSnapshot selfCalibSnapshot(const SelfCalibOutcome& o) {
   if (!o.input.baseFromGripper.empty())
     for (const auto& p : o.result.pointsInGripper)
       s.pointsInBase.push_back(o.input.baseFromGripper[0] * p);
+  s.secondaryPointsInBase = projectiveCloudBeside(o.result.projective.points, s.pointsInBase);
+  if (!s.secondaryPointsInBase.empty())
+    s.legend.push_back(
+        "violet dots: projective reconstruction S_j, before eq. 3.6 (centred, scaled)");
   return s;
 }
 

@@ -295,6 +295,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   if (!chain.empty()) add(chain.actor(1.0));
   if (!observations.empty()) add(observations.actor(2.5));
   if (!snap.pointsInBase.empty()) add(pointCloud(snap.pointsInBase, {0.80, 0.35, 0.10}));
+  if (!snap.secondaryPointsInBase.empty())
+    add(pointCloud(snap.secondaryPointsInBase, {0.55, 0.25, 0.75}));
 
   // Sample markers: one sphere per sample at the gripper origin, coloured by state; the
   // cell array "sample" lets a click find which sample it hit.
