@@ -29,6 +29,15 @@ using namespace hew;
 
 namespace {
 
+// The servo page set for a slow run (g = 0.05 needs about 2000 rendered images), so that it is
+// still running while a test pauses or stops it.
+gui::ServoPanel* slowServo(gui::MainWindow& w) {
+  w.findChild<QDoubleSpinBox*>("servoGain")->setValue(0.05);
+  w.findChild<QSpinBox*>("servoMaxIterations")->setValue(100000);
+  w.findChild<QComboBox*>("servoSensor")->setCurrentIndex(1);
+  return w.servoPanel();
+}
+
 // The window at the screen's size (a page has no docks to widen it), after every visible
 // VTK view has drawn its latest frame.
 void screenshot(QWidget* w, const QString& name) {
@@ -250,11 +259,7 @@ class PagesTest : public QObject {
     gui::MainWindow w;
     QVERIFY(showFullSize(w));
     w.showPage(gui::Page::Servo);
-    gui::ServoPanel* page = w.servoPanel();
-    // Slow (g = 0.05, rendered images): still running below.
-    w.findChild<QDoubleSpinBox*>("servoGain")->setValue(0.05);
-    w.findChild<QSpinBox*>("servoMaxIterations")->setValue(100000);
-    w.findChild<QComboBox*>("servoSensor")->setCurrentIndex(1);
+    gui::ServoPanel* page = slowServo(w);
     QSignalSpy finished(page, &gui::ServoPanel::runFinished);
     page->start();
     QTRY_VERIFY(page->trace().steps.size() >= 3);
@@ -293,11 +298,7 @@ class PagesTest : public QObject {
     gui::MainWindow w;
     QVERIFY(showFullSize(w));
     w.showPage(gui::Page::Servo);
-    gui::ServoPanel* page = w.servoPanel();
-    // A slow servo (g = 0.05 needs about 2000 rendered images) so that it is still running.
-    w.findChild<QDoubleSpinBox*>("servoGain")->setValue(0.05);
-    w.findChild<QSpinBox*>("servoMaxIterations")->setValue(100000);
-    w.findChild<QComboBox*>("servoSensor")->setCurrentIndex(1);
+    gui::ServoPanel* page = slowServo(w);
     QSignalSpy finished(page, &gui::ServoPanel::runFinished);
     page->start();
     QCOMPARE(page->jobRunner()->state(), gui::JobState::Running);
