@@ -78,6 +78,29 @@ TEST_F(SessionDocumentTest, ThresholdsKeepTheResultButReDecideTheVerdict) {
   EXPECT_EQ(doc.result()->assessment.verdict.flagged, flaggedBefore);
 }
 
+// An automatic exclusion is reversible: keeping the sample (undoable) makes the next solve use
+// it; undo gives back the result that had excluded it.
+TEST_F(SessionDocumentTest, KeepingAnOutlierIsUndoableAndTheNextSolveUsesIt) {
+  ASSERT_TRUE(doc.result().has_value());
+  ASSERT_EQ(doc.result()->outliers.size(), 2u);
+  const std::string id = doc.result()->outliers[0].id;
+  std::vector<session::Sample> samples = doc.samples();
+  size_t index = 0;
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (samples[i].id == id) index = i;
+  samples[index].keep = true;
+  doc.undoStack()->push(new SetSamplesCommand(&doc, samples, "Keep sample"));
+  EXPECT_TRUE(doc.samples()[index].keep);
+  EXPECT_EQ(doc.report(), nullptr);  // the result had been computed without it
+  const session::CalibrationResult again = solve(doc.session());
+  ASSERT_EQ(again.outliers.size(), 1u);
+  EXPECT_NE(again.outliers[0].id, id);
+  doc.undoStack()->undo();
+  EXPECT_FALSE(doc.samples()[index].keep);
+  ASSERT_TRUE(doc.result().has_value());
+  EXPECT_EQ(doc.result()->outliers.size(), 2u);
+}
+
 TEST_F(SessionDocumentTest, SavesTheSessionWithItsResultAndReadsItBack) {
   QTemporaryDir dir;
   const QString file = dir.filePath("session.json");
