@@ -229,7 +229,7 @@ bool updateVariances(const Pass& pass, const Eigen::LDLT<Matrix12d>& nInv,
   for (int g = 0; g < kGroups; ++g) {
     if (v[g] <= 0.0) continue;
     const double next = std::max(kFloor[g], v[g] * std::clamp(f[g], 1e-4, 1e4));
-    changed = changed || std::abs(next - v[g]) > 1e-2 * v[g];  // 0.5 % in σ
+    changed = changed || std::abs(next - v[g]) > 3e-2 * v[g];  // 1.5 % in σ
     v[g] = next;
   }
   return changed;
@@ -375,7 +375,7 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
     const bool changed = estimate && updateVariances(pass, ldlt, groups, v);
     const double step = std::max(d.segment<3>(0).norm() + d.segment<3>(6).norm(),
                                  d.segment<3>(3).norm() + d.segment<3>(9).norm());
-    if (step < 1e-10 && !changed) {
+    if (step < 1e-9 && !changed) {
       ++it;
       break;
     }
