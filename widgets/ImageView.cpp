@@ -134,8 +134,10 @@ void ImageView::paintEvent(QPaintEvent*) {
                                                : tr("detected corners"))
                   .arg(magnification_, 0, 'f', 0)
                   .arg(rms, 0, 'f', 2)
-            : (sample_.detectedCorners.empty() ? tr("no corners for this sample")
-                                               : tr("not solved yet: no predicted corners"));
+      : sample_.detectedCorners.empty() ? tr("no corners for this sample")
+      : (sample_.state == SampleState::Excluded || sample_.state == SampleState::Rejected)
+          ? tr("not used in the solve: no predicted corners")
+          : tr("not solved yet: no predicted corners");
   p.drawText(QRectF(8, height() - 22, width() - 16, 20), Qt::AlignLeft | Qt::AlignVCenter, legend);
 }
 
