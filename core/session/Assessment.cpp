@@ -72,7 +72,7 @@ std::optional<double> predictedPixels(const Session& s, const Sample& x,
 
 // Fills the residual, prediction and test of a used sample from the result.
 void measures(SampleAssessment& a, const CalibrationResult& r, const handeye::MethodResult* m,
-              size_t reportIndex) {
+              size_t reportIndex, const std::map<std::string, double>& testSigmas) {
   if (m != nullptr && reportIndex < m->spread.rotationDeg.size()) {
     a.rotationResidualDeg = m->spread.rotationDeg[reportIndex];
     a.translationResidualMm = m->spread.translationM[reportIndex] * 1000.0;
@@ -81,8 +81,7 @@ void measures(SampleAssessment& a, const CalibrationResult& r, const handeye::Me
     a.predictedRotationDeg = m->predictions[reportIndex].rotationDeg;
     a.predictedTranslationMm = m->predictions[reportIndex].translationM * 1000.0;
   }
-  for (const auto& t : r.sampleTests)
-    if (t.id == a.id) a.testSigmas = t.sigmas;
+  if (auto t = testSigmas.find(a.id); t != testSigmas.end()) a.testSigmas = t->second;
   // Without a screening, the maximum likelihood's own leave-one-out test.
   if (!a.testSigmas && r.report)
     for (const auto& x : r.report->results)
@@ -122,8 +121,11 @@ Assessment assessSamples(const Session& s, const CalibrationResult* r,
     inconsistent.insert(report->diagnostics.inconsistentSamples.begin(),
                         report->diagnostics.inconsistentSamples.end());
   }
-  if (r != nullptr)
+  std::map<std::string, double> testSigmas;  // the screening's test of each sample, by id
+  if (r != nullptr) {
     for (const auto& o : r->outliers) outliers[o.id] = o.reason;
+    for (const auto& t : r->sampleTests) testSigmas[t.id] = t.sigmas;
+  }
   for (const auto& smp : s.samples) {
     SampleAssessment a;
     a.id = smp.id;
@@ -150,13 +152,12 @@ Assessment assessSamples(const Session& s, const CalibrationResult* r,
           a.verdict = SampleVerdict::Excluded;
           a.reason =
               "excluded automatically, " + o->second + " (re-take it, or keep it to use it anyway)";
-          for (const auto& t : r->sampleTests)
-            if (t.id == smp.id) a.testSigmas = t.sigmas;
+          if (auto t = testSigmas.find(smp.id); t != testSigmas.end()) a.testSigmas = t->second;
           break;
         }
         auto it = reportIndex.find(smp.id);
         if (r != nullptr && it != reportIndex.end()) {
-          measures(a, *r, result, it->second);
+          measures(a, *r, result, it->second, testSigmas);
           if (result != nullptr && it->second < result->predictions.size())
             a.predictedPx = predictedPixels(s, smp, result->predictions[it->second]);
         }

@@ -52,6 +52,15 @@ void screenshot(QWidget* w, const QString& name) {
   w->grab().save(QString("%1/%2-%3x%4.png").arg(dir, name).arg(size.width()).arg(size.height()));
 }
 
+// One screenshot per tab of the tab widget `tabs`, the current tab first (names in order).
+void screenshotTabs(gui::MainWindow& w, const char* tabs, const std::vector<QString>& names) {
+  auto* t = w.findChild<QTabWidget*>(tabs);
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) t->setCurrentIndex(static_cast<int>(k));
+    screenshot(&w, names[k]);
+  }
+}
+
 // The window filling the screen (Xvfb has no window manager to maximise it).
 // Active, so that its shortcuts take key presses.
 bool showFullSize(gui::MainWindow& w) {
@@ -132,11 +141,8 @@ class PagesTest : public QObject {
     QVERIFY(cmp->intrinsicsErrorPercent.alphaU < 2.0 && cmp->intrinsicsErrorPercent.alphaV < 2.0);
     QVERIFY(cmp->rotationErrorDeg < 1.0 && cmp->translationErrorMm < 5.0);
     QTRY_VERIFY(w.findChild<QWidget*>("selfCalibScene")->isVisible());
-    screenshot(&w, "selfcalib-synthetic");
-    w.findChild<QTabWidget*>("selfCalibViews")->setCurrentIndex(1);
-    screenshot(&w, "selfcalib-residuals");
-    w.findChild<QTabWidget*>("selfCalibViews")->setCurrentIndex(2);
-    screenshot(&w, "selfcalib-tracks");
+    screenshotTabs(w, "selfCalibViews",
+                   {"selfcalib-synthetic", "selfcalib-residuals", "selfcalib-tracks"});
   }
 
   void selfCalibrationOfTheVispSessionMatchesTheCore() {
@@ -248,11 +254,8 @@ class PagesTest : public QObject {
              qPrintable(summary));
     QVERIFY2(summary.contains(QString("after %1 iterations").arg((*sim)->iterations())),
              qPrintable(summary));
-    screenshot(&w, "servo-case-f");
-    w.findChild<QTabWidget*>("servoCharts")->setCurrentIndex(1);
-    screenshot(&w, "servo-case-f-components");
-    w.findChild<QTabWidget*>("servoCharts")->setCurrentIndex(2);
-    screenshot(&w, "servo-case-f-3d");
+    screenshotTabs(w, "servoCharts",
+                   {"servo-case-f", "servo-case-f-components", "servo-case-f-3d"});
   }
 
   void servoPauseHoldsTheLoopAndStepAdvancesItByOne() {
