@@ -113,6 +113,8 @@ int runCalibrate(const CalibrateArgs& a) {
   for (const auto& f : r.assessment.verdict.flagged) std::cout << "  flagged " << f << "\n";
   for (const auto& o : r.assessment.verdict.outliers)
     std::cout << "  excluded automatically " << o << "\n";
+  if (!r.conventions.message.empty())
+    std::cerr << "warning: convention check: " << r.conventions.message << "\n";
   const int code = r.assessment.verdict.exitCode;
   (code == 0 ? std::cout : std::cerr)
       << (code == 0 ? "PASS: " : "FAIL: ") << r.assessment.verdict.text << "\n";

@@ -5,6 +5,7 @@
 #include "handeye/HandEye.h"
 #include "handeye/ProjectionHandEye.h"
 #include "handeye/RobotWorld.h"
+#include "session/ConventionCheck.h"
 #include "session/PoseCsv.h"
 #include "session/RobotPoseFormat.h"
 
@@ -47,6 +48,19 @@ Expected<std::vector<std::pair<std::string, Eigen::Vector2d>>> readImagePoints(
   }
   if (out.empty()) return Status::invalidInput("image points file '" + path + "' has no rows");
   return out;
+}
+
+// The convention check's options for robot poses read with `format`.
+session::ConventionCheckOptions conventionOptions(const session::RobotPoseFormat& format) {
+  session::ConventionCheckOptions o;
+  using session::RotationFormat;
+  if (format.rotation == RotationFormat::EulerXyzDeg)
+    o.robotEuler = session::EulerConvention::ExtrinsicXyz;
+  else if (format.rotation == RotationFormat::EulerZyxDeg)
+    o.robotEuler = session::EulerConvention::IntrinsicZyx;
+  else if (format.rotation == RotationFormat::EulerIntrinsicXyzDeg)
+    o.robotEuler = session::EulerConvention::IntrinsicXyz;
+  return o;
 }
 
 int runSolve(const SolveArgs& a) {
@@ -119,6 +133,7 @@ int runSolve(const SolveArgs& a) {
 
   Expected<HandEyeReport> report = Status::internal("not solved");
   nlohmann::json extra, linesOfSight;
+  std::vector<PoseSample> poseSamples;  // for the convention check
   if (!a.cameraPoses.empty()) {
     auto camera = session::readPoseCsv(a.cameraPoses, "camera poses (camera_from_target)");
     if (!camera) {
@@ -161,6 +176,7 @@ int runSolve(const SolveArgs& a) {
       return rwReport->selected >= 0 ? 0 : 1;
     }
     report = solveHandEye(samples, options);
+    poseSamples = std::move(samples);
   } else {
     if (a.problem == "robot-world") {
       std::cerr << "error: --problem robot-world needs --camera-poses\n";
@@ -249,8 +265,18 @@ int runSolve(const SolveArgs& a) {
     j["problem"] = "hand-eye";
   }
   std::cout << handEyeReportToText(*report);
+  bool conventionMistake = false;
+  if (!poseSamples.empty()) {
+    const auto check =
+        session::checkConventions(poseSamples, options.setup, conventionOptions(format));
+    j["convention_check"] = session::conventionCheckToJson(check);
+    if (!check.message.empty()) {
+      std::cerr << "warning: convention check: " << check.message << "\n";
+      conventionMistake = true;
+    }
+  }
   if (!writeJsonOutput(a.json, j)) return 2;
-  return report->selected >= 0 ? 0 : 1;
+  return report->selected >= 0 && !conventionMistake ? 0 : 1;
 }
 
 }  // namespace

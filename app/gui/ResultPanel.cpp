@@ -83,10 +83,16 @@ void ResultPanel::setFrom(const SessionDocument& doc) {
     h += QString("<p><i>Image-space refinement: %1</i></p>")
              .arg(QString::fromStdString(result.refinementError).toHtmlEscaped());
   const session::Verdict& v = result.assessment.verdict;
+  const QString convention =
+      result.conventions.message.empty()
+          ? QString()
+          : QString("<p style='background:#fde6e6;padding:4px'><b>%1</b> %2</p>")
+                .arg(tr("Check the input:"),
+                     QString::fromStdString(result.conventions.message).toHtmlEscaped());
   h = QString("<p style='background:%1;padding:4px'><b>%2</b> %3</p>")
           .arg(v.passed ? "#e3f6e6" : "#fde6e6", v.passed ? tr("PASS") : tr("FAIL"),
                QString::fromStdString(v.text).toHtmlEscaped()) +
-      h;
+      convention + h;
   text_->setHtml(h);
 }
 

@@ -135,7 +135,9 @@ Expected<session::CalibrationResult> solveSession(const session::Session& s,
   auto samples = session::poseSamples(s);
   const size_t used = samples.size();
   const bool refine = settings.refine && s.target && s.camera && hasDetections(s);
-  progress.report(0.0, "outlier screening");
+  progress.report(0.0, "convention check");
+  out.conventions = session::checkConventions(samples, options.setup, {}, &stop);
+  progress.report(0.05, "outlier screening");
   if (Status st = screen(s, settings, samples, options, out, stop); !st) return st;
   if (stop.stopRequested()) return Status::cancelled("cancelled");
   ScaledProgress solveProgress(progress, 0.1, refine ? 0.8 : 0.95);

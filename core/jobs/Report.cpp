@@ -127,6 +127,7 @@ std::string reportText(const session::Session& s, const session::CalibrationResu
   for (const auto& f : r.assessment.verdict.flagged) out << "  flagged " << f << "\n";
   for (const auto& o : r.assessment.verdict.outliers)
     out << "  excluded automatically " << o << "\n";
+  if (!r.conventions.message.empty()) out << "convention check: " << r.conventions.message << "\n";
   return out.str();
 }
 
@@ -164,6 +165,8 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
        (v.passed ? "PASS" : "FAIL") + "</b> " + esc(v.text) + " (" + esc(thresholds) + ")</p>";
   if (r.report && !r.report->noise.text.empty())
     h += "<p>Noise estimated from the data: " + esc(r.report->noise.text) + ".</p>";
+  if (!r.conventions.message.empty())
+    h += "<h2>Input conventions</h2><p class='fail'>" + esc(r.conventions.message) + "</p>";
   if (!v.outliers.empty()) {
     h += "<h2>Excluded automatically</h2><ul>";
     for (const auto& o : v.outliers) h += "<li>" + esc(o) + "</li>";

@@ -187,9 +187,18 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
                                    ? ""
                                    : "; " + std::to_string(r.outliers.size()) +
                                          " outlier sample(s) excluded automatically (re-take them)";
+  const std::string convention = r.conventions.better.empty()
+                                     ? ""
+                                     : "the poses fit far better with " +
+                                           r.conventions.better.front().name + " (" +
+                                           r.conventions.better.front().fix + ")";
   if (!r.report) {
     v.exitCode = r.degenerate ? 1 : 2;
     v.text = (r.degenerate ? "degenerate data: " : "cannot solve: ") + r.solveError;
+    if (!convention.empty()) v.text += "; " + convention;
+  } else if (!convention.empty()) {
+    v.exitCode = 1;
+    v.text = "input conventions: " + convention;
   } else if (r.report->selected < 0) {
     v.exitCode = 1;
     v.text = "no method produced a result";

@@ -8,6 +8,7 @@
 #include "geometry/Rigid3.h"
 #include "handeye/HandEye.h"
 #include "handeye/Outliers.h"
+#include "session/ConventionCheck.h"
 
 #include <optional>
 #include <string>
@@ -94,6 +95,9 @@ struct CalibrationResult {
   // Every used sample's test against the others (σ, as SampleAssessment::testSigmas).
   std::vector<handeye::SampleTest> sampleTests;
   double testThresholdMahalanobis2 = 0.0;
+  // The usual convention mistakes tried on the used samples as given (ConventionCheck.h); a
+  // finding fails the verdict.
+  ConventionCheck conventions;
   Assessment assessment;
 };
 

@@ -322,6 +322,7 @@ json calibrationResultToJson(const CalibrationResult& r, const Session& s) {
                      {"breaks_invariants", t.breaksInvariants}});
   j["sample_tests"] = tests;
   j["test_threshold_mahalanobis2"] = finite(r.testThresholdMahalanobis2);
+  j["convention_check"] = conventionCheckToJson(r.conventions);
   j["verdict"] = verdictToJson(r.assessment.verdict);
   return j;
 }
@@ -374,6 +375,8 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
       r.sampleTests.push_back(x);
     }
     r.testThresholdMahalanobis2 = j.value("test_threshold_mahalanobis2", 0.0);
+    if (j.contains("convention_check"))
+      r.conventions = conventionCheckFromJson(j["convention_check"]);
     for (const auto& e : j.value("samples", json::array())) {
       if (!e.contains("verdict")) continue;
       SampleAssessment s;

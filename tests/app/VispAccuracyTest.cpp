@@ -8,7 +8,9 @@
 //     rotation than each OpenCV method, and in translation and pixels than each but Daniilidis',
 //     which ties it within 1 % (the measured gap to issue 12's claim);
 //   - two corrupted samples (5° / 20 mm on the robot pose) injected into the set are excluded
-//     automatically, listed with their reason, and the result equals the clean one.
+//     automatically, listed with their reason, and the result equals the clean one;
+//   - the set run with the wrong setup, with inverted robot poses and with the robot
+//     translations in millimetres fails, and the convention check names that mistake (issue 17).
 #include "CliTestSupport.h"
 #include "HandEyeProtocol.h"
 #include "geometry/RotationMean.h"
@@ -19,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -186,6 +189,59 @@ TEST(VispAccuracy, TwoCorruptedSamplesAreExcludedAndTheResultIsTheCleanOne) {
   const Rigid3 b = from16(selected(out)["transforms"]["gripper_from_camera"]);
   EXPECT_LT(angleDeg(a, b), 0.1);
   EXPECT_LT((a.translation() - b.translation()).norm(), 0.001);
+}
+
+// Calibrates `session`, expecting the convention check to name `mistake` (and a failed run that
+// leaves the session file as it was).
+void expectConventionNamed(const fs::path& session, const std::string& mistake) {
+  const fs::path dir = session.parent_path();
+  const std::string before = hew::testcli::readText(session);
+  const fs::path log = dir / (session.stem().string() + "-log.txt");
+  const fs::path out = dir / (session.stem().string() + "-out.json");
+  EXPECT_EQ(
+      hew::testcli::run("calibrate " + session.string() + " --json " + out.string(), log.string()),
+      1);
+  const std::string text = hew::testcli::readText(log);
+  EXPECT_NE(text.find("convention check: the poses fit far better with " + mistake),
+            std::string::npos)
+      << text;
+  const json j = hew::testcli::readJson(out);
+  ASSERT_FALSE(j["convention_check"]["better"].empty()) << j["convention_check"].dump(1);
+  EXPECT_EQ(j["convention_check"]["better"][0]["name"].get<std::string>().rfind(mistake, 0), 0u);
+  EXPECT_NE(j["verdict"]["text"].get<std::string>().find(mistake), std::string::npos);
+  EXPECT_EQ(hew::testcli::readText(session), before);
+}
+
+TEST(VispAccuracy, TheConventionCheckNamesTheMistake) {
+  const fs::path dir = hew::testcli::tempDir("visp_accuracy", "conventions");
+  const fs::path wrongSetup = dir / "wrong-setup.json";
+  ASSERT_EQ(hew::testcli::run("import visp " + kData +
+                              "/visp-franka-eye-in-hand --setup eye-to-hand --target chessboard "
+                              "--cols 9 --rows 6 --square 0.0236 -o " +
+                              wrongSetup.string()),
+            0);
+  expectConventionNamed(wrongSetup, "eye-in-hand setup");
+
+  const fs::path clean = dir / "clean.json";
+  ASSERT_EQ(hew::testcli::run("import visp " + kData +
+                              "/visp-franka-eye-in-hand --setup eye-in-hand --target chessboard "
+                              "--cols 9 --rows 6 --square 0.0236 -o " +
+                              clean.string()),
+            0);
+  auto rewrite = [&](const std::string& name, const std::function<Rigid3(const Rigid3&)>& f) {
+    json j = hew::testcli::readJson(clean);
+    for (auto& e : j["samples"])
+      e["base_from_gripper"] = hew::session::rigidToJson16(f(from16(e["base_from_gripper"])));
+    const fs::path p = dir / name;
+    std::ofstream(p) << j.dump(1);
+    return p;
+  };
+  expectConventionNamed(rewrite("inverted.json", [](const Rigid3& b) { return b.inverse(); }),
+                        "robot poses inverted");
+  expectConventionNamed(
+      rewrite("millimetres.json",
+              [](const Rigid3& b) { return Rigid3(b.rotation(), b.translation() * 1e3); }),
+      "robot translations in millimetres read as metres");
 }
 
 }  // namespace
