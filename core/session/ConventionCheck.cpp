@@ -117,14 +117,14 @@ std::vector<Hypothesis> hypotheses(Setup setup, EulerConvention euler) {
   for (EulerConvention e : {EulerConvention::ExtrinsicXyz, EulerConvention::IntrinsicZyx,
                             EulerConvention::IntrinsicXyz}) {
     if (e == euler) continue;
-    h.push_back({std::string("robot angles in the ") + eulerName(e) + " order read as " +
-                     eulerName(euler),
-                 std::string("declare the robot rotation as ") + eulerName(e) + " (--rotation " +
-                     eulerName(e) + ")",
-                 false, [euler, e](PoseSample& s) {
-                   s.baseFromGripper.rotation() =
-                       fromEuler(eulerAngles(s.baseFromGripper.rotation(), euler), e);
-                 }});
+    h.push_back(
+        {std::string("robot angles in the ") + eulerName(e) + " order read as " + eulerName(euler),
+         std::string("declare the robot rotation as ") + eulerName(e) + " (--rotation " +
+             eulerName(e) + ")",
+         false, [euler, e](PoseSample& s) {
+           s.baseFromGripper.rotation() =
+               fromEuler(eulerAngles(s.baseFromGripper.rotation(), euler), e);
+         }});
   }
   return h;
 }
@@ -188,8 +188,7 @@ std::vector<ConventionFit> mergeIndistinguishable(std::vector<ConventionFit> fit
                    [](const ConventionFit& a, const ConventionFit& b) {
                      return a.plausibility > b.plausibility;
                    });
-  for (size_t i = 1; i < n; ++i)
-    fits.front().equivalent += (i > 1 ? "; " : "") + fits[i].name;
+  for (size_t i = 1; i < n; ++i) fits.front().equivalent += (i > 1 ? "; " : "") + fits[i].name;
   fits.erase(fits.begin() + 1, fits.begin() + static_cast<std::ptrdiff_t>(n));
   return fits;
 }
@@ -251,14 +250,14 @@ ConventionCheck checkConventions(const std::vector<PoseSample>& all, Setup setup
     f.fix = h.fix;
     f.plausibility = plausibility(f, changed, h.changesCamera);
     if (!f.solved) continue;
-    const bool far = out.asGiven.solved
-                         ? cost(f) * options.improvementFactor <= given
-                         : f.rotationDegRms <= options.goodRotationDeg &&
-                               f.translationMmRms <= options.goodTranslationMm;
+    const bool far = out.asGiven.solved ? cost(f) * options.improvementFactor <= given
+                                        : f.rotationDegRms <= options.goodRotationDeg &&
+                                              f.translationMmRms <= options.goodTranslationMm;
     if (far) fits.push_back(std::move(f));
   }
-  std::stable_sort(fits.begin(), fits.end(),
-                   [](const ConventionFit& a, const ConventionFit& b) { return cost(a) < cost(b); });
+  std::stable_sort(fits.begin(), fits.end(), [](const ConventionFit& a, const ConventionFit& b) {
+    return cost(a) < cost(b);
+  });
   out.better = mergeIndistinguishable(std::move(fits));
   if (!out.better.empty()) out.message = describe(out);
   return out;
@@ -267,7 +266,8 @@ ConventionCheck checkConventions(const std::vector<PoseSample>& all, Setup setup
 namespace {
 
 nlohmann::json fitToJson(const ConventionFit& f) {
-  nlohmann::json j = {{"name", f.name}, {"setup", handeye::setupName(f.setup)}, {"solved", f.solved}};
+  nlohmann::json j = {
+      {"name", f.name}, {"setup", handeye::setupName(f.setup)}, {"solved", f.solved}};
   if (!f.fix.empty()) j["fix"] = f.fix;
   if (f.solved) {
     j["rotation_spread_deg_rms"] = f.rotationDegRms;
@@ -317,7 +317,8 @@ ConventionCheck conventionCheckFromJson(const nlohmann::json& j) {
   if (j.contains("as_given")) c.asGiven = fitFromJson(j["as_given"]);
   if (j.contains("better") && j["better"].is_array())
     for (const auto& f : j["better"]) c.better.push_back(fitFromJson(f));
-  if (j.contains("message") && j["message"].is_string()) c.message = j["message"].get<std::string>();
+  if (j.contains("message") && j["message"].is_string())
+    c.message = j["message"].get<std::string>();
   return c;
 }
 

@@ -59,7 +59,7 @@ struct ConventionFit {
   std::string error;  // when !solved
   double rotationDegRms = 0.0, translationMmRms = 0.0;
   geometry::Rigid3 handEye, world;  // by frameNames(setup)
-  std::string equivalent;  // the readings the data cannot tell from this one ("; "-separated)
+  std::string equivalent;     // the readings the data cannot tell from this one ("; "-separated)
   double plausibility = 0.0;  // ranks readings that fit alike (ConventionCheck.cpp)
 };
 

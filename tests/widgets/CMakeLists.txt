@@ -32,3 +32,5 @@ endfunction()
 hew_add_window_test(MainWindowTest 300)
 # The self-calibration and visual-servoing pages (issues 13, 14).
 hew_add_window_test(PagesTest 600)
+# Random actions on the sample and a synthetic session (issue 17): no crash, no stuck worker.
+hew_add_window_test(MonkeyTest 900)

@@ -76,6 +76,8 @@ vtkPlot* addPlot(vtkChartXY* chart, int type, const std::vector<double>& x,
 
 vtkPlot* addLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
                  const Rgb& c, float width, const std::string& name) {
+  // One finite point is no line (VTK would log an error for it): a marker shows it.
+  if (xyTable(x, y)->GetNumberOfRows() < 2) return addPoints(chart, x, y, c, 3.0f * width, name);
   vtkPlot* p = addPlot(chart, vtkChart::LINE, x, y, c, name);
   if (p == nullptr) return nullptr;
   p->SetWidth(width);

@@ -41,9 +41,8 @@ std::vector<PoseSample> scene(unsigned seed, Setup setup, int n = 12) {
     const Rigid3 cameraFromTarget(tilt.rotation(),
                                   Eigen::Vector3d(lateral(rng), lateral(rng), depth(rng)));
     // eye-in-hand: B X A = Z; eye-to-hand: A = C⁻¹ B G.
-    const Rigid3 baseFromGripper = inHand
-                                       ? world * cameraFromTarget.inverse() * handEye.inverse()
-                                       : handEye * cameraFromTarget * world.inverse();
+    const Rigid3 baseFromGripper = inHand ? world * cameraFromTarget.inverse() * handEye.inverse()
+                                          : handEye * cameraFromTarget * world.inverse();
     out.push_back({"s" + std::to_string(i + 1),
                    Rigid3(baseFromGripper.rotation() *
                               geometry::rotationFromRotationVector(noise(kSigmaRotation)),
@@ -106,7 +105,8 @@ TEST(ConventionCheckTest, NamesTheOtherSetupWithItsEquivalent) {
 TEST(ConventionCheckTest, NamesInvertedRobotPosesRatherThanTheOtherSetup) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
     const auto c = checkConventions(
-        changed(eyeInHand(seed), [](PoseSample& s) { s.baseFromGripper = s.baseFromGripper.inverse(); }),
+        changed(eyeInHand(seed),
+                [](PoseSample& s) { s.baseFromGripper = s.baseFromGripper.inverse(); }),
         Setup::EyeInHand);
     expectNamed(c, "robot poses inverted");
     EXPECT_NE(c.better.front().equivalent.find("setup"), std::string::npos) << c.message;
@@ -115,33 +115,29 @@ TEST(ConventionCheckTest, NamesInvertedRobotPosesRatherThanTheOtherSetup) {
 
 TEST(ConventionCheckTest, NamesInvertedCameraPoses) {
   const auto c = checkConventions(
-      changed(eyeInHand(3), [](PoseSample& s) { s.cameraFromTarget = s.cameraFromTarget.inverse(); }),
+      changed(eyeInHand(3),
+              [](PoseSample& s) { s.cameraFromTarget = s.cameraFromTarget.inverse(); }),
       Setup::EyeInHand);
   expectNamed(c, "camera poses inverted");
 }
 
 TEST(ConventionCheckTest, NamesMillimetresReadAsMetres) {
-  const auto c = checkConventions(changed(eyeInHand(4),
-                                          [](PoseSample& s) {
-                                            s.baseFromGripper.translation() *= 1e3;
-                                          }),
-                                  Setup::EyeInHand);
+  const auto c = checkConventions(
+      changed(eyeInHand(4), [](PoseSample& s) { s.baseFromGripper.translation() *= 1e3; }),
+      Setup::EyeInHand);
   expectNamed(c, "robot translations in millimetres read as metres");
   EXPECT_NE(c.message.find("--units mm"), std::string::npos);
-  const auto d = checkConventions(changed(eyeInHand(5),
-                                          [](PoseSample& s) {
-                                            s.cameraFromTarget.translation() *= 1e3;
-                                          }),
-                                  Setup::EyeInHand);
+  const auto d = checkConventions(
+      changed(eyeInHand(5), [](PoseSample& s) { s.cameraFromTarget.translation() *= 1e3; }),
+      Setup::EyeInHand);
   expectNamed(d, "camera translations in millimetres read as metres");
 }
 
 TEST(ConventionCheckTest, NamesQuaternionOrder) {
-  const auto c = checkConventions(changed(eyeInHand(6),
-                                          [](PoseSample& s) {
-                                            s.baseFromGripper = readWFirstAsLast(s.baseFromGripper);
-                                          }),
-                                  Setup::EyeInHand);
+  const auto c = checkConventions(
+      changed(eyeInHand(6),
+              [](PoseSample& s) { s.baseFromGripper = readWFirstAsLast(s.baseFromGripper); }),
+      Setup::EyeInHand);
   expectNamed(c, "robot quaternions in w-first order");
 }
 
@@ -172,7 +168,8 @@ TEST(ConventionCheckTest, RoundTripsThroughJson) {
   EXPECT_EQ(back.better.front().setup, c.better.front().setup);
   EXPECT_DOUBLE_EQ(back.better.front().rotationDegRms, c.better.front().rotationDegRms);
   EXPECT_TRUE(conventionCheckFromJson(nlohmann::json()).better.empty());
-  EXPECT_TRUE(conventionCheckFromJson(nlohmann::json{{"better", 5}, {"message", 3}}).message.empty());
+  EXPECT_TRUE(
+      conventionCheckFromJson(nlohmann::json{{"better", 5}, {"message", 3}}).message.empty());
 }
 
 }  // namespace
