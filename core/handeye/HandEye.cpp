@@ -5,6 +5,7 @@
 #include "geometry/Units.h"
 #include "handeye/RotationSolvers.h"
 #include "handeye/Validation.h"
+#include "handeye/detail/Determinacy.h"
 #include "handeye/detail/HandEyeMethods.h"
 
 #include <Eigen/Eigenvalues>
@@ -155,6 +156,88 @@ std::vector<std::string> samplesBreakingInvariants(
   return out;
 }
 
+std::string vec(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << "(";
+  for (int k = 0; k < 3; ++k)  // rounded first: no "-0.00"
+    s << (k ? ", " : "") << std::round(v(k) * 100.0) / 100.0 + 0.0;
+  s << ")";
+  return s.str();
+}
+
+// The reason to refuse motions that do not determine X's rotation, "" when they do.
+std::string axisDegeneracy(const Diagnostics& d, const detail::RotationDeterminacy& det,
+                           const HandEyeOptions& o) {
+  const bool sigmaTooLarge = d.leastDeterminedRotationDeg > o.maxRotationSigmaDeg;
+  const bool oneAxis = d.largestAxisSpreadDeg < o.minAxisSpreadDeg ||
+                       d.weightedAxisSpreadDeg < o.minAxisSpreadDeg ||
+                       det.spreadOverNoise < o.singleAxisSpreadOverNoise;
+  const std::string robotFrame = o.setup == Setup::EyeInHand ? "gripper" : "base";
+  const std::string determined =
+      " (weighted by their angles, the axes spread by " + fixed(d.weightedAxisSpreadDeg, 2) +
+      "°; X's rotation about the axis is known to ±" + fixed(d.leastDeterminedRotationDeg, 2) +
+      "° (1σ) with the rotation noise of " + fixed(d.rotationNoiseDeg, 3) + "° the motions show)";
+  // Motions of about 10° or less (RMS of 2 sin(θ/2) below 2 sin 5°): the angles are the cause.
+  const bool smallAngles = det.weightedAxisSingularValues(0) < 2.0 * std::sin(5.0 * kRadPerDeg);
+  if (smallAngles && (oneAxis || sigmaTooLarge))
+    return "rotation angles too small to determine X's rotation" + determined +
+           ": rotate the gripper by 20° or more between poses";
+  if (oneAxis)
+    return "the rotations are all about one axis (SCARA / turntable?): X's rotation about that "
+           "axis and its translation along it are not determined" +
+           determined + "; determined is only that X maps the " + robotFrame + " axis " +
+           vec(d.commonAxisGripper) + " onto the camera axis " + vec(d.commonAxisCamera) +
+           " (thesis eq. 2.16, 2.19): rotate the gripper about a different axis by 20° or more";
+  if (!sigmaTooLarge) return "";
+  if (d.weightedAxisSpreadDeg < 30.0)
+    return "the rotation axes are nearly parallel: X's rotation about the common axis " +
+           vec(d.commonAxisGripper) + " (" + robotFrame + " frame) is poorly determined" +
+           determined + ": rotate the gripper about a different axis by 20° or more";
+  return "rotation angles too small to determine X's rotation" + determined +
+         ": rotate the gripper by 20° or more between poses";
+}
+
+// Degeneracy, in the order a technician can fix it; warnings when the data pass.
+void judgeDegeneracy(const std::vector<double>& anglesDeg, size_t sampleCount,
+                     const detail::RotationDeterminacy& det, const HandEyeOptions& o,
+                     Diagnostics& d) {
+  int bigMotions = 0;
+  for (double a : anglesDeg)
+    if (a >= o.minMotionAngleDeg) ++bigMotions;
+  if (sampleCount < 3) {
+    d.degenerate = true;
+    d.degenerateReason = "only " + std::to_string(sampleCount) +
+                         " samples: hand-eye calibration needs at least 3 poses (2 motions) whose "
+                         "rotation axes differ; "
+                         "take 10 or more";
+  } else if (bigMotions < 2) {
+    d.degenerate = true;
+    d.degenerateReason =
+        "rotation angles too small: the largest motion between samples rotates by " +
+        fixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
+        fixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
+  } else if (std::string why = axisDegeneracy(d, det, o); !why.empty()) {
+    d.degenerate = true;
+    d.singleAxis = why.rfind("the rotations are all about one axis", 0) == 0;
+    d.degenerateReason = why;
+  }
+  if (d.degenerate) return;
+  if (d.weightedAxisSpreadDeg < 15.0)
+    d.warnings.push_back(
+        "rotation axes span only " + fixed(d.weightedAxisSpreadDeg, 1) +
+        "° (weighted by their angles): the translation along the common axis is poorly "
+        "determined; vary the rotation axes");
+  if (d.medianMotionAngleDeg < 10.0)
+    d.warnings.push_back(
+        "median motion angle is " + fixed(d.medianMotionAngleDeg, 1) +
+        "°: larger rotations between poses (30° or more) give a more accurate result");
+  for (const auto& id : d.inconsistentSamples)
+    d.warnings.push_back("sample " + id +
+                         " is inconsistent with the others (camera and robot motions disagree in "
+                         "rotation angle or "
+                         "translation along the axis): check it or exclude it");
+}
+
 void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<Motion>& motions,
                      const RotationTranslationProblem& pr, const HandEyeOptions& o, Diagnostics& d,
                      const StopToken& stop) {
@@ -190,51 +273,19 @@ void fillDiagnostics(const std::vector<PoseSample>& samples, const std::vector<M
         spread = std::max(spread, std::acos(std::min(1.0, std::abs(pr.v[i].dot(principal)))));
     d.largestAxisSpreadDeg = spread * kDegPerRad;
   }
+  const detail::RotationDeterminacy det =
+      detail::rotationDeterminacy(pr, samples.size(), o.minRotationNoiseDeg * kRadPerDeg);
+  d.weightedAxisSpreadDeg = det.weightedAxisSpreadRad * kDegPerRad;
+  d.rotationNoiseDeg = det.rotationNoiseRad * kDegPerRad;
+  d.leastDeterminedRotationDeg = det.leastDeterminedSigmaRad * kDegPerRad;
+  d.commonAxisGripper = det.commonAxisGripper;
+  d.commonAxisCamera = det.commonAxisCamera;
 
   // Screw invariants (eq. 2.22–2.23) with the oriented axes.
   d.invariants = invariantsOf(motions, pr, o, stop);
   if (stop.stopRequested()) return;
   d.inconsistentSamples = samplesBreakingInvariants(samples, d.invariants);
-
-  // Degeneracy, in the order a technician can fix it.
-  int bigMotions = 0;
-  for (double a : angles)
-    if (a >= o.minMotionAngleDeg) ++bigMotions;
-  if (samples.size() < 3) {
-    d.degenerate = true;
-    d.degenerateReason = "only " + std::to_string(samples.size()) +
-                         " samples: hand-eye calibration needs at least 3 poses (2 motions) whose "
-                         "rotation axes differ; "
-                         "take 10 or more";
-  } else if (bigMotions < 2) {
-    d.degenerate = true;
-    d.degenerateReason =
-        "rotation angles too small: the largest motion between samples rotates by " +
-        fixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
-        fixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
-  } else if (d.largestAxisSpreadDeg < o.minAxisSpreadDeg) {
-    d.degenerate = true;
-    d.degenerateReason =
-        "rotation axes of all motions are within " + fixed(d.largestAxisSpreadDeg, 2) +
-        "° of each other (smallest singular values of the stacked axes " +
-        fixed(d.axisSingularValues(1), 4) + ", " + fixed(d.axisSingularValues(2), 4) +
-        "): rotate the gripper about a different axis";
-  }
-  if (!d.degenerate) {
-    if (d.largestAxisSpreadDeg < 15.0)
-      d.warnings.push_back(
-          "rotation axes span only " + fixed(d.largestAxisSpreadDeg, 1) +
-          "°: the translation along the common axis is poorly determined; vary the rotation axes");
-    if (d.medianMotionAngleDeg < 10.0)
-      d.warnings.push_back(
-          "median motion angle is " + fixed(d.medianMotionAngleDeg, 1) +
-          "°: larger rotations between poses (30° or more) give a more accurate result");
-    for (const auto& id : d.inconsistentSamples)
-      d.warnings.push_back("sample " + id +
-                           " is inconsistent with the others (camera and robot motions disagree in "
-                           "rotation angle or "
-                           "translation along the axis): check it or exclude it");
-  }
+  judgeDegeneracy(angles, samples.size(), det, o, d);
 }
 
 }  // namespace
@@ -251,6 +302,10 @@ bool HandEyeOptions::check(std::string* why) const {
     return fail("min motion angle must be in [0, 180) degrees");
   if (!(minAxisSpreadDeg >= 0.0 && minAxisSpreadDeg < 90.0))
     return fail("min axis spread must be in [0, 90) degrees");
+  if (!(maxRotationSigmaDeg > 0.0))
+    return fail("the largest rotation uncertainty (1σ) must be positive degrees");
+  if (!(minRotationNoiseDeg > 0.0) || !(singleAxisSpreadOverNoise >= 0.0))
+    return fail("the rotation noise floor must be positive degrees");
   if (!(nearPiDeg >= 0.0 && nearPiDeg < 90.0))
     return fail("near-pi band must be in [0, 90) degrees");
   if (!(invariantAngleToleranceDeg > 0.0) || !(invariantPitchToleranceM > 0.0))

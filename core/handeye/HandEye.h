@@ -23,6 +23,18 @@ struct HandEyeOptions {
   double minMotionAngleDeg = 2.0;
   // Refuse when every rotation axis lies within this angle of a common direction.
   double minAxisSpreadDeg = 2.0;
+  // Refuse when the motions determine X's rotation about some direction worse than this
+  // (predicted 1σ, handeye/detail/Determinacy.h: the axes weighted by 2 sin(θ/2) against the
+  // rotation noise estimated from the motions). 0.2° keeps the error below 1° with 5σ to
+  // spare; measured (tests/core/handeye/DegeneracyStudyTest.cpp, 10,000 one-axis,
+  // nearly-parallel and small-angle sets at 0.05° / 0.5 mm): none accepted more than 1° off.
+  double maxRotationSigmaDeg = 0.2;
+  // The rotation noise is never taken below this (1σ per axis of a motion): exact synthetic
+  // data would otherwise make any two distinct axes look sufficient.
+  double minRotationNoiseDeg = 0.002;
+  // The weighted spread off the common axis, over what this noise alone gives, below which
+  // the rotations are called "all about one axis" (SCARA, turntable) in the message.
+  double singleAxisSpreadOverNoise = 3.0;
   // Motions within this angle of π have axis signs fixed by the screw convention / a first
   // estimate (orientNearPiAxes).
   double nearPiDeg = 10.0;

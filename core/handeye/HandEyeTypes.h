@@ -108,6 +108,20 @@ struct Diagnostics {
   // divided by sqrt(n): the smallest is 0 when all axes are parallel.
   Eigen::Vector3d axisSingularValues = Eigen::Vector3d::Zero();
   double largestAxisSpreadDeg = 0.0;  // the largest angle between two motion axes
+  // What the motions determine of X's rotation (handeye/detail/Determinacy.h): the spread of
+  // the gripper axes weighted by 2 sin(θ/2), the rotation noise (1σ per axis of a motion,
+  // camera against robot) estimated from |θ_A − θ_B| (or its floor), and the predicted 1σ of
+  // X's rotation about the least determined direction, the motions' common axis.
+  double weightedAxisSpreadDeg = 0.0;
+  double rotationNoiseDeg = 0.0;
+  double leastDeterminedRotationDeg = 0.0;
+  // The common axis in the gripper frame (eye-to-hand: the base frame) and in the camera
+  // frame. When the rotations are all about one axis (singleAxis), X maps the one onto the
+  // other (thesis eq. 2.16): that part of X is determined, its rotation about the axis and
+  // its translation along it are not (eq. 2.19).
+  Eigen::Vector3d commonAxisGripper = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d commonAxisCamera = Eigen::Vector3d::UnitZ();
+  bool singleAxis = false;
   std::vector<MotionInvariants> invariants;
   std::vector<std::string> inconsistentSamples;  // ids flagged by the invariants
   std::vector<std::string> warnings;             // worth reading, not blocking
