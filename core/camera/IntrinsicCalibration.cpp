@@ -6,8 +6,64 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 namespace hew::camera {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// The largest angle between the target normals (target z in the camera frame) of two views.
+double tiltSpreadDeg(const std::vector<geometry::Rigid3>& cameraFromTarget) {
+  double spread = 0.0;
+  for (size_t i = 0; i < cameraFromTarget.size(); ++i)
+    for (size_t j = i + 1; j < cameraFromTarget.size(); ++j) {
+      const double c =
+          cameraFromTarget[i].rotation().col(2).dot(cameraFromTarget[j].rotation().col(2));
+      spread = std::max(spread, std::acos(std::clamp(c, -1.0, 1.0)));
+    }
+  return spread * 180.0 / 3.14159265358979323846;
+}
+
+// Degenerate when the views do not determine the intrinsics (see the header), else ok.
+Status checkDetermined(const IntrinsicCalibrationResult& r, const IntrinsicCalibrationOptions& o) {
+  const std::string n = std::to_string(r.views.size());
+  if (r.tiltSpreadDeg < o.minTiltSpreadDeg)
+    return Status::degenerate(
+        "the " + n + " views do not determine the intrinsics: the target normals are within " +
+        fixed(r.tiltSpreadDeg, 2) +
+        "° of each other (copies of one view, or a target that was "
+        "never tilted; the fit says fx = " +
+        fixed(r.intrinsics.fx, 1) + " px with an RMS of " + fixed(r.rmsPx, 3) +
+        " px, which means nothing here): tilt the target by 20–45° about "
+        "different axes between views");
+  if (r.sigmaPx.size() < 4) return Status::ok();
+  const CameraIntrinsics& c = r.intrinsics;
+  const double w = static_cast<double>(std::max(c.width, c.height));
+  const double relFocal = std::max(r.sigmaPx[0] / std::abs(c.fx), r.sigmaPx[1] / std::abs(c.fy));
+  const double relCentre = std::max(r.sigmaPx[2], r.sigmaPx[3]) / w;
+  if (relFocal > o.maxRelativeSigma || relCentre > o.maxRelativeSigma || !std::isfinite(relFocal) ||
+      !std::isfinite(relCentre))
+    return Status::degenerate(
+        "the " + n + " views do not determine the intrinsics: fx = " + fixed(c.fx, 1) + " ± " +
+        fixed(r.sigmaPx[0], 1) + " px, fy = " + fixed(c.fy, 1) + " ± " + fixed(r.sigmaPx[1], 1) +
+        " px, cx = " + fixed(c.cx, 1) + " ± " + fixed(r.sigmaPx[2], 1) +
+        " px, cy = " + fixed(c.cy, 1) + " ± " + fixed(r.sigmaPx[3], 1) + " px (1σ, beyond " +
+        fixed(100.0 * o.maxRelativeSigma, 0) + " %; target normals spread by " +
+        fixed(r.tiltSpreadDeg, 1) +
+        "°): add views with the target tilted by 20–45° about "
+        "different axes and near the image corners");
+  return Status::ok();
+}
+
+}  // namespace
 
 bool IntrinsicCalibrationOptions::check(std::string* why) const {
   auto fail = [&](const char* m) {
@@ -17,6 +73,9 @@ bool IntrinsicCalibrationOptions::check(std::string* why) const {
   if (!(outlierFactor > 1.0)) return fail("outlier factor must be > 1");
   if (!(outlierMinPx >= 0.0)) return fail("outlier threshold must be >= 0 px");
   if (minPointsPerImage < 4) return fail("at least 4 points per image");
+  if (!(minTiltSpreadDeg >= 0.0 && minTiltSpreadDeg < 90.0))
+    return fail("the minimum tilt spread must be in [0, 90) degrees");
+  if (!(maxRelativeSigma > 0.0)) return fail("the largest relative deviation must be positive");
   if (model == DistortionModel::Fisheye && (fixAspectRatio || zeroTangential))
     return fail("the fisheye model has no aspect-ratio or tangential options");
   return true;
@@ -56,6 +115,7 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
         " usable); add views or load the intrinsics from a file");
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F), dist;
   std::vector<cv::Mat> rvecs, tvecs;
+  cv::Mat sigmaIntrinsics, sigmaExtrinsics, perViewErrors;
   const cv::TermCriteria term(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12);
   try {
     if (o.model == DistortionModel::Fisheye) {
@@ -81,7 +141,8 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
             cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST;
       if (o.model == DistortionModel::RadialTangential && o.fixK3) flags |= cv::CALIB_FIX_K3;
       if (o.model == DistortionModel::Rational) flags |= cv::CALIB_RATIONAL_MODEL;
-      cv::calibrateCamera(obj, img, cv::Size(width, height), k, dist, rvecs, tvecs, flags, term);
+      cv::calibrateCamera(obj, img, cv::Size(width, height), k, dist, rvecs, tvecs, sigmaIntrinsics,
+                          sigmaExtrinsics, perViewErrors, flags, term);
     }
   } catch (const cv::Exception& e) {
     return Status::degenerate(
@@ -135,6 +196,11 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
     res.viewOutlier.push_back(e > std::max(o.outlierFactor * median, o.outlierMinPx));
   if (!std::isfinite(res.rmsPx))
     return Status::degenerate("calibration diverged (non-finite reprojection error)");
+  res.tiltSpreadDeg = tiltSpreadDeg(res.cameraFromTarget);
+  sigmaIntrinsics.convertTo(sigmaIntrinsics, CV_64F);
+  for (int j = 0; j < 4 && j < static_cast<int>(sigmaIntrinsics.total()); ++j)
+    res.sigmaPx.push_back(sigmaIntrinsics.at<double>(j));
+  if (Status st = checkDetermined(res, o); !st.isOk()) return st;
   return res;
 }
 

@@ -1,7 +1,12 @@
 #pragma once
 // Intrinsic calibration from target detections with OpenCV calibrateCamera (or
 // cv::fisheye::calibrate), reporting the RMS reprojection error of each image and flagging
-// images whose RMS stands out from the others.
+// images whose RMS stands out from the others. Views that do not constrain the intrinsics
+// are refused (review D9): a plane seen at one orientation gives only two constraints on K
+// (Zhang 2000, §3.1; parallel target planes add none), so copies of one image, or a target
+// only ever translated, fit every point (a low RMS) with a wrong focal length. Two tests,
+// both on what the views determine: the spread of the target normals, and calibrateCamera's
+// own standard deviations of fx, fy, cx, cy relative to the values.
 
 #include "base/Status.h"
 #include "camera/CameraIntrinsics.h"
@@ -22,6 +27,12 @@ struct IntrinsicCalibrationOptions {
   double outlierFactor = 3.0;
   double outlierMinPx = 0.5;
   int minPointsPerImage = 6;
+  // Refuse when the largest angle between the target normals of two used views is below this:
+  // Zhang's method needs the target tilted in different directions.
+  double minTiltSpreadDeg = 5.0;
+  // Refuse when calibrateCamera's 1σ of fx or fy exceeds this fraction of the value, or that of
+  // cx or cy this fraction of the image width (not for fisheye, which gives no deviations).
+  double maxRelativeSigma = 0.05;
 
   bool check(std::string* why) const;
 };
@@ -33,6 +44,9 @@ struct IntrinsicCalibrationResult {
   std::vector<double> viewRmsPx;                   // per used image
   std::vector<bool> viewOutlier;                   // per used image
   std::vector<geometry::Rigid3> cameraFromTarget;  // per used image
+  double tiltSpreadDeg = 0.0;  // the largest angle between the target normals of two views
+  // calibrateCamera's 1σ of fx, fy, cx, cy (px); empty for fisheye.
+  std::vector<double> sigmaPx;
 };
 
 // `detections` with found = false or too few points are skipped (not an error).

@@ -195,6 +195,69 @@ TEST(IntrinsicCalibration, FlagsAnOutlierImageAndRecoversSyntheticTruth) {
   EXPECT_EQ(few.status().code(), StatusCode::Degenerate);
 }
 
+namespace {
+
+// The chessboard of TargetSpec{} seen by sampleIntrinsics() at `cameraFromTarget`, 0.1 px noise.
+targets::TargetDetection syntheticView(const geometry::Rigid3& cameraFromTarget,
+                                       std::mt19937& rng) {
+  const CameraIntrinsics truth = sampleIntrinsics();
+  auto layout = targets::makeLayout(targets::TargetSpec{});
+  std::normal_distribution<double> noise(0.0, 0.1);
+  targets::TargetDetection d;
+  d.found = true;
+  d.imageWidth = 640;
+  d.imageHeight = 480;
+  const Eigen::Vector3d centre(0.1, 0.0625, 0);
+  std::vector<Eigen::Vector3d> pc;
+  for (const auto& p : layout->points) pc.push_back(cameraFromTarget * (p - centre));
+  const auto px = truth.project(pc);
+  for (size_t k = 0; k < px.size(); ++k) {
+    d.objectPoints.push_back(layout->points[k] - centre);
+    d.imagePoints.emplace_back(px[k].x + noise(rng), px[k].y + noise(rng));
+    d.pointIds.push_back(static_cast<int>(k));
+  }
+  return d;
+}
+
+}  // namespace
+
+// Review D9: five copies of one view gave fx 615 for a true 465 with an RMS of 0.08 px and
+// exit 0; views of a target never tilted do not determine the intrinsics either.
+TEST(IntrinsicCalibration, RefusesViewsThatDoNotDetermineTheIntrinsics) {
+  std::mt19937 rng(5);
+  const geometry::Rigid3 tiltedView(
+      geometry::rotationFromAxisAngle(Eigen::Vector3d(1, 0.4, 0), 0.35),
+      Eigen::Vector3d(0.01, 0, 0.5));
+  const targets::TargetDetection one = syntheticView(tiltedView, rng);
+  const std::vector<targets::TargetDetection> copies(5, one);
+  auto r = calibrateIntrinsics(copies, 640, 480, {});
+  ASSERT_FALSE(r.hasValue()) << "fx " << r->intrinsics.fx;
+  EXPECT_EQ(r.status().code(), StatusCode::Degenerate);
+  EXPECT_NE(r.status().message().find("do not determine the intrinsics"), std::string::npos)
+      << r.status().message();
+  EXPECT_NE(r.status().message().find("tilt the target"), std::string::npos);
+  // The target only translated, never tilted: parallel planes.
+  std::vector<targets::TargetDetection> translated;
+  for (int v = 0; v < 8; ++v)
+    translated.push_back(syntheticView(
+        geometry::Rigid3(tiltedView.rotation(),
+                         Eigen::Vector3d(0.03 * (v % 3) - 0.03, 0.02 * (v % 2), 0.45 + 0.02 * v)),
+        rng));
+  r = calibrateIntrinsics(translated, 640, 480, {});
+  ASSERT_FALSE(r.hasValue()) << "fx " << r->intrinsics.fx;
+  EXPECT_NE(r.status().message().find("do not determine the intrinsics"), std::string::npos)
+      << r.status().message();
+  // Tilted about different axes: accepted, near the truth, with small deviations.
+  std::vector<targets::TargetDetection> good;
+  for (int v = 0; v < 8; ++v) good.push_back(syntheticView(randomPose(rng, 0.5), rng));
+  r = calibrateIntrinsics(good, 640, 480, {});
+  ASSERT_TRUE(r.hasValue()) << r.status().message();
+  EXPECT_NEAR(r->intrinsics.fx, sampleIntrinsics().fx, 3.0);
+  EXPECT_GT(r->tiltSpreadDeg, 10.0);
+  ASSERT_EQ(r->sigmaPx.size(), 4u);
+  EXPECT_LT(r->sigmaPx[0], 0.01 * r->intrinsics.fx);
+}
+
 TEST(TargetPose, RecoversPosesAndFlagsAmbiguousViews) {
   const CameraIntrinsics c = sampleIntrinsics();
   std::mt19937 rng(3);
