@@ -77,6 +77,7 @@ RotationDeterminacy rotationDeterminacy(const RotationTranslationProblem& pr, si
   const double information = std::min(independent, 1.0) * (l2 + l3);
   d.leastDeterminedSigmaRad =
       information > 0.0 && sigma2 > 0.0 ? std::sqrt(sigma2 / information) : kPi;
+  d.axisConditioning = l2 + l3 > 0.0 ? std::sqrt((l1 + l2) / (l2 + l3)) : 1e300;
   d.spreadOverNoise =
       sigma2 > 0.0 ? std::sqrt((l2 + l3) / (2.0 * static_cast<double>(m) * sigma2)) : 1e300;
   return d;

@@ -165,20 +165,24 @@ std::string vec(const Eigen::Vector3d& v) {
   return s.str();
 }
 
-// The reason to refuse motions that do not determine X's rotation, "" when they do.
+// Why the motions do not determine X's rotation, "" when they do. Refused: rotations all
+// about one axis (whatever the noise); and, when the predicted 1σ of X's rotation about its
+// least determined direction exceeds maxRotationSigmaDeg, motions whose angles are small
+// (RMS of 2 sin(θ/2) below 2 sin 5°) or whose axes limit it (conditioning above 3). Well
+// spread, large motions with noisy poses are solved (a warning says how well).
 std::string axisDegeneracy(const Diagnostics& d, const detail::RotationDeterminacy& det,
                            const HandEyeOptions& o) {
   const bool sigmaTooLarge = d.leastDeterminedRotationDeg > o.maxRotationSigmaDeg;
   const bool oneAxis = d.largestAxisSpreadDeg < o.minAxisSpreadDeg ||
                        d.weightedAxisSpreadDeg < o.minAxisSpreadDeg ||
                        det.spreadOverNoise < o.singleAxisSpreadOverNoise;
+  const bool smallAngles = det.weightedAxisSingularValues(0) < 2.0 * std::sin(5.0 * kRadPerDeg);
+  const bool axisLimited = det.axisConditioning > 3.0;
   const std::string robotFrame = o.setup == Setup::EyeInHand ? "gripper" : "base";
   const std::string determined =
       " (weighted by their angles, the axes spread by " + fixed(d.weightedAxisSpreadDeg, 2) +
       "°; X's rotation about the axis is known to ±" + fixed(d.leastDeterminedRotationDeg, 2) +
       "° (1σ) with the rotation noise of " + fixed(d.rotationNoiseDeg, 3) + "° the motions show)";
-  // Motions of about 10° or less (RMS of 2 sin(θ/2) below 2 sin 5°): the angles are the cause.
-  const bool smallAngles = det.weightedAxisSingularValues(0) < 2.0 * std::sin(5.0 * kRadPerDeg);
   if (smallAngles && (oneAxis || sigmaTooLarge))
     return "rotation angles too small to determine X's rotation" + determined +
            ": rotate the gripper by 20° or more between poses";
@@ -188,13 +192,11 @@ std::string axisDegeneracy(const Diagnostics& d, const detail::RotationDetermina
            determined + "; determined is only that X maps the " + robotFrame + " axis " +
            vec(d.commonAxisGripper) + " onto the camera axis " + vec(d.commonAxisCamera) +
            " (thesis eq. 2.16, 2.19): rotate the gripper about a different axis by 20° or more";
-  if (!sigmaTooLarge) return "";
-  if (d.weightedAxisSpreadDeg < 30.0)
+  if (sigmaTooLarge && axisLimited)
     return "the rotation axes are nearly parallel: X's rotation about the common axis " +
            vec(d.commonAxisGripper) + " (" + robotFrame + " frame) is poorly determined" +
            determined + ": rotate the gripper about a different axis by 20° or more";
-  return "rotation angles too small to determine X's rotation" + determined +
-         ": rotate the gripper by 20° or more between poses";
+  return "";
 }
 
 // Degeneracy, in the order a technician can fix it; warnings when the data pass.
@@ -222,6 +224,11 @@ void judgeDegeneracy(const std::vector<double>& anglesDeg, size_t sampleCount,
     d.degenerateReason = why;
   }
   if (d.degenerate) return;
+  if (d.leastDeterminedRotationDeg > o.maxRotationSigmaDeg)
+    d.warnings.push_back("noisy poses: with the rotation noise of " + fixed(d.rotationNoiseDeg, 2) +
+                         "° the motions show, X's rotation is determined to ±" +
+                         fixed(d.leastDeterminedRotationDeg, 2) +
+                         "° (1σ) at best: more samples or more accurate poses improve it");
   if (d.weightedAxisSpreadDeg < 15.0)
     d.warnings.push_back(
         "rotation axes span only " + fixed(d.weightedAxisSpreadDeg, 1) +

@@ -25,9 +25,12 @@ struct HandEyeOptions {
   double minAxisSpreadDeg = 2.0;
   // Refuse when the motions determine X's rotation about some direction worse than this
   // (predicted 1σ, handeye/detail/Determinacy.h: the axes weighted by 2 sin(θ/2) against the
-  // rotation noise estimated from the motions). 0.2° keeps the error below 1° with 5σ to
-  // spare; measured (tests/core/handeye/DegeneracyStudyTest.cpp, 10,000 one-axis,
-  // nearly-parallel and small-angle sets at 0.05° / 0.5 mm): none accepted more than 1° off.
+  // rotation noise estimated from the motions) and the motions are the cause: axes nearly
+  // parallel (that direction known 3× worse than the best one) or angles of about 10° or
+  // less. Well spread large motions with noisy poses are solved with a warning. 0.2° keeps
+  // the error below 1° with 5σ to spare; measured (tests/core/handeye/DegeneracyStudyTest.cpp,
+  // 10,000 one-axis, nearly-parallel and small-angle sets at 0.05° / 0.5 mm): none accepted more
+  // than 1° off.
   double maxRotationSigmaDeg = 0.2;
   // The rotation noise is never taken below this (1σ per axis of a motion): exact synthetic
   // data would otherwise make any two distinct axes look sufficient.

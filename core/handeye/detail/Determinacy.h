@@ -35,6 +35,10 @@ struct RotationDeterminacy {
   bool noiseAtFloor = false;      // the estimate was below the floor
   // Predicted 1σ of X's rotation about commonAxisGripper (the least determined direction).
   double leastDeterminedSigmaRad = 0.0;
+  // sqrt((λ1 + λ2) / (λ2 + λ3)): X's rotation about the least determined direction is known
+  // this many times worse than about the best one. Near 1–2 for axes in all directions, ≫ 3
+  // when the axes (not the noise level) limit it.
+  double axisConditioning = 0.0;
   // sqrt((λ2 + λ3) / (2 M σ²)): the weighted spread off the common axis against what noise
   // alone gives (≈ 1 or less for rotations all about one axis).
   double spreadOverNoise = 0.0;
