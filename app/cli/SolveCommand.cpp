@@ -5,6 +5,7 @@
 #include "handeye/HandEye.h"
 #include "handeye/ProjectionHandEye.h"
 #include "handeye/RobotWorld.h"
+#include "session/Assessment.h"
 #include "session/PoseCsv.h"
 #include "session/RobotPoseFormat.h"
 
@@ -250,7 +251,11 @@ int runSolve(const SolveArgs& a) {
   }
   std::cout << handEyeReportToText(*report);
   if (!writeJsonOutput(a.json, j)) return 2;
-  return report->selected >= 0 ? 0 : 1;
+  // The verdict `calibrate` gives (session/Assessment.h): a misfit or flagged samples exit 1.
+  const session::Verdict verdict = session::verdictOfReport(*report);
+  for (const auto& f : verdict.flagged) std::cout << "  flagged " << f << "\n";
+  if (!verdict.passed) std::cerr << "FAIL: " << verdict.text << "\n";
+  return verdict.exitCode;
 }
 
 }  // namespace

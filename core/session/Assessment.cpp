@@ -170,7 +170,29 @@ Assessment assessSamples(const Session& s, const CalibrationResult* r,
   return out;
 }
 
-void decideVerdict(CalibrationResult& r, size_t usedSamples) {
+namespace {
+
+// Why the recommended result is beyond the fit limits, "" when it is not.
+std::string beyondFitLimits(const handeye::HandEyeReport& report, const FitLimits& limits) {
+  const handeye::MethodResult& m = report.results[static_cast<size_t>(report.selected)];
+  if (!m.ok) return "";
+  const double rotDeg = m.spread.rotationDegMean, trMm = 1000.0 * m.spread.translationMMean;
+  if (rotDeg <= limits.maxMeanRotationSpreadDeg && trMm <= limits.maxMeanTranslationSpreadMm)
+    return "";
+  return std::string("the recommended result (") + handeye::methodName(m.method) +
+         ") does not fit the data: " + handeye::frameNames(report.setup).spreadOf + " spreads by " +
+         fixed(rotDeg, 2) + "° / " + fixed(trMm, 1) +
+         " mm on average over the samples, beyond the " +
+         fixed(limits.maxMeanRotationSpreadDeg, 1) + "° / " +
+         fixed(limits.maxMeanTranslationSpreadMm, 0) +
+         " mm that consistent poses give: check the setup (eye-in-hand or eye-to-hand), the "
+         "direction, units and rotation format of the robot poses, and that both files come "
+         "from the same session";
+}
+
+}  // namespace
+
+void decideVerdict(CalibrationResult& r, size_t usedSamples, const FitLimits& limits) {
   Verdict& v = r.assessment.verdict;
   v = Verdict{};
   for (const auto& a : r.assessment.samples) {
@@ -193,6 +215,9 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
   } else if (r.report->selected < 0) {
     v.exitCode = 1;
     v.text = "no method produced a result";
+  } else if (std::string misfit = beyondFitLimits(*r.report, limits); !misfit.empty()) {
+    v.exitCode = 1;
+    v.text = misfit + excluded;
   } else if (!v.flagged.empty()) {
     v.exitCode = 1;
     v.text = std::to_string(v.flagged.size()) + " sample(s) beyond the thresholds or inconsistent" +
@@ -203,6 +228,23 @@ void decideVerdict(CalibrationResult& r, size_t usedSamples) {
         "all " + std::to_string(usedSamples) + " used samples within the thresholds" + excluded;
   }
   v.passed = v.exitCode == 0;
+}
+
+Verdict verdictOfReport(const handeye::HandEyeReport& report) {
+  Session s;
+  s.setup = report.setup;
+  for (const auto& id : report.sampleIds) {
+    Sample x;
+    x.id = id;
+    x.state = SampleState::Detected;
+    x.pose = SamplePose{};
+    s.samples.push_back(std::move(x));
+  }
+  CalibrationResult r;
+  r.report = report;
+  r.assessment = assessSamples(s, &r, s.settings);
+  decideVerdict(r, report.sampleIds.size());
+  return r.assessment.verdict;
 }
 
 std::vector<MotionInvariantsById> motionInvariantsById(const handeye::HandEyeReport& report) {

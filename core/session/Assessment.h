@@ -17,10 +17,25 @@ namespace hew::session {
 Assessment assessSamples(const Session& s, const CalibrationResult* result,
                          const CalibrationSettings& settings, int method = -1);
 
+// A fit that no consistent robot and camera poses give (review D6): the recommended result's
+// mean spread beyond either limit fails the verdict whatever the per-sample flags say. The
+// samples' spread is 0.03° / 0.5 mm, real cells stay below 0.5° / 5 mm; eye-to-hand data
+// solved as eye-in-hand gives 24° / 43 mm (projects/sample-eye-to-hand), and the statistical
+// flags cannot see it (the noise estimate grows with the misfit).
+struct FitLimits {
+  double maxMeanRotationSpreadDeg = 2.0;
+  double maxMeanTranslationSpreadMm = 50.0;
+};
+
 // The verdict of a finished calibration: degenerate or failed solves fail with the solver's
-// message (exit 1 for degenerate data or no result, 2 for bad input), flagged samples fail
-// (exit 1), otherwise it passes (exit 0). Fills result.assessment.verdict.
-void decideVerdict(CalibrationResult& result, size_t usedSamples);
+// message (exit 1 for degenerate data or no result, 2 for bad input), a recommended result
+// beyond the fit limits fails (exit 1), flagged samples fail (exit 1), otherwise it passes
+// (exit 0). Fills result.assessment.verdict.
+void decideVerdict(CalibrationResult& result, size_t usedSamples, const FitLimits& limits = {});
+
+// The verdict of a bare solve (`solve`): decideVerdict on the report alone, every sample of
+// the report used, default settings (no screening, no tolerance).
+Verdict verdictOfReport(const handeye::HandEyeReport& report);
 
 // The invariants of the motions the solver used (report.diagnostics.invariants), by sample id.
 struct MotionInvariantsById {

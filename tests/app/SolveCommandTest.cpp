@@ -279,3 +279,71 @@ TEST(SolveCommand, EyeToHandSampleAgainstItsTruth) {
     }
   }
 }
+
+// Review D6: eye-to-hand data solved with the default --setup eye-in-hand fit nothing (24° /
+// 43 mm of spread); `solve` exited 0 without a word. It now fails as `calibrate` would.
+TEST(SolveCommand, AMisfitExitsOneWithTheReason) {
+  const std::string dir = std::string(HEW_SOURCE_DIR) + "/projects/sample-eye-to-hand/";
+  const auto r = run("solve --robot-poses " + dir + "robot_poses.csv --camera-poses " + dir +
+                     "camera_poses.csv");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL: the recommended result"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("does not fit the data"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check the setup (eye-in-hand or eye-to-hand)"), std::string::npos);
+  // Both sample projects, solved with their own setup, pass.
+  EXPECT_EQ(run("solve --robot-poses " + kSample + "robot_poses.csv --camera-poses " + kSample +
+                "camera_poses.csv")
+                .exitCode,
+            0);
+  EXPECT_EQ(run("solve --setup eye-to-hand --robot-poses " + dir +
+                "robot_poses.csv "
+                "--camera-poses " +
+                dir + "camera_poses.csv")
+                .exitCode,
+            0);
+}
+
+// Review D3 through the command line: every robot rotation about one axis (a SCARA arm)
+// with 0.05° of noise on every pose, like the review's one_axis_noisy.py, exited 0 with X
+// tens of degrees off.
+TEST(SolveCommand, OneAxisRotationsAreRefused) {
+  const fs::path d = tempDir();
+  const Eigen::Isometry3d gripperFromCamera =
+      Eigen::Translation3d(0.05, 0.01, 0.09) *
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.5, 0.8).normalized());
+  const Eigen::Isometry3d baseFromTarget =
+      Eigen::Translation3d(0.5, 0.1, -0.05) * Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitX());
+  const double angles[] = {44.3, 87.0, 106.4, 159.4, 86.4, 152.0, -169.6, -12.4, 159.6, 53.6};
+  const double noise = 0.05 * M_PI / 180.0;
+  std::ostringstream robot, camera;
+  robot << "id,tx,ty,tz,qx,qy,qz,qw\n" << std::setprecision(17);
+  camera << "id,tx,ty,tz,qx,qy,qz,qw\n" << std::setprecision(17);
+  auto row = [](std::ostringstream& o, int k, const Eigen::Isometry3d& p) {
+    const Eigen::Quaterniond q(p.rotation());
+    const Eigen::Vector3d t = p.translation();
+    o << "s" << k << "," << t.x() << "," << t.y() << "," << t.z() << "," << q.x() << "," << q.y()
+      << "," << q.z() << "," << q.w() << "\n";
+  };
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Isometry3d baseFromGripper =
+        Eigen::Translation3d(0.2 + 0.04 * k, 0.3 * std::sin(k), 0.2 + 0.03 * (k % 4)) *
+        Eigen::AngleAxisd(angles[k] * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d cameraFromTarget =
+        (baseFromGripper * gripperFromCamera).inverse() * baseFromTarget;
+    // The measured poses: 0.05° off about a different axis each time.
+    const Eigen::Vector3d a(std::cos(1.3 * k), std::sin(1.3 * k), std::cos(0.7 * k));
+    row(robot, k, Eigen::Isometry3d(Eigen::AngleAxisd(noise, a.normalized())) * baseFromGripper);
+    row(camera, k,
+        Eigen::Isometry3d(
+            Eigen::AngleAxisd(noise, a.cross(Eigen::Vector3d::UnitX()).normalized())) *
+            cameraFromTarget);
+  }
+  write(d / "r.csv", robot.str());
+  write(d / "c.csv", camera.str());
+  const auto r = run("solve --robot-poses " + (d / "r.csv").string() + " --camera-poses " +
+                     (d / "c.csv").string());
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("the rotations are all about one axis (SCARA / turntable?)"),
+            std::string::npos)
+      << r.output;
+}
