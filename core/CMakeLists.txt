@@ -1,5 +1,6 @@
 # One library per area, linking only lower areas. base and geometry are at the bottom.
-hew_core_library(base SOURCES base/Status.cpp DEPS Threads::Threads)
+hew_core_library(base SOURCES base/Status.cpp base/JsonRead.cpp base/NumberParse.cpp
+  DEPS Threads::Threads nlohmann_json::nlohmann_json)
 add_subdirectory(geometry)
 add_subdirectory(handeye)
 # HEW_CORE_AREAS restricts the optional areas (for a developer building one part).
