@@ -1,5 +1,6 @@
 #include "jobs/Report.h"
 
+#include "base/JsonRead.h"
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
 #include "session/PoseCsv.h"
@@ -244,6 +245,7 @@ Status writeReport(const std::string& dir, const session::Session& s,
   j["passed"] = r.assessment.verdict.passed;
   j["figures"] = content.figures;
   const std::filesystem::path d(dir);
+  if (Status st = checkJsonFinite(j, (d / "result.json").string()); !st) return st;
   if (Status st = session::writeFileAtomically((d / "result.json").string(), j.dump(2) + "\n"); !st)
     return st;
   return session::writeFileAtomically((d / "report.html").string(), reportHtml(s, r, content));

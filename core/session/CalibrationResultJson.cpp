@@ -1,4 +1,5 @@
 // Reading back the result JSON (ResultJson.h) and the whole calibration result of a session.
+#include "base/JsonRead.h"
 #include "session/ResultJson.h"
 #include "session/SessionJson.h"
 
@@ -11,7 +12,9 @@ using nlohmann::json;
 
 namespace {
 
-double finite(double v) { return std::isfinite(v) ? v : 0.0; }
+// Kept as written: a non-finite number makes the save refuse the file (checkJsonFinite in
+// saveSession), it is never stored as 0.
+double finite(double v) { return v; }
 
 // Numbers of an optional array field; empty when absent.
 std::vector<double> numbers(const json& j, const char* key) {
@@ -189,7 +192,7 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
     }
     return report;
   } catch (const json::exception& e) {
-    return Status::invalidInput(std::string("result: malformed hand-eye report: ") + e.what());
+    return Status::invalidInput("result: malformed hand-eye report: " + jsonErrorText(e));
   }
 }
 
@@ -246,7 +249,7 @@ Expected<RefinementResult> refinementFromJson(const json& j, handeye::Setup setu
     }
     return r;
   } catch (const json::exception& e) {
-    return Status::invalidInput(std::string("result: malformed refinement: ") + e.what());
+    return Status::invalidInput("result: malformed refinement: " + jsonErrorText(e));
   }
 }
 
@@ -397,7 +400,7 @@ Expected<CalibrationResult> calibrationResultFromJson(const json& j, handeye::Se
     if (j.contains("verdict")) r.assessment.verdict = verdictFromJson(j["verdict"]);
     return r;
   } catch (const json::exception& e) {
-    return Status::invalidInput(std::string("result: malformed: ") + e.what());
+    return Status::invalidInput("result: malformed: " + jsonErrorText(e));
   }
 }
 

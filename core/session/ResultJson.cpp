@@ -1,5 +1,6 @@
 #include "session/ResultJson.h"
 
+#include "base/JsonRead.h"
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
 #include "session/PoseCsv.h"
@@ -13,8 +14,9 @@ namespace hew::session {
 namespace {
 using geometry::kDegPerRad;
 
-// JSON has no NaN: a non-finite number would be written as null; we never emit one.
-double finite(double v) { return std::isfinite(v) ? v : 0.0; }
+// JSON has no NaN: writeJsonFile refuses a non-finite number (checkJsonFinite) rather than
+// writing null, or 0 for an infinite residual.
+double finite(double v) { return v; }
 }  // namespace
 
 nlohmann::json rigidToJson(const geometry::Rigid3& t) {
@@ -330,7 +332,8 @@ std::string handEyeReportToText(const handeye::HandEyeReport& report) {
 }
 
 bool writeJsonFile(const std::string& path, const nlohmann::json& j, std::string* why) {
-  const Status st = session::writeFileAtomically(path, j.dump(2) + "\n");
+  Status st = checkJsonFinite(j, "'" + path + "'");
+  if (st) st = session::writeFileAtomically(path, j.dump(2) + "\n");
   if (!st.isOk() && why) *why = st.message();
   return st.isOk();
 }

@@ -54,6 +54,8 @@ struct Sample {
   std::optional<SamplePose> pose;
   // The user included it again after an automatic exclusion: never excluded automatically.
   bool keep = false;
+  // Fields this version does not read (another program's, a newer version's): saved back.
+  nlohmann::json extra;
 };
 
 struct CameraInfo {
@@ -94,6 +96,7 @@ struct Session {
   std::optional<CalibrationResult>
       result;            // the last calibration (saved as `calibrate --json` writes it)
   nlohmann::json notes;  // free user data kept as is (sim: the ground-truth file name)
+  nlohmann::json extra;  // top-level fields this version does not read: saved back as they were
 
   const Sample* find(const std::string& id) const;
   size_t count(SampleState s) const;
