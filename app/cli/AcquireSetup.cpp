@@ -1,6 +1,7 @@
 #include "cli/AcquireSetup.h"
 
 #include "acquisition/ManualRobot.h"
+#include "base/JsonRead.h"
 #include "camera/IntrinsicsIo.h"
 #include "session/SessionJson.h"
 
@@ -129,9 +130,9 @@ Status continueTruth(AcquireRun& r) {
   r.truth["samples"] = nlohmann::json::array();
   std::error_code ec;
   if (!r.existed || !fs::exists(r.truthPath, ec)) return Status::ok();
-  std::ifstream f(r.truthPath);
-  nlohmann::json old = nlohmann::json::parse(f, nullptr, false);
-  nlohmann::json oldCell = old.is_discarded() ? nlohmann::json() : old;
+  auto read = readJsonFile(r.truthPath.string(), r.truthPath.string());
+  const nlohmann::json old = read ? *read : nlohmann::json();
+  nlohmann::json oldCell = old;
   if (oldCell.is_object()) oldCell.erase("samples");
   nlohmann::json newCell = r.truth;
   newCell.erase("samples");

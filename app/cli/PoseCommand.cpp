@@ -3,6 +3,7 @@
 // Exit codes: 0 a pose from at least one requested method; 1 no method gave a pose
 // (collinear or coplanar-degenerate model, divergence, points behind the camera, image
 // points that do not fit); 2 bad input (files, ids, fewer than 4 points, intrinsics).
+#include "base/NumberParse.h"
 #include "cli/Command.h"
 #include "cli/JsonOutput.h"
 #include "pose/PinholeIntrinsics.h"
@@ -33,15 +34,7 @@ std::string trim(const std::string& s) {
   return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
 }
 
-bool parseNumber(const std::string& text, double* value) {
-  try {
-    size_t used = 0;
-    *value = std::stod(text, &used);
-    return used == text.size();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool parseNumber(const std::string& text, double* value) { return parseFiniteNumber(text, value); }
 
 struct Row {
   std::string id;
@@ -162,6 +155,11 @@ int runPose(const PoseArgs& a) {
       return 2;
     }
     seen[r.id] = true;
+    if (std::abs(r.values[0]) > kMaxPixel || std::abs(r.values[1]) > kMaxPixel) {
+      std::cerr << "error: " << a.imagePoints << ": image point '" << r.id
+                << "' is beyond 10^6 px: give pixel coordinates\n";
+      return 2;
+    }
     auto it = modelById.find(r.id);
     if (it == modelById.end()) {
       unknown.push_back(r.id);

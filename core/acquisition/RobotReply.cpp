@@ -1,5 +1,7 @@
 #include "acquisition/RobotReply.h"
 
+#include "base/JsonRead.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -27,12 +29,11 @@ std::string poseRequestLine(uint64_t id) {
 
 Expected<RobotReply> parseRobotReply(const std::string& line,
                                      const session::RobotPoseFormat& format) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::exception&) {
-    return malformed("not JSON", line);
-  }
+  JsonLimits limits;
+  limits.maxDepth = 16;  // a reply is 3 levels deep
+  auto parsed = parseJsonText(line, "robot reply", limits);
+  if (!parsed) return malformed("not JSON or nested too deep", line);
+  nlohmann::json j = std::move(*parsed);
   if (!j.is_object()) return malformed("not a JSON object", line);
   RobotReply r;
   if (j.contains("id")) {

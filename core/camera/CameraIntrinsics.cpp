@@ -1,5 +1,7 @@
 #include "camera/CameraIntrinsics.h"
 
+#include "base/NumberParse.h"
+
 #include <opencv2/calib3d.hpp>
 
 #include <cmath>
@@ -53,7 +55,10 @@ bool CameraIntrinsics::check(std::string* why) const {
     return fail("focal lengths fx, fy must be positive pixels");
   if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(skew)))
     return fail("principal point must be finite");
-  if (width < 0 || height < 0) return fail("image size must be >= 0");
+  if (fx > kMaxPixel || fy > kMaxPixel || std::abs(cx) > kMaxPixel || std::abs(cy) > kMaxPixel)
+    return fail("fx, fy, cx, cy are beyond 10^6 px: they are pixels, not micrometres or metres");
+  if (width < 0 || height < 0 || width > kMaxPixel || height > kMaxPixel)
+    return fail("image size must be 0 to 10^6 pixels");
   if (distortion.size() != distortionCount(model))
     return fail(std::string("distortion model ") + distortionModelName(model) + " needs " +
                 std::to_string(distortionCount(model)) + " coefficients, got " +
@@ -133,14 +138,11 @@ Expected<CameraIntrinsics> intrinsicsFromList(const std::string& list) {
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
+    double x = 0.0;
+    if (!parseFiniteNumber(item, &x))
       return Status::invalidInput("cannot read '" + item + "' in --intrinsics " + list +
-                                  " (numbers fx,fy,cx,cy[,k1,k2,p1,p2,k3])");
-    }
+                                  " (finite numbers fx,fy,cx,cy[,k1,k2,p1,p2,k3])");
+    v.push_back(x);
   }
   CameraIntrinsics c;
   if (v.size() < 4)

@@ -1,8 +1,11 @@
 #include "camera/IntrinsicsIo.h"
 
+#include "base/NumberParse.h"
+
 #include <opencv2/core/persistence.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -107,10 +110,14 @@ Expected<CameraIntrinsics> loadRos(const std::string& path) {
 
 Expected<CameraIntrinsics> loadVisp(const std::string& path) {
   const std::string text = readAll(path);
-  auto tag = [](const std::string& s, const std::string& name) -> std::optional<double> {
+  std::string bad;  // the first tag whose text is not a finite number
+  auto tag = [&bad](const std::string& s, const std::string& name) -> std::optional<double> {
     std::smatch m;
-    if (std::regex_search(s, m, std::regex("<" + name + ">\\s*([-+0-9.eE]+)\\s*</" + name + ">")))
-      return std::stod(m[1]);
+    if (!std::regex_search(s, m, std::regex("<" + name + ">([^<]*)</" + name + ">")))
+      return std::nullopt;
+    double v = 0.0;
+    if (parseFiniteNumber(m[1], &v)) return v;
+    if (bad.empty()) bad = "<" + name + "> '" + std::string(m[1]) + "'";
     return std::nullopt;
   };
   // Take the model with distortion when the file has several.
@@ -124,16 +131,25 @@ Expected<CameraIntrinsics> loadVisp(const std::string& path) {
   if (model.empty()) return Status::invalidInput(path + ": no <model> in the ViSP camera XML");
   CameraIntrinsics c;
   auto px = tag(model, "px"), py = tag(model, "py"), u0 = tag(model, "u0"), v0 = tag(model, "v0");
+  if (!bad.empty())
+    return Status::invalidInput(path + ": " + bad + " is not a finite number (pixels)");
   if (!px || !py || !u0 || !v0)
     return Status::invalidInput(path + ": ViSP camera model lacks px, py, u0 or v0");
   c.fx = *px;
   c.fy = *py;
   c.cx = *u0;
   c.cy = *v0;
-  if (auto w = tag(text, "image_width")) c.width = static_cast<int>(*w);
-  if (auto h = tag(text, "image_height")) c.height = static_cast<int>(*h);
-  // ViSP's kud maps undistorted to distorted: u = u0 + px·x·(1 + kud·r²), OpenCV's k1.
+  for (auto [name, out] :
+       {std::pair{"image_width", &c.width}, std::pair{"image_height", &c.height}})
+    if (auto v = tag(text, name)) {
+      if (!(*v >= 0 && *v <= kMaxPixel && *v == std::floor(*v)))
+        return Status::invalidInput(path + ": <" + name +
+                                    "> must be a whole number of pixels up to 10^6");
+      *out = static_cast<int>(*v);
+    }
   const double kud = tag(model, "kud").value_or(0.0);
+  if (!bad.empty()) return Status::invalidInput(path + ": " + bad + " is not a finite number");
+  // ViSP's kud maps undistorted to distorted: u = u0 + px·x·(1 + kud·r²), OpenCV's k1.
   if (kud != 0.0) {
     c.model = DistortionModel::RadialTangential;
     c.distortion = {kud, 0, 0, 0, 0};

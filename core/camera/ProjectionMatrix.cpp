@@ -152,10 +152,17 @@ ProjectionMatrix projectionFromPose(const Eigen::Matrix3d& K, const geometry::Ri
   return K * rt;
 }
 
-Expected<ProjectionDecomposition> decomposeProjection(const ProjectionMatrix& m) {
-  if (!m.allFinite()) return Status::invalidInput("projection matrix is not finite");
+Expected<ProjectionDecomposition> decomposeProjection(const ProjectionMatrix& given) {
+  if (!given.allFinite()) return Status::invalidInput("projection matrix is not finite");
+  // M is defined up to scale: normalise first, so that 1e300·M or 1e-300·M is not called
+  // singular (its determinant would overflow or underflow), and judge singularity relative to
+  // the rows' lengths (Hadamard's bound |det A| <= |a1| |a2| |a3|).
+  const double largest = given.cwiseAbs().maxCoeff();
+  if (!(largest > 0)) return Status::degenerate("the projection matrix is zero");
+  const ProjectionMatrix m = given / largest;
   const Eigen::Matrix3d a = m.leftCols<3>();
-  if (std::abs(a.determinant()) < 1e-300)
+  const double bound = a.row(0).norm() * a.row(1).norm() * a.row(2).norm();
+  if (!(std::abs(a.determinant()) > 1e-12 * bound))
     return Status::degenerate("the 3x3 block of M is singular");
   // RQ of A via QR of the row-reversed transpose: A = C R with C upper triangular, R orthogonal.
   Eigen::Matrix3d p;
@@ -182,7 +189,7 @@ Expected<ProjectionDecomposition> decomposeProjection(const ProjectionMatrix& m)
   }
   ProjectionDecomposition d;
   d.K = c;
-  d.scale = scale;
+  d.scale = scale * largest;  // of the matrix as given
   d.cameraFromWorld = geometry::Rigid3(rot, t);
   return d;
 }

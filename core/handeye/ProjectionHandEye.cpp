@@ -11,9 +11,14 @@ namespace hew::handeye {
 Expected<Eigen::Matrix<double, 3, 4>> normalizeProjection(const Eigen::Matrix<double, 3, 4>& m) {
   if (!m.allFinite())
     return Status::invalidInput("the projection matrix contains NaN or infinite values");
-  const double norm = m.block<1, 3>(2, 0).norm();
-  if (norm < 1e-300) return Status::invalidInput("the projection matrix has (m31, m32, m33) = 0");
-  Eigen::Matrix<double, 3, 4> out = m / norm;
+  // Any scale (1e300·M, 1e-300·M): divide by the largest entry first, so that the norm below
+  // neither overflows nor underflows.
+  const double largest = m.cwiseAbs().maxCoeff();
+  if (!(largest > 0)) return Status::invalidInput("the projection matrix is zero");
+  const Eigen::Matrix<double, 3, 4> scaled = m / largest;
+  const double norm = scaled.block<1, 3>(2, 0).norm();
+  if (!(norm > 1e-12)) return Status::invalidInput("the projection matrix has (m31, m32, m33) = 0");
+  Eigen::Matrix<double, 3, 4> out = scaled / norm;
   if (out(2, 3) < 0.0) out = -out;
   if (std::abs(out.block<3, 3>(0, 0).determinant()) < 1e-12)
     return Status::invalidInput("the 3x3 part of the projection matrix is singular");

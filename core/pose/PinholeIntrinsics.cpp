@@ -1,5 +1,7 @@
 #include "pose/PinholeIntrinsics.h"
 
+#include "base/NumberParse.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
@@ -16,6 +18,8 @@ bool PinholeIntrinsics::check(std::string* why) const {
   if (!std::isfinite(fx) || !std::isfinite(fy) || !std::isfinite(cx) || !std::isfinite(cy))
     return fail("intrinsics must be finite numbers");
   if (fx <= 0.0 || fy <= 0.0) return fail("focal lengths fx, fy must be positive (pixels)");
+  if (fx > kMaxPixel || fy > kMaxPixel || std::abs(cx) > kMaxPixel || std::abs(cy) > kMaxPixel)
+    return fail("fx, fy, cx, cy are beyond 10^6 px: give them in pixels");
   if (!distortion.empty() && distortion.size() != 4 && distortion.size() != 5)
     return fail("distortion takes 4 or 5 coefficients (k1,k2,p1,p2[,k3]), got " +
                 std::to_string(distortion.size()));
@@ -35,15 +39,11 @@ Expected<PinholeIntrinsics> PinholeIntrinsics::parse(const std::string& text) {
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
-    try {
-      size_t used = 0;
-      values.push_back(std::stod(item, &used));
-      while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      return Status::invalidInput("--intrinsics: '" + item + "' is not a number (expected " +
+    double v = 0.0;
+    if (!parseFiniteNumber(item, &v))
+      return Status::invalidInput("--intrinsics: '" + item + "' is not a finite number (expected " +
                                   "fx,fy,cx,cy[,k1,k2,p1,p2[,k3]] in pixels)");
-    }
+    values.push_back(v);
   }
   if (values.size() != 4 && values.size() != 8 && values.size() != 9)
     return Status::invalidInput(

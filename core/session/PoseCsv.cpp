@@ -1,5 +1,6 @@
 #include "session/PoseCsv.h"
 
+#include "base/NumberParse.h"
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
 
@@ -17,6 +18,8 @@ namespace hew::session {
 
 namespace {
 
+// A line ending in one comma (some spreadsheets write one) reads as the same line without it,
+// as in the robot pose reader (RobotPoseFormat.cpp).
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;
   std::string field;
@@ -26,24 +29,18 @@ std::vector<std::string> splitCsv(const std::string& line) {
     const auto e = field.find_last_not_of(" \t\r");
     out.push_back(b == std::string::npos ? std::string() : field.substr(b, e - b + 1));
   }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
 
-bool parseNumber(const std::string& s, double* out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
-}
+bool parseNumber(const std::string& s, double* out) { return parseFiniteNumber(s, out); }
 
 // Reads the rows of a CSV with `columns` fields (id + numbers) after a header.
 Expected<std::vector<std::pair<std::string, std::vector<double>>>> readNumericCsv(
     const std::string& path, size_t columns, const std::string& what,
     const std::string& expectedHeader) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return Status::invalidInput(what + ": '" + path + "' is a folder: give the CSV file in it");
   std::ifstream in(path);
   if (!in) return Status::ioError("cannot open " + what + " file '" + path + "'");
   std::string line;
@@ -112,8 +109,14 @@ Expected<std::vector<IdentifiedPose>> readPoseCsv(const std::string& path,
         << ", not 1: check the column order (x y z w) and that the rotation is a quaternion";
       return Status::invalidInput(s.str());
     }
-    out.push_back({id, geometry::Rigid3(geometry::rotationFromQuaternion(q / norm),
-                                        Eigen::Vector3d(v[0], v[1], v[2]))});
+    const Eigen::Vector3d t(v[0], v[1], v[2]);
+    if (!(t.stableNorm() <= kMaxTranslationM)) {
+      std::ostringstream s;
+      s << what << " file '" << path << "', id " << id << ": translation " << t.stableNorm()
+        << " m is beyond 1 km: the columns tx,ty,tz are metres (millimetres divided by 1000)";
+      return Status::invalidInput(s.str());
+    }
+    out.push_back({id, geometry::Rigid3(geometry::rotationFromQuaternion(q / norm), t)});
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "session/RobotPoseFormat.h"
 
+#include "base/NumberParse.h"
 #include "geometry/Quaternion.h"
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
@@ -7,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -202,6 +204,11 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v,
     return Status::invalidInput("the rotation is not a rotation matrix (orthonormal, det +1)");
   r = geometry::projectToRotation(r);
   if (f.units == LengthUnit::Millimetre) t *= 1e-3;
+  if (!(t.stableNorm() <= kMaxTranslationM)) {
+    std::ostringstream s;
+    s << "translation " << t.stableNorm() << " m is beyond 1 km: check --units (m or mm)";
+    return Status::invalidInput(s.str());
+  }
   geometry::Rigid3 pose(r, t);
   if (f.direction == PoseDirection::GripperFromBase) pose = pose.inverse();
   return pose;
@@ -209,6 +216,9 @@ Expected<geometry::Rigid3> robotPoseFromNumbers(const std::vector<double>& v,
 
 Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path,
                                                      const RobotPoseFormat& format) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return Status::invalidInput("robot poses: '" + path + "' is a folder: give the CSV file in it");
   std::ifstream in(path);
   if (!in) return Status::ioError("cannot open robot poses file '" + path + "'");
   std::vector<IdentifiedPose> out;
@@ -224,8 +234,8 @@ Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path,
     const auto f = fields(line);
     if (!header) {
       header = true;
-      char* end = nullptr;
-      if (f.size() > 1 && (std::strtod(f[1].c_str(), &end), end && *end == '\0' && !f[1].empty()))
+      double number = 0.0;
+      if (f.size() > 1 && parseFiniteNumber(f[1], &number))
         return Status::invalidInput("robot poses file '" + path + "' line " +
                                     std::to_string(lineNo) + ": expected a header line (" +
                                     format.expectedColumns() + ")");
@@ -239,10 +249,8 @@ Expected<std::vector<IdentifiedPose>> readRobotPoses(const std::string& path,
       return Status::invalidInput(where + ": empty or repeated id '" + f[0] + "'");
     std::vector<double> v;
     for (size_t c = 1; c < f.size(); ++c) {
-      char* end = nullptr;
-      errno = 0;
-      const double x = std::strtod(f[c].c_str(), &end);
-      if (f[c].empty() || *end != '\0' || errno != 0 || !std::isfinite(x))
+      double x = 0.0;
+      if (!parseFiniteNumber(f[c], &x))
         return Status::invalidInput(where + " column " + std::to_string(c + 1) + ": '" + f[c] +
                                     "' is not a finite number");
       v.push_back(x);

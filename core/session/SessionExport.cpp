@@ -130,6 +130,9 @@ Status exportMoveItSamples(const std::string& path, const Session& s) {
     out.push_back({{"effector_wrt_world", std::vector<double>(b.begin(), b.end())},
                    {"object_wrt_sensor", std::vector<double>(c.begin(), c.end())}});
   }
+  if (out.empty())
+    return Status::invalidInput(
+        "no detected sample with a camera pose to export: run detect or calibrate first");
   return writeFileAtomically(path, out.dump(1) + "\n");
 }
 

@@ -1,5 +1,7 @@
 #include "session/SessionImport.h"
 
+#include "base/JsonRead.h"
+#include "base/NumberParse.h"
 #include "camera/IntrinsicsIo.h"
 #include "geometry/Rotation.h"
 #include "session/PoseCsv.h"
@@ -34,7 +36,10 @@ namespace {
 std::vector<double> yamlNumbers(const YAML::Node& n) {
   std::vector<double> out;
   if (n.IsScalar()) {
-    out.push_back(n.as<double>());
+    double v = 0.0;
+    if (!parseFiniteNumber(n.Scalar(), &v))
+      throw YAML::Exception(n.Mark(), "'" + n.Scalar() + "' is not a finite number");
+    out.push_back(v);
   } else if (n.IsSequence()) {
     for (const auto& c : n) {
       auto v = yamlNumbers(c);
@@ -51,6 +56,8 @@ Expected<geometry::Rigid3> matrixFromNumbers(const std::vector<double>& v,
                                 std::to_string(v.size()));
   Eigen::Matrix4d m;
   for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = v[k];
+  if (!(m.topRightCorner<3, 1>().stableNorm() <= kMaxTranslationM))
+    return Status::invalidInput(what + ": translation beyond 1 km: the matrices are in metres");
   std::string why;
   if (!geometry::isValidRigid(m, 1e-4, &why)) return Status::invalidInput(what + ": " + why);
   geometry::Rigid3 t = geometry::Rigid3::fromMatrix(m);
@@ -73,25 +80,34 @@ Expected<Session> importVispFolder(const std::string& dir, const std::string& se
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     std::smatch m;
-    if (std::regex_match(name, m, poseRe))
-      poses[std::stoi(m[2])] = e.path();
-    else if (std::regex_match(name, m, imageRe))
-      images[std::stoi(m[2])] = e.path();
-    else if (e.path().extension() == ".xml")
+    const bool pose = std::regex_match(name, m, poseRe);
+    if (pose || std::regex_match(name, m, imageRe)) {
+      long long n = 0;
+      if (!parseWholeNumber(m[2], 0, 999999999, &n))
+        return Status::invalidInput("ViSP file " + e.path().string() +
+                                    ": the number in its name is beyond 999999999: rename it");
+      (pose ? poses : images)[static_cast<int>(n)] = e.path();
+    } else if (e.path().extension() == ".xml") {
       xmls.push_back(e.path());
+    }
   }
   if (poses.empty()) return Status::invalidInput("no ViSP pose files (*pose_rPe_N.yaml) in " + dir);
   Session s;
   s.setup = setup;
   s.target = target;
   std::sort(xmls.begin(), xmls.end());
+  Status xmlError;  // a camera XML that is there but cannot be read is not skipped silently
   for (const auto& x : xmls) {
     auto c = camera::loadIntrinsics(x.string(), camera::IntrinsicsFormat::VispXml);
     if (c) {
       s.camera = CameraInfo{*c, "file:" + relativeToSession(x.string(), sessionPath), 0.0};
       break;
     }
+    if (xmlError.isOk()) xmlError = c.status();
   }
+  if (!s.camera && !xmlError.isOk())
+    return Status::invalidInput(xmlError.message() +
+                                " (the ViSP camera XML of the folder: fix it or move it away)");
   for (const auto& [n, path] : poses) {
     Sample x;
     x.id = std::to_string(n);
@@ -103,7 +119,11 @@ Expected<Session> importVispFolder(const std::string& dir, const std::string& se
                                     ": expected data with 6 numbers [tx ty tz θux θuy θuz], got " +
                                     std::to_string(v.size()));
       for (double d : v)
-        if (!std::isfinite(d)) return Status::invalidInput(path.string() + ": non-finite number");
+        if (!std::isfinite(d))
+          return Status::invalidInput(path.string() + ": data holds a non-finite number");
+      if (!(Eigen::Vector3d(v[0], v[1], v[2]).stableNorm() <= kMaxTranslationM))
+        return Status::invalidInput(path.string() +
+                                    ": translation beyond 1 km: the file's t is in metres");
       // rPe: robot base from end-effector, translation in metres and θu in radians.
       x.baseFromGripper = geometry::Rigid3(geometry::rotationFromRotationVector({v[3], v[4], v[5]}),
                                            {v[0], v[1], v[2]});
@@ -175,7 +195,13 @@ Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup se
   Session s;
   s.setup = setup;
   try {
-    YAML::Node y = YAML::LoadFile(path);  // JSON is YAML
+    // JSON is YAML, but yaml-cpp recurses: a JSON file goes through the depth-limited reader
+    // first (a document nested beyond the limit is refused before yaml-cpp sees it).
+    if (fs::path(path).extension() == ".json") {
+      auto j = readJsonFile(path, "MoveIt samples file '" + path + "'");
+      if (!j) return j.status();
+    }
+    YAML::Node y = YAML::LoadFile(path);
     if (y.IsMap() && y["samples"]) y = y["samples"];
     if (!y.IsSequence()) return Status::invalidInput(path + ": expected a list of pose samples");
     int k = 0;

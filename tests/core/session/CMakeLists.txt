@@ -1,4 +1,5 @@
 hew_add_gtest(session_test SOURCES SessionTest.cpp DEPS hew::session LABELS unit)
+hew_add_gtest(reader_limits_test SOURCES ReaderLimitsTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(sample_target_pose_test SOURCES SampleTargetPoseTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(robot_pose_format_test SOURCES RobotPoseFormatTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(assessment_test SOURCES AssessmentTest.cpp DEPS hew::session LABELS unit)
