@@ -5,6 +5,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory: the input is too large for this machine (split it, or use "
+                 "fewer samples or --motions consecutive)\n";
+    return 2;
   } catch (const std::exception& e) {
     // Core returns Status values; this catches library exceptions (OpenCV, yaml-cpp, json)
     // that a command failed to translate, so that the user still gets a message.
     std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (...) {
+    std::cerr << "error: an unexpected failure (not a standard exception): please report it\n";
     return 2;
   }
   return context.exitCode;

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 namespace hew::cli {
 
@@ -19,6 +20,14 @@ struct ExportArgs {
 };
 
 int runExport(const ExportArgs& a) {
+  static const std::set<std::string> formats = {"json",   "opencv-yaml", "ros-launch",    "urdf",
+                                                "moveit", "pose-csv",    "projection-csv"};
+  if (formats.count(a.format) == 0) {
+    std::cerr << "error: --format '" << a.format
+              << "' is unknown: use json, opencv-yaml, ros-launch, urdf, moveit, pose-csv or "
+                 "projection-csv\n";
+    return 2;
+  }
   auto s = session::loadSession(a.session);
   if (!s) {
     std::cerr << "error: " << s.status().message() << "\n";
@@ -68,6 +77,13 @@ int runExport(const ExportArgs& a) {
               << " samples)\n";
     return 0;
   }
+  if (!s->result && s->notes.is_object() && s->notes.contains("unreadable_result") &&
+      s->notes["unreadable_result"].is_object()) {
+    std::cerr << "error: the result in " << a.session << " cannot be read ("
+              << s->notes["unreadable_result"].value("error", std::string("?"))
+              << "): run `handeye-workbench calibrate " << a.session << "` again\n";
+    return 1;
+  }
   if (!s->result || !s->result->report) {
     std::cerr << "error: " << a.session << " has no result yet: run `handeye-workbench calibrate "
               << a.session << "` first\n";
@@ -84,19 +100,28 @@ int runExport(const ExportArgs& a) {
     return 0;
   }
   const std::string method =
-      a.method.empty()
-          ? (r["selected_method"].is_string() ? r["selected_method"].get<std::string>() : "")
-          : a.method;
+      a.method.empty() ? (r.contains("selected_method") && r.at("selected_method").is_string()
+                              ? r.at("selected_method").get<std::string>()
+                              : "")
+                       : a.method;
   const bool inHand = s->setup == handeye::Setup::EyeInHand;
   const std::string key = inHand ? "gripper_from_camera" : "base_from_camera";
+  // A hand-edited result block may lack any of these: look each key up (no const operator[]).
+  auto transformOf = [&key](const nlohmann::json& e) -> const nlohmann::json* {
+    if (!e.is_object() || !e.value("ok", false) || !e.contains("transforms")) return nullptr;
+    const nlohmann::json& t = e.at("transforms");
+    return t.is_object() && t.contains(key) ? &t.at(key) : nullptr;
+  };
   const nlohmann::json* transform = nullptr;
-  if (method == "refinement" && r.contains("refinement") && r["refinement"].value("ok", false))
-    transform = &r["refinement"]["transforms"][key];
-  for (const auto& e : r["results"])
-    if (!transform && e.value("method", "") == method && e.value("ok", false))
-      transform = &e["transforms"][key];
+  if (method == "refinement" && r.contains("refinement"))
+    transform = transformOf(r.at("refinement"));
+  if (r.contains("results") && r.at("results").is_array())
+    for (const auto& e : r.at("results"))
+      if (!transform && e.is_object() && e.value("method", "") == method)
+        transform = transformOf(e);
   if (!transform) {
-    std::cerr << "error: no successful result for method '" << method << "' in the session\n";
+    std::cerr << "error: no successful result for method '" << method << "' in " << a.session
+              << ": run `handeye-workbench calibrate` or choose --method\n";
     return 1;
   }
   auto t = session::rigidFromJson16(*transform, key);

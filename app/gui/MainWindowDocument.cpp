@@ -80,7 +80,16 @@ bool MainWindow::openPath(const QString& path) {
     emit sessionOpened(false);
     return false;
   }
-  auto opened = session::openSession(path.toStdString());
+  // Readers return Status values; a library exception that one failed to translate (or an
+  // allocation failure on a huge file) becomes the same error dialog, never an abort.
+  Expected<session::OpenedSession> opened = Status::internal("not opened");
+  try {
+    opened = session::openSession(path.toStdString());
+  } catch (const std::bad_alloc&) {
+    opened = Status::ioError("not enough memory to read " + path.toStdString());
+  } catch (const std::exception& e) {
+    opened = Status::invalidInput(path.toStdString() + ": " + e.what());
+  }
   if (!opened) {
     const QString why = QString::fromStdString(opened.status().message());
     setMessage(tr("Cannot open %1: %2").arg(path, why), true);

@@ -509,6 +509,32 @@ class MainWindowTest : public QObject {
     QVERIFY(w.lastMessage().contains("base_from_gripper"));
   }
 
+  // D1/D2 of the reliability review: wrong-typed fields and deep nesting are an error message
+  // (a dialog when dialogs are on), never an abort of the window.
+  void refusesWrongTypedAndDeepSessionsWithAMessage() {
+    QTemporaryDir dir;
+    const std::pair<const char*, std::string> cases[] = {
+        {"format must be the text", R"({"format": 5, "schema_version": 1, "samples": []})"},
+        {"max_rotation_residual_deg must be a number",
+         R"({"format": "handeye-workbench-session", "schema_version": 1, "samples": [],)"
+         R"( "notes": {"workbench": {"max_rotation_residual_deg": "x"}}})"},
+        {"nested deeper than 64", R"({"format": "handeye-workbench-session", "notes": )" +
+                                      std::string(200000, '[') + std::string(200000, ']') + "}"}};
+    gui::MainWindow w;
+    QVERIFY(w.openPath(kSample));
+    int k = 0;
+    for (const auto& [message, text] : cases) {
+      const QString path = dir.filePath(QString("bad%1.json").arg(k++));
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(text.data(), static_cast<qint64>(text.size()));
+      f.close();
+      QVERIFY(!w.openPath(path));
+      QVERIFY2(w.lastMessage().contains(message), qPrintable(w.lastMessage()));
+      QCOMPARE(w.document()->samples().size(), size_t(12));
+    }
+  }
+
   void cancelsARunningSolveAndLeavesTheSessionAsItWas() {
     QTemporaryDir dir;
     gui::MainWindow w;
