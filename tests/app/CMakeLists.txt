@@ -26,3 +26,5 @@ if(HEW_BUILD_GUI AND TARGET hew_gui)
   set_tests_properties(gui_guided_acquisition PROPERTIES LABELS "gui;e2e" TIMEOUT 300
                        ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen;HEW_NO_DIALOGS=1")
 endif()
+# The corpus runs the executable once per case (211 cases, about 1 s each on a loaded machine).
+set_tests_properties(app_CorpusTest PROPERTIES TIMEOUT 1800)

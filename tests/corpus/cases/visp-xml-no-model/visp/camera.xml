@@ -1,0 +1,1 @@
+<root><camera></camera></root>
