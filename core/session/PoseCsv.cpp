@@ -133,30 +133,7 @@ Expected<std::vector<IdentifiedProjection>> readProjectionCsv(const std::string&
   return out;
 }
 
-Status writeFileAtomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      return Status::ioError("cannot write '" + tmp.string() + "' (is the folder writable?)");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      return Status::ioError("writing '" + tmp.string() + "' failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return Status::ioError("cannot replace '" + path + "': " + ec.message());
-  }
-  return Status::ok();
-}
+// writeFileAtomically: AtomicFile.cpp.
 
 Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& poses) {
   std::ostringstream s;

@@ -35,7 +35,7 @@ Status writeProjectionCsv(const std::string& path,
                           const std::vector<IdentifiedProjection>& projections);
 
 // Writes `content` to `path` through a temporary file in the same folder and a rename, so
-// that a crash never leaves a half-written file.
+// that a crash never leaves a half-written file (AtomicFile.h: locking, symlinks, devices).
 Status writeFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace hew::session
