@@ -9,7 +9,9 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace hew::targets::detail {
 
@@ -62,8 +64,19 @@ TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout
   const cv::Size pattern(spec.cols, spec.rows);
   std::vector<cv::Point2f> corners;
   bool found = false;
+  const auto start = std::chrono::steady_clock::now();
   try {
-    if (spec.chessboardDetector == ChessboardDetector::SectorBased) {
+    // A quick test for a chessboard-like pattern (OpenCV's CALIB_CB_FAST_CHECK test) before
+    // either search: on an image without a board (noise, texture) the classic quad search
+    // takes minutes (review D5: > 240 s on 1920 x 1080 noise, 0.25 s for this test) and the
+    // sector-based one seconds. Called directly because the flag first tries a binarised
+    // variant that passes on noise and then runs the full search anyway. It accepts every
+    // image of the sample sessions and of ../shared/datasets (41 images).
+    if (!cv::checkChessboard(gray, pattern)) {
+      d.detector = spec.chessboardDetector == ChessboardDetector::SectorBased
+                       ? "chessboard-sb"
+                       : "chessboard-classic";
+    } else if (spec.chessboardDetector == ChessboardDetector::SectorBased) {
       d.detector = "chessboard-sb";
       found = cv::findChessboardCornersSB(gray, pattern, corners,
                                           cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
@@ -77,9 +90,13 @@ TargetDetection detectChessboard(const cv::Mat& gray, const TargetLayout& layout
     return d;
   }
   if (!found || corners.size() != static_cast<size_t>(spec.rows) * static_cast<size_t>(spec.cols)) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char took[32];
+    std::snprintf(took, sizeof took, "%.1f", s);
     d.reason = "no " + std::to_string(spec.cols) + " x " + std::to_string(spec.rows) +
-               " chessboard found (the whole board must be visible; check --cols/--rows count "
-               "inner corners)";
+               " chessboard found in " + took +
+               " s (the whole board must be visible; check --cols/--rows count inner corners)";
     return d;
   }
   auto at = [&](int r, int c) -> cv::Point2f& { return corners[r * spec.cols + c]; };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace hew::targets {
@@ -18,6 +19,8 @@ struct DetectOptions {
   double aprilQuadSigma = 0.0;
   // Minimum points for a usable detection of partial targets (charuco, aruco, aprilgrid).
   int minPoints = 6;
+  // Images whose header declares more pixels are refused before decoding (ImageFile.h).
+  int64_t maxImagePixels = 50'000'000;
 
   bool check(std::string* why) const;
 };

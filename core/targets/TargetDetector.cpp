@@ -2,6 +2,7 @@
 
 #include "targets/AprilTagFamily.h"
 #include "targets/DetectorsDetail.h"
+#include "targets/ImageFile.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -32,6 +33,7 @@ bool DetectOptions::check(std::string* why) const {
   if (!(aprilQuadSigma >= 0.0) || aprilQuadSigma > 5.0)
     return fail("AprilTag quad sigma must be in [0, 5]");
   if (minPoints < 4) return fail("minimum points per detection must be >= 4");
+  if (maxImagePixels < 1) return fail("the image size limit must be at least 1 pixel");
   return true;
 }
 
@@ -123,18 +125,14 @@ TargetDetection TargetDetector::detectFile(const std::string& path) const {
     d.reason = "image file not found: " + path;
     return d;
   }
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    d.reason = "cannot decode image " + path + ": " + e.what();
+  ImageLimits limits;
+  limits.maxPixels = options_.maxImagePixels;
+  auto img = readImageFile(path, cv::IMREAD_GRAYSCALE, limits);
+  if (!img) {
+    d.reason = img.status().message();
     return d;
   }
-  if (img.empty()) {
-    d.reason = "cannot decode image " + path + " (corrupt or not an image)";
-    return d;
-  }
-  return detect(img);
+  return detect(*img);
 }
 
 Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string>& paths,
