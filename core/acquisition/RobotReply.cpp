@@ -3,10 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 namespace hew::acquisition {
 
 namespace {
+
+// No robot reaches farther: a larger translation is a unit or protocol mistake.
+constexpr double kMaxRobotTranslationM = 100.0;
 
 std::string excerpt(const std::string& line) {
   std::string s = line.substr(0, 80);
@@ -104,6 +108,16 @@ Expected<RobotReply> parseRobotReply(const std::string& line,
   }
   auto pose = session::robotPoseFromNumbers(v, f);
   if (!pose) return malformed(std::string("\"") + key + "\": " + pose.status().message(), line);
+  // A finite but absurd reply (translation 1e308 m, review 2.4) was recorded like any pose.
+  const double t = pose->translation().norm();
+  if (!(t <= kMaxRobotTranslationM)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", t);
+    return malformed("translation " + std::string(buf) + " m is beyond " +
+                         std::to_string(static_cast<int>(kMaxRobotTranslationM)) +
+                         " m from the base: check the reply's units",
+                     line);
+  }
   r.pose.baseFromGripper = *pose;
   return r;
 }

@@ -130,7 +130,15 @@ class Handler(socketserver.StreamRequestHandler):
         opts = self.server.options
         replies = 0
         try:
-            for raw in self.rfile:
+            while True:
+                # A line longer than MAX_LINE is refused and the connection closed (an
+                # unbounded readline let one client grow the server by 100 MB, review D14).
+                raw = self.rfile.readline(MAX_LINE + 1)
+                if not raw:
+                    return
+                if len(raw) > MAX_LINE and not raw.endswith(b"\n"):
+                    self.send({"error": "request longer than %d bytes" % MAX_LINE})
+                    return
                 line = raw.decode("utf-8", "replace").strip()
                 if not line:
                     continue
@@ -154,7 +162,7 @@ class Handler(socketserver.StreamRequestHandler):
                 self.send(reply)
                 if opts.drop_after and replies >= opts.drop_after:
                     return  # closes the connection (the server keeps listening)
-        except (ConnectionResetError, BrokenPipeError):
+        except (ConnectionResetError, BrokenPipeError, socket.timeout):
             return
 
     def answer(self, request, opts):
@@ -186,14 +194,41 @@ class Handler(socketserver.StreamRequestHandler):
         self.wfile.flush()
 
 
+MAX_LINE = 64 * 1024       # bytes per request line (the workbench's own limit for replies)
+MAX_CONNECTIONS = 16       # open connections (one thread each); more are refused at once
+IDLE_TIMEOUT_S = 300.0     # a connection silent for this long is closed
+
+
 class Server(socketserver.ThreadingTCPServer):
     allow_reuse_address = True
     daemon_threads = True
 
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._slots = threading.BoundedSemaphore(MAX_CONNECTIONS)
+
+    def process_request(self, request, client_address):
+        # Bounded threads (review D14: 300 idle connections made 301 threads).
+        if not self._slots.acquire(blocking=False):
+            try:
+                request.sendall(b'{"error":"too many connections"}\n')
+            except OSError:
+                pass
+            self.shutdown_request(request)
+            return
+        request.settimeout(IDLE_TIMEOUT_S)
+        super().process_request(request, client_address)
+
+    def process_request_thread(self, request, client_address):
+        try:
+            super().process_request_thread(request, client_address)
+        finally:
+            self._slots.release()
+
 
 def main(argv=None):
     p = argparse.ArgumentParser(description="HandEye Workbench reference robot pose server (JSON lines over TCP)")
-    p.add_argument("--host", default="127.0.0.1", help="address to listen on (0.0.0.0: every interface)")
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default loopback; 0.0.0.0 exposes the unauthenticated server to every interface)")
     p.add_argument("--port", type=int, default=30555, help="TCP port (0: a free one, printed on stdout)")
     p.add_argument("--pose", help="a fixed base_from_gripper: 16 numbers, row-major, metres")
     p.add_argument("--poses", help="a file with one 16-number row-major pose per line, replayed one per request")
