@@ -8,6 +8,7 @@
 #include "cli/JsonOutput.h"
 #include "handeye/HandEye.h"
 #include "jobs/Calibration.h"
+#include "session/AtomicFile.h"
 #include "session/ReprojectionRefinement.h"
 #include "session/ResultJson.h"
 #include "session/SampleTargetPose.h"
@@ -28,10 +29,19 @@ struct CalibrateArgs {
   std::optional<double> maxRotationDeg, maxTranslationMm;
   bool redetect = false, noRefine = false, refineIntrinsics = false, dryRun = false;
   int threads = 0, subpix = 0;
+  bool allowOutsideImages = false;
+  double maxImageMpixels = 50;
   double maxRms = 2.0;
 };
 
 int runCalibrate(const CalibrateArgs& a) {
+  // Held from the load to the save: a second process working on this session gets "in use"
+  // instead of one of the two results being silently lost.
+  auto lock = session::FileLock::acquire(a.session);
+  if (!lock) {
+    std::cerr << "error: " << lock.status().message() << "\n";
+    return 2;
+  }
   auto loaded = session::loadSession(a.session);
   if (!loaded) {
     std::cerr << "error: " << loaded.status().message() << "\n";
@@ -77,6 +87,8 @@ int runCalibrate(const CalibrateArgs& a) {
   o.pipeline.redetect = a.redetect;
   o.pipeline.threads = a.threads;
   o.pipeline.detect.subPixHalfWindow = a.subpix;
+  o.pipeline.detect.maxImagePixels = static_cast<int64_t>(a.maxImageMpixels * 1e6);
+  o.pipeline.allowOutsideImages = a.allowOutsideImages;
   o.pipeline.maxReprojectionRmsPx = a.maxRms;
   o.pipeline.poseMethod = a.poseMethod;
   o.settings = settings;
@@ -171,6 +183,11 @@ void registerCalibrateCommand(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "detection threads (0: all cores)");
   cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: automatic)");
+  cmd->add_flag("--allow-outside-images", a->allowOutsideImages,
+                "open images outside the session folder (only for a session you trust)");
+  cmd->add_option("--max-image-mpixels", a->maxImageMpixels,
+                  "refuse images whose header declares more megapixels (default 50)")
+      ->check(CLI::Range(0.001, 1e4));
   cmd->callback([a, &context] { context.exitCode = runCalibrate(*a); });
 }
 

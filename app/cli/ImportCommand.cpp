@@ -43,6 +43,9 @@ int finishImport(Expected<session::Session> s, const ImportArgs& a) {
             << (s->camera ? ", camera " + s->camera->intrinsics.describe()
                           : std::string(", no intrinsics yet"))
             << "\n";
+  if (session::imagesOutsideAllowed(*s))
+    std::cout << "note: the images stay outside the session's folder; the session records that "
+                 "you chose them (notes.allow_outside_images)\n";
   for (const auto& x : s->samples)
     if (x.state == session::SampleState::Rejected)
       std::cerr << "warning: sample " << x.id << ": " << x.reason << "\n";

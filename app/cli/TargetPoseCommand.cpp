@@ -19,6 +19,7 @@ struct TargetPoseArgs {
   std::string image, intrinsics, json, poseMethod = "opencv";
   TargetArgs target;
   int subpix = 0;
+  double maxImageMpixels = 50;
 };
 
 int runTargetPose(const TargetPoseArgs& a) {
@@ -37,6 +38,7 @@ int runTargetPose(const TargetPoseArgs& a) {
   }
   targets::DetectOptions d;
   d.subPixHalfWindow = a.subpix;
+  d.maxImagePixels = static_cast<int64_t>(a.maxImageMpixels * 1e6);
   auto det = targets::TargetDetector::create(*spec, d);
   if (!det) {
     std::cerr << "error: " << det.status().message() << "\n";
@@ -105,6 +107,9 @@ void registerTargetPoseCommand(CLI::App& app, CommandContext& context) {
                   "fx,fy,cx,cy[,k1,k2,p1,p2[,k3]] or an intrinsics file")
       ->required();
   cmd->add_option("--subpix-window", a->subpix, "cornerSubPix half window in px (0: automatic)");
+  cmd->add_option("--max-image-mpixels", a->maxImageMpixels,
+                  "refuse images whose header declares more megapixels (default 50)")
+      ->check(CLI::Range(0.001, 1e4));
   cmd->add_option(
          "--pose-method", a->poseMethod,
          "opencv (solvePnP), paraperspective, paraperspective-refined, nonlinear, weak-perspective")

@@ -6,6 +6,7 @@
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"
 #include "session/SessionPipeline.h"
+#include "targets/ImageFile.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -56,9 +57,12 @@ Status featureInput(const session::Session& s, const std::string& sessionPath, F
   std::vector<cv::Mat> images;
   for (const auto& x : s.samples) {
     if (!usable(x)) continue;
-    cv::Mat img = cv::imread(session::resolveImage(x.image, sessionPath), cv::IMREAD_GRAYSCALE);
-    if (img.empty())
-      return Status::invalidInput("cannot read image " + x.image + " of sample " + x.id);
+    auto path =
+        session::containedImage(x.id, x.image, sessionPath, session::imagesOutsideAllowed(s));
+    if (!path) return path.status();
+    auto read = targets::readImageFile(*path, cv::IMREAD_GRAYSCALE);
+    if (!read) return Status::invalidInput("sample " + x.id + ": " + read.status().message());
+    cv::Mat img = *read;
     in->width = img.cols;
     in->height = img.rows;
     images.push_back(img);

@@ -2,19 +2,18 @@
 
 #include "session/PoseCsv.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <random>
 #include <set>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace hew::session {
 
@@ -232,8 +231,8 @@ Status replaceWith(const std::string& path, const std::string& content, bool kee
   int err = 0;
   if (keepMode && ::fchmod(t.fd, mode & 07777) != 0) err = errno;
   if (err != 0)
-    return fail(t, Status::ioError("cannot set the permissions of '" + t.path +
-                                   "': " + errnoText(err)));
+    return fail(
+        t, Status::ioError("cannot set the permissions of '" + t.path + "': " + errnoText(err)));
   if (!writeAll(t.fd, content, &err))
     return fail(t, Status::ioError("writing '" + t.path + "' failed: " + errnoText(err) +
                                    (err == ENOSPC ? " (disk full)" : "")));

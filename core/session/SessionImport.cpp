@@ -2,6 +2,7 @@
 
 #include "camera/IntrinsicsIo.h"
 #include "geometry/Rotation.h"
+#include "session/AtomicFile.h"
 #include "session/PoseCsv.h"
 #include "session/SessionJson.h"
 
@@ -29,18 +30,69 @@ std::string resolveImage(const std::string& image, const std::string& sessionPat
   return (fs::absolute(fs::path(sessionPath)).parent_path() / p).lexically_normal().string();
 }
 
+Expected<std::string> containedImage(const std::string& sampleId, const std::string& image,
+                                     const std::string& sessionPath, bool allowOutside) {
+  const std::string path = resolveImage(image, sessionPath);
+  if (allowOutside) return path;
+  std::error_code ec;
+  const fs::path folder =
+      fs::weakly_canonical(fs::absolute(fs::path(sessionPath)).parent_path(), ec);
+  const fs::path real = fs::weakly_canonical(fs::path(path), ec);
+  if (ec) return path;
+  auto f = folder.begin();
+  auto r = real.begin();
+  for (; f != folder.end() && r != real.end() && *f == *r; ++f, ++r) {
+  }
+  if (f == folder.end() && r != real.end()) return path;
+  return Status::invalidInput(
+      "sample " + sampleId + ": image '" + image + "' lies outside the session folder '" +
+      folder.string() + "'" +
+      (real.string() != path ? " (it resolves to '" + real.string() + "')" : "") +
+      ": copy the image into the session folder and give its relative path, or pass "
+      "--allow-outside-images if you trust this session");
+}
+
+bool imagesOutsideAllowed(const Session& s) {
+  if (!s.notes.is_object()) return false;
+  const auto it = s.notes.find(kAllowOutsideImagesNote);
+  return it != s.notes.end() && it->is_boolean() && it->get<bool>();
+}
+
 namespace {
 
-std::vector<double> yamlNumbers(const YAML::Node& n) {
-  std::vector<double> out;
+// An import whose images lie outside the session's folder (import visp DIR -o elsewhere) is
+// the user's explicit choice of those images: it is recorded in the session.
+void markImagesOutside(Session& s, const std::string& sessionPath) {
+  for (const auto& x : s.samples)
+    if (!x.image.empty() && !containedImage(x.id, x.image, sessionPath, false)) {
+      if (!s.notes.is_object()) s.notes = nlohmann::json::object();
+      s.notes[kAllowOutsideImagesNote] = true;
+      return;
+    }
+}
+
+// A pose holds 6 or 16 numbers. YAML aliases make a node graph that a recursive walk
+// expands: a 0.5 KB file of nested aliases is 10⁹ numbers (review D5). The walk stops beyond
+// kMaxYamlNumbers numbers or kMaxYamlDepth levels.
+constexpr size_t kMaxYamlNumbers = 64;
+constexpr int kMaxYamlDepth = 8;
+
+void yamlNumbersInto(const YAML::Node& n, int depth, std::vector<double>& out) {
+  if (depth > kMaxYamlDepth || out.size() > kMaxYamlNumbers)
+    throw YAML::Exception(n.Mark(), "more than " + std::to_string(kMaxYamlNumbers) +
+                                        " numbers or nested deeper than " +
+                                        std::to_string(kMaxYamlDepth) +
+                                        " levels (YAML aliases expanded): not a pose");
   if (n.IsScalar()) {
     out.push_back(n.as<double>());
   } else if (n.IsSequence()) {
-    for (const auto& c : n) {
-      auto v = yamlNumbers(c);
-      out.insert(out.end(), v.begin(), v.end());
-    }
+    for (const auto& c : n) yamlNumbersInto(c, depth + 1, out);
   }
+}
+
+std::vector<double> yamlNumbers(const YAML::Node& n) {
+  std::vector<double> out;
+  yamlNumbersInto(n, 0, out);
   return out;
 }
 
@@ -119,6 +171,7 @@ Expected<Session> importVispFolder(const std::string& dir, const std::string& se
     }
     s.samples.push_back(std::move(x));
   }
+  markImagesOutside(s, sessionPath);
   return s;
 }
 
@@ -165,6 +218,7 @@ Expected<Session> importCsv(const CsvImport& in, const std::string& sessionPath)
     }
     s.samples.push_back(std::move(x));
   }
+  markImagesOutside(s, sessionPath);
   return s;
 }
 
@@ -243,6 +297,8 @@ Expected<OpenedSession> openSession(const std::string& path) {
   auto s = loadSession(out.file);
   if (!s) return s.status();
   out.session = std::move(*s);
+  // Temporaries of a save that was killed (skipped while another process saves it).
+  removeStaleTemporaries(out.file);
   return out;
 }
 

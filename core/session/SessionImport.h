@@ -45,5 +45,18 @@ Expected<OpenedSession> openSession(const std::string& path);
 std::string relativeToSession(const std::string& file, const std::string& sessionPath);
 // Absolute path of a sample's image.
 std::string resolveImage(const std::string& image, const std::string& sessionPath);
+// The path a sample's image may be opened from: it must lie inside the session's folder once
+// `..` and symlinks are resolved (review 2.1: a session could make the program open
+// /etc/shadow or any file), unless `allowOutside` (the CLI's --allow-outside-images, or the
+// note below). A missing file is returned as it is (its detection says "not found").
+// FIFOs, devices and folders are refused when opened, wherever they are (targets/ImageFile.h).
+Expected<std::string> containedImage(const std::string& sampleId, const std::string& image,
+                                     const std::string& sessionPath, bool allowOutside);
+// The importers (ViSP folder, CSV with --images) set notes.allow_outside_images when the
+// images they were given lie outside the session's folder (`import visp DIR -o elsewhere`:
+// the user chose those images); detection then opens them. Any other session needs the
+// caller's permission (PipelineOptions::allowOutsideImages).
+inline constexpr const char* kAllowOutsideImagesNote = "allow_outside_images";
+bool imagesOutsideAllowed(const Session& s);
 
 }  // namespace hew::session

@@ -42,8 +42,18 @@ Status detectSession(Session& s, const std::string& sessionPath, const PipelineO
     Sample& x = s.samples[i];
     if (x.state == SampleState::Excluded || x.image.empty()) continue;
     if (x.detection && !o.redetect) continue;
+    auto path =
+        containedImage(x.id, x.image, sessionPath, o.allowOutsideImages || imagesOutsideAllowed(s));
+    if (!path) {
+      x.detection.reset();
+      if (x.pose && x.pose->source != "given") x.pose.reset();
+      x.state = SampleState::Rejected;
+      x.reason = path.status().message();
+      report.messages.push_back(x.reason);
+      continue;
+    }
     which.push_back(i);
-    paths.push_back(resolveImage(x.image, sessionPath));
+    paths.push_back(*path);
   }
   auto dets = targets::detectBatch(paths, *s.target, o.detect, progress, stop, o.threads);
   if (!dets) return dets.status();

@@ -24,6 +24,8 @@ struct PipelineOptions {
   bool redetect = false;              // detect again samples that already have a detection
   double maxReprojectionRmsPx = 2.0;  // reject a sample whose target pose reprojects worse
   bool rejectAmbiguous = false;       // reject samples flagged ambiguous (default: keep, warn)
+  // Open images outside the session folder (SessionImport.h, containedImage).
+  bool allowOutsideImages = false;
   // camera_from_target method: "opencv" (solvePnP, IPPE for planar targets) or a core/pose
   // thesis method ("paraperspective", "paraperspective-refined", "nonlinear", "weak-perspective").
   std::string poseMethod = "opencv";

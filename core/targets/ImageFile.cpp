@@ -1,15 +1,14 @@
 #include "targets/ImageFile.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <limits>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 namespace hew::targets {
@@ -131,8 +130,7 @@ Expected<std::string> readRegularFile(const std::string& path, const ImageLimits
   // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked on the
   // opened descriptor, so the file cannot be swapped between the check and the read.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0)
-    return Status::ioError("cannot open image '" + path + "': " + std::strerror(errno));
+  if (fd < 0) return Status::ioError("cannot open image '" + path + "': " + std::strerror(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
@@ -178,8 +176,8 @@ Expected<cv::Mat> readImageFile(const std::string& path, int flags, const ImageL
   if (bytes->empty()) return Status::invalidInput("image '" + path + "' is an empty file");
   if (const auto size = imageHeaderSize(*bytes)) {
     if (size->width <= 0 || size->height <= 0)
-      return Status::invalidInput("image '" + path + "': its " + size->format + " header declares " +
-                                  std::to_string(size->width) + " x " +
+      return Status::invalidInput("image '" + path + "': its " + size->format +
+                                  " header declares " + std::to_string(size->width) + " x " +
                                   std::to_string(size->height) + " pixels (corrupt file)");
     const double mpix = static_cast<double>(size->width) * static_cast<double>(size->height);
     if (mpix > static_cast<double>(limits.maxPixels))

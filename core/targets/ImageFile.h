@@ -35,7 +35,6 @@ struct ImageSize {
 std::optional<ImageSize> imageHeaderSize(const std::string& bytes);
 
 // Reads and decodes `path` (cv::imread flags). Errors name the file and the fix.
-Expected<cv::Mat> readImageFile(const std::string& path, int flags,
-                                const ImageLimits& limits = {});
+Expected<cv::Mat> readImageFile(const std::string& path, int flags, const ImageLimits& limits = {});
 
 }  // namespace hew::targets

@@ -42,6 +42,7 @@ void BM_WorkbenchCalibrate(benchmark::State& state) {
     auto s = hew::session::importVispFolder(kDir, tmp.string(), hew::handeye::Setup::EyeInHand, t);
     hew::session::PipelineOptions o;
     o.threads = threads;
+    o.allowOutsideImages = true;  // the images stay in the dataset folder
     hew::session::PipelineReport r;
     hew::NullProgress progress;
     (void)hew::session::detectSession(*s, tmp.string(), o, r, progress, hew::StopToken());

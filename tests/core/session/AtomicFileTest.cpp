@@ -2,22 +2,24 @@
 // message, temporaries removed on every path and stale ones cleaned.
 #include "session/AtomicFile.h"
 #include "session/PoseCsv.h"
+#include "session/SessionImport.h"
+#include "session/SessionJson.h"
 
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -28,8 +30,8 @@ using hew::session::writeFileAtomically;
 namespace {
 
 fs::path freshDir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("hew_atomic_test_" + name + "_" +
-                                            std::to_string(::getpid()));
+  fs::path p =
+      fs::temp_directory_path() / ("hew_atomic_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -253,8 +255,7 @@ TEST(AtomicFile, ConcurrentWritersNeverMixAndFailClearly) {
     threads.emplace_back([&, k] {
       for (int i = 0; i < 20; ++i) {
         const auto st = writeFileAtomically(target, k ? a : b);
-        if (!st && st.message().find("in use by another process") == std::string::npos)
-          ++unclear;
+        if (!st && st.message().find("in use by another process") == std::string::npos) ++unclear;
       }
     });
   for (auto& t : threads) t.join();
@@ -267,4 +268,14 @@ TEST(AtomicFile, ConcurrentWritersNeverMixAndFailClearly) {
   const std::string got = slurp(target);
   EXPECT_TRUE(got == a || got == b);
   EXPECT_TRUE(leftovers(d, {"race.json"}).empty());
+}
+
+TEST(AtomicFile, OpeningASessionRemovesStaleTemporaries) {
+  const fs::path d = freshDir("open");
+  hew::session::Session s;
+  ASSERT_TRUE(hew::session::saveSession((d / "session.json").string(), s));
+  spit(d / ".session.json.a1b2c3d4e5f6.tmp", "killed save");
+  ASSERT_TRUE(hew::session::openSession(d.string()));
+  EXPECT_FALSE(fs::exists(d / ".session.json.a1b2c3d4e5f6.tmp"));
+  EXPECT_TRUE(leftovers(d, {"session.json"}).empty());
 }
