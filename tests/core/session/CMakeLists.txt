@@ -5,3 +5,4 @@ hew_add_gtest(assessment_test SOURCES AssessmentTest.cpp DEPS hew::session LABEL
 target_include_directories(assessment_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 hew_add_gtest(atomic_file_test SOURCES AtomicFileTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(image_containment_test SOURCES ImageContainmentTest.cpp DEPS hew::session LABELS unit)
+hew_add_gtest(yaml_alias_bomb_test SOURCES YamlAliasBombTest.cpp DEPS hew::session LABELS unit)
