@@ -284,6 +284,31 @@ MotionSet resolveMotionSet(size_t n, MotionSet set) {
   return n <= 40 ? MotionSet::AllPairs : MotionSet::Consecutive;
 }
 
+namespace {
+
+// Motion sets beyond this are refused up front: memory grows with the motions (about 2 KB
+// each with their residuals); all-pairs of 3,000 samples is 4.5 million motions and died of
+// std::bad_alloc (review D11). 200,000 is all-pairs of 632 samples.
+constexpr size_t kMaxMotions = 200000;
+
+size_t motionCount(size_t n, MotionSet set) {
+  if (n < 2) return 0;
+  const MotionSet r = resolveMotionSet(n, set);
+  return r == MotionSet::AllPairs ? n * (n - 1) / 2 : n - 1;
+}
+
+Status checkMotionCount(size_t n, MotionSet set, size_t maxMotions = kMaxMotions) {
+  const size_t count = motionCount(n, set);
+  if (count <= maxMotions) return Status::ok();
+  return Status::invalidInput(
+      std::to_string(n) + " samples with --motions " + motionSetName(resolveMotionSet(n, set)) +
+      " make " + std::to_string(count) + " motions, beyond the limit of " +
+      std::to_string(maxMotions) +
+      " (memory grows with the motions): use --motions consecutive or auto, or fewer samples");
+}
+
+}  // namespace
+
 std::vector<std::pair<size_t, size_t>> motionPairs(size_t n, MotionSet set) {
   std::vector<std::pair<size_t, size_t>> pairs;
   switch (resolveMotionSet(n, set)) {
@@ -309,6 +334,7 @@ std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& sa
   if (o.setup == Setup::EyeToHand)
     for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
   std::vector<Motion> motions;
+  if (!checkMotionCount(samples.size(), o.motions)) return {};
   buildMotions(samples, motionPairs(samples.size(), o.motions), StopToken(), &motions);
   RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRadPerDeg);
   orientNearPiAxes(pr, nullptr, o.nearPiDeg * kRadPerDeg);
@@ -357,6 +383,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
   for (const auto& s : samples) report.sampleIds.push_back(s.id);
   const MotionSet set = resolveMotionSet(samples.size(), o.motions);
   report.diagnostics.motionSet = motionSetName(set);
+  if (Status st = checkMotionCount(samples.size(), set); !st) return st;
   const auto pairs = motionPairs(samples.size(), set);
   progress.report(0.0, "building " + std::to_string(pairs.size()) + " motions");
   std::vector<Motion> motions;

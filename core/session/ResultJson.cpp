@@ -4,6 +4,7 @@
 #include "geometry/Units.h"
 #include "session/PoseCsv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -38,6 +39,70 @@ nlohmann::json rigidDetailsToJson(const geometry::Rigid3& t) {
 }
 
 namespace {
+
+// Per-motion residuals are written one by one up to kMaxPerMotionValues motions; beyond,
+// as a summary (count, max, RMS), so that 1,000 samples with --motions all-pairs (499,500
+// motions) no longer write a 325 MB file (review D11).
+constexpr size_t kMaxPerMotionValues = 10000;
+
+nlohmann::json perMotionSummary(const std::vector<double>& v) {
+  double mx = 0, ss = 0;
+  for (double x : v) {
+    mx = std::max(mx, std::abs(x));
+    ss += x * x;
+  }
+  return {{"count", v.size()},
+          {"max", finite(mx)},
+          {"rms", finite(v.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(v.size())))}};
+}
+
+nlohmann::json motionResidualsToJson(const handeye::MotionResiduals& m) {
+  nlohmann::json j = {{"rotation_deg_mean", finite(m.rotationDegMean)},
+                      {"translation_m_mean", finite(m.translationMMean)}};
+  if (m.rotationDeg.size() <= kMaxPerMotionValues && m.translationM.size() <= kMaxPerMotionValues) {
+    j["per_motion_rotation_deg"] = m.rotationDeg;
+    j["per_motion_translation_m"] = m.translationM;
+  } else {
+    j["per_motion_rotation_deg_summary"] = perMotionSummary(m.rotationDeg);
+    j["per_motion_translation_m_summary"] = perMotionSummary(m.translationM);
+    j["per_motion_omitted"] = "more than " + std::to_string(kMaxPerMotionValues) + " motions";
+  }
+  return j;
+}
+
+// Every motion's screw invariants up to kMaxPerMotionValues motions; beyond, only the
+// inconsistent ones (at most that many) and a summary of all.
+nlohmann::json invariantsToJson(const std::vector<handeye::MotionInvariants>& all,
+                                const std::vector<std::string>& ids) {
+  const bool every = all.size() <= kMaxPerMotionValues;
+  nlohmann::json list = nlohmann::json::array();
+  size_t inconsistent = 0;
+  double angleMax = 0, pitchMax = 0;
+  for (const auto& m : all) {
+    inconsistent += m.inconsistent ? 1 : 0;
+    angleMax = std::max(angleMax, std::abs(m.angleMismatchDeg));
+    pitchMax = std::max(pitchMax, std::abs(m.pitchMismatchM));
+    if (!every && (!m.inconsistent || list.size() >= kMaxPerMotionValues)) continue;
+    list.push_back({{"from", ids[m.from]},
+                    {"to", ids[m.to]},
+                    {"angle_camera_deg", m.angleCameraDeg},
+                    {"angle_gripper_deg", m.angleGripperDeg},
+                    {"pitch_camera_m", m.pitchCameraM},
+                    {"pitch_gripper_m", m.pitchGripperM},
+                    {"angle_mismatch_deg", m.angleMismatchDeg},
+                    {"pitch_mismatch_m", m.pitchMismatchM},
+                    {"inconsistent", m.inconsistent}});
+  }
+  nlohmann::json j = {{"list", list}};
+  if (!every)
+    j["summary"] = {{"count", all.size()},
+                    {"inconsistent", inconsistent},
+                    {"angle_mismatch_deg_max", finite(angleMax)},
+                    {"pitch_mismatch_m_max", finite(pitchMax)},
+                    {"listed", "inconsistent motions only (more than " +
+                                   std::to_string(kMaxPerMotionValues) + " motions)"}};
+  return j;
+}
 
 nlohmann::json spreadToJson(const handeye::SpreadResiduals& s, const char* of) {
   return {{"of", of},
@@ -224,10 +289,7 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
     e["transforms"] = transforms;
     e["details"] = details;
     e["residuals"] = spreadToJson(r.spread, names.spreadOf);
-    e["residuals_motion"] = {{"rotation_deg_mean", finite(r.motionResiduals.rotationDegMean)},
-                             {"translation_m_mean", finite(r.motionResiduals.translationMMean)},
-                             {"per_motion_rotation_deg", r.motionResiduals.rotationDeg},
-                             {"per_motion_translation_m", r.motionResiduals.translationM}};
+    e["residuals_motion"] = motionResidualsToJson(r.motionResiduals);
     e["uncertainty"] = uncertaintyToJson(r.uncertainty, names.handEye);
     e["prediction"] = predictionToJson(r);
     e["iterations"] = r.iterations;
@@ -248,17 +310,7 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
                   {"camera_translation_m", finite(report.noise.cameraTranslationM)},
                   {"corner_px", finite(report.noise.cornerSigmaPx)}};
   const auto& d = report.diagnostics;
-  nlohmann::json inv = nlohmann::json::array();
-  for (const auto& m : d.invariants)
-    inv.push_back({{"from", report.sampleIds[m.from]},
-                   {"to", report.sampleIds[m.to]},
-                   {"angle_camera_deg", m.angleCameraDeg},
-                   {"angle_gripper_deg", m.angleGripperDeg},
-                   {"pitch_camera_m", m.pitchCameraM},
-                   {"pitch_gripper_m", m.pitchGripperM},
-                   {"angle_mismatch_deg", m.angleMismatchDeg},
-                   {"pitch_mismatch_m", m.pitchMismatchM},
-                   {"inconsistent", m.inconsistent}});
+  const nlohmann::json inv = invariantsToJson(d.invariants, report.sampleIds);
   j["diagnostics"] = {{"sample_count", d.sampleCount},
                       {"motion_count", d.motionCount},
                       {"motion_angle_deg_min", d.minMotionAngleDeg},
@@ -270,12 +322,13 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
                       {"near_pi_motions", d.nearPiMotions},
                       {"inconsistent_samples", d.inconsistentSamples},
                       {"warnings", d.warnings},
-                      {"screw_invariants", inv},
+                      {"screw_invariants", inv.at("list")},
                       {"thresholds",
                        {{"invariant_angle_deg", options.invariantAngleToleranceDeg},
                         {"invariant_pitch_m", options.invariantPitchToleranceM},
                         {"min_motion_angle_deg", options.minMotionAngleDeg},
                         {"min_axis_spread_deg", options.minAxisSpreadDeg}}}};
+  if (inv.contains("summary")) j["diagnostics"]["screw_invariants_summary"] = inv["summary"];
   return j;
 }
 
