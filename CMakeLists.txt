@@ -17,6 +17,8 @@ option(HEW_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
 # HEW_SANITIZE: OFF; ON or address (AddressSanitizer + UBSan); thread (ThreadSanitizer).
 set(HEW_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON/address (ASan + UBSan) or thread (TSan)")
 set_property(CACHE HEW_SANITIZE PROPERTY STRINGS OFF ON address thread)
+# HEW_FUZZ: the libFuzzer harnesses of tests/fuzz (clang only; the `fuzz` preset).
+option(HEW_FUZZ "Build the libFuzzer harnesses (clang), everything with ASan + UBSan" OFF)
 
 # ccache, when installed, for every compiler unless the user chose a launcher
 # (-DCMAKE_CXX_COMPILER_LAUNCHER=..., or the environment variable of that name); -DHEW_CCACHE=OFF
@@ -36,6 +38,10 @@ include(HewHelpers)
 if(HEW_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+elseif(HEW_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 elseif(HEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -74,5 +80,8 @@ add_subdirectory(app)
 add_subdirectory(resources)
 if(HEW_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(HEW_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(packaging)

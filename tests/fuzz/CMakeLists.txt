@@ -1,0 +1,17 @@
+# libFuzzer harnesses, one per parser (the `fuzz` preset: clang, the core libraries built
+# with -fsanitize=fuzzer-no-link,address,undefined; tools/run-fuzz.sh runs them).
+add_custom_target(fuzz_all)
+function(hew_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzz_all ${name})
+endfunction()
+hew_add_fuzzer(fuzz_pose_csv FuzzPoseCsv.cpp hew::session)
+hew_add_fuzzer(fuzz_projection_csv FuzzProjectionCsv.cpp hew::session)
+hew_add_fuzzer(fuzz_robot_poses FuzzRobotPoses.cpp hew::session)
+hew_add_fuzzer(fuzz_session_json FuzzSessionJson.cpp hew::session)
+hew_add_fuzzer(fuzz_intrinsics_file FuzzIntrinsicsFile.cpp hew::camera)
+hew_add_fuzzer(fuzz_visp_pose FuzzVispPose.cpp hew::session)
+hew_add_fuzzer(fuzz_moveit FuzzMoveIt.cpp hew::session)
+hew_add_fuzzer(fuzz_intrinsics_string FuzzIntrinsicsString.cpp hew::camera hew::pose)
