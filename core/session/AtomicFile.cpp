@@ -34,7 +34,11 @@ namespace {
 
 std::atomic<detail::RenameFunction> renameFunction{&::rename};
 
-std::string errnoText(int e) { return std::strerror(e); }
+// strerror_r (GNU: returns the text): strerror is not thread-safe.
+std::string errnoText(int e) {
+  char buffer[256];
+  return ::strerror_r(e, buffer, sizeof buffer);
+}
 
 // The locks this process holds (re-entrant within the process) and the temporaries it is
 // writing (never taken for stale ones). Both under one mutex.

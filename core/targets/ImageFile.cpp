@@ -23,6 +23,12 @@ bool ImageLimits::check(std::string* why) const {
 
 namespace {
 
+// strerror_r (GNU: returns the text): strerror is not thread-safe (detection runs threads).
+std::string errnoText(int e) {
+  char buffer[256];
+  return ::strerror_r(e, buffer, sizeof buffer);
+}
+
 uint32_t be(const std::string& b, size_t at, int n) {
   uint32_t v = 0;
   for (int k = 0; k < n; ++k) v = (v << 8) | static_cast<unsigned char>(b[at + k]);
@@ -130,7 +136,7 @@ Expected<std::string> readRegularFile(const std::string& path, const ImageLimits
   // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked on the
   // opened descriptor, so the file cannot be swapped between the check and the read.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return Status::ioError("cannot open image '" + path + "': " + std::strerror(errno));
+  if (fd < 0) return Status::ioError("cannot open image '" + path + "': " + errnoText(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
