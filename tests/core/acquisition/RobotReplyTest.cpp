@@ -128,12 +128,12 @@ TEST(RobotReply, MalformedLinesAreClearErrors) {
 
 // Before: a finite but absurd reply (1e308 m) was recorded like any pose (review 2.4).
 TEST(RobotReply, AbsurdTranslationIsRefusedWithItsUnit) {
-  const geometry::Rigid3 t = samplePose();
-  for (const double far : {1e308, 1e5, 150.0})  // |t| = 0.68 m times far {
+  const geometry::Rigid3 t = samplePose();  // |t| = 0.68 m, scaled below
+  for (const double far : {1e308, 1e5, 150.0}) {
     auto r = parseRobotReply(matrixLine(t, far, "m"), {});
-  ASSERT_FALSE(r.hasValue()) << far;
-  EXPECT_NE(r.status().message().find(" m is beyond 100 m"), std::string::npos)
-      << r.status().message();
-}
-EXPECT_TRUE(parseRobotReply(matrixLine(t, 100.0, "m"), {}).hasValue());  // 68 m away
+    ASSERT_FALSE(r.hasValue()) << far;
+    EXPECT_NE(r.status().message().find(" m is beyond 100 m"), std::string::npos)
+        << r.status().message();
+  }
+  EXPECT_TRUE(parseRobotReply(matrixLine(t, 100.0, "m"), {}).hasValue());  // 68 m away
 }
