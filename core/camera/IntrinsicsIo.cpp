@@ -34,17 +34,40 @@ DistortionModel modelForCount(size_t n) {
   return DistortionModel::Rational;
 }
 
+// Whether the matrix node `n` holds at most `maxEntries` numbers, checked before OpenCV reads
+// it: an `!!opencv-matrix` with a huge rows × cols makes FileStorage allocate it first (a
+// fuzzed file asked for 48 GB).
+bool smallMatrixNode(const cv::FileNode& n, double maxEntries) {
+  if (n.isSeq()) return static_cast<double>(n.size()) <= maxEntries;
+  if (!n.isMap()) return false;
+  const cv::FileNode rows = n["rows"], cols = n["cols"], data = n["data"];
+  if (!rows.isInt() || !cols.isInt() || !data.isSeq()) return false;
+  const double count = static_cast<double>(static_cast<int>(rows)) * static_cast<int>(cols);
+  return static_cast<int>(rows) > 0 && static_cast<int>(cols) > 0 && count <= maxEntries &&
+         static_cast<double>(data.size()) == count;
+}
+
 Expected<CameraIntrinsics> loadOpenCv(const std::string& path) {
   CameraIntrinsics c;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) return Status::ioError("cannot open " + path + " as OpenCV FileStorage");
     cv::Mat k, d;
-    for (const char* key : {"camera_matrix", "cameraMatrix", "K", "intrinsics"})
-      if (k.empty() && !fs[key].empty()) fs[key] >> k;
+    for (const char* key : {"camera_matrix", "cameraMatrix", "K", "intrinsics"}) {
+      if (!k.empty() || fs[key].empty()) continue;
+      if (!smallMatrixNode(fs[key], 9))
+        return Status::invalidInput(path + ": '" + key +
+                                    "' is not a 3x3 matrix (rows: 3, cols: 3 and 9 numbers)");
+      fs[key] >> k;
+    }
     for (const char* key :
-         {"distortion_coefficients", "dist_coeffs", "distCoeffs", "D", "distortion"})
-      if (d.empty() && !fs[key].empty()) fs[key] >> d;
+         {"distortion_coefficients", "dist_coeffs", "distCoeffs", "D", "distortion"}) {
+      if (!d.empty() || fs[key].empty()) continue;
+      if (!smallMatrixNode(fs[key], 14))
+        return Status::invalidInput(path + ": '" + key +
+                                    "' is not a list of at most 14 distortion coefficients");
+      fs[key] >> d;
+    }
     if (k.empty() || k.total() != 9)
       return Status::invalidInput(path +
                                   ": no 3x3 camera_matrix (keys camera_matrix, cameraMatrix or K)");

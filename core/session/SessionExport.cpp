@@ -40,8 +40,13 @@ Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) return Status::ioError("cannot open " + path);
+    // The node's size is checked before OpenCV allocates the matrix it declares.
+    const cv::FileNode n = fs[name];
+    if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || static_cast<int>(n["rows"]) != 4 ||
+        static_cast<int>(n["cols"]) != 4 || !n["data"].isSeq() || n["data"].size() != 16)
+      return Status::invalidInput(path + ": no 4x4 matrix '" + name + "'");
     cv::Mat m;
-    fs[name] >> m;
+    n >> m;
     if (m.rows != 4 || m.cols != 4)
       return Status::invalidInput(path + ": no 4x4 matrix '" + name + "'");
     m.convertTo(m, CV_64F);

@@ -132,7 +132,10 @@ TEST(RobotReply, AbsurdTranslationIsRefusedWithItsUnit) {
   for (const double far : {1e308, 1e5, 150.0}) {
     auto r = parseRobotReply(matrixLine(t, far, "m"), {});
     ASSERT_FALSE(r.hasValue()) << far;
-    EXPECT_NE(r.status().message().find(" m is beyond 100 m"), std::string::npos)
+    // Beyond 1 km the shared pose reader refuses it first (session/SessionJson), from 100 m to
+    // 1 km the robot client does; both name the distance with its unit.
+    EXPECT_NE(r.status().message().find(far < 1000.0 ? " m is beyond 100 m" : " m is beyond 1 km"),
+              std::string::npos)
         << r.status().message();
   }
   EXPECT_TRUE(parseRobotReply(matrixLine(t, 100.0, "m"), {}).hasValue());  // 68 m away

@@ -77,6 +77,24 @@ TEST(IntrinsicsIo, RoundTripsEveryFormat) {
   expectSame(c, *ros);
 }
 
+// Fuzz finding (tests/fuzz/regressions/fuzz_intrinsics_file): an OpenCV matrix whose size is
+// garbage made FileStorage allocate 48 GB before anything was checked; a huge declared size
+// (and a size that does not match its data) is refused before OpenCV reads the matrix.
+TEST(IntrinsicsIo, AMatrixOfAbsurdSizeIsRefusedBeforeItIsRead) {
+  const std::string head =
+      "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n";
+  const std::string data = "   dt: d\n   data: [ 600., 0., 320., 0., 600., 240., 0., 0., 1. ]\n";
+  for (const std::string size : {"   rows: 3\n   cols: \xff\xff\xff\xff\xff\xff\xff\xff\x33\n",
+                                 "   rows: 300000\n   cols: 300000\n", "   rows: 3\n   cols: 4\n"}) {
+    const fs::path p = tempDir() / "absurd.yaml";
+    std::ofstream(p) << head << size << data;
+    auto c = camera::loadIntrinsics(p.string(), camera::IntrinsicsFormat::OpenCv);
+    ASSERT_FALSE(c.hasValue()) << size;
+    EXPECT_NE(c.status().message().find("is not a 3x3 matrix"), std::string::npos)
+        << c.status().message();
+  }
+}
+
 TEST(IntrinsicsIo, ReadsTheVispCameraFileAndRejectsJunk) {
   auto v =
       loadIntrinsics(std::string(HEW_DATASETS_DIR) + "/visp-franka-eye-in-hand/franka_camera.xml");
