@@ -42,8 +42,9 @@ Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
     if (!fs.isOpened()) return Status::ioError("cannot open " + path);
     // The node's size is checked before OpenCV allocates the matrix it declares.
     const cv::FileNode n = fs[name];
-    if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || static_cast<int>(n["rows"]) != 4 ||
-        static_cast<int>(n["cols"]) != 4 || !n["data"].isSeq() || n["data"].size() != 16)
+    if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() ||
+        static_cast<int>(n["rows"]) != 4 || static_cast<int>(n["cols"]) != 4 ||
+        !n["data"].isSeq() || n["data"].size() != 16)
       return Status::invalidInput(path + ": no 4x4 matrix '" + name + "'");
     cv::Mat m;
     n >> m;

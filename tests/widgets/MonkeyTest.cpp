@@ -146,10 +146,10 @@ class Monkey {
 
   QString pressKey() {
     static const std::vector<std::pair<int, Qt::KeyboardModifiers>> keys = {
-        {Qt::Key_F5, Qt::NoModifier},      {Qt::Key_Escape, Qt::NoModifier},
-        {Qt::Key_Z, Qt::ControlModifier},  {Qt::Key_Y, Qt::ControlModifier},
-        {Qt::Key_Down, Qt::NoModifier},    {Qt::Key_Up, Qt::NoModifier},
-        {Qt::Key_Space, Qt::NoModifier},   {Qt::Key_Delete, Qt::NoModifier},
+        {Qt::Key_F5, Qt::NoModifier},     {Qt::Key_Escape, Qt::NoModifier},
+        {Qt::Key_Z, Qt::ControlModifier}, {Qt::Key_Y, Qt::ControlModifier},
+        {Qt::Key_Down, Qt::NoModifier},   {Qt::Key_Up, Qt::NoModifier},
+        {Qt::Key_Space, Qt::NoModifier},  {Qt::Key_Delete, Qt::NoModifier},
         {Qt::Key_K, Qt::ControlModifier}};
     const auto& k = keys[static_cast<size_t>(pick(static_cast<int>(keys.size())))];
     QWidget* target = QApplication::focusWidget() ? QApplication::focusWidget() : &w_;
@@ -211,9 +211,10 @@ class MonkeyTest : public QObject {
     const int actions = qEnvironmentVariableIsSet("HEW_MONKEY_ACTIONS")
                             ? qEnvironmentVariableIntValue("HEW_MONKEY_ACTIONS")
                             : 600;
-    const unsigned seed = qEnvironmentVariableIsSet("HEW_MONKEY_SEED")
-                              ? static_cast<unsigned>(qEnvironmentVariableIntValue("HEW_MONKEY_SEED"))
-                              : 20261216u;
+    const unsigned seed =
+        qEnvironmentVariableIsSet("HEW_MONKEY_SEED")
+            ? static_cast<unsigned>(qEnvironmentVariableIntValue("HEW_MONKEY_SEED"))
+            : 20261216u;
     QPointer<gui::MainWindow> w = new gui::MainWindow;
     w->resize(1366, 768);
     w->show();

@@ -84,8 +84,9 @@ TEST(IntrinsicsIo, AMatrixOfAbsurdSizeIsRefusedBeforeItIsRead) {
   const std::string head =
       "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n";
   const std::string data = "   dt: d\n   data: [ 600., 0., 320., 0., 600., 240., 0., 0., 1. ]\n";
-  for (const std::string size : {"   rows: 3\n   cols: \xff\xff\xff\xff\xff\xff\xff\xff\x33\n",
-                                 "   rows: 300000\n   cols: 300000\n", "   rows: 3\n   cols: 4\n"}) {
+  for (const std::string size :
+       {"   rows: 3\n   cols: \xff\xff\xff\xff\xff\xff\xff\xff\x33\n",
+        "   rows: 300000\n   cols: 300000\n", "   rows: 3\n   cols: 4\n"}) {
     const fs::path p = tempDir() / "absurd.yaml";
     std::ofstream(p) << head << size << data;
     auto c = camera::loadIntrinsics(p.string(), camera::IntrinsicsFormat::OpenCv);
