@@ -8,14 +8,19 @@ namespace hew {
 
 namespace {
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-}  // namespace
 
-bool parseFiniteNumber(const std::string& text, double* out) {
+// `text` without leading and trailing blanks.
+std::string trimmed(const std::string& text) {
   std::size_t b = 0, e = text.size();
   while (b < e && blank(text[b])) ++b;
   while (e > b && blank(text[e - 1])) --e;
-  if (b == e) return false;
-  const std::string s = text.substr(b, e - b);
+  return text.substr(b, e - b);
+}
+}  // namespace
+
+bool parseFiniteNumber(const std::string& text, double* out) {
+  const std::string s = trimmed(text);
+  if (s.empty()) return false;
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
@@ -27,11 +32,8 @@ bool parseFiniteNumber(const std::string& text, double* out) {
 }
 
 bool parseWholeNumber(const std::string& text, long long lo, long long hi, long long* out) {
-  std::size_t b = 0, e = text.size();
-  while (b < e && blank(text[b])) ++b;
-  while (e > b && blank(text[e - 1])) --e;
-  if (b == e) return false;
-  const std::string s = text.substr(b, e - b);
+  const std::string s = trimmed(text);
+  if (s.empty()) return false;
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);
