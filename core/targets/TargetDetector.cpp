@@ -13,6 +13,7 @@ extern "C" {
 
 #include <atomic>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 
 namespace hew::targets {
@@ -149,7 +150,9 @@ Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string
     detectors.push_back(std::move(*d));
   }
   std::vector<TargetDetection> out(paths.size());
-  std::atomic<size_t> next{0}, done{0};
+  std::atomic<size_t> next{0};
+  size_t done = 0;
+  std::mutex reportMutex;
   auto work = [&](int t) {
     for (;;) {
       const size_t i = next.fetch_add(1);
@@ -159,7 +162,9 @@ Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string
         continue;
       }
       out[i] = detectors[t]->detectFile(paths[i]);
-      const size_t n = done.fetch_add(1) + 1;
+      // Counted and reported under one lock: the reports arrive in order, one at a time.
+      const std::lock_guard<std::mutex> lock(reportMutex);
+      const size_t n = ++done;
       progress.report(static_cast<double>(n) / paths.size(),
                       "detecting " + std::to_string(n) + "/" + std::to_string(paths.size()));
     }
