@@ -20,8 +20,9 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   # habits enforced by .ci/run: formatting, clang-tidy (run-clang-tidy-14 is in clang-tidy-14),
-  # clang with its sanitizer/libFuzzer runtime, and ccache (used by CMake when found)
-  clang-format-14 clang-tidy-14 clang-14 libclang-rt-14-dev ccache
+  # clang with its sanitizer/libFuzzer runtime (`clang` gives the unversioned clang++ the fuzz
+  # preset names), and ccache (used by CMake when found)
+  clang-format-14 clang-tidy-14 clang-14 clang libclang-rt-14-dev ccache
 )
 
 missing=()
