@@ -153,6 +153,8 @@ TEST(AtomicFile, AFailedRenameKeepsItsErrnoAndRemovesTheTemporary) {
   fs::create_directory(d / "ro");
   spit(d / "ro" / "s.json", "old");
   ::chmod((d / "ro").c_str(), 0500);
+  // Skipped as root (CI and this machine run as root): root writes into a 0500 folder, so
+  // the failure cannot be provoked this way; the rename-errno hook test covers the message.
   if (::geteuid() == 0) GTEST_SKIP() << "root ignores folder permissions";
   const auto st = writeFileAtomically((d / "ro" / "s.json").string(), "new");
   ::chmod((d / "ro").c_str(), 0700);
