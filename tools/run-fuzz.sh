@@ -4,7 +4,9 @@
 # (tests/fuzz/corpus/<harness>/). Inputs that crash readers owned by another branch are kept
 # in tests/fuzz/regressions/ (replay one: build/fuzz/tests/fuzz/<harness> FILE). Crashes, leaks, timeouts (> 10 s per input) and out-of-memory
 # (> 2 GB) fail the run; the reproducer is left in build/fuzz/findings/<harness>/.
-# HEW_FUZZ_JOBS (default 1) runs that many harnesses at once.
+# HEW_FUZZ_JOBS (default 1) runs that many harnesses at once. HEW_FUZZ_SEED (default 0: a new
+# random seed per run) fixes libFuzzer's seed: CI uses 1, so that a red run is replayed by the
+# same command on the same corpus.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -26,7 +28,7 @@ run_one() {
   cp tests/fuzz/corpus/"$h"/* "$corpus"/ 2>/dev/null
   local log=$work/$h.log
   TMPDIR=$work "$bin/$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=8192 -artifact_prefix="$out/" -print_final_stats=1 "$corpus" > "$log" 2>&1
+    -max_len=8192 -seed="${HEW_FUZZ_SEED:-0}" -artifact_prefix="$out/" -print_final_stats=1 "$corpus" > "$log" 2>&1
   local r=$?
   local execs
   execs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}')

@@ -52,7 +52,18 @@ class LiveWorker : public QObject {
     detector.reset();
   }
 
+  // Nothing may escape a Qt event handler (Qt aborts): an OpenCV error or std::bad_alloc in
+  // a grab or a detection stops the loop with the reason, as a lost camera does.
   void tick() {
+    try {
+      tickOnce();
+    } catch (const std::exception& e) {
+      timer->stop();
+      emit lost(tr("acquisition stopped: %1. Press Reconnect").arg(QString::fromUtf8(e.what())));
+    }
+  }
+
+  void tickOnce() {
     if (busy || cam() == nullptr) return;
     acquisition::CameraSource& c = *cam();
     if (!c.connected()) {

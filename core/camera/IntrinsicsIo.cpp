@@ -93,6 +93,11 @@ Expected<CameraIntrinsics> loadOpenCv(const std::string& path) {
   } catch (const cv::Exception& e) {
     return Status::invalidInput(path + ": not a readable OpenCV FileStorage file (" + e.what() +
                                 ")");
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets std::length_error and std::bad_alloc through on some corrupt files
+    // (a fuzzed YAML made it ask for a string longer than max_size()).
+    return Status::invalidInput(path + ": not a readable OpenCV FileStorage file (" + e.what() +
+                                ")");
   }
   return finish(c, path);
 }
@@ -125,7 +130,7 @@ Expected<CameraIntrinsics> loadRos(const std::string& path) {
       c.model = DistortionModel::None;
       c.distortion.clear();
     }
-  } catch (const YAML::Exception& e) {
+  } catch (const std::exception& e) {  // YAML::Exception, or std::bad_alloc on a corrupt file
     return Status::invalidInput(path + ": not a readable ROS camera_info YAML (" + e.what() + ")");
   }
   return finish(c, path);
@@ -220,7 +225,7 @@ Status saveIntrinsicsOpenCv(const std::string& path, const CameraIntrinsics& c) 
     fs << "distortion_model" << distortionModelName(c.model);
     fs << "distortion_coefficients"
        << (c.distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c.distCoeffs());
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, std::bad_alloc
     return Status::ioError("cannot write " + path + ": " + e.what());
   }
   return Status::ok();

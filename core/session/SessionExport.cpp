@@ -29,7 +29,8 @@ Status exportOpenCvYaml(const std::string& path, const std::string& name, const 
       fs << "distortion_coefficients"
          << (c->distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c->distCoeffs());
     }
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception&
+               e) {  // cv::Exception, or std::length_error / bad_alloc from OpenCV's parser
     return Status::ioError("cannot write " + path + ": " + e.what());
   }
   return Status::ok();
@@ -57,7 +58,8 @@ Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
     std::string why;
     if (!geometry::isValidRigid(e, 1e-6, &why)) return Status::invalidInput(path + ": " + why);
     return geometry::Rigid3::fromMatrix(e);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception&
+               e) {  // cv::Exception, or std::length_error / bad_alloc from OpenCV's parser
     return Status::invalidInput(path + ": " + e.what());
   }
 }

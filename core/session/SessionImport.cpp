@@ -179,7 +179,7 @@ Expected<Session> importVispFolder(const std::string& dir, const std::string& se
       // rPe: robot base from end-effector, translation in metres and θu in radians.
       x.baseFromGripper = geometry::Rigid3(geometry::rotationFromRotationVector({v[3], v[4], v[5]}),
                                            {v[0], v[1], v[2]});
-    } catch (const YAML::Exception& e) {
+    } catch (const std::exception& e) {  // YAML::Exception, or std::bad_alloc on a corrupt file
       return Status::invalidInput("cannot read ViSP pose file " + path.string() + ": " + e.what());
     }
     auto img = images.find(n);
@@ -280,7 +280,7 @@ Expected<Session> importMoveItSamples(const std::string& path, handeye::Setup se
       x.state = SampleState::Detected;
       s.samples.push_back(std::move(x));
     }
-  } catch (const YAML::Exception& e) {
+  } catch (const std::exception& e) {  // YAML::Exception, or std::bad_alloc on a corrupt file
     return Status::invalidInput("cannot read MoveIt samples " + path + ": " + e.what());
   }
   if (s.samples.empty()) return Status::invalidInput(path + ": no samples");

@@ -200,7 +200,7 @@ Expected<cv::Mat> readImageFile(const std::string& path, int flags, const ImageL
       return Status::invalidInput("image '" + path + "' is too large to decode");
     const cv::Mat buf(1, static_cast<int>(bytes->size()), CV_8U, bytes->data());
     img = cv::imdecode(buf, flags);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, or std::bad_alloc in a decoder
     return Status::invalidInput("cannot decode image '" + path + "': " + e.what());
   }
   if (img.empty())

@@ -12,6 +12,7 @@ extern "C" {
 }
 
 #include <atomic>
+#include <exception>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -161,7 +162,15 @@ Expected<std::vector<TargetDetection>> detectBatch(const std::vector<std::string
         out[i].reason = "cancelled";
         continue;
       }
-      out[i] = detectors[t]->detectFile(paths[i]);
+      try {
+        out[i] = detectors[t]->detectFile(paths[i]);
+      } catch (const std::exception& e) {
+        // Nothing may escape a pool thread (std::terminate): std::bad_alloc on a huge image,
+        // or a library's own exception, becomes this image's reason.
+        out[i] = TargetDetection{};
+        out[i].reason = paths[i] + ": detection failed (" + e.what() +
+                        "); check the image, or free memory and detect again";
+      }
       // Counted and reported under one lock: the reports arrive in order, one at a time.
       const std::lock_guard<std::mutex> lock(reportMutex);
       const size_t n = ++done;
