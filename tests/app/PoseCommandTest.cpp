@@ -151,6 +151,12 @@ TEST(PoseCommand, BadInputsGiveClearErrors) {
                 &out),
             1);
   EXPECT_NE(out.find("collinear"), std::string::npos) << out;
+  // OpenCV's methods as well (opencv-iterative exited 0 with a pose, review D15)
+  EXPECT_EQ(run("pose --model " + line.model.string() + " --image-points " + line.image.string() +
+                    " --intrinsics " + kIntrinsics + " --method opencv-iterative",
+                &out),
+            1);
+  EXPECT_NE(out.find("collinear"), std::string::npos) << out;
   // bad intrinsics, bad method, missing file
   EXPECT_EQ(run(base + good.image.string() + " --intrinsics 800,800,320", &out), 2);
   EXPECT_NE(out.find("intrinsics"), std::string::npos);

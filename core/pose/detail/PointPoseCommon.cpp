@@ -2,6 +2,8 @@
 
 #include "pose/Reprojection.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +25,23 @@ Status checkPointInput(const std::vector<Eigen::Vector3d>& model,
     if (!model[i].allFinite() || !pixels[i].allFinite())
       return Status::invalidInput("correspondence " + std::to_string(i) +
                                   " has a non-finite coordinate");
+  // The model's own geometry, for every method (OpenCV's included, which returns a pose for a
+  // collinear model, review D15): the spread of the points about their centroid.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : model) centroid += p;
+  centroid /= static_cast<double>(model.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : model)
+    scatter.noalias() += (p - centroid) * (p - centroid).transpose();
+  // The iterative solver: the closed form's small eigenvalues are not accurate enough to tell a
+  // line from a thin strip (its error on a rank-one scatter came out above the threshold).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d sv = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();  // ascending
+  if (!(sv[2] > 0.0) || !scatter.allFinite())
+    return Status::degenerate("the model points all coincide");
+  if (sv[1] < options.collinearityThreshold * sv[2])
+    return Status::degenerate(
+        "the model points are collinear: the rotation about their line is undetermined");
   return Status::ok();
 }
 

@@ -31,11 +31,27 @@ TEST(DegenerateInput, CollinearModel) {
   for (int i = 0; i < 6; ++i) model.emplace_back(0.02 * i, 0.01 * i, 0.0);
   const test::Scene s =
       test::makeScene(model, geometry::Rigid3(Eigen::Matrix3d::Identity(), {0, 0, 0.5}), k);
+  // Every method, OpenCV's included: opencv-iterative used to return a pose (review D15).
   for (PoseMethod m : kThesisMethods) {
     const auto r = estimatePose(m, s.model, s.pixels, k);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.status().code(), StatusCode::Degenerate) << poseMethodName(m);
     EXPECT_NE(r.status().message().find("collinear"), std::string::npos);
+  }
+  for (PoseMethod m : {PoseMethod::OpenCvIterative, PoseMethod::OpenCvEpnp, PoseMethod::OpenCvSqpnp,
+                       PoseMethod::OpenCvIppe}) {
+    const auto r = estimatePose(m, s.model, s.pixels, k);
+    ASSERT_FALSE(r) << poseMethodName(m);
+    EXPECT_EQ(r.status().code(), StatusCode::Degenerate) << poseMethodName(m);
+    EXPECT_NE(r.status().message().find("collinear"), std::string::npos) << r.status().message();
+  }
+  // All points at one place: refused as well, by every method.
+  const std::vector<Eigen::Vector3d> same(6, Eigen::Vector3d(0.1, 0.2, 0.0));
+  const std::vector<Eigen::Vector2d> px(6, Eigen::Vector2d(330, 250));
+  for (PoseMethod m : {PoseMethod::Paraperspective, PoseMethod::OpenCvIterative}) {
+    const auto r = estimatePose(m, same, px, k);
+    ASSERT_FALSE(r) << poseMethodName(m);
+    EXPECT_EQ(r.status().code(), StatusCode::Degenerate) << poseMethodName(m);
   }
 }
 
