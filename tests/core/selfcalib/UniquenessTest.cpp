@@ -44,6 +44,40 @@ TEST(Uniqueness, SmallWiggleDoesNotRescueParallelAxes) {
   EXPECT_NE(st.message().find("condition i"), std::string::npos) << st.message();
 }
 
+// Review D3 for self-calibration: robot motions all about one axis with 0.05° of noise on
+// each pose, half of them 0.5–2° small (their axes mostly noise). The weighted axes (eq. 3.9
+// weighs a motion by (2 sin θ/2)²) stay within the 5° of condition i in every trial, where the
+// largest angle between two axes above 0.5° would open to tens of degrees.
+TEST(Uniqueness, NoisyOneAxisMotionsAreRefusedInEveryTrial) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double sigma = 0.05 * M_PI / 180.0;
+  // The return type is spelled out: `auto` would return Eigen's product expression, which
+  // refers to the temporary rotation and dangles (a Debug build then saw 20° "noise").
+  auto noisy = [&](const Eigen::Matrix3d& r) -> Eigen::Matrix3d {
+    const Eigen::Vector3d w(g(rng) * sigma, g(rng) * sigma, g(rng) * sigma);
+    return geometry::rotationFromAxisAngle(w.normalized(), w.norm()) * r;
+  };
+  int refused = 0;
+  for (int t = 0; t < 1000; ++t) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    std::vector<geometry::Rigid3> motions;
+    for (int i = 0; i < 8; ++i) {
+      const double angle =
+          i % 2 == 0 ? (0.5 + 1.5 * u(rng)) * M_PI / 180.0 : (20.0 + 160.0 * u(rng)) * M_PI / 180.0;
+      // B_1i = B_1⁻¹ B_i: the noise of both poses.
+      motions.push_back({noisy(noisy(geometry::rotationFromAxisAngle(axis, angle))),
+                         Eigen::Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.05 + 0.1 * u(rng))});
+    }
+    const Status st = checkUniqueness(motions, {});
+    if (st.code() == StatusCode::Degenerate &&
+        st.message().find("condition i)") != std::string::npos)
+      ++refused;
+  }
+  EXPECT_EQ(refused, 1000);
+}
+
 TEST(Uniqueness, ParallelAxesRefusedWithTheMotionToAdd) {
   SceneOptions o;
   o.motions = SceneMotions::ParallelAxes;
