@@ -29,12 +29,16 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace hew::gui {
 
@@ -83,13 +87,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   autosave_.start();
 
   QSettings settings;
-  resize(1400, 900);
+  // 1400×900, or the screen's available area when it is smaller (a 1366×768 laptop).
+  const QSize screen =
+      this->screen() ? this->screen()->availableGeometry().size() : QSize(1400, 900);
+  resize(std::min(1400, screen.width()), std::min(900, screen.height()));
   defaultState_ = saveState();
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  docksFitted_ = restoreState(settings.value("window/state").toByteArray());
   rebuildRecentMenu();
   updateTitle();
   refresh();
+}
+
+// The right column as wide as the solver's form and, when the window is tall enough, the form
+// whole (Solve in view) under the image; the plots keep about a third of the height.
+void MainWindow::fitDocksToWindow() {
+  auto* samples = findChild<QDockWidget*>("dock_samples");
+  auto* image = findChild<QDockWidget*>("dock_image");
+  auto* solver = findChild<QDockWidget*>("dock_solver");
+  auto* plots = findChild<QDockWidget*>("dock_plots");
+  if (!samples || !image || !solver || !plots) return;
+  const QSize form = solver_->sizeHint();
+  resizeDocks({samples, image}, {300, form.width() + 24}, Qt::Horizontal);
+  const int plotHeight = std::max(220, height() / 3);
+  const int column = height() - plotHeight - 80;  // menu, page bar, status bar
+  const int solverHeight = std::min(form.height() + 40, std::max(200, column - 160));
+  resizeDocks({image, solver}, {std::max(160, column - solverHeight), solverHeight}, Qt::Vertical);
+  resizeDocks({plots}, {plotHeight}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (docksFitted_) return;
+  docksFitted_ = true;
+  // Once the window has its size and its layout: resizeDocks() before that is not kept.
+  QTimer::singleShot(0, this, &MainWindow::fitDocksToWindow);
 }
 
 // A running job is asked to stop by the JobRunner's destructor; it owns its data and ends
@@ -97,11 +129,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks() {
-  auto dock = [this](const QString& title, const QString& name, QWidget* w,
-                     Qt::DockWidgetArea area) {
+  // Form-like panels sit in a scroll area: their full height (the live panel's controls, the
+  // solver's form and table) would otherwise set the window's minimum height above a
+  // 1366×768 screen, pushing Solve off it.
+  auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area,
+                     bool scroll = false) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);  // the key of its saved state
-    d->setWidget(w);
+    if (scroll) {
+      auto* scrollArea = new QScrollArea;
+      scrollArea->setWidget(w);
+      scrollArea->setWidgetResizable(true);
+      scrollArea->setFrameShape(QFrame::NoFrame);
+      d->setWidget(scrollArea);
+    } else {
+      d->setWidget(w);
+    }
     addDockWidget(area, d);
     return d;
   };
@@ -118,6 +161,9 @@ void MainWindow::buildDocks() {
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(20);
   table_->horizontalHeader()->setStretchLastSection(true);
+  // The check box and the id as narrow as they are: the state stays in view in a narrow dock.
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   table_->setAlternatingRowColors(true);
   sl->addWidget(table_);
   connect(model_, &SampleTableModel::includeToggled, this, [this](int row, bool include) {
@@ -174,10 +220,10 @@ void MainWindow::buildDocks() {
     plots_.push_back(p);
     plotTabs_->addTab(p, name);
   }
-  auto* plotDock = dock(tr("Plots"), "dock_plots", plotTabs_, Qt::BottomDockWidgetArea);
+  dock(tr("Plots"), "dock_plots", plotTabs_, Qt::BottomDockWidgetArea);
 
   solver_ = new SolverPanel;
-  auto* solverDock = dock(tr("Solver"), "dock_solver", solver_, Qt::RightDockWidgetArea);
+  auto* solverDock = dock(tr("Solver"), "dock_solver", solver_, Qt::RightDockWidgetArea, true);
   connect(solver_, &SolverPanel::settingsEdited, this,
           [this](const SolverSettings& s, const QString& what) {
             doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, what));
@@ -187,18 +233,19 @@ void MainWindow::buildDocks() {
   connect(solver_, &SolverPanel::methodChosen, this, [this](int i) { doc_.setDisplayedMethod(i); });
 
   result_ = new ResultPanel;
-  auto* resultDock = dock(tr("Result"), "dock_result", result_, Qt::RightDockWidgetArea);
+  auto* resultDock = dock(tr("Result"), "dock_result", result_, Qt::RightDockWidgetArea, true);
   connect(result_, &ResultPanel::exportRequested, this, &MainWindow::exportResult);
 
   guided_ = new GuidedPanel;
-  auto* guidedDock = dock(tr("Guided calibration"), "dock_guided", guided_, Qt::LeftDockWidgetArea);
+  auto* guidedDock =
+      dock(tr("Guided calibration"), "dock_guided", guided_, Qt::LeftDockWidgetArea, true);
   connect(guided_, &GuidedPanel::retakeSampleActivated, this, &MainWindow::selectSample);
   connect(guided_, &GuidedPanel::limitsChanged, this, &MainWindow::scheduleRefresh);
 
   live_ = new LivePanel(&doc_);
   connect(guided_, &GuidedPanel::limitsChanged, live_,
           [this] { live_->setGuidedOptions(guided_->options()); });
-  auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea);
+  auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea, true);
   connect(live_, &LivePanel::statusMessage, this,
           [this](const QString& t, bool error) { setMessage(t, error); });
   connect(live_, &LivePanel::sessionCreated, this,
@@ -217,8 +264,6 @@ void MainWindow::buildDocks() {
   solverDock->raise();
   tabifyDockWidget(samplesDock, guidedDock);
   samplesDock->raise();
-  resizeDocks({samplesDock, imageDock}, {430, 460}, Qt::Horizontal);
-  resizeDocks({plotDock}, {300}, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {

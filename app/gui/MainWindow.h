@@ -88,6 +88,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -98,6 +99,7 @@ class MainWindow : public QMainWindow {
   void onJobFinished(const JobOutput& out);
   void buildMenus();
   void buildDocks();
+  void fitDocksToWindow();
   void buildPages();
   void runCurrentPage();     // F5: solve, or the page's run
   void cancelCurrentPage();  // Esc: cancel the solve, or the page's run
@@ -150,6 +152,7 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   QTimer autosave_;
   QByteArray defaultState_;
+  bool docksFitted_ = false;  // the first show sizes the docks, unless a saved layout did
   QStackedWidget* pages_ = nullptr;
   SelfCalibPanel* selfCalib_ = nullptr;
   ServoPanel* servo_ = nullptr;

@@ -65,6 +65,56 @@ bool copyProject(const QString& src, const QTemporaryDir& dir) {
   return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
 }
 
+// `calibrate --dry-run --json` and `report` on the session file `file`: the same exit code,
+// selected transforms (1e-12), refinement, flagged samples and verdict as the GUI's `gui`.
+bool sameAnswerFromTheCommandLine(const QString& file, const QTemporaryDir& dir,
+                                  const session::CalibrationResult& gui) {
+  auto run = [](const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(HEW_WORKBENCH_EXE), args);
+    if (!p.waitForFinished(120000)) return -1;
+    return p.exitCode();
+  };
+  const int calibrateCode =
+      run({"calibrate", file, "--dry-run", "--json", dir.filePath("calibrate.json")});
+  const int reportCode = run({"report", file, "--report", dir.filePath("report")});
+  bool same = true;
+  auto expect = [&same](bool ok, const char* what) {
+    if (!ok) qWarning("differs from the GUI: %s", what);
+    same = same && ok;
+  };
+  expect(calibrateCode == gui.assessment.verdict.exitCode, "calibrate's exit code");
+  expect(reportCode == gui.assessment.verdict.exitCode, "report's exit code");
+  const auto& best = gui.report->results[static_cast<size_t>(gui.report->selected)];
+  for (const QString& out : {dir.filePath("calibrate.json"), dir.filePath("report/result.json")}) {
+    QFile f(out);
+    if (!f.open(QIODevice::ReadOnly)) {
+      expect(false, "no result JSON");
+      continue;
+    }
+    const auto j = nlohmann::json::parse(f.readAll().toStdString());
+    auto r = session::calibrationResultFromJson(j, gui.report->setup);
+    if (!r || !r->report || r->report->selected != gui.report->selected) {
+      expect(false, "the selected method");
+      continue;
+    }
+    const auto& other = r->report->results[static_cast<size_t>(r->report->selected)];
+    expect((other.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12,
+           "the hand-eye transform");
+    expect((other.world.matrix() - best.world.matrix()).cwiseAbs().maxCoeff() < 1e-12,
+           "the world transform");
+    expect(r->refinement.has_value() == gui.refinement.has_value(), "refinement");
+    if (r->refinement && gui.refinement)
+      expect((r->refinement->handEye.matrix() - gui.refinement->handEye.matrix())
+                     .cwiseAbs()
+                     .maxCoeff() < 1e-12,
+             "the refined hand-eye transform");
+    expect(r->assessment.verdict.flagged == gui.assessment.verdict.flagged, "flagged samples");
+    expect(r->assessment.verdict.passed == gui.assessment.verdict.passed, "the verdict");
+  }
+  return same;
+}
+
 QString writeSyntheticSession(const QTemporaryDir& dir, int count,
                               std::vector<int> corrupted = {4, 11}) {
   testdata::SyntheticOptions o;
@@ -243,40 +293,9 @@ class MainWindowTest : public QObject {
     const session::CalibrationResult gui = *w.document()->result();
     QVERIFY(gui.report && gui.report->selected >= 0);
 
-    auto run = [](const QStringList& args) {
-      QProcess p;
-      p.start(QStringLiteral(HEW_WORKBENCH_EXE), args);
-      if (!p.waitForFinished(120000)) return -1;
-      return p.exitCode();
-    };
-    const int calibrateCode =
-        run({"calibrate", file, "--dry-run", "--json", dir.filePath("calibrate.json")});
-    const int reportCode = run({"report", file, "--report", dir.filePath("report")});
-    QCOMPARE(calibrateCode, gui.assessment.verdict.exitCode);
-    QCOMPARE(reportCode, gui.assessment.verdict.exitCode);
+    QVERIFY(sameAnswerFromTheCommandLine(file, dir, gui));
     const handeye::FrameNames names = handeye::frameNames(handeye::Setup::EyeInHand);
     const auto& best = gui.report->results[static_cast<size_t>(gui.report->selected)];
-    for (const QString& out :
-         {dir.filePath("calibrate.json"), dir.filePath("report/result.json")}) {
-      QFile f(out);
-      QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(out));
-      const auto j = nlohmann::json::parse(f.readAll().toStdString());
-      auto r = session::calibrationResultFromJson(j, handeye::Setup::EyeInHand);
-      QVERIFY2(r.hasValue(), r.status().message().c_str());
-      QVERIFY(r->report && r->report->selected == gui.report->selected);
-      const auto& other = r->report->results[static_cast<size_t>(r->report->selected)];
-      QVERIFY2((other.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12,
-               names.handEye);
-      QVERIFY2((other.world.matrix() - best.world.matrix()).cwiseAbs().maxCoeff() < 1e-12,
-               names.world);
-      QCOMPARE(r->refinement.has_value(), gui.refinement.has_value());
-      if (gui.refinement)
-        QVERIFY((r->refinement->handEye.matrix() - gui.refinement->handEye.matrix())
-                    .cwiseAbs()
-                    .maxCoeff() < 1e-12);
-      QCOMPARE(r->assessment.verdict.flagged, gui.assessment.verdict.flagged);
-      QCOMPARE(r->assessment.verdict.passed, gui.assessment.verdict.passed);
-    }
     // Saved with its result, the session reopens showing it (no solve ran: the job is idle).
     QVERIFY(w.saveTo(file));
     gui::MainWindow again;
@@ -287,6 +306,35 @@ class MainWindowTest : public QObject {
         again.document()->report()->results[static_cast<size_t>(gui.report->selected)];
     QVERIFY((reloaded.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12);
     QVERIFY(again.findChild<QTextBrowser*>("resultText")->toPlainText().contains(names.handEye));
+  }
+
+  void vispSessionSolvedInTheWorkbenchAsOnTheCommandLine() {
+    // The real ViSP Franka eye-in-hand set (../shared/datasets), imported by the command line:
+    // the GUI's solve gives what `calibrate` and `report` give, and the window shows it.
+    QTemporaryDir dir;
+    const QString file = dir.filePath("visp.json");
+    const QString data =
+        QStringLiteral(HEW_SOURCE_DIR "/../shared/datasets/visp-franka-eye-in-hand");
+    if (!QFileInfo::exists(data)) QSKIP("../shared/datasets/visp-franka-eye-in-hand is not here");
+    QCOMPARE(
+        QProcess::execute(HEW_WORKBENCH_EXE, {"import", "visp", data, "--setup", "eye-in-hand",
+                                              "--target", "chessboard", "--cols", "9", "--rows",
+                                              "6", "--square", "0.0236", "-o", file}),
+        0);
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy opened(&w, &gui::MainWindow::sessionOpened);
+    QVERIFY(w.openPath(file));
+    QVERIFY(opened.count() == 1 || opened.wait(120000));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(120000));
+    const session::CalibrationResult gui = *w.document()->result();
+    QVERIFY(gui.report && gui.report->selected >= 0);
+    QVERIFY(gui.assessment.verdict.passed);
+    QVERIFY(sameAnswerFromTheCommandLine(file, dir, gui));
+    screenshot(&w, "visp-solved");
   }
 
   void liveAcquisitionInTheSimulatedCell() {
