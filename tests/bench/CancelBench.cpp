@@ -1,5 +1,7 @@
-// Cancel latency of a long solve: 1000 samples, every pair (499 500 motions), all four
-// methods, through the calibration job of core/jobs (what the GUI's Cancel stops). The stop
+// Cancel latency of a long solve: 632 samples, every pair (199 396 motions: the largest
+// all-pairs set under the solver's motion limit of 200 000; 1000 samples all-pairs, 499 500
+// motions, is refused up front since review D11), all four methods, through the calibration
+// job of core/jobs (what the GUI's Cancel stops). The stop
 // is requested after `delay` ms of work (in the motion build, the closed forms, or the
 // nonlinear iterations, depending on the delay); the time from the request to the job's
 // return is the latency the issue bounds at 200 ms. Reported: latency_ms per delay, and
@@ -65,7 +67,7 @@ class LastMessage final : public ProgressSink {
 };
 
 void BM_CancelLatency(benchmark::State& state) {
-  static const session::Session s = makeSession(1000);
+  static const session::Session s = makeSession(632);
   const auto delay = std::chrono::milliseconds(state.range(0));
   double worstMs = 0.0, sumMs = 0.0;
   int runs = 0;
@@ -84,6 +86,10 @@ void BM_CancelLatency(benchmark::State& state) {
     stopper.join();
     if (r.hasValue()) {
       state.SkipWithError("the solve finished before the stop: raise the sample count");
+      break;
+    }
+    if (r.status().code() != StatusCode::Cancelled) {  // refused, not stopped: no latency
+      state.SkipWithError(("the solve failed: " + r.status().message()).c_str());
       break;
     }
     const double ms = std::chrono::duration<double, std::milli>(returned - requested).count();
