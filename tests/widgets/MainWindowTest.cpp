@@ -3,6 +3,7 @@
 // running solve, linked selection, drag-free CSV import. HEW_NO_DIALOGS=1 keeps modal
 // dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
 #include "SyntheticSamples.h"
+#include "VispSession.h"
 #include "acquisition/SimulatedCell.h"
 #include "geometry/Rotation.h"
 #include "gui/DocumentCommands.h"
@@ -313,14 +314,9 @@ class MainWindowTest : public QObject {
     // the GUI's solve gives what `calibrate` and `report` give, and the window shows it.
     QTemporaryDir dir;
     const QString file = dir.filePath("visp.json");
-    const QString data =
-        QStringLiteral(HEW_SOURCE_DIR "/../shared/datasets/visp-franka-eye-in-hand");
-    if (!QFileInfo::exists(data)) QSKIP("../shared/datasets/visp-franka-eye-in-hand is not here");
-    QCOMPARE(
-        QProcess::execute(HEW_WORKBENCH_EXE, {"import", "visp", data, "--setup", "eye-in-hand",
-                                              "--target", "chessboard", "--cols", "9", "--rows",
-                                              "6", "--square", "0.0236", "-o", file}),
-        0);
+    if (!testdata::vispDatasetPresent())
+      QSKIP("../shared/datasets/visp-franka-eye-in-hand is not here");
+    QCOMPARE(testdata::importVispSession(file), 0);
     gui::MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));

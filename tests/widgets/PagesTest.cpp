@@ -3,6 +3,7 @@
 // shows checked against the core run on the same input (the same core functions the
 // `selfcalibrate` and `servo --sim` commands call), a running job cancelled back to Idle,
 // the mode switch by keyboard. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
+#include "VispSession.h"
 #include "geometry/Rotation.h"
 #include "gui/MainWindow.h"
 #include "gui/SelfCalibPanel.h"
@@ -150,14 +151,9 @@ class PagesTest : public QObject {
     // calibrated with the target by the command line, so that the page shows both.
     QTemporaryDir dir;
     const QString session = dir.filePath("visp.json");
-    const QString data =
-        QStringLiteral(HEW_SOURCE_DIR "/../shared/datasets/visp-franka-eye-in-hand");
-    if (!QFileInfo::exists(data)) QSKIP("../shared/datasets/visp-franka-eye-in-hand is not here");
-    QCOMPARE(
-        QProcess::execute(HEW_WORKBENCH_EXE, {"import", "visp", data, "--setup", "eye-in-hand",
-                                              "--target", "chessboard", "--cols", "9", "--rows",
-                                              "6", "--square", "0.0236", "-o", session}),
-        0);
+    if (!testdata::vispDatasetPresent())
+      QSKIP("../shared/datasets/visp-franka-eye-in-hand is not here");
+    QCOMPARE(testdata::importVispSession(session), 0);
     QCOMPARE(QProcess::execute(HEW_WORKBENCH_EXE, {"calibrate", session}), 0);
     gui::MainWindow w;
     QVERIFY(showFullSize(w));
