@@ -107,12 +107,12 @@ void BM_CancelLatency(benchmark::State& state) {
 
 BENCHMARK(BM_CancelLatency)
     ->Arg(50)
+    ->Arg(200)
     ->Arg(400)
     ->Arg(800)
     ->Arg(1200)
-    ->Arg(1600)
-    ->Arg(2400)
-    ->Arg(3200)
+    ->Arg(1500)
+    ->Arg(1700)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();
