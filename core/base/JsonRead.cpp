@@ -1,5 +1,6 @@
 #include "base/JsonRead.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,34 @@ std::string jsonErrorText(const std::exception& e) {
   const auto at = m.find("] ");
   if (m.rfind("[json.exception", 0) == 0 && at != std::string::npos) m.erase(0, at + 2);
   return m;
+}
+
+int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi) {
+  const nlohmann::json& v = j.at(key);
+  bool whole = false;
+  double d = 0.0;
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<unsigned long long>();
+    whole = u <= static_cast<unsigned long long>(std::max(hi, 0));
+    d = whole ? static_cast<double>(u) : 0.0;
+  } else if (v.is_number_integer()) {
+    d = static_cast<double>(v.get<long long>());
+    whole = true;
+  } else if (v.is_number_float()) {
+    d = v.get<double>();
+    whole = std::isfinite(d) && d == std::floor(d);
+  }
+  if (!whole || d < lo || d > hi)
+    throw nlohmann::json::type_error::create(
+        302,
+        std::string("'") + key + "' must be a whole number from " + std::to_string(lo) + " to " +
+            std::to_string(hi) + ", not " + v.dump().substr(0, 40),
+        &v);
+  return static_cast<int>(d);
+}
+
+int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int fallback) {
+  return j.contains(key) ? jsonInt(j, key, lo, hi) : fallback;
 }
 
 Status checkJsonFinite(const nlohmann::json& j, const std::string& what) {

@@ -30,6 +30,13 @@ Expected<nlohmann::json> readJsonFile(const std::string& path, const std::string
 // bracketed prefix, for messages that name the file and field themselves.
 std::string jsonErrorText(const std::exception& e);
 
+// The whole number at j[key], refused (nlohmann::json::type_error 302, naming the key and the
+// range) unless it is one within [lo, hi]: a float or an out-of-range number read with
+// get<int>() is undefined behaviour (a fuzzed session had "rows": 9.6e83). 3.0 is accepted as 3.
+// Without `fallback` the key is required (json::out_of_range 403 when absent).
+int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi);
+int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int fallback);
+
 // Every JSON the program writes goes through this check: JSON has no NaN or infinity (nlohmann
 // would write null), and a non-finite result is refused, never rewritten as 0. The message
 // names the first such field ("results[0].residuals.translation_m_mean").

@@ -64,7 +64,7 @@ json verdictToJson(const Verdict& v) {
 Verdict verdictFromJson(const json& j) {
   Verdict v;
   v.passed = j.value("passed", false);
-  v.exitCode = j.value("exit_code", 1);
+  v.exitCode = jsonInt(j, "exit_code", 0, 255, 1);
   v.text = j.value("text", std::string());
   v.flagged = j.value("flagged", std::vector<std::string>{});
   v.retakes = j.value("retakes", std::vector<std::string>{});
@@ -139,7 +139,7 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
         r.motionResiduals.translationM = numbers(m, "per_motion_translation_m");
         r.uncertainty = uncertaintyFromJson(e.value("uncertainty", json::object()));
         predictionFromJson(e.value("prediction", json::object()), r);
-        r.iterations = e.value("iterations", 0);
+        r.iterations = jsonInt(e, "iterations", 0, 1000000000, 0);
       }
       if (r.ok && selected == methodName(r.method))
         report.selected = static_cast<int>(report.results.size());
@@ -238,7 +238,7 @@ Expected<RefinementResult> refinementFromJson(const json& j, handeye::Setup setu
     r.rmsBeforePx = j.value("reprojection_px_rms_before", 0.0);
     r.rmsAfterPx = j.value("reprojection_px_rms_after", 0.0);
     r.perSampleRmsPx = numbers(j, "per_sample_reprojection_px_rms");
-    r.iterations = j.value("iterations", 0);
+    r.iterations = jsonInt(j, "iterations", 0, 1000000000, 0);
     r.sampleCount = j.value("samples", size_t{0});
     r.pointCount = j.value("points", size_t{0});
     r.spread = spreadFromJson(j.value("residuals", json::object()));

@@ -37,13 +37,13 @@ Expected<targets::TargetSpec> targetFromJson(const json& j) {
     if (!type)
       return Status::invalidInput("unknown target type '" + j.at("type").get<std::string>() + "'");
     t.type = *type;
-    t.rows = j.at("rows").get<int>();
-    t.cols = j.at("cols").get<int>();
+    t.rows = jsonInt(j, "rows", 0, 100000);
+    t.cols = jsonInt(j, "cols", 0, 100000);
     t.squareSize = j.value("square_m", 0.0);
     t.markerSize = j.value("marker_m", 0.0);
     t.spacing = j.value("spacing", 0.0);
     t.dictionary = j.value("dictionary", std::string());
-    t.firstId = j.value("first_id", 0);
+    t.firstId = jsonInt(j, "first_id", 0, 1000000, 0);
     t.legacyCharuco = j.value("legacy_charuco", false);
     auto det =
         targets::chessboardDetectorFromName(j.value("chessboard_detector", std::string("classic")));
@@ -77,8 +77,8 @@ Expected<camera::CameraIntrinsics> intrinsicsFromJson(const json& j) {
                                j[key].get<long long>() <= 1000000))
         return Status::invalidInput(std::string("camera: ") + key +
                                     " must be a whole number of pixels, 0 to 10^6");
-    c.width = j.value("width", 0);
-    c.height = j.value("height", 0);
+    c.width = jsonInt(j, "width", 0, 1000000, 0);
+    c.height = jsonInt(j, "height", 0, 1000000, 0);
     c.fx = j.at("fx").get<double>();
     c.fy = j.at("fy").get<double>();
     c.cx = j.at("cx").get<double>();
@@ -162,8 +162,8 @@ Expected<targets::TargetDetection> detectionFromJson(const json& j,
     d.imageWidth = size[0].get<int>();
     d.imageHeight = size[1].get<int>();
   }
-  d.markerCount = j.value("marker_count", 0);
-  d.rejectedCorners = j.value("rejected_corners", 0);
+  d.markerCount = jsonInt(j, "marker_count", 0, 100000000, 0);
+  d.rejectedCorners = jsonInt(j, "rejected_corners", 0, 100000000, 0);
   const auto ids = j.value("point_ids", std::vector<int>{});
   const json& pts = j.contains("image_points_px") ? j["image_points_px"] : json::array();
   if (!pts.is_array() || ids.size() != pts.size())

@@ -87,6 +87,33 @@ TEST(SessionJson, WrongTypedFieldsAreTypedErrors) {
   }
 }
 
+// A fuzzed session (tests/fuzz/regressions/fuzz_session_json/) had "rows": 9.6e83: read with
+// get<int>() that is a float-to-int cast out of range, undefined behaviour (UBSan's report).
+TEST(SessionJson, IntegerFieldsMustBeWholeNumbersInRange) {
+  const std::string head =
+      R"({"format":"handeye-workbench-session","schema_version":3,"samples":[],"target":)";
+  auto read = [&](const std::string& target) {
+    Expected<session::Session> s = Status::internal("not run");
+    EXPECT_NO_THROW(s = session::sessionFromJson(json::parse(head + target + "}"))) << target;
+    return s;
+  };
+  for (const char* bad :
+       {R"({"type":"chessboard","rows":9.6e83,"cols":6,"square_m":0.02})",
+        R"({"type":"chessboard","rows":6.5,"cols":6,"square_m":0.02})",
+        R"({"type":"chessboard","rows":-9,"cols":6,"square_m":0.02})",
+        R"({"type":"chessboard","rows":9,"cols":18446744073709551615,"square_m":0.02})",
+        R"({"type":"aruco","rows":4,"cols":5,"square_m":0.04,"marker_m":0.03,"spacing":0.01,"dictionary":"DICT_4X4_50","first_id":1e300})"}) {
+    const auto s = read(bad);
+    ASSERT_FALSE(s) << bad;
+    EXPECT_NE(s.status().message().find("must be a whole number"), std::string::npos)
+        << s.status().message();
+  }
+  const auto ok = read(R"({"type":"chessboard","rows":9.0,"cols":6,"square_m":0.02})");
+  ASSERT_TRUE(ok) << ok.status().message();
+  ASSERT_TRUE(ok->target);
+  EXPECT_EQ(ok->target->rows, 9);
+}
+
 TEST(SessionJson, UnknownFieldsSurviveASave) {
   json j = {{"format", "handeye-workbench-session"},
             {"schema_version", 3},
