@@ -2,6 +2,7 @@
 // Open the sample session, solve through the GUI, undo/redo, save and reload, cancel a
 // running solve, linked selection, drag-free CSV import. HEW_NO_DIALOGS=1 keeps modal
 // dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
+#include "CommandLineAnswer.h"
 #include "SyntheticSamples.h"
 #include "VispSession.h"
 #include "acquisition/SimulatedCell.h"
@@ -64,56 +65,6 @@ bool copyProject(const QString& src, const QTemporaryDir& dir) {
     if (!QFile::copy(src + "/images/" + f, dir.filePath("images/" + f))) return false;
   if (!QFile::copy(src + "/session.json", dir.filePath("session.json"))) return false;
   return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
-}
-
-// `calibrate --dry-run --json` and `report` on the session file `file`: the same exit code,
-// selected transforms (1e-12), refinement, flagged samples and verdict as the GUI's `gui`.
-bool sameAnswerFromTheCommandLine(const QString& file, const QTemporaryDir& dir,
-                                  const session::CalibrationResult& gui) {
-  auto run = [](const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(HEW_WORKBENCH_EXE), args);
-    if (!p.waitForFinished(120000)) return -1;
-    return p.exitCode();
-  };
-  const int calibrateCode =
-      run({"calibrate", file, "--dry-run", "--json", dir.filePath("calibrate.json")});
-  const int reportCode = run({"report", file, "--report", dir.filePath("report")});
-  bool same = true;
-  auto expect = [&same](bool ok, const char* what) {
-    if (!ok) qWarning("differs from the GUI: %s", what);
-    same = same && ok;
-  };
-  expect(calibrateCode == gui.assessment.verdict.exitCode, "calibrate's exit code");
-  expect(reportCode == gui.assessment.verdict.exitCode, "report's exit code");
-  const auto& best = gui.report->results[static_cast<size_t>(gui.report->selected)];
-  for (const QString& out : {dir.filePath("calibrate.json"), dir.filePath("report/result.json")}) {
-    QFile f(out);
-    if (!f.open(QIODevice::ReadOnly)) {
-      expect(false, "no result JSON");
-      continue;
-    }
-    const auto j = nlohmann::json::parse(f.readAll().toStdString());
-    auto r = session::calibrationResultFromJson(j, gui.report->setup);
-    if (!r || !r->report || r->report->selected != gui.report->selected) {
-      expect(false, "the selected method");
-      continue;
-    }
-    const auto& other = r->report->results[static_cast<size_t>(r->report->selected)];
-    expect((other.handEye.matrix() - best.handEye.matrix()).cwiseAbs().maxCoeff() < 1e-12,
-           "the hand-eye transform");
-    expect((other.world.matrix() - best.world.matrix()).cwiseAbs().maxCoeff() < 1e-12,
-           "the world transform");
-    expect(r->refinement.has_value() == gui.refinement.has_value(), "refinement");
-    if (r->refinement && gui.refinement)
-      expect((r->refinement->handEye.matrix() - gui.refinement->handEye.matrix())
-                     .cwiseAbs()
-                     .maxCoeff() < 1e-12,
-             "the refined hand-eye transform");
-    expect(r->assessment.verdict.flagged == gui.assessment.verdict.flagged, "flagged samples");
-    expect(r->assessment.verdict.passed == gui.assessment.verdict.passed, "the verdict");
-  }
-  return same;
 }
 
 QString writeSyntheticSession(const QTemporaryDir& dir, int count,
@@ -294,7 +245,7 @@ class MainWindowTest : public QObject {
     const session::CalibrationResult gui = *w.document()->result();
     QVERIFY(gui.report && gui.report->selected >= 0);
 
-    QVERIFY(sameAnswerFromTheCommandLine(file, dir, gui));
+    QVERIFY(testdata::sameAnswerFromTheCommandLine(file, dir, gui));
     const handeye::FrameNames names = handeye::frameNames(handeye::Setup::EyeInHand);
     const auto& best = gui.report->results[static_cast<size_t>(gui.report->selected)];
     // Saved with its result, the session reopens showing it (no solve ran: the job is idle).
@@ -329,7 +280,7 @@ class MainWindowTest : public QObject {
     const session::CalibrationResult gui = *w.document()->result();
     QVERIFY(gui.report && gui.report->selected >= 0);
     QVERIFY(gui.assessment.verdict.passed);
-    QVERIFY(sameAnswerFromTheCommandLine(file, dir, gui));
+    QVERIFY(testdata::sameAnswerFromTheCommandLine(file, dir, gui));
     screenshot(&w, "visp-solved");
   }
 

@@ -16,10 +16,10 @@ inline bool vispDatasetPresent() { return QFileInfo::exists(vispDataset()); }
 
 // `import visp` of the set (its 9×6 chessboard of 23.6 mm squares) into `file`: the exit code.
 inline int importVispSession(const QString& file) {
-  return QProcess::execute(HEW_WORKBENCH_EXE,
-                           {"import", "visp", vispDataset(), "--setup", "eye-in-hand", "--target",
-                            "chessboard", "--cols", "9", "--rows", "6", "--square", "0.0236", "-o",
-                            file});
+  return QProcess::execute(
+      HEW_WORKBENCH_EXE,
+      {"import", "visp", vispDataset(), "--setup", "eye-in-hand", "--target", "chessboard",
+       "--cols", "9", "--rows", "6", "--square", "0.0236", "-o", file});
 }
 
 }  // namespace hew::testdata
