@@ -11,7 +11,6 @@
 #include <QStringList>
 #include <QTemporaryDir>
 #include <QtGlobal>
-
 #include <nlohmann/json.hpp>
 
 namespace hew::testdata {
@@ -19,7 +18,7 @@ namespace hew::testdata {
 // `calibrate --dry-run --json` and `report` on the session file `file`: the same exit code,
 // selected transforms (1e-12), refinement, flagged samples and verdict as the GUI's `gui`.
 inline bool sameAnswerFromTheCommandLine(const QString& file, const QTemporaryDir& dir,
-                                  const session::CalibrationResult& gui) {
+                                         const session::CalibrationResult& gui) {
   auto run = [](const QStringList& args) {
     QProcess p;
     p.start(QStringLiteral(HEW_WORKBENCH_EXE), args);

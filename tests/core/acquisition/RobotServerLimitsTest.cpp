@@ -20,7 +20,7 @@ using namespace hew::acquisition;
 
 namespace {
 
-constexpr int kMaxLine = 64 * 1024;   // the server's MAX_LINE
+constexpr int kMaxLine = 64 * 1024;  // the server's MAX_LINE
 constexpr int kMaxConnections = 16;  // the server's MAX_CONNECTIONS
 
 int dialLoopback(int port) {

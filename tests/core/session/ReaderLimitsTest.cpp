@@ -97,12 +97,13 @@ TEST(SessionJson, IntegerFieldsMustBeWholeNumbersInRange) {
     EXPECT_NO_THROW(s = session::sessionFromJson(json::parse(head + target + "}"))) << target;
     return s;
   };
-  for (const char* bad :
-       {R"({"type":"chessboard","rows":9.6e83,"cols":6,"square_m":0.02})",
-        R"({"type":"chessboard","rows":6.5,"cols":6,"square_m":0.02})",
-        R"({"type":"chessboard","rows":-9,"cols":6,"square_m":0.02})",
-        R"({"type":"chessboard","rows":9,"cols":18446744073709551615,"square_m":0.02})",
-        R"({"type":"aruco","rows":4,"cols":5,"square_m":0.04,"marker_m":0.03,"spacing":0.01,"dictionary":"DICT_4X4_50","first_id":1e300})"}) {
+  for (
+      const char* bad :
+      {R"({"type":"chessboard","rows":9.6e83,"cols":6,"square_m":0.02})",
+       R"({"type":"chessboard","rows":6.5,"cols":6,"square_m":0.02})",
+       R"({"type":"chessboard","rows":-9,"cols":6,"square_m":0.02})",
+       R"({"type":"chessboard","rows":9,"cols":18446744073709551615,"square_m":0.02})",
+       R"({"type":"aruco","rows":4,"cols":5,"square_m":0.04,"marker_m":0.03,"spacing":0.01,"dictionary":"DICT_4X4_50","first_id":1e300})"}) {
     const auto s = read(bad);
     ASSERT_FALSE(s) << bad;
     EXPECT_NE(s.status().message().find("must be a whole number"), std::string::npos)
