@@ -102,8 +102,9 @@ std::string jsonErrorText(const std::exception& e) {
   return m;
 }
 
-int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi) {
-  const nlohmann::json& v = j.at(key);
+namespace {
+
+int wholeNumber(const nlohmann::json& v, const std::string& name, int lo, int hi) {
   bool whole = false;
   double d = 0.0;
   if (v.is_number_unsigned()) {
@@ -117,13 +118,30 @@ int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi) {
     d = v.get<double>();
     whole = std::isfinite(d) && d == std::floor(d);
   }
-  if (!whole || d < lo || d > hi)
-    throw nlohmann::json::type_error::create(
-        302,
-        std::string("'") + key + "' must be a whole number from " + std::to_string(lo) + " to " +
-            std::to_string(hi) + ", not " + v.dump().substr(0, 40),
-        &v);
-  return static_cast<int>(d);
+  if (whole && d >= lo && d <= hi) return static_cast<int>(d);
+  std::string why(1, '\'');
+  why.append(name).append("' must be a whole number from ").append(std::to_string(lo));
+  why.append(" to ").append(std::to_string(hi)).append(", not ").append(v.dump().substr(0, 40));
+  throw nlohmann::json::type_error::create(302, why, &v);
+}
+
+}  // namespace
+
+int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi) {
+  return wholeNumber(j.at(key), key, lo, hi);
+}
+
+std::vector<int> jsonInts(const nlohmann::json& j, const char* key, int lo, int hi) {
+  std::vector<int> out;
+  if (!j.contains(key)) return out;
+  const nlohmann::json& list = j.at(key);
+  if (!list.is_array())
+    throw nlohmann::json::type_error::create(302, std::string("'") + key + "' must be a list",
+                                             &list);
+  out.reserve(list.size());
+  for (size_t i = 0; i < list.size(); ++i)
+    out.push_back(wholeNumber(list[i], std::string(key) + "[" + std::to_string(i) + "]", lo, hi));
+  return out;
 }
 
 int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int fallback) {

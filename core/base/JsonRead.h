@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace hew {
 
@@ -36,6 +37,8 @@ std::string jsonErrorText(const std::exception& e);
 // Without `fallback` the key is required (json::out_of_range 403 when absent).
 int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi);
 int jsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int fallback);
+// The list of whole numbers at j[key] (empty when absent), each checked as jsonInt checks one.
+std::vector<int> jsonInts(const nlohmann::json& j, const char* key, int lo, int hi);
 
 // Every JSON the program writes goes through this check: JSON has no NaN or infinity (nlohmann
 // would write null), and a non-finite result is refused, never rewritten as 0. The message

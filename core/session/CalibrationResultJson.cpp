@@ -149,7 +149,7 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
     const json d = j.value("diagnostics", json::object());
     Diagnostics& g = report.diagnostics;
     g.sampleCount = d.value("sample_count", report.sampleIds.size());
-    g.motionCount = d.value("motion_count", size_t{0});
+    g.motionCount = static_cast<size_t>(jsonInt(d, "motion_count", 0, 2000000000, 0));
     g.motionSet = j.value("motion_set", std::string());
     g.minMotionAngleDeg = d.value("motion_angle_deg_min", 0.0);
     g.medianMotionAngleDeg = d.value("motion_angle_deg_median", 0.0);
@@ -239,8 +239,8 @@ Expected<RefinementResult> refinementFromJson(const json& j, handeye::Setup setu
     r.rmsAfterPx = j.value("reprojection_px_rms_after", 0.0);
     r.perSampleRmsPx = numbers(j, "per_sample_reprojection_px_rms");
     r.iterations = jsonInt(j, "iterations", 0, 1000000000, 0);
-    r.sampleCount = j.value("samples", size_t{0});
-    r.pointCount = j.value("points", size_t{0});
+    r.sampleCount = static_cast<size_t>(jsonInt(j, "samples", 0, 2000000000, 0));
+    r.pointCount = static_cast<size_t>(jsonInt(j, "points", 0, 2000000000, 0));
     r.spread = spreadFromJson(j.value("residuals", json::object()));
     if (r.refinedIntrinsics && j.contains("camera")) {
       auto c = intrinsicsFromJson(j["camera"]);

@@ -29,8 +29,7 @@ Status exportOpenCvYaml(const std::string& path, const std::string& name, const 
       fs << "distortion_coefficients"
          << (c->distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c->distCoeffs());
     }
-  } catch (const std::exception&
-               e) {  // cv::Exception, or std::length_error / bad_alloc from OpenCV's parser
+  } catch (const std::exception& e) {  // cv::Exception, or std::bad_alloc
     return Status::ioError("cannot write " + path + ": " + e.what());
   }
   return Status::ok();
@@ -58,8 +57,7 @@ Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
     std::string why;
     if (!geometry::isValidRigid(e, 1e-6, &why)) return Status::invalidInput(path + ": " + why);
     return geometry::Rigid3::fromMatrix(e);
-  } catch (const std::exception&
-               e) {  // cv::Exception, or std::length_error / bad_alloc from OpenCV's parser
+  } catch (const std::exception& e) {  // cv::Exception, or std::length_error from its parser
     return Status::invalidInput(path + ": " + e.what());
   }
 }

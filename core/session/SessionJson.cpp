@@ -164,7 +164,7 @@ Expected<targets::TargetDetection> detectionFromJson(const json& j,
   }
   d.markerCount = jsonInt(j, "marker_count", 0, 100000000, 0);
   d.rejectedCorners = jsonInt(j, "rejected_corners", 0, 100000000, 0);
-  const auto ids = j.value("point_ids", std::vector<int>{});
+  const std::vector<int> ids = jsonInts(j, "point_ids", 0, 100000000);
   const json& pts = j.contains("image_points_px") ? j["image_points_px"] : json::array();
   if (!pts.is_array() || ids.size() != pts.size())
     return Status::invalidInput("detection: point_ids and image_points_px differ in length");
