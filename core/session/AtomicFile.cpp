@@ -148,11 +148,19 @@ Expected<TempFile> createTemporary(const fs::path& target) {
     std::snprintf(suffix, sizeof suffix, "%012llx",
                   static_cast<unsigned long long>(r & 0xffffffffffffULL));
     const std::string p = (folderOf(target) / (stem + suffix + ".tmp")).string();
+    // Registered as live *before* it exists, under the mutex removeStaleTemporaries() holds
+    // while it removes: another thread's clean-up can never take it for a killed save's
+    // leftover (the race lost a save in one of a few hundred concurrent writes).
+    const std::lock_guard<std::mutex> g(registryMutex());
+    const std::string key = absoluteNormal(p);
+    liveTemporaries().insert(key);
     const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd >= 0) return TempFile{fd, p};
-    if (errno != EEXIST)
+    const int e = errno;
+    liveTemporaries().erase(key);
+    if (e != EEXIST)
       return Status::ioError("cannot write a temporary file next to '" + target.string() +
-                             "': " + errnoText(errno) + " (is the folder writable?)");
+                             "': " + errnoText(e) + " (is the folder writable?)");
   }
   return Status::ioError("cannot find a free temporary name next to '" + target.string() + "'");
 }
@@ -220,11 +228,7 @@ Status replaceWith(const std::string& path, const std::string& content, bool kee
   const fs::path target(path);
   auto tmp = createTemporary(target);
   if (!tmp) return tmp.status();
-  TempFile t = *tmp;
-  {
-    const std::lock_guard<std::mutex> g(registryMutex());
-    liveTemporaries().insert(absoluteNormal(t.path));
-  }
+  TempFile t = *tmp;  // registered as live by createTemporary()
   struct Forget {
     std::string p;
     ~Forget() {
@@ -332,10 +336,9 @@ int removeStaleTemporaries(const std::string& target) {
     if (!ours) continue;
     std::error_code ec2;
     if (!fs::is_regular_file(fs::symlink_status(it->path(), ec2))) continue;
-    {
-      const std::lock_guard<std::mutex> g(registryMutex());
-      if (liveTemporaries().count(absoluteNormal(it->path().string()))) continue;
-    }
+    // Checked and removed under the registry mutex (see createTemporary()).
+    const std::lock_guard<std::mutex> g(registryMutex());
+    if (liveTemporaries().count(absoluteNormal(it->path().string()))) continue;
     if (fs::remove(it->path(), ec2)) ++removed;
   }
   return removed;

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -251,13 +252,22 @@ TEST(AtomicFile, ConcurrentWritersNeverMixAndFailClearly) {
     }
     kids.push_back(pid);
   }
+  // Threads of one process share its lock and write at once: one thread's clean-up of stale
+  // temporaries must never take another's live one (it did, about one run in 45 under load:
+  // "cannot replace 'race.json': No such file or directory").
   std::vector<std::thread> threads;
   std::atomic<int> unclear{0};
-  for (int k = 0; k < 2; ++k)
+  std::mutex firstMutex;
+  std::string first;
+  for (int k = 0; k < 3; ++k)
     threads.emplace_back([&, k] {
-      for (int i = 0; i < 20; ++i) {
-        const auto st = writeFileAtomically(target, k ? a : b);
-        if (!st && st.message().find("in use by another process") == std::string::npos) ++unclear;
+      for (int i = 0; i < 60; ++i) {
+        const auto st = writeFileAtomically(target, k % 2 ? a : b);
+        if (!st && st.message().find("in use by another process") == std::string::npos) {
+          ++unclear;
+          const std::lock_guard<std::mutex> g(firstMutex);
+          if (first.empty()) first = st.message();
+        }
       }
     });
   for (auto& t : threads) t.join();
@@ -266,7 +276,7 @@ TEST(AtomicFile, ConcurrentWritersNeverMixAndFailClearly) {
     ::waitpid(p, &status, 0);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "unclear failures in a child";
   }
-  EXPECT_EQ(unclear.load(), 0);
+  EXPECT_EQ(unclear.load(), 0) << first;
   const std::string got = slurp(target);
   EXPECT_TRUE(got == a || got == b);
   EXPECT_TRUE(leftovers(d, {"race.json"}).empty());
