@@ -90,12 +90,9 @@ Expected<CameraIntrinsics> loadOpenCv(const std::string& path) {
     c.model = m ? *m : modelForCount(c.distortion.size());
     if (c.model == DistortionModel::RadialTangential) c.distortion.resize(5, 0.0);
     if (c.model == DistortionModel::Rational) c.distortion.resize(8, 0.0);
-  } catch (const cv::Exception& e) {
-    return Status::invalidInput(path + ": not a readable OpenCV FileStorage file (" + e.what() +
-                                ")");
   } catch (const std::exception& e) {
-    // OpenCV's parser lets std::length_error and std::bad_alloc through on some corrupt files
-    // (a fuzzed YAML made it ask for a string longer than max_size()).
+    // cv::Exception, and the std::length_error and std::bad_alloc that OpenCV's parser lets
+    // through on some corrupt files (a fuzzed YAML made it ask for a string over max_size()).
     return Status::invalidInput(path + ": not a readable OpenCV FileStorage file (" + e.what() +
                                 ")");
   }

@@ -132,6 +132,7 @@ Expected<std::shared_ptr<FileLock::Held>> lockOnce(const std::string& target,
 struct TempFile {
   int fd = -1;
   std::string path;
+  std::string key;  // absoluteNormal(path): its entry in liveTemporaries()
 };
 
 Expected<TempFile> createTemporary(const fs::path& target) {
@@ -155,7 +156,7 @@ Expected<TempFile> createTemporary(const fs::path& target) {
     const std::string key = absoluteNormal(p);
     liveTemporaries().insert(key);
     const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd >= 0) return TempFile{fd, p};
+    if (fd >= 0) return TempFile{fd, p, key};
     const int e = errno;
     liveTemporaries().erase(key);
     if (e != EEXIST)
@@ -235,7 +236,7 @@ Status replaceWith(const std::string& path, const std::string& content, bool kee
       const std::lock_guard<std::mutex> g(registryMutex());
       liveTemporaries().erase(p);
     }
-  } forget{absoluteNormal(t.path)};
+  } forget{t.key};
   int err = 0;
   if (keepMode && ::fchmod(t.fd, mode & 07777) != 0) err = errno;
   if (err != 0)

@@ -77,8 +77,8 @@ Expected<camera::CameraIntrinsics> intrinsicsFromJson(const json& j) {
                                j[key].get<long long>() <= 1000000))
         return Status::invalidInput(std::string("camera: ") + key +
                                     " must be a whole number of pixels, 0 to 10^6");
-    c.width = jsonInt(j, "width", 0, 1000000, 0);
-    c.height = jsonInt(j, "height", 0, 1000000, 0);
+    c.width = j.value("width", 0);  // whole numbers in range: checked just above
+    c.height = j.value("height", 0);
     c.fx = j.at("fx").get<double>();
     c.fy = j.at("fy").get<double>();
     c.cx = j.at("cx").get<double>();
