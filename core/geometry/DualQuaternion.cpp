@@ -25,6 +25,7 @@ DualQuaternion dualQuaternionFromScrew(const Screw& s) {
   const double ch = std::cos(0.5 * s.phi), sh = std::sin(0.5 * s.phi);
   DualQuaternion dq;
   dq.real << ch, sh * s.r;
+  // Thesis erratum E1 (docs/thesis-errata.md): eq. 1.21 prints −d sin(φ/2); q·s = 0 needs d/2.
   dq.dual(0) = -0.5 * s.d * sh;
   dq.dual.tail<3>() = 0.5 * s.d * ch * s.r + sh * s.c.cross(s.r);
   return dq;

@@ -17,7 +17,8 @@ struct DualQuaternion {
 
 DualQuaternion dualQuaternionFromRigid(const Rigid3& motion);
 Rigid3 rigidFromDualQuaternion(const DualQuaternion& dq);
-// Eq. (1.21): q = (cos φ/2, sin φ/2 r), s = (−d/2 sin φ/2, d/2 cos φ/2 r + sin φ/2 c × r).
+// Eq. (1.21): q = (cos φ/2, sin φ/2 r), s = (−d/2 sin φ/2, d/2 cos φ/2 r + sin φ/2 c × r),
+// with the s0 of thesis erratum E1 (docs/thesis-errata.md).
 DualQuaternion dualQuaternionFromScrew(const Screw& screw);
 
 }  // namespace hew::geometry

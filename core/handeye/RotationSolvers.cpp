@@ -61,8 +61,8 @@ Expected<Eigen::Matrix3d> tsaiPass(const RotationTranslationProblem& pr, const E
   for (size_t i = 0; i < pr.size(); ++i) {
     if (!pr.useAxis[i]) continue;
     const Eigen::Vector3d vi = r0 * pr.v[i];
-    // Eq. (2.40), S(v + v') m = v' − v, where the thesis' S(a) m is m × a: with K(a) m = a × m
-    // that reads K(v + v') m = v − v'.
+    // (v + v') × m = v − v', from eq. (2.38)–(2.39). Thesis erratum E2 (docs/thesis-errata.md):
+    // eq. (2.40) and the 2n × 3 system under it print S(v + v') m = v' − v, which gives R⁻¹.
     const double w2 = std::pow(rowWeight(pr, i, weighted), 2);
     const Eigen::Matrix3d s = skew(vi + pr.vPrime[i]);
     normal.noalias() += w2 * s.transpose() * s;

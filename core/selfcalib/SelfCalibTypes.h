@@ -34,6 +34,8 @@ struct ProjectiveReconstruction {
 };
 
 // The five intrinsics of eq. 3.2, C = [α_u, s, u_c; 0, α_v, v_c; 0, 0, 1] with s = −α_u cot θ.
+// alphaV is C₂₂ itself and θ is never used: eq. 3.2 prints C₂₂ = α_v sin θ, where the skewed
+// pixel axes give α_v / sin θ (thesis erratum E3, docs/thesis-errata.md).
 // α_u < 0 for a left-handed image frame (thesis Tab. 3.1); α_v > 0 by convention.
 struct Intrinsics5 {
   double alphaU = 0.0, alphaV = 0.0, skew = 0.0, uc = 0.0, vc = 0.0;

@@ -2,7 +2,8 @@
 // The uniqueness condition of eq. 3.6 (thesis §3.4.1, eq. 3.7–3.12). Y₁ is unique (up to
 // scale) when no U ≠ I commutes with every motion B_1i. Sufficient: (i) two motions with
 // different rotation axes, and (ii) one motion whose translation is not orthogonal to its
-// axis (screw pitch t·n ≠ 0). Both are judged on what the data determine: the axes weighted
+// axis (screw pitch t·n ≠ 0). Not necessary, although §3.5 says so (thesis erratum E4,
+// docs/thesis-errata.md). Both are judged on what the data determine: the axes weighted
 // by how much each motion rotates, and the largest pitch among the motions and their
 // compositions B_ij = B_1j B_1i⁻¹ (in the same group, so the argument of §3.4.1 holds).
 

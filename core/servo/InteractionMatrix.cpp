@@ -60,7 +60,7 @@ Eigen::MatrixXd pointsJacobianNormalised(const geometry::Rigid3& cameraFromGripp
 Eigen::Vector4d segmentFeatures(const Eigen::Vector2d& b1Px, const Eigen::Vector2d& b2Px) {
   const Eigen::Vector2d mid = 0.5 * (b1Px + b2Px);
   const Eigen::Vector2d d = b1Px - b2Px;
-  return {mid.x(), mid.y(), d.norm(), std::atan2(d.x(), d.y())};
+  return {mid.x(), mid.y(), d.norm(), std::atan2(d.x(), d.y())};  // α: thesis erratum E7
 }
 
 Matrix46d segmentEndpointJacobian(const geometry::Rigid3& cameraFromGripper,
@@ -108,6 +108,7 @@ LineInCamera lineInCamera(const geometry::Rigid3& cameraFromGripper, const Gripp
 Eigen::Vector2d lineFeatures(const geometry::Rigid3& cameraFromGripper, const GripperLine& line) {
   const Eigen::Vector3d n = lineInCamera(cameraFromGripper, line).normal;
   const double ab = std::hypot(n.x(), n.y());
+  // atan2, not the printed arctan(B/A): thesis erratum E8 (docs/thesis-errata.md).
   return {std::atan2(n.y(), n.x()), -n.z() / ab};
 }
 

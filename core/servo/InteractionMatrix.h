@@ -37,7 +37,8 @@ Eigen::MatrixXd pointsJacobianNormalised(const geometry::Rigid3& cameraFromGripp
                                          const std::vector<Eigen::Vector3d>& pointsInGripper);
 
 // Segments (§5.4.2). (u_g, v_g, l, α): midpoint, length and α = arctan(Δu/Δv) with
-// Δu = u_1 − u_2, Δv = v_1 − v_2 (computed with atan2(Δu, Δv)).
+// Δu = u_1 − u_2, Δv = v_1 − v_2 (computed with atan2(Δu, Δv)); the thesis prints
+// arctan(u_1 − u_2)/(v_1 − v_2) (thesis erratum E7, docs/thesis-errata.md).
 Eigen::Vector4d segmentFeatures(const Eigen::Vector2d& b1Px, const Eigen::Vector2d& b2Px);
 // [J_u1; J_v1; J_u2; J_v2] from eq. 5.14.
 Matrix46d segmentEndpointJacobian(const geometry::Rigid3& cameraFromGripper,
@@ -58,6 +59,7 @@ struct GripperLine {
 
 // (θ, ρ) of the image line X cos θ + Y sin θ − ρ = 0 in normalised coordinates (eq. 5.21):
 // A, B, C from the normal of the interpretation plane, θ = atan2(B, A), ρ = −C/√(A² + B²).
+// The printed θ = arctan(B/A) fails for A < 0 (thesis erratum E8, docs/thesis-errata.md).
 Eigen::Vector2d lineFeatures(const geometry::Rigid3& cameraFromGripper, const GripperLine& line);
 // Eq. 5.26–5.27: J(δ), rows (θ, ρ) against T_O; λ_θ, λ_ρ from a plane through the line
 // that misses the camera centre (d_i ≠ 0, eq. 5.23).
