@@ -4,7 +4,7 @@ hew_core_library(base SOURCES base/Status.cpp base/JsonRead.cpp base/NumberParse
 add_subdirectory(geometry)
 add_subdirectory(handeye)
 # HEW_CORE_AREAS restricts the optional areas (for a developer building one part).
-set(HEW_CORE_AREAS "camera;targets;pose;session;sim;jobs;acquisition;servo;selfcalib" CACHE STRING "Optional core areas to build")
+set(HEW_CORE_AREAS "camera;targets;pose;session;sim;study;jobs;acquisition;servo;selfcalib" CACHE STRING "Optional core areas to build")
 foreach(area IN LISTS HEW_CORE_AREAS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -6,6 +6,7 @@ namespace hew::cli {
 void registerSolveCommand(CLI::App& app, CommandContext& context);
 void registerStudyHandEyeCommand(CLI::App& app, CommandContext& context);
 void registerStudyRobotWorldCommand(CLI::App& app, CommandContext& context);
+void registerStudyProjectionCommand(CLI::App& app, CommandContext& context);
 void registerPoseCommand(CLI::App& app, CommandContext& context);
 void registerStudyPoseCommand(CLI::App& app, CommandContext& context);
 void registerIntrinsicsCommand(CLI::App& app, CommandContext& context);
@@ -24,12 +25,16 @@ void registerStudySelfCalibCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<Registrar>& commandRegistrars() {
   static const std::vector<Registrar> registrars = {
-      &registerImportCommand,     &registerDetectCommand,        &registerCalibrateCommand,
-      &registerReportCommand,     &registerIntrinsicsCommand,    &registerTargetPoseCommand,
-      &registerExportCommand,     &registerSimulateCommand,      &registerAcquireCommand,
-      &registerSolveCommand,      &registerStudyHandEyeCommand,  &registerStudyRobotWorldCommand,
-      &registerPoseCommand,       &registerStudyPoseCommand,     &registerServoCommand,
-      &registerStudyServoCommand, &registerSelfCalibrateCommand, &registerStudySelfCalibCommand,
+      &registerImportCommand,          &registerDetectCommand,
+      &registerCalibrateCommand,       &registerReportCommand,
+      &registerIntrinsicsCommand,      &registerTargetPoseCommand,
+      &registerExportCommand,          &registerSimulateCommand,
+      &registerAcquireCommand,         &registerSolveCommand,
+      &registerStudyHandEyeCommand,    &registerStudyRobotWorldCommand,
+      &registerStudyProjectionCommand, &registerPoseCommand,
+      &registerStudyPoseCommand,       &registerServoCommand,
+      &registerStudyServoCommand,      &registerSelfCalibrateCommand,
+      &registerStudySelfCalibCommand,
   };
   return registrars;
 }

@@ -9,6 +9,7 @@
 #include "session/ConventionCheck.h"
 #include "session/PoseCsv.h"
 #include "session/RobotPoseFormat.h"
+#include "study/ResidualTables.h"
 
 #include <fstream>
 #include <iostream>
@@ -20,10 +21,18 @@ namespace hew::cli {
 namespace {
 
 struct SolveArgs {
-  std::string robotPoses, cameraPoses, projectionMatrices, imagePoints, json;
+  std::string robotPoses, cameraPoses, projectionMatrices, imagePoints, json, thesisTable;
   std::string setup = "eye-in-hand", method = "all", motions = "auto", problem = "hand-eye";
   std::string robotDirection, units, rotation, preset;
 };
+
+// The thesis' table of residual metrics (study/ResidualTables.h), when asked for.
+bool writeThesisTable(const std::string& path, const std::string& markdown) {
+  if (path.empty()) return true;
+  const Status st = session::writeFileAtomically(path, markdown);
+  if (!st.isOk()) std::cerr << "error: " << st.message() << "\n";
+  return st.isOk();
+}
 
 // Rows id,u,v (pixels) after a header.
 Expected<std::vector<std::pair<std::string, Eigen::Vector2d>>> readImagePoints(
@@ -77,14 +86,24 @@ int runSolve(const SolveArgs& a) {
     return 2;
   }
   if (a.method != "all" && a.problem == "hand-eye") {
-    Method m;
-    if (!parseMethod(a.method, &m)) {
-      std::cerr << "error: --method must be tsai-lenz, quaternion, nonlinear, nonlinear-reduced or "
-                   "all, not '"
-                << a.method << "'\n";
+    // One method or a comma-separated list ("tsai-lenz,quaternion,nonlinear": the thesis').
+    options.methods.clear();
+    std::istringstream list(a.method);
+    for (std::string name; std::getline(list, name, ',');) {
+      Method m;
+      if (!parseMethod(name, &m)) {
+        std::cerr << "error: --method must be a method name (tsai-lenz, quaternion, nonlinear, "
+                     "tsai-lenz-weighted, quaternion-weighted, nonlinear-reduced, "
+                     "maximum-likelihood), a comma-separated list of them, or all; not '"
+                  << name << "'\n";
+        return 2;
+      }
+      options.methods.push_back(m);
+    }
+    if (options.methods.empty()) {
+      std::cerr << "error: --method is empty\n";
       return 2;
     }
-    options.methods = {m};
   }
   if (a.cameraPoses.empty() == a.projectionMatrices.empty()) {
     std::cerr << "error: give exactly one of --camera-poses (camera_from_target) and "
@@ -174,6 +193,7 @@ int runSolve(const SolveArgs& a) {
       }
       std::cout << robotWorldReportToText(*rwReport);
       if (!writeJsonOutput(a.json, robotWorldReportToJson(*rwReport, rw))) return 2;
+      if (!writeThesisTable(a.thesisTable, study::robotWorldResidualTable(*rwReport))) return 2;
       return rwReport->selected >= 0 ? 0 : 1;
     }
     report = solveHandEye(samples, options);
@@ -277,6 +297,9 @@ int runSolve(const SolveArgs& a) {
     }
   }
   if (!writeJsonOutput(a.json, j)) return 2;
+  if (!writeThesisTable(a.thesisTable, study::handEyeResidualTable(
+                                           *report, extra.is_null() ? "AX = XB" : "MY = M'YB")))
+    return 2;
   // The verdict `calibrate` gives (session/Assessment.h): a misfit or flagged samples exit 1,
   // and so does a convention mistake the check names.
   const session::Verdict verdict = session::verdictOfReport(*report);
@@ -302,7 +325,7 @@ void registerSolveCommand(CLI::App& app, CommandContext& context) {
                   "eye-in-hand (camera on the flange) or eye-to-hand (camera fixed)")
       ->capture_default_str();
   cmd->add_option("--method", args->method,
-                  "tsai-lenz, quaternion, nonlinear, nonlinear-reduced or all (robot-world: "
+                  "a method, a comma-separated list of methods, or all (robot-world: "
                   "zhuang-linear, nonlinear, all)")
       ->capture_default_str();
   cmd->add_option(
@@ -327,6 +350,9 @@ void registerSolveCommand(CLI::App& app, CommandContext& context) {
                   "euler-zyx-deg (intrinsic), euler-intrinsic-xyz-deg, matrix-row-major, "
                   "matrix4-row-major, matrix4-column-major");
   cmd->add_option("--json", args->json, "write the result JSON here");
+  cmd->add_option(
+      "--thesis-table", args->thesisTable,
+      "write the thesis' Tab. 2.1–2.5 residual metrics of every method here (markdown)");
   cmd->callback([args, &context] { context.exitCode = runSolve(*args); });
 }
 

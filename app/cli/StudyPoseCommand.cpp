@@ -1,10 +1,9 @@
 // `handeye-workbench study pose`: thesis section 4.10 (README "Pose study").
 #include "cli/Command.h"
+#include "cli/StudyOutput.h"
 #include "pose/PoseStudy.h"
 
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace hew::cli {
@@ -15,13 +14,6 @@ struct StudyPoseArgs {
   int trials = 1000;
   int azimuths = 120;
   bool quick = false;
-};
-
-class ConsoleProgress final : public ProgressSink {
- public:
-  void report(double fraction, const std::string& message) override {
-    std::cerr << "[" << static_cast<int>(100 * fraction) << "%] " << message << "\n";
-  }
 };
 
 int runStudyPose(const StudyPoseArgs& a) {
@@ -35,13 +27,7 @@ int runStudyPose(const StudyPoseArgs& a) {
     std::cerr << "error: " << why << "\n";
     return 2;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) {
-    std::cerr << "error: cannot create output directory '" << a.out << "': " << ec.message()
-              << "\n";
-    return 2;
-  }
+  if (!prepareStudyFolder(a.out)) return 2;
   ConsoleProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
   auto tables = pose::runPoseStudy(o, progress, StopToken());
@@ -51,20 +37,13 @@ int runStudyPose(const StudyPoseArgs& a) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::pair<const char*, const std::string*> files[] = {
+  const std::vector<std::pair<std::string, const std::string*>> files = {
       {"pose_accuracy.csv", &tables->accuracyCsv},
       {"pose_convergence.csv", &tables->convergenceCsv},
       {"pose_coplanar.csv", &tables->coplanarCsv},
       {"pose_ambiguity.csv", &tables->ambiguityCsv},
       {"pose_summary.md", &tables->summaryMarkdown}};
-  for (const auto& [name, text] : files) {
-    const std::filesystem::path path = std::filesystem::path(a.out) / name;
-    std::ofstream f(path);
-    if (!(f << *text)) {
-      std::cerr << "error: cannot write " << path << "\n";
-      return 2;
-    }
-  }
+  if (!writeStudyFiles(a.out, files)) return 2;
   std::cout << tables->summaryMarkdown << "\n"
             << o.rotations << " rotations per distance, " << o.azimuths
             << " azimuths per elevation, " << seconds << " s; CSV in " << a.out << "/\n";

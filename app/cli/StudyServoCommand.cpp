@@ -1,10 +1,9 @@
 // `handeye-workbench study servo`: thesis §5.7–5.8 (docs/servo.md "Study").
 #include "cli/Command.h"
+#include "cli/StudyOutput.h"
 #include "servo/ServoStudy.h"
 
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace hew::cli {
@@ -15,23 +14,10 @@ struct StudyServoArgs {
   bool quick = false;
 };
 
-class ConsoleProgress final : public ProgressSink {
- public:
-  void report(double fraction, const std::string& message) override {
-    std::cerr << "[" << static_cast<int>(100 * fraction) << "%] " << message << "\n";
-  }
-};
-
 int runStudyServo(const StudyServoArgs& a) {
   const servo::ServoStudyOptions o =
       a.quick ? servo::ServoStudyOptions::quick() : servo::ServoStudyOptions{};
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) {
-    std::cerr << "error: cannot create output directory '" << a.out << "': " << ec.message()
-              << "\n";
-    return 2;
-  }
+  if (!prepareStudyFolder(a.out)) return 2;
   ConsoleProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
   auto tables = servo::runServoStudy(o, progress, StopToken());
@@ -41,22 +27,14 @@ int runStudyServo(const StudyServoArgs& a) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::pair<const char*, const std::string*> files[] = {
+  const std::vector<std::pair<std::string, const std::string*>> files = {
       {"servo_experiments.csv", &tables->experimentsCsv},
       {"servo_traces.csv", &tables->tracesCsv},
       {"servo_sweep_depth.csv", &tables->depthSweepCsv},
       {"servo_sweep_rotation.csv", &tables->rotationSweepCsv},
       {"servo_constant_jacobian.csv", &tables->jacobianErrorCsv},
       {"servo_summary.md", &tables->summaryMarkdown}};
-  for (const auto& [name, text] : files) {
-    if (text->empty()) continue;
-    const std::filesystem::path path = std::filesystem::path(a.out) / name;
-    std::ofstream f(path);
-    if (!(f << *text)) {
-      std::cerr << "error: cannot write " << path << "\n";
-      return 2;
-    }
-  }
+  if (!writeStudyFiles(a.out, files)) return 2;
   std::cout << tables->summaryMarkdown << "\n"
             << tables->runs.size() << " servo runs and "
             << o.depthOffsetsCm.size() + o.rotationsDeg.size() << " sweep points × 2 Jacobians, "

@@ -26,31 +26,6 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigid3& x) {
-  MotionResiduals out;
-  out.rotationDeg.reserve(motions.size());
-  out.translationM.reserve(motions.size());
-  for (const Motion& m : motions) {
-    // (A X)⁻¹(X B): its angle is that between R_A R_X and R_X R_B, its translation's norm
-    // that of the difference of the two translations.
-    const Eigen::Matrix3d ax = m.camera2FromCamera1.rotation() * x.rotation();
-    const Eigen::Matrix3d xb = x.rotation() * m.gripper2FromGripper1.rotation();
-    const Eigen::Vector3d tax =
-        m.camera2FromCamera1.rotation() * x.translation() + m.camera2FromCamera1.translation();
-    const Eigen::Vector3d txb =
-        x.rotation() * m.gripper2FromGripper1.translation() + x.translation();
-    out.rotationDeg.push_back(geometry::angleBetween(ax, xb) * kDegPerRad);
-    out.translationM.push_back((tax - txb).norm());
-    out.rotationDegMean += out.rotationDeg.back();
-    out.translationMMean += out.translationM.back();
-  }
-  if (!motions.empty()) {
-    out.rotationDegMean /= static_cast<double>(motions.size());
-    out.translationMMean /= static_cast<double>(motions.size());
-  }
-  return out;
-}
-
 NoiseEstimate noiseEstimateOf(const PoseNoiseModel& n, const HandEyeOptions& o) {
   NoiseEstimate e;
   e.available = o.noiseEstimation != NoiseEstimation::None;
@@ -221,6 +196,40 @@ void finishResult(const SolveContext& c, const Rigid3& xIn, bool worldGiven, Met
 }
 
 }  // namespace
+
+MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigid3& x) {
+  MotionResiduals out;
+  double translationSq = 0.0, referenceSq = 0.0;
+  out.rotationDeg.reserve(motions.size());
+  out.translationM.reserve(motions.size());
+  for (const Motion& m : motions) {
+    // (A X)⁻¹(X B): its angle is that between R_A R_X and R_X R_B, its translation's norm
+    // that of the difference of the two translations.
+    const Eigen::Matrix3d ax = m.camera2FromCamera1.rotation() * x.rotation();
+    const Eigen::Matrix3d xb = x.rotation() * m.gripper2FromGripper1.rotation();
+    const Eigen::Vector3d tax =
+        m.camera2FromCamera1.rotation() * x.translation() + m.camera2FromCamera1.translation();
+    const Eigen::Vector3d txb =
+        x.rotation() * m.gripper2FromGripper1.translation() + x.translation();
+    out.rotationDeg.push_back(geometry::angleBetween(ax, xb) * kDegPerRad);
+    out.translationM.push_back((tax - txb).norm());
+    out.rotationDegMean += out.rotationDeg.back();
+    out.translationMMean += out.translationM.back();
+    // Tab. 2.1: (R_A − I) t_X − R_X t_B + t_A = t_AX − t_XB, against R_X t_B − t_A.
+    out.thesis.rotationSumSq += (ax - xb).squaredNorm();
+    translationSq += (tax - txb).squaredNorm();
+    referenceSq +=
+        (x.rotation() * m.gripper2FromGripper1.translation() - m.camera2FromCamera1.translation())
+            .squaredNorm();
+  }
+  if (!motions.empty()) {
+    out.rotationDegMean /= static_cast<double>(motions.size());
+    out.translationMMean /= static_cast<double>(motions.size());
+    out.thesis.available = referenceSq > 0.0;
+    out.thesis.translationRelative = referenceSq > 0.0 ? translationSq / referenceSq : 0.0;
+  }
+  return out;
+}
 
 MethodResult solveMethod(const SolveContext& c, Method method, double base, double share,
                          NoiseEstimate* noise) {

@@ -34,8 +34,8 @@ enum class MotionSet {
 const char* motionSetName(MotionSet m);  // "auto", "first", "consecutive", "all-pairs"
 
 enum class Method {
-  TsaiLenz,            // axis-angle m = tan(θ/2) n, eq. 2.40 as printed, then translation 2.6.2
-  Quaternion,          // eigenvector of the 4×4 matrix of eq. 2.41 as printed, then 2.6.2
+  TsaiLenz,            // m = tan(θ/2) n, eq. 2.40 unweighted (sign: erratum E2), then §2.6.2
+  Quaternion,          // eigenvector of the 4×4 matrix of eq. 2.41, unweighted, then §2.6.2
   Nonlinear,           // simultaneous rotation+translation, eq. 2.43, Ceres + quaternion manifold
   NonlinearReduced,    // the same objective summed exactly into 12 residuals (cf. eq. 2.44)
   TsaiLenzWeighted,    // eq. 2.40, each motion's rows weighted by its axis' inverse σ
@@ -81,11 +81,25 @@ struct SpreadResiduals {
   double translationMMean = 0.0, translationMMax = 0.0, translationMRms = 0.0;
 };
 
+// The residual metrics of the thesis' real-data tables, so that a result can be set beside
+// them. AX = XB (Tab. 2.1–2.3), over the motions the solver used, X = camera_from_gripper
+// (camera_from_base eye-to-hand):
+//   rotation      Σ‖R_A R_X − R_X R_B‖²_F
+//   translation   Σ‖(R_A − I) t_X − R_X t_B + t_A‖² / Σ‖R_X t_B − t_A‖²
+// AX = ZB (Tab. 2.4–2.5), over the samples:
+//   rotation      Σ‖R_A R_X − R_Z R_B‖²_F
+//   translation   (Σ‖R_A t_X + t_A − R_Z t_B − t_Z‖² / Σ‖R_A t_X + t_A‖²)^½
+struct ThesisResiduals {
+  bool available = false;
+  double rotationSumSq = 0.0, translationRelative = 0.0;
+};
+
 // Per-motion residuals of AX = XB: angle of (A X)⁻¹(X B) and norm of its translation.
 struct MotionResiduals {
   std::vector<double> rotationDeg;
   std::vector<double> translationM;
   double rotationDegMean = 0.0, translationMMean = 0.0;
+  ThesisResiduals thesis;  // Tab. 2.1–2.3
 };
 
 // Screw invariants of one motion (thesis eq. 2.22–2.23): a consistent sample pair has

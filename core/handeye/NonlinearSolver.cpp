@@ -216,6 +216,10 @@ Expected<NonlinearResult> solveNonlinear(const RotationTranslationProblem& pr,
   if (pr.size() < 2) return Status::degenerate("nonlinear: fewer than two motions");
   NonlinearResult out;
   residualSigmas(pr, r0, t0, &out.sigmaRotation, &out.sigmaTranslation);
+  if (options.rotationWeight > 0.0 && options.translationWeight > 0.0) {
+    out.sigmaRotation = 1.0 / options.rotationWeight;
+    out.sigmaTranslation = 1.0 / options.translationWeight;
+  }
   const double w1 = 1.0 / out.sigmaRotation, w2 = 1.0 / out.sigmaTranslation;
 
   geometry::Quat q = geometry::quaternionFromRotation(r0);

@@ -27,6 +27,10 @@ namespace hew::handeye {
 
 struct NonlinearOptions {
   bool reduced = false;
+  // Fixed weights w1 = √λ1 (per unit of axis residual) and w2 = √λ2 (per metre) instead of
+  // 1/σ̂1 and 1/σ̂2, when both are > 0. The thesis' λ1 = λ2 = 1 with lengths in mm is
+  // rotationWeight = 1, translationWeight = 1000 (the study variant "nonlinear-thesis").
+  double rotationWeight = 0.0, translationWeight = 0.0;
   int maxIterations = 100;
   // For the covariance: which absolute samples each motion joins (from, to). Motions that
   // share a sample are correlated; with this the covariance accounts for it (see .cpp).

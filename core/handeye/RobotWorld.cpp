@@ -52,7 +52,12 @@ Expected<std::pair<Eigen::Vector3d, Eigen::Vector3d>> translationsAxzb(const std
 AxzbResiduals axzbResiduals(const std::vector<Rigid3>& a, const std::vector<Rigid3>& b,
                             const Rigid3& x, const Rigid3& z) {
   AxzbResiduals r;
+  double translationSq = 0.0, referenceSq = 0.0;
   for (size_t i = 0; i < a.size(); ++i) {
+    const Rigid3 ax = a[i] * x, zb = z * b[i];
+    r.thesis.rotationSumSq += (ax.rotation() - zb.rotation()).squaredNorm();
+    translationSq += (ax.translation() - zb.translation()).squaredNorm();
+    referenceSq += ax.translation().squaredNorm();
     const Rigid3 e = (a[i] * x).inverse() * (z * b[i]);
     r.rotationDeg.push_back(geometry::rotationAngle(e.rotation()) * kDegPerRad);
     r.translationM.push_back(((a[i] * x).translation() - (z * b[i]).translation()).norm());
@@ -64,6 +69,8 @@ AxzbResiduals axzbResiduals(const std::vector<Rigid3>& a, const std::vector<Rigi
   if (!a.empty()) {
     r.rotationDegMean /= static_cast<double>(a.size());
     r.translationMMean /= static_cast<double>(a.size());
+    r.thesis.available = referenceSq > 0.0;
+    r.thesis.translationRelative = referenceSq > 0.0 ? std::sqrt(translationSq / referenceSq) : 0.0;
   }
   return r;
 }

@@ -36,6 +36,7 @@ struct RobotWorldOptions {
 struct AxzbResiduals {
   std::vector<double> rotationDeg, translationM;
   double rotationDegMean = 0.0, rotationDegMax = 0.0, translationMMean = 0.0, translationMMax = 0.0;
+  ThesisResiduals thesis;  // Tab. 2.4–2.5 (HandEyeTypes.h)
 };
 
 struct RobotWorldResult {

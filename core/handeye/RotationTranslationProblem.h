@@ -24,7 +24,7 @@ struct RotationTranslationProblem {
   // Inverse standard deviation of motion i's axes, up to a common factor: the axis of a
   // rotation by θ perturbed by a rotation error ε moves by |ε⊥| / (2 sin(θ/2)), so small
   // rotations have noisy axes; the weighted closed forms scale motion i's rows by
-  // weight[i] = sin(θ_i / 2). Empty: every motion weighs 1 (eq. 2.40–2.41 as printed).
+  // weight[i] = sin(θ_i / 2). Empty: every motion weighs 1 (eq. 2.40–2.41 unweighted).
   std::vector<double> weight;
 
   size_t size() const { return k.size(); }

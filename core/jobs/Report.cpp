@@ -53,6 +53,26 @@ std::string num(double v, int digits) {
 
 }  // namespace
 
+// The metrics of the thesis' Tab. 2.1–2.3 (handeye::ThesisResiduals), to set a result beside
+// the thesis' real-data tables.
+std::string thesisResidualsHtml(const handeye::HandEyeReport& report) {
+  std::string h =
+      "<h3>Thesis residuals (Tab. 2.1–2.3)</h3><p>Over the " +
+      std::to_string(report.diagnostics.motionCount) + " motions (" +
+      esc(report.diagnostics.motionSet) +
+      ") the solver used.</p><table><tr><th>method</th><th>Σ‖R<sub>A</sub>R<sub>X</sub> − "
+      "R<sub>X</sub>R<sub>B</sub>‖²</th><th>Σ‖(R<sub>A</sub> − I)t<sub>X</sub> − "
+      "R<sub>X</sub>t<sub>B</sub> + t<sub>A</sub>‖² / Σ‖R<sub>X</sub>t<sub>B</sub> − "
+      "t<sub>A</sub>‖²</th></tr>";
+  for (const auto& m : report.results) {
+    if (!m.ok || !m.motionResiduals.thesis.available) continue;
+    h += std::string("<tr><td>") + handeye::methodName(m.method) + "</td><td>" +
+         num(m.motionResiduals.thesis.rotationSumSq, 6) + "</td><td>" +
+         num(m.motionResiduals.thesis.translationRelative, 6) + "</td></tr>";
+  }
+  return h + "</table>";
+}
+
 std::string transformHtml(const std::string& name, const geometry::Rigid3& t,
                           const handeye::Uncertainty* sigma) {
   const Eigen::Matrix4d m = t.matrix();
@@ -198,6 +218,7 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
            "</td><td>" + num(m.timeUs / 1000.0, 2) + "</td></tr>";
     }
     h += "</table>";
+    h += thesisResidualsHtml(*r.report);
     for (const auto& w : r.report->diagnostics.warnings) h += "<p>⚠ " + esc(w) + "</p>";
   } else if (!r.solveError.empty()) {
     h += "<p><b>" +

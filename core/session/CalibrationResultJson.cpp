@@ -137,6 +137,12 @@ Expected<handeye::HandEyeReport> handEyeReportFromJson(const json& j,
         r.motionResiduals.translationMMean = m.value("translation_m_mean", 0.0);
         r.motionResiduals.rotationDeg = numbers(m, "per_motion_rotation_deg");
         r.motionResiduals.translationM = numbers(m, "per_motion_translation_m");
+        const json thesis = e.value("residuals_thesis", json());
+        if (thesis.is_object()) {
+          r.motionResiduals.thesis.available = true;
+          r.motionResiduals.thesis.rotationSumSq = thesis.value("rotation_sum_sq", 0.0);
+          r.motionResiduals.thesis.translationRelative = thesis.value("translation_relative", 0.0);
+        }
         r.uncertainty = uncertaintyFromJson(e.value("uncertainty", json::object()));
         predictionFromJson(e.value("prediction", json::object()), r);
         r.iterations = jsonInt(e, "iterations", 0, 1000000000, 0);

@@ -58,6 +58,17 @@ nlohmann::json perMotionSummary(const std::vector<double>& v) {
           {"rms", finite(v.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(v.size())))}};
 }
 
+// The thesis' table metrics (handeye::ThesisResiduals): over `count` motions (AX = XB) or
+// samples (AX = ZB).
+nlohmann::json thesisResidualsToJson(const handeye::ThesisResiduals& t, const char* tables,
+                                     size_t count) {
+  if (!t.available) return nullptr;
+  return {{"tables", tables},
+          {"rotation_sum_sq", finite(t.rotationSumSq)},
+          {"translation_relative", finite(t.translationRelative)},
+          {"terms", count}};
+}
+
 nlohmann::json motionResidualsToJson(const handeye::MotionResiduals& m) {
   nlohmann::json j = {{"rotation_deg_mean", finite(m.rotationDegMean)},
                       {"translation_m_mean", finite(m.translationMMean)}};
@@ -179,6 +190,8 @@ nlohmann::json robotWorldReportToJson(const handeye::RobotWorldReport& report,
                            {"translation_m_max", finite(r.axzb.translationMMax)},
                            {"per_sample_rotation_deg", r.axzb.rotationDeg},
                            {"per_sample_translation_m", r.axzb.translationM}};
+    e["residuals_thesis"] =
+        thesisResidualsToJson(r.axzb.thesis, "2.4-2.5", r.axzb.rotationDeg.size());
     e["uncertainty"] = uncertaintyToJson(r.uncertaintyHandEye, heName);
     e["uncertainty_world"] = uncertaintyToJson(r.uncertaintyWorld, wName);
     e["iterations"] = r.iterations;
@@ -292,6 +305,8 @@ nlohmann::json handEyeReportToJson(const handeye::HandEyeReport& report,
     e["details"] = details;
     e["residuals"] = spreadToJson(r.spread, names.spreadOf);
     e["residuals_motion"] = motionResidualsToJson(r.motionResiduals);
+    e["residuals_thesis"] = thesisResidualsToJson(r.motionResiduals.thesis, "2.1-2.3",
+                                                  r.motionResiduals.rotationDeg.size());
     e["uncertainty"] = uncertaintyToJson(r.uncertainty, names.handEye);
     e["prediction"] = predictionToJson(r);
     e["iterations"] = r.iterations;

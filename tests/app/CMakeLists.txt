@@ -28,3 +28,10 @@ if(HEW_BUILD_GUI AND TARGET hew_gui)
 endif()
 # The corpus runs the executable once per case (211 cases, about 1 s each on a loaded machine).
 set_tests_properties(app_CorpusTest PROPERTIES TIMEOUT 1800)
+# The README's generated study tables equal what the binary gives (tools/update-study-tables.sh
+# --check: every study at the README's parameters, about 3 minutes on 2 cores).
+add_test(NAME readme_study_tables
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/update-study-tables.sh --check
+          $<TARGET_FILE:handeye-workbench> ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(readme_study_tables PROPERTIES LABELS slow TIMEOUT 1200
+  ENVIRONMENT "HEW_DATASETS_DIR=${PROJECT_SOURCE_DIR}/../shared/datasets")

@@ -165,19 +165,36 @@ TEST(SolveCommand, ProjectionMatricesAndLinesOfSight) {
   EXPECT_LT(j["results"][0]["residuals"]["translation_m_mean"].get<double>(), 0.002);
 }
 
-TEST(StudyCommand, QuickRunWritesTheCsv) {
+TEST(StudyCommand, QuickRunWritesTheCsvAndTheSummary) {
   const fs::path d = tempDir() / "study";
   const auto r = run("study handeye --trials 3 --out " + d.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream in(d / "handeye-study.csv");
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(
-      header,
-      "protocol,noise,parts,x_rotation,level_pct,n,method,e_rot,e_tr_rel,failures,coverage_1sigma");
+  EXPECT_EQ(header,
+            "figure,protocol,noise,parts,x_rotation,level_pct,translation_level_pct,n,method,e_rot,"
+            "e_tr_rel,solved,failures,coverage_1sigma");
   int rows = 0;
   while (std::getline(in, line)) ++rows;
-  EXPECT_EQ(rows, (4 * 12 + 8) * 3 + (12 + 3) * 8);
+  // positions and motions: 4 × 12 + 8 cases × 4 estimators; absolute: 12 + 3 cases × 8.
+  EXPECT_EQ(rows, 2 * (4 * 12 + 8) * 4 + (12 + 3) * 8);
+  EXPECT_TRUE(fs::exists(d / "handeye-study.md"));
+  // A bad selection is refused before any work, naming the figure.
+  const auto bad = run("study handeye --figure 2.7 --out " + d.string());
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.output.find("2.7"), std::string::npos) << bad.output;
+}
+
+TEST(StudyCommand, ProjectionQuickRun) {
+  const fs::path d = tempDir() / "projstudy";
+  const auto r = run("study projection --trials 2 --out " + d.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(d / "projection-study.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 9 * 6);
 }
 
 TEST(SolveCommand, RobotWorldNamesBothFrames) {
@@ -254,6 +271,7 @@ TEST(StudyCommand, RobotWorldQuickRun) {
   int rows = -1;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, (24 + 12) * 4);
+  EXPECT_TRUE(fs::exists(d / "robot-world-study.md"));
 }
 
 TEST(SolveCommand, EyeToHandSampleAgainstItsTruth) {

@@ -13,6 +13,7 @@
 #include "../widgets/SyntheticSamples.h"
 #include "gui/MainWindow.h"
 #include "jobs/Calibration.h"
+#include "study/OpenCvPeer.h"
 #include "widgets/SceneView.h"
 #include "widgets/SnapshotFactory.h"
 
@@ -25,7 +26,6 @@
 #include <QTimer>
 #include <benchmark/benchmark.h>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
 #include <chrono>
 
@@ -120,21 +120,12 @@ void BM_StartupToFirstPaint(benchmark::State& state) {
 BENCHMARK(BM_StartupToFirstPaint)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 double opencvTsaiMs(const std::vector<handeye::PoseSample>& samples) {
-  std::vector<cv::Mat> rg, tg, rt, tt;
-  for (const auto& s : samples) {
-    cv::Mat r, t;
-    cv::eigen2cv(Eigen::Matrix3d(s.baseFromGripper.rotation()), r);
-    cv::eigen2cv(Eigen::Vector3d(s.baseFromGripper.translation()), t);
-    rg.push_back(r);
-    tg.push_back(t);
-    cv::eigen2cv(Eigen::Matrix3d(s.cameraFromTarget.rotation()), r);
-    cv::eigen2cv(Eigen::Vector3d(s.cameraFromTarget.translation()), t);
-    rt.push_back(r);
-    tt.push_back(t);
-  }
+  const auto d = peer::handEyeInput(samples);
   cv::Mat r, t;
   const auto t0 = std::chrono::steady_clock::now();
-  cv::calibrateHandEye(rg, tg, rt, tt, r, t, cv::CALIB_HAND_EYE_TSAI);
+  cv::calibrateHandEye(d.rotationGripperToBase, d.translationGripperToBase,
+                       d.rotationTargetToCamera, d.translationTargetToCamera, r, t,
+                       cv::CALIB_HAND_EYE_TSAI);
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

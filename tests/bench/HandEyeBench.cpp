@@ -6,6 +6,7 @@
 #include "geometry/Rotation.h"
 #include "handeye/HandEye.h"
 #include "handeye/RobotWorld.h"
+#include "study/OpenCvPeer.h"
 
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
@@ -107,10 +108,11 @@ void BM_MaximumLikelihood(benchmark::State& state) {
 }
 
 void BM_OpenCV(benchmark::State& state, cv::HandEyeCalibrationMethod method) {
-  const auto d = toCv(makeSamples(static_cast<int>(state.range(0))));
+  const auto d = peer::handEyeInput(makeSamples(static_cast<int>(state.range(0))));
   cv::Mat r, t;
   for (auto _ : state) {
-    cv::calibrateHandEye(d.rG, d.tG, d.rC, d.tC, r, t, method);
+    cv::calibrateHandEye(d.rotationGripperToBase, d.translationGripperToBase,
+                         d.rotationTargetToCamera, d.translationTargetToCamera, r, t, method);
     benchmark::DoNotOptimize(r.data);
   }
 }
@@ -127,13 +129,12 @@ void BM_RW_Ours(benchmark::State& state, handeye::RobotWorldMethod method) {
 }
 
 void BM_RW_OpenCV(benchmark::State& state, cv::RobotWorldHandEyeCalibrationMethod method) {
-  // OpenCV's inputs: camera_from_world (= camera_from_target) and gripper_from_base.
-  auto samples = makeSamples(static_cast<int>(state.range(0)));
-  for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
-  const auto d = toCv(samples);
+  const auto d = peer::robotWorldInput(makeSamples(static_cast<int>(state.range(0))));
   cv::Mat rz, tz, rx, tx;
   for (auto _ : state) {
-    cv::calibrateRobotWorldHandEye(d.rC, d.tC, d.rG, d.tG, rz, tz, rx, tx, method);
+    cv::calibrateRobotWorldHandEye(d.rotationWorldToCamera, d.translationWorldToCamera,
+                                   d.rotationBaseToGripper, d.translationBaseToGripper, rz, tz, rx,
+                                   tx, method);
     benchmark::DoNotOptimize(rz.data);
   }
 }

@@ -3,9 +3,10 @@
 // a random hand-eye transform and target, robot poses rotating 10–50° about random axes, and
 // noise on both measured poses of every sample (rotation vector N(0, σ_r²) per axis,
 // translation N(0, σ_t²) per axis; robot rotation error in the gripper frame, camera rotation
-// error in the camera frame). Also the bridge to OpenCV's calibrateHandEye on the same data.
+// error in the camera frame); OpenCV on the same data through core/study/OpenCvPeer.h.
 #include "geometry/Rotation.h"
 #include "handeye/HandEyeTypes.h"
+#include "study/OpenCvPeer.h"
 
 #include <opencv2/calib3d.hpp>
 
@@ -61,53 +62,15 @@ inline Scene makeScene(unsigned seed, int n, double sigmaRotation, double sigmaT
   return s;
 }
 
-inline const std::vector<std::pair<std::string, cv::HandEyeCalibrationMethod>>& openCvMethods() {
-  static const std::vector<std::pair<std::string, cv::HandEyeCalibrationMethod>> m = {
-      {"opencv-tsai", cv::CALIB_HAND_EYE_TSAI},
-      {"opencv-park", cv::CALIB_HAND_EYE_PARK},
-      {"opencv-horaud", cv::CALIB_HAND_EYE_HORAUD},
-      {"opencv-andreff", cv::CALIB_HAND_EYE_ANDREFF},
-      {"opencv-daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
-  return m;
+// The peer, through the one adapter (core/study/OpenCvPeer.h).
+inline const std::vector<peer::Named<cv::HandEyeCalibrationMethod>>& openCvMethods() {
+  return peer::openCvHandEyeMethods();
 }
 
-inline cv::Mat toCvRotation(const Eigen::Matrix3d& r) {
-  cv::Mat m(3, 3, CV_64F);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m.at<double>(i, j) = r(i, j);
-  return m;
-}
-inline cv::Mat toCvVector(const Eigen::Vector3d& t) {
-  cv::Mat m(3, 1, CV_64F);
-  for (int i = 0; i < 3; ++i) m.at<double>(i) = t(i);
-  return m;
-}
-
-// OpenCV's gripper_from_camera (its R_cam2gripper, t_cam2gripper) for eye-in-hand samples;
-// nothing when it throws or returns non-finite values.
+// OpenCV's gripper_from_camera for eye-in-hand samples; nothing when it fails.
 inline std::optional<Rigid3> openCvHandEye(const std::vector<handeye::PoseSample>& samples,
                                            cv::HandEyeCalibrationMethod method) {
-  std::vector<cv::Mat> rG, tG, rC, tC;
-  for (const auto& s : samples) {
-    rG.push_back(toCvRotation(s.baseFromGripper.rotation()));
-    tG.push_back(toCvVector(s.baseFromGripper.translation()));
-    rC.push_back(toCvRotation(s.cameraFromTarget.rotation()));
-    tC.push_back(toCvVector(s.cameraFromTarget.translation()));
-  }
-  cv::Mat r, t;
-  try {
-    cv::calibrateHandEye(rG, tG, rC, tC, r, t, method);
-  } catch (const cv::Exception&) {
-    return std::nullopt;
-  }
-  Eigen::Matrix3d re;
-  Eigen::Vector3d te;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) re(i, j) = r.at<double>(i, j);
-    te(i) = t.at<double>(i);
-  }
-  if (!re.allFinite() || !te.allFinite()) return std::nullopt;
-  return Rigid3(geometry::projectToRotation(re), te);
+  return peer::solveHandEye(samples, method);
 }
 
 }  // namespace hew::protocol

@@ -30,4 +30,8 @@ struct SolveContext {
 MethodResult solveMethod(const SolveContext& c, Method method, double base, double share,
                          NoiseEstimate* noise);
 
+// Residuals of AX = XB over `motions` for X = camera_from_gripper (camera_from_base
+// eye-to-hand): per motion, and the thesis' Tab. 2.1 metrics.
+MotionResiduals motionResidualsOf(const std::vector<Motion>& motions, const Rigid3& x);
+
 }  // namespace hew::handeye::detail

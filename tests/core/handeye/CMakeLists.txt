@@ -4,7 +4,7 @@ hew_add_gtest(handeye_test SOURCES HandEyeSolversTest.cpp ProjectionHandEyeTest.
   DEPS hew::handeye LABELS unit)
 # Issue 12's accuracy claims against OpenCV on the synthetic protocol (links OpenCV).
 hew_add_gtest(handeye_claims_test SOURCES AccuracyClaimTest.cpp
-  DEPS hew::handeye ${OpenCV_LIBS} LABELS unit)
+  DEPS hew::handeye hew::study ${OpenCV_LIBS} LABELS unit)
 target_include_directories(handeye_claims_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # Review D3: 10,000 noisy one-axis, nearly-parallel and small-angle sets (label slow).
 hew_add_gtest(handeye_degeneracy_study_test SOURCES DegeneracyStudyTest.cpp

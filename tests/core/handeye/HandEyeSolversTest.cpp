@@ -5,6 +5,7 @@
 #include "handeye/HandEye.h"
 #include "handeye/NonlinearSolver.h"
 #include "handeye/RotationSolvers.h"
+#include "handeye/detail/HandEyeMethods.h"
 
 #include <gtest/gtest.h>
 
@@ -50,6 +51,57 @@ TEST(HandEye, NoiseFreeRecoveryEveryMethodEveryMotionSet) {
       EXPECT_LT(synth::translationError(report->results[0].world, scene.baseFromTarget), 1e-9);
     }
   }
+}
+
+// The thesis' Tab. 2.1 metrics (residuals_thesis): zero on exact data; on a perturbed X the
+// rotation sum equals Σ 2(3 − tr((R_A R_X)ᵀ R_X R_B)) (‖P − Q‖²_F for rotations), and the
+// relative translation does not depend on the unit of length.
+TEST(HandEye, ThesisResidualMetrics) {
+  std::mt19937 rng(7);
+  const Rigid3 x = synth::randomRigid(rng, kPi, 0.1);
+  const auto scene = synth::makeScene(rng, 8, x);
+  HandEyeOptions o;
+  o.motions = MotionSet::First;
+  o.methods = {Method::TsaiLenz};
+  const auto exact = solveHandEye(scene.samples, o);
+  ASSERT_TRUE(exact) << exact.status().toString();
+  const auto& t = exact->results[0].motionResiduals.thesis;
+  ASSERT_TRUE(t.available);
+  EXPECT_LT(t.rotationSumSq, 1e-18);
+  EXPECT_LT(t.translationRelative, 1e-18);
+
+  // X off by 1° about some axis: the metric as the thesis defines it, from the motions.
+  const Rigid3 cameraFromGripper =
+      Rigid3(geometry::rotationFromAxisAngle(Eigen::Vector3d(0.6, 0.0, 0.8), kPi / 180.0),
+             Eigen::Vector3d(0.001, 0.0, 0.0)) *
+      x.inverse();
+  std::vector<Motion> motions;
+  double expected = 0.0;
+  for (size_t i = 1; i < scene.samples.size(); ++i) {
+    Motion m;
+    m.from = 0;
+    m.to = i;
+    m.camera2FromCamera1 =
+        scene.samples[i].cameraFromTarget * scene.samples[0].cameraFromTarget.inverse();
+    m.gripper2FromGripper1 =
+        scene.samples[i].baseFromGripper.inverse() * scene.samples[0].baseFromGripper;
+    const Eigen::Matrix3d ax = m.camera2FromCamera1.rotation() * cameraFromGripper.rotation();
+    const Eigen::Matrix3d xb = cameraFromGripper.rotation() * m.gripper2FromGripper1.rotation();
+    expected += 2.0 * (3.0 - (ax.transpose() * xb).trace());
+    motions.push_back(m);
+  }
+  const auto perturbed = detail::motionResidualsOf(motions, cameraFromGripper);
+  EXPECT_NEAR(perturbed.thesis.rotationSumSq, expected, 1e-12);
+  EXPECT_GT(perturbed.thesis.rotationSumSq, 1e-5);
+  for (auto& m : motions) {
+    m.camera2FromCamera1 =
+        Rigid3(m.camera2FromCamera1.rotation(), 1000.0 * m.camera2FromCamera1.translation());
+    m.gripper2FromGripper1 =
+        Rigid3(m.gripper2FromGripper1.rotation(), 1000.0 * m.gripper2FromGripper1.translation());
+  }
+  const Rigid3 inMm(cameraFromGripper.rotation(), 1000.0 * cameraFromGripper.translation());
+  EXPECT_NEAR(detail::motionResidualsOf(motions, inMm).thesis.translationRelative,
+              perturbed.thesis.translationRelative, 1e-12);
 }
 
 TEST(HandEye, CameraMountedHalfATurnAboutTheFlangeAxis) {

@@ -154,6 +154,10 @@ TEST(ResultJson, RoundTripIsExact) {
     EXPECT_EQ(a.spread.rotationDeg, b.spread.rotationDeg);
     EXPECT_EQ(a.uncertainty.available, b.uncertainty.available);
     EXPECT_EQ((a.uncertainty.covariance - b.uncertainty.covariance).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(a.motionResiduals.thesis.available, b.motionResiduals.thesis.available);
+    EXPECT_EQ(a.motionResiduals.thesis.rotationSumSq, b.motionResiduals.thesis.rotationSumSq);
+    EXPECT_EQ(a.motionResiduals.thesis.translationRelative,
+              b.motionResiduals.thesis.translationRelative);
   }
   EXPECT_EQ(back->report->diagnostics.invariants.size(), r.report->diagnostics.invariants.size());
   EXPECT_EQ(back->report->diagnostics.inconsistentSamples,

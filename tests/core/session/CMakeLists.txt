@@ -4,7 +4,7 @@ hew_add_gtest(sample_target_pose_test SOURCES SampleTargetPoseTest.cpp DEPS hew:
 hew_add_gtest(robot_pose_format_test SOURCES RobotPoseFormatTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(assessment_test SOURCES AssessmentTest.cpp DEPS hew::session LABELS unit)
 target_include_directories(assessment_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-hew_add_gtest(convention_check_test SOURCES ConventionCheckTest.cpp DEPS hew::session LABELS unit)
+hew_add_gtest(convention_check_test SOURCES ConventionCheckTest.cpp DEPS hew::session hew::study LABELS unit)
 target_include_directories(convention_check_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 hew_add_gtest(atomic_file_test SOURCES AtomicFileTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(image_containment_test SOURCES ImageContainmentTest.cpp DEPS hew::session LABELS unit)

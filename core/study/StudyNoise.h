@@ -1,19 +1,23 @@
 #pragma once
 // Noise and random rotations shared by the thesis' simulation studies (section 2.8's
-// "ratio": uniform in [−D/2, D/2] or Gaussian with 2σ = D).
+// "ratio": uniform in [−D/2, D/2] or Gaussian with 2σ = D, fig. 2.7).
+
+#include "geometry/Rigid3.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <random>
 
-namespace hew::cli::study {
+namespace hew::study {
 
 inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDegPerRad = 180.0 / kPi;
 
 struct Noise {
   bool gaussian = false;
-  double level = 0.0;  // D
+  double level = 0.0;  // D (or 2σ), as a fraction of the nominal amplitude
   double draw(std::mt19937& rng) const {
     if (level == 0.0) return 0.0;
     if (gaussian) return std::normal_distribution<double>(0.0, 0.5 * level)(rng);
@@ -35,4 +39,11 @@ inline Eigen::Vector3d randomDirection(std::mt19937& rng) {
   return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
 }
 
-}  // namespace hew::cli::study
+// The generator of one study case: every case has its own stream, so that a case gives the
+// same numbers whether it runs alone (a claim test), in any order or on any thread.
+inline std::mt19937 caseGenerator(std::uint32_t seed, std::uint32_t caseIndex) {
+  std::seed_seq seq{seed, caseIndex, 0x5eedu};
+  return std::mt19937(seq);
+}
+
+}  // namespace hew::study

@@ -1,0 +1,61 @@
+#include "study/StudyMarkdown.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace hew::study::md {
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "—";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << value;
+  return s.str();
+}
+
+std::string percent(double fraction, int digits) {
+  if (!std::isfinite(fraction)) return "—";
+  return fixed(100.0 * fraction, digits) + " %";
+}
+
+std::string row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const auto& c : cells) out += " " + c + " |";
+  return out + "\n";
+}
+
+std::string rule(size_t columns) {
+  std::string out = "|";
+  for (size_t i = 0; i < columns; ++i) out += "---|";
+  return out + "\n";
+}
+
+const char* verdict(bool holds) { return holds ? "reproduced" : "not reproduced"; }
+
+}  // namespace hew::study::md
+
+namespace hew::study {
+
+const char* verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::Reproduced:
+      return "reproduced";
+    case Verdict::Partly:
+      return "partly reproduced";
+    case Verdict::NotReproduced:
+      return "not reproduced";
+    case Verdict::NotTestable:
+      return "not testable";
+  }
+  return "?";
+}
+
+std::string claimsMarkdown(const std::vector<StudyClaim>& claims) {
+  std::string out;
+  for (const auto& c : claims)
+    out += "- " + c.where + ", \"" + c.statement + "\": " + c.evidence + ": **" +
+           verdictName(c.verdict) + "**.\n";
+  return out;
+}
+
+}  // namespace hew::study
