@@ -42,6 +42,7 @@ int runStudyPose(const StudyPoseArgs& a) {
       {"pose_convergence.csv", &tables->convergenceCsv},
       {"pose_coplanar.csv", &tables->coplanarCsv},
       {"pose_ambiguity.csv", &tables->ambiguityCsv},
+      {"pose_iterations.csv", &tables->iterationsCsv},
       {"pose_summary.md", &tables->summaryMarkdown}};
   if (!writeStudyFiles(a.out, files)) return 2;
   std::cout << tables->summaryMarkdown << "\n"

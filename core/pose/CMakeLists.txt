@@ -6,5 +6,7 @@ hew_core_library(pose
     PinholeIntrinsics.cpp PoseTypes.cpp OrthogonalRotation.cpp Reprojection.cpp
     detail/PointIteration.cpp detail/CoplanarRoots.cpp detail/PointPoseCommon.cpp
     WeakPerspectivePose.cpp ParaperspectivePose.cpp LinePose.cpp NonlinearPose.cpp
-    OpenCvPose.cpp GaussNewtonRefinement.cpp PoseSolver.cpp PoseStudy.cpp
+    OpenCvPose.cpp GaussNewtonRefinement.cpp PoseSolver.cpp PoseStudy.cpp PoseStudyNumbers.cpp
+    PoseStudySummary.cpp PoseStudyClaims.cpp PoseStudyConvergenceClaims.cpp
+    PoseStudyCoplanarClaims.cpp
   DEPS hew::geometry Ceres::ceres ${OpenCV_LIBS})

@@ -121,6 +121,8 @@ Expected<PoseResult> lineIteration(LineProjection projection, const LinePoseInpu
   const Eigen::Vector3d u = eig.eigenvectors().col(0);
 
   // G of eq. (4.17): rows [a W_iᵀ, b W_iᵀ] then [a V_iᵀ, b V_iᵀ]; coplanar: + [uᵀ 0], [0 uᵀ].
+  // The same G serves (4.37)–(4.39): the "v_i" of (4.38) is V_i (thesis erratum E6,
+  // docs/thesis-errata.md).
   const int rows = 2 * n + (coplanar ? 2 : 0);
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(rows, 6);
   for (int i = 0; i < n; ++i) {
@@ -279,7 +281,7 @@ Expected<PoseResult> lineIteration(LineProjection projection, const LinePoseInpu
     total += st.iterations;
     if (st.alive && (st.converged || stopAfter > 0)) order.push_back(&st);
   }
-  result.iterations = coplanar ? total - 1 : total;
+  result.iterations = result.iterationsRun = coplanar ? total - 1 : total;
   std::sort(order.begin(), order.end(),
             [](const LineState* a, const LineState* b) { return a->error < b->error; });
   for (const LineState* st : order) {

@@ -120,7 +120,7 @@ Expected<PoseResult> refinePose(const std::vector<Eigen::Vector3d>& model,
   PoseResult r;
   r.method = "nonlinear";
   r.cameraFromObject = s.pose;
-  r.iterations = s.iterations;
+  r.iterations = r.iterationsRun = s.iterations;
   r.converged = s.converged;
   r.reprojectionRmsPx = e.rmsPx;
   r.reprojectionMaxPx = e.maxPx;
@@ -132,10 +132,12 @@ Expected<PoseResult> estimateNonlinearPose(const std::vector<Eigen::Vector3d>& m
                                            const PinholeIntrinsics& k, const PoseOptions& options) {
   if (Status s = detail::checkPointInput(model, pixels, k, options); !s) return s;
   const std::vector<Eigen::Vector2d> normalised = normalisePixels(k, pixels);
-  // Start: the first paraperspective iteration (thesis, table 4.1).
+  // Start: the first paraperspective iteration (thesis, table 4.1), as a rotation.
+  PoseOptions startOptions = options;
+  startOptions.orthogonalizeAtConvergence = true;
   const detail::PointIterationResult first =
       detail::iteratePoints(detail::Projection::Paraperspective, model.data(), normalised.data(),
-                            static_cast<int>(model.size()), options, 1);
+                            static_cast<int>(model.size()), startOptions, 1);
   if (first.state == detail::PointIterationResult::State::Degenerate)
     return Status::degenerate(first.message);
   if (first.count == 0)
@@ -179,6 +181,7 @@ Expected<PoseResult> estimateNonlinearPose(const std::vector<Eigen::Vector3d>& m
     result.ambiguous = result.solutions[0].reprojectionMaxPx < options.ambiguityThresholdPx &&
                        result.solutions[1].reprojectionMaxPx < options.ambiguityThresholdPx;
   if (!result.coplanar) result.solutions.clear();
+  result.iterationsRun = result.iterations;
   return detail::acceptFit(std::move(result), options);
 }
 
@@ -235,6 +238,7 @@ Expected<PoseResult> estimateNonlinearLinePose(const LinePoseInput& input,
     result.ambiguous = result.solutions[0].reprojectionMaxPx < options.ambiguityThresholdPx &&
                        result.solutions[1].reprojectionMaxPx < options.ambiguityThresholdPx;
   if (!result.coplanar) result.solutions.clear();
+  result.iterationsRun = result.iterations;
   return detail::acceptFit(std::move(result), options);
 }
 

@@ -11,9 +11,11 @@ Expected<PoseResult> estimateParaperspectivePose(const std::vector<Eigen::Vector
                                                  const std::vector<Eigen::Vector2d>& pixels,
                                                  const PinholeIntrinsics& intrinsics,
                                                  const PoseOptions& options) {
-  return detail::linearPointPose(
-      detail::Projection::Paraperspective, pointsInObject, pixels, intrinsics, options,
-      options.orthogonalizeEachIteration ? "paraperspective-orthogonal" : "paraperspective");
+  const char* method = options.orthogonalizeEachIteration   ? "paraperspective-orthogonal"
+                       : options.orthogonalizeAtConvergence ? "paraperspective"
+                                                            : "paraperspective-raw-rows";
+  return detail::linearPointPose(detail::Projection::Paraperspective, pointsInObject, pixels,
+                                 intrinsics, options, method);
 }
 
 Expected<PoseResult> estimateRefinedParaperspectivePose(
@@ -26,6 +28,7 @@ Expected<PoseResult> estimateRefinedParaperspectivePose(
   // looser ε tolerance (1e-4).
   PoseOptions linear = options;
   linear.epsilonTolerance = std::max(options.epsilonTolerance, 1e-4);
+  linear.orthogonalizeAtConvergence = true;  // Gauss–Newton starts from a rotation
   detail::PointIterationResult it = detail::iteratePoints(
       detail::Projection::Paraperspective, pointsInObject.data(), normalised.data(), n, linear);
   if (it.state == detail::PointIterationResult::State::Converged)
@@ -37,7 +40,10 @@ Expected<PoseResult> estimateRefinedParaperspectivePose(
       it.rotation[s] = g.cameraFromObject.rotation();
       it.translation[s] = g.cameraFromObject.translation();
       it.branchIterations[s] += g.iterations;
-      if (!it.coplanar) it.iterations += g.iterations;
+      if (!it.coplanar) {
+        it.iterations += g.iterations;
+        it.iterationsRun += g.iterations;
+      }
     }
   // Refined, the mirror branch of a coplanar model may reach the same minimum.
   if (it.count == 2 && (it.rotation[0] - it.rotation[1]).norm() < 1e-7 &&

@@ -4,7 +4,8 @@
 // system (4.33), i and j from (4.31)–(4.32); P_0 is the point whose image is nearest the
 // image centroid (section 4.9). Coplanar models (section 4.5.3): I₀, J₀ in the plane, λ and
 // μ from the biquadratic (4.36), both branches of fig. 4.8 returned in `solutions`.
-// options.orthogonalizeEachIteration applies section 4.7 at every iteration.
+// options.orthogonalizeEachIteration applies section 4.7 at every iteration;
+// options.orthogonalizeAtConvergence = false returns the raw rows (fig. 4.12a's plain curve).
 
 #include "base/Status.h"
 #include "pose/PinholeIntrinsics.h"

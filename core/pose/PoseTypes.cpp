@@ -16,6 +16,7 @@ bool PoseOptions::check(std::string* why) const {
     return fail("planarityThreshold must be in [0, 1)");
   if (!(collinearityThreshold > 0.0 && collinearityThreshold < 1.0))
     return fail("collinearityThreshold must be in (0, 1)");
+  if (coplanarStallIterations < 0) return fail("coplanarStallIterations must be >= 0 (0 disables)");
   if (!(ambiguityThresholdPx > 0.0)) return fail("ambiguityThresholdPx must be positive");
   if (!(maxReprojectionRmsPx >= 0.0)) return fail("maxReprojectionRmsPx must be >= 0 (0 disables)");
   if (nonlinearMaxIterations < 1) return fail("nonlinearMaxIterations must be at least 1");

@@ -13,6 +13,10 @@ namespace hew::pose {
 enum class ReferencePointRule {
   ClosestToImageCentroid,  // section 4.9: the image point nearest the centroid of the image points
   First,                   // the first correspondence (DeMenthon's original choice)
+  // The image point nearest the principal point: the model point on (or nearest to) the
+  // optical axis. With P_0 on the axis x0 = y0 = 0 and the weak-perspective and
+  // paraperspective iterations coincide (section 4.10.2, fig. 4.19).
+  ClosestToOpticalAxis,
 };
 
 struct PoseOptions {
@@ -22,6 +26,12 @@ struct PoseOptions {
   // Section 4.7: replace (i, j, k) by the nearest rotation (quaternion method) at every
   // iteration. Off: the rows are orthogonalised once, on the converged pose.
   bool orthogonalizeEachIteration = false;
+  // With orthogonalizeEachIteration off: false returns the thesis' raw rows (i, j and k = i × j
+  // or eq. 4.33's k; for a non-coplanar model not orthogonal: the plain curve of fig. 4.12a)
+  // in cameraFromObject.rotation(), which is then NOT a rotation (for the section 4.7 study
+  // only; method "...-raw-rows"). Honoured by the weak-perspective and paraperspective point
+  // methods; the refined and nonlinear methods and the line methods always orthogonalise.
+  bool orthogonalizeAtConvergence = true;
   ReferencePointRule reference = ReferencePointRule::ClosestToImageCentroid;
   // The model is treated as coplanar (section 4.5.3) when the smallest singular value of P
   // divided by the largest is below this.
@@ -31,6 +41,12 @@ struct PoseOptions {
   // Coplanar: both poses are "acceptable" (ambiguous) when every residual of each is below
   // this, in pixels (section 4.10.2's definition with the noise amplitude).
   double ambiguityThresholdPx = 1.0;
+  // Coplanar (fig. 4.8): a branch whose max |Δε_i| fails to shrink by 1 % from one iteration
+  // to the next for this many consecutive iterations is abandoned as diverging (the thesis:
+  // "soit on retrouve l'une des deux poses, soit le processus itératif diverge"). It catches
+  // the two-cycle in which a bad branch alternates between the two roots of eq. (4.36)
+  // forever. 0: only the growth rule (8 consecutive growing changes, or a change > 1e3).
+  int coplanarStallIterations = 10;
   // A pose whose RMS reprojection error exceeds this (pixels) is refused as Degenerate: the
   // image points do not fit the model (wrong ids, points behind the camera, wrong
   // intrinsics). 0 disables the check.
@@ -52,7 +68,13 @@ struct PoseSolution {
 
 struct PoseResult {
   geometry::Rigid3 cameraFromObject;  // the best pose
-  int iterations = 0;                 // coplanar: N_a + N_b − 1 (section 4.5.3)
+  // Linear point methods: iterations of the branches that converged (coplanar: N_a + N_b − 1
+  // when both do, section 4.5.3; a branch abandoned as diverging or out of iterations is not
+  // counted). Line methods: N_a + N_b − 1 over both branches. Nonlinear: solver iterations.
+  int iterations = 0;
+  // Every iteration run, abandoned coplanar branches included (the work done); equal to
+  // `iterations` for non-coplanar models and for the nonlinear and OpenCV methods.
+  int iterationsRun = 0;
   bool converged = false;
   double reprojectionRmsPx = 0.0;
   double reprojectionMaxPx = 0.0;

@@ -8,8 +8,11 @@ Expected<PoseResult> estimateWeakPerspectivePose(const std::vector<Eigen::Vector
                                                  const std::vector<Eigen::Vector2d>& pixels,
                                                  const PinholeIntrinsics& intrinsics,
                                                  const PoseOptions& options) {
-  return detail::linearPointPose(detail::Projection::WeakPerspective, pointsInObject, pixels,
-                                 intrinsics, options, "weak-perspective");
+  return detail::linearPointPose(
+      detail::Projection::WeakPerspective, pointsInObject, pixels, intrinsics, options,
+      options.orthogonalizeEachIteration || options.orthogonalizeAtConvergence
+          ? "weak-perspective"
+          : "weak-perspective-raw-rows");
 }
 
 }  // namespace hew::pose

@@ -173,7 +173,7 @@ TEST(StudyPose, QuickRunWritesTables) {
   std::string out;
   ASSERT_EQ(run("study pose --quick --out " + dir.string(), &out), 0) << out;
   for (const char* name : {"pose_accuracy.csv", "pose_convergence.csv", "pose_coplanar.csv",
-                           "pose_ambiguity.csv", "pose_summary.md"})
+                           "pose_ambiguity.csv", "pose_iterations.csv", "pose_summary.md"})
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   std::ifstream acc(dir / "pose_accuracy.csv");
   std::string header, line;
@@ -190,14 +190,16 @@ TEST(StudyPose, QuickRunWritesTables) {
       std::string f;
       std::vector<std::string> cols;
       while (std::getline(ss, f, ',')) cols.push_back(f);
-      ASSERT_EQ(cols.size(), 9u);
+      ASSERT_EQ(cols.size(), 11u);
       EXPECT_LT(std::stod(cols[6]), 5.0);
       EXPECT_GT(std::stod(cols[6]), 0.0);
     }
   }
   EXPECT_TRUE(sawPara);
-  EXPECT_EQ(rows, 7 * 13 * 8);  // 7 object/noise configurations × 13 distances × 8 methods
-  EXPECT_NE(out.find("| claim"), std::string::npos);
+  // 7 object/noise configurations × 13 distances × 9 methods (the raw-rows variant of §4.7)
+  EXPECT_EQ(rows, 7 * 13 * 9);
+  EXPECT_NE(out.find("| figure | thesis' claim | protocol | measured here | verdict |"),
+            std::string::npos);
 }
 
 }  // namespace

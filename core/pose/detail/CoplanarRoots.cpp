@@ -6,7 +6,7 @@ namespace hew::pose::detail {
 
 PlaneRoots coplanarRoots(double x0, double y0, const Eigen::Vector3d& i0,
                          const Eigen::Vector3d& j0) {
-  // Notation of eq. (4.36).
+  // Notation of eq. (4.36), without its unused b (thesis erratum E5, docs/thesis-errata.md).
   const double a = x0 * y0 / (1.0 + x0 * x0);
   const double g = (1.0 + y0 * y0) / (1.0 + x0 * x0);
   const double c = i0.dot(j0);

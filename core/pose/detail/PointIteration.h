@@ -19,9 +19,13 @@ struct PointIterationResult {
   std::string message;  // why, when not converged
   bool coplanar = false;
   int reference = -1;
-  int iterations = 0;           // non-coplanar: iterations; coplanar: N_a + N_b − 1
-  int count = 0;                // poses returned (coplanar: up to 2, best first by image error)
-  Eigen::Matrix3d rotation[2];  // cameraFromObject, orthonormal
+  // Non-coplanar: iterations. Coplanar: of the branches that converged, N_a + N_b − 1 when
+  // both do (section 4.5.3); iterationsRun adds the abandoned branches.
+  int iterations = 0;
+  int iterationsRun = 0;
+  int count = 0;  // poses returned (coplanar: up to 2, best first by image error)
+  // cameraFromObject; orthonormal unless options.orthogonalizeAtConvergence is off (raw rows)
+  Eigen::Matrix3d rotation[2];
   Eigen::Vector3d translation[2];
   int branchIterations[2] = {0, 0};
   double meanImageError[2] = {0.0, 0.0};  // normalised units

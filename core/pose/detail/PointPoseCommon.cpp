@@ -63,6 +63,7 @@ Expected<PoseResult> pointResult(const PointIterationResult& it,
   PoseResult result;
   result.method = method;
   result.iterations = it.iterations;
+  result.iterationsRun = it.iterationsRun;
   result.converged = true;
   result.coplanar = it.coplanar;
   result.referencePoint = it.reference;

@@ -46,9 +46,8 @@ std::vector<Rigid3> motionsFromPositions(std::mt19937& rng, int n) {
   for (;;) {
     const auto positions = cameraPositions(rng, n + 1);
     std::vector<Rigid3> motions;
-    for (int i = 0; i < n; ++i)
-      motions.push_back(positions[static_cast<size_t>(i + 1)] *
-                        positions[static_cast<size_t>(i)].inverse());
+    for (size_t i = 0; i + 1 < positions.size(); ++i)
+      motions.push_back(positions[i + 1] * positions[i].inverse());
     if (n != 2 || axesSeparated(motions[0], motions[1], 30.0)) return motions;
   }
 }
