@@ -3,9 +3,6 @@
 #include "cli/StudyOutput.h"
 #include "study/HandEyeStudy.h"
 
-#include <chrono>
-#include <iostream>
-
 namespace hew::cli {
 
 namespace {
@@ -24,28 +21,8 @@ int runStudy(StudyArgs a) {
                                     : p == "motions" ? study::HandEyeProtocol::Motions
                                                      : study::HandEyeProtocol::Absolute);
   }
-  if (std::string why; !a.options.check(&why)) {
-    std::cerr << "error: " << why << "\n";
-    return 2;
-  }
-  if (!prepareStudyFolder(a.out)) return 2;
-  ConsoleProgress progress;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto rows = study::runHandEyeStudy(a.options, progress, StopToken());
-  if (!rows) {
-    std::cerr << "error: " << rows.status().message() << "\n";
-    return rows.status().code() == StatusCode::InvalidInput ? 2 : 1;
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string csv = study::handEyeStudyCsv(*rows);
-  const std::string summary = study::handEyeStudyMarkdown(*rows);
-  if (!writeStudyFiles(a.out, {{"handeye-study.csv", &csv}, {"handeye-study.md", &summary}}))
-    return 2;
-  std::cout << summary << "\n"
-            << a.options.trials << " configurations per point, " << seconds << " s; CSV in "
-            << a.out << "/\n";
-  return 0;
+  return runRowStudy(a.options, a.out, "handeye-study", study::runHandEyeStudy,
+                     study::handEyeStudyCsv, study::handEyeStudyMarkdown);
 }
 
 }  // namespace

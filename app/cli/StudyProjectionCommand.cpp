@@ -4,9 +4,6 @@
 #include "cli/StudyOutput.h"
 #include "study/ProjectionStudy.h"
 
-#include <chrono>
-#include <iostream>
-
 namespace hew::cli {
 
 namespace {
@@ -17,28 +14,8 @@ struct Args {
 };
 
 int runStudy(const Args& a) {
-  if (std::string why; !a.options.check(&why)) {
-    std::cerr << "error: " << why << "\n";
-    return 2;
-  }
-  if (!prepareStudyFolder(a.out)) return 2;
-  ConsoleProgress progress;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto rows = study::runProjectionStudy(a.options, progress, StopToken());
-  if (!rows) {
-    std::cerr << "error: " << rows.status().message() << "\n";
-    return rows.status().code() == StatusCode::InvalidInput ? 2 : 1;
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string csv = study::projectionStudyCsv(*rows);
-  const std::string summary = study::projectionStudyMarkdown(*rows);
-  if (!writeStudyFiles(a.out, {{"projection-study.csv", &csv}, {"projection-study.md", &summary}}))
-    return 2;
-  std::cout << summary << "\n"
-            << a.options.trials << " configurations per row, " << seconds << " s; CSV in " << a.out
-            << "/\n";
-  return 0;
+  return runRowStudy(a.options, a.out, "projection-study", study::runProjectionStudy,
+                     study::projectionStudyCsv, study::projectionStudyMarkdown);
 }
 
 }  // namespace

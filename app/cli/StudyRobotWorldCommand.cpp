@@ -3,9 +3,6 @@
 #include "cli/StudyOutput.h"
 #include "study/RobotWorldStudy.h"
 
-#include <chrono>
-#include <iostream>
-
 namespace hew::cli {
 
 namespace {
@@ -16,29 +13,8 @@ struct Args {
 };
 
 int runStudy(const Args& a) {
-  if (std::string why; !a.options.check(&why)) {
-    std::cerr << "error: " << why << "\n";
-    return 2;
-  }
-  if (!prepareStudyFolder(a.out)) return 2;
-  ConsoleProgress progress;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto rows = study::runRobotWorldStudy(a.options, progress, StopToken());
-  if (!rows) {
-    std::cerr << "error: " << rows.status().message() << "\n";
-    return rows.status().code() == StatusCode::InvalidInput ? 2 : 1;
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string csv = study::robotWorldStudyCsv(*rows);
-  const std::string summary = study::robotWorldStudyMarkdown(*rows);
-  if (!writeStudyFiles(a.out,
-                       {{"robot-world-study.csv", &csv}, {"robot-world-study.md", &summary}}))
-    return 2;
-  std::cout << summary << "\n"
-            << a.options.trials << " configurations per point, " << seconds << " s; CSV in "
-            << a.out << "/\n";
-  return 0;
+  return runRowStudy(a.options, a.out, "robot-world-study", study::runRobotWorldStudy,
+                     study::robotWorldStudyCsv, study::robotWorldStudyMarkdown);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "study/StudyMarkdown.h"
 #include "study/StudyNoise.h"
 #include "study/detail/CaseRunner.h"
+#include "study/detail/Coverage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,19 +41,6 @@ Rigid3 perturb(std::mt19937& rng, const Rigid3& t, const Noise& axis, const Nois
   const auto aa = geometry::axisAngleFromRotation(t.rotation());
   const Eigen::Vector3d n = (aa.axis + axis.vec(rng)).normalized();
   return {geometry::rotationFromAxisAngle(n, aa.angle), t.translation() + nominal * trans.vec(rng)};
-}
-
-void addCoverage(const handeye::RobotWorldResult& res, const Rigid3& gripperFromCamera,
-                 Accumulator& a) {
-  if (!res.uncertaintyHandEye.available) return;
-  const Eigen::Vector3d w = geometry::rotationVectorFromRotation(
-      gripperFromCamera.rotation() * res.handEye.rotation().transpose());
-  const Eigen::Vector3d dt = gripperFromCamera.translation() - res.handEye.translation();
-  for (int k = 0; k < 6; ++k) {
-    const double e = k < 3 ? w(k) : dt(k - 3);
-    a.coverageHits += std::abs(e) <= std::sqrt(res.uncertaintyHandEye.covariance(k, k)) ? 1 : 0;
-    ++a.coverageTotal;
-  }
 }
 
 void trial(const RobotWorldCase& c, std::mt19937& rng, std::vector<Accumulator>& acc) {
@@ -95,7 +83,9 @@ void trial(const RobotWorldCase& c, std::mt19937& rng, std::vector<Accumulator>&
     const auto& res = report->results[m];
     // Eye-in-hand: handEye = gripper_from_camera = X⁻¹, world = base_from_target = Z⁻¹.
     acc[m].add(res.handEye.inverse(), x, res.world.inverse(), z);
-    if (m == 1) addCoverage(res, x.inverse(), acc[m]);
+    if (m == 1)
+      detail::addCoverage(res.uncertaintyHandEye, res.handEye, x.inverse(), &acc[m].coverageHits,
+                          &acc[m].coverageTotal);
   }
   const auto input = peer::robotWorldInput(samples);
   const auto& methods = peer::openCvRobotWorldMethods();

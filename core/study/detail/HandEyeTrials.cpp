@@ -6,6 +6,7 @@
 #include "handeye/RotationSolvers.h"
 #include "study/OpenCvPeer.h"
 #include "study/StudyNoise.h"
+#include "study/detail/Coverage.h"
 
 #include <cmath>
 
@@ -132,21 +133,6 @@ void motionTrial(const std::vector<Rigid3>& as, const Rigid3& x, const Noise& ro
   }
 }
 
-// The per-axis coverage of a reported 1σ on gripperFromCamera.
-void addCoverage(const handeye::MethodResult& r, const Rigid3& gripperFromCamera,
-                 MethodAccumulator& a) {
-  if (!r.uncertainty.available) return;
-  // Error in the reported tangent space: R = Exp(ω) R̂, t = t̂ + δt.
-  const Eigen::Vector3d w = geometry::rotationVectorFromRotation(gripperFromCamera.rotation() *
-                                                                 r.handEye.rotation().transpose());
-  const Eigen::Vector3d dt = gripperFromCamera.translation() - r.handEye.translation();
-  for (int k = 0; k < 6; ++k) {
-    const double e = k < 3 ? w(k) : dt(k - 3);
-    a.coverageHits += std::abs(e) <= std::sqrt(r.uncertainty.covariance(k, k)) ? 1 : 0;
-    ++a.coverageTotal;
-  }
-}
-
 // Absolute poses perturbed (Gaussian, rotation vector and translation), every method on
 // the same samples: ours on all pairs (as OpenCV builds its motions), OpenCV's five.
 void absoluteTrial(const HandEyeCase& c, const Noise& rotNoise, const Noise& trNoise,
@@ -183,7 +169,9 @@ void absoluteTrial(const HandEyeCase& c, const Noise& rotNoise, const Noise& trN
       continue;
     }
     acc[m].add(report->results[m].handEye.inverse(), x);
-    if (m == 2) addCoverage(report->results[m], x.inverse(), acc[m]);
+    if (m == 2)
+      addCoverage(report->results[m].uncertainty, report->results[m].handEye, x.inverse(),
+                  &acc[m].coverageHits, &acc[m].coverageTotal);
   }
   const auto input = peer::handEyeInput(samples);
   const auto& methods = peer::openCvHandEyeMethods();
