@@ -60,6 +60,25 @@ std::string robotWorldResidualTable(const handeye::RobotWorldReport& report) {
         md::row({handeye::robotWorldMethodName(r.method), md::fixed(r.axzb.thesis.rotationSumSq, 6),
                  md::fixed(r.axzb.thesis.translationRelative, 6)});
   }
+  // Tab. 2.4–2.5's reading: the nonlinear method's translation residual is the smaller (its
+  // rotation residual may be the larger: it minimises both together).
+  const handeye::RobotWorldResult* linear = nullptr;
+  const handeye::RobotWorldResult* nonlinear = nullptr;
+  for (const auto& r : report.results) {
+    if (!r.ok) continue;
+    if (r.method == handeye::RobotWorldMethod::Linear) linear = &r;
+    if (r.method == handeye::RobotWorldMethod::Nonlinear) nonlinear = &r;
+  }
+  if (linear != nullptr && nonlinear != nullptr) {
+    const double lin = linear->axzb.thesis.translationRelative;
+    const double non = nonlinear->axzb.thesis.translationRelative;
+    out +=
+        "\n- Tab. 2.4–2.5, \"the nonlinear method's translation residual is smaller than the "
+        "linear one's\": " +
+        md::fixed(non, 6) + " against " + md::fixed(lin, 6) + ": **" +
+        verdictName(non < lin ? Verdict::Reproduced : Verdict::NotReproduced) +
+        "** on these data.\n";
+  }
   return out;
 }
 

@@ -44,30 +44,6 @@ std::vector<handeye::PoseSample> makeSamples(int n) {
   return s;
 }
 
-struct CvData {
-  std::vector<cv::Mat> rG, tG, rC, tC;
-};
-
-CvData toCv(const std::vector<handeye::PoseSample>& samples) {
-  CvData d;
-  for (const auto& s : samples) {
-    cv::Mat r1(3, 3, CV_64F), t1(3, 1, CV_64F), r2(3, 3, CV_64F), t2(3, 1, CV_64F);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        r1.at<double>(i, j) = s.baseFromGripper.rotation()(i, j);
-        r2.at<double>(i, j) = s.cameraFromTarget.rotation()(i, j);
-      }
-      t1.at<double>(i) = s.baseFromGripper.translation()(i);
-      t2.at<double>(i) = s.cameraFromTarget.translation()(i);
-    }
-    d.rG.push_back(r1);
-    d.tG.push_back(t1);
-    d.rC.push_back(r2);
-    d.tC.push_back(t2);
-  }
-  return d;
-}
-
 void BM_Ours(benchmark::State& state, handeye::Method method, handeye::MotionSet set) {
   const auto samples = makeSamples(static_cast<int>(state.range(0)));
   handeye::HandEyeOptions o;

@@ -6,6 +6,7 @@
 #include "study/HandEyeStudy.h"
 #include "study/OpenCvPeer.h"
 #include "study/ProjectionStudy.h"
+#include "study/ResidualTables.h"
 #include "study/RobotWorldStudy.h"
 #include "study/StudyNoise.h"
 #include "study/detail/HandEyeTrials.h"
@@ -246,6 +247,52 @@ TEST(ProjectionStudy, ExactWithoutNoiseAndProjectiveFormulationAheadWithNoise) {
   o.cases = {{2, 0.1, 0.0, 0.0}};
   std::string why;
   EXPECT_FALSE(o.check(&why));
+}
+
+}  // namespace
+}  // namespace hew::study
+
+namespace hew::study {
+namespace {
+
+// `solve --thesis-table`: one row per method solved, and the thesis' reading of its tables
+// as a verdict computed from those rows.
+TEST(ResidualTables, RowsPerMethodAndTheThesisReading) {
+  std::mt19937 rng(5);
+  const Rigid3 gripperFromCamera(geometry::rotationFromAxisAngle(randomDirection(rng), 0.5),
+                                 Eigen::Vector3d(0.05, 0.02, 0.1));
+  const Rigid3 baseFromTarget(geometry::rotationFromAxisAngle(randomDirection(rng), 1.0),
+                              Eigen::Vector3d(0.6, 0.1, 0.2));
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<handeye::PoseSample> samples;
+  for (int i = 0; i < 8; ++i) {
+    const Rigid3 baseFromGripper(geometry::rotationFromAxisAngle(randomDirection(rng), 0.6),
+                                 Eigen::Vector3d(0.3, 0.0, 0.4) + 0.1 * randomDirection(rng));
+    const Rigid3 exact = (baseFromGripper * gripperFromCamera).inverse() * baseFromTarget;
+    samples.push_back(
+        {std::to_string(i), baseFromGripper,
+         Rigid3(exact.rotation(),
+                exact.translation() + 0.001 * Eigen::Vector3d(g(rng), g(rng), g(rng)))});
+  }
+  handeye::HandEyeOptions o;
+  o.motions = handeye::MotionSet::First;
+  o.methods = {handeye::Method::TsaiLenz, handeye::Method::Quaternion, handeye::Method::Nonlinear};
+  o.validate = false;
+  const auto report = handeye::solveHandEye(samples, o);
+  ASSERT_TRUE(report) << report.status().message();
+  const std::string table = handEyeResidualTable(*report, "AX = XB");
+  EXPECT_NE(table.find("AX = XB, 7 motions (first)"), std::string::npos) << table;
+  for (const char* m : {"| tsai-lenz |", "| quaternion |", "| nonlinear |"})
+    EXPECT_NE(table.find(m), std::string::npos) << m << "\n" << table;
+  EXPECT_NE(table.find("\"the nonlinear method gives the most precise translation\""),
+            std::string::npos)
+      << table;
+  handeye::RobotWorldOptions rw;
+  const auto world = handeye::solveRobotWorld(samples, rw);
+  ASSERT_TRUE(world) << world.status().message();
+  const std::string rwTable = robotWorldResidualTable(*world);
+  EXPECT_NE(rwTable.find("| zhuang-linear |"), std::string::npos) << rwTable;
+  EXPECT_NE(rwTable.find("Tab. 2.4–2.5"), std::string::npos) << rwTable;
 }
 
 }  // namespace
