@@ -9,7 +9,7 @@
 # app_StudyTablesTest runs it so).
 #
 #   tools/update-study-tables.sh [--check] [BINARY] [README]
-#   (defaults: build/default/app/handeye-workbench, README.md; about 3 minutes on 2 cores)
+#   (defaults: build/default/app/handeye-workbench, README.md; about 70 s on 2 cores)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 check=0

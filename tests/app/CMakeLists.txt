@@ -29,7 +29,7 @@ endif()
 # The corpus runs the executable once per case (211 cases, about 1 s each on a loaded machine).
 set_tests_properties(app_CorpusTest PROPERTIES TIMEOUT 1800)
 # The README's generated study tables equal what the binary gives (tools/update-study-tables.sh
-# --check: every study at the README's parameters, about 3 minutes on 2 cores).
+# --check: every study at the README's parameters, about 70 s on 2 cores).
 add_test(NAME readme_study_tables
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/update-study-tables.sh --check
           $<TARGET_FILE:handeye-workbench> ${PROJECT_SOURCE_DIR}/README.md)
