@@ -1,6 +1,7 @@
 #include "PoseTestData.h"
 
 #include "geometry/Rotation.h"
+#include "pose/detail/PoseStudyScenes.h"
 
 #include <cmath>
 
@@ -15,14 +16,8 @@ PinholeIntrinsics testIntrinsics() {
   return k;
 }
 
-Eigen::Matrix3d randomEulerRotation(std::mt19937& rng) {
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
-  const double a = angle(rng), b = angle(rng), c = angle(rng);
-  return (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(c, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
+// The study's Euler draw (section 4.10.1), so that tests and study sample alike.
+Eigen::Matrix3d randomEulerRotation(std::mt19937& rng) { return detail::study::eulerRotation(rng); }
 
 Scene makeScene(const std::vector<Eigen::Vector3d>& model, const geometry::Rigid3& pose,
                 const PinholeIntrinsics& k, double noise, std::mt19937* rng) {
