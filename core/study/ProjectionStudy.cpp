@@ -186,7 +186,8 @@ bool ProjectionStudyOptions::check(std::string* why) const {
   });
   if (trials >= 1 && trials <= 1000000 && threads >= 0 && casesOk) return true;
   if (why != nullptr)
-    *why = "trials must be from 1 to 1000000 (not " + std::to_string(trials) + ") and threads ≥ 0";
+    *why = "trials must be from 1 to 1000000 (not " + std::to_string(trials) +
+           "), threads ≥ 0, and each case's n from 3 to 100 with noise ≥ 0";
   return false;
 }
 
