@@ -43,7 +43,7 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   auto* methodsBox = new QGridLayout;
   const char* labels[kMethodCount] = {"Tsai–Lenz, weighted (2.40)", "quaternion, weighted (2.41)",
                                       "nonlinear (2.43)",           "maximum likelihood",
-                                      "Tsai–Lenz as printed",       "quaternion as printed",
+                                      "Tsai–Lenz, unweighted",      "quaternion, unweighted",
                                       "nonlinear, exact reduced"};
   for (int i = 0; i < kMethodCount; ++i) {
     methods_[i] = new QCheckBox(tr(labels[i]));
