@@ -7,6 +7,7 @@
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 
+#include <algorithm>
 #include <atomic>
 
 namespace hew::widgets {
@@ -39,10 +40,11 @@ void PlotView::setSnapshot(std::shared_ptr<const SceneSnapshot> snapshot) {
   work->latest = generation;
   auto copy = std::move(snapshot);
   const PlotKind kind = kind_;
-  post([work, copy, generation, kind](detail::VtkWindow&) {
+  const bool wide = wide_;
+  post([work, copy, generation, kind, wide](detail::VtkWindow&) {
     if (work->latest.load() != generation) return;  // a newer snapshot is queued
     work->snapshot = *copy;
-    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot);
+    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot, wide);
   });
 }
 
@@ -51,9 +53,28 @@ void PlotView::setSelectedSample(int index) {
   selected_ = index;
   auto work = work_;
   const PlotKind kind = kind_;
-  post([work, index, kind](detail::VtkWindow&) {
+  const bool wide = wide_;
+  post([work, index, kind, wide](detail::VtkWindow&) {
     work->snapshot.selectedSample = index;
-    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot);
+    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot, wide);
+  });
+}
+
+void PlotView::resizeEvent(QResizeEvent* e) {
+  VtkView::resizeEvent(e);
+  const bool wide = width() > kWideAspect * std::max(1, height());
+  if (wide == wide_) return;
+  wide_ = wide;
+  if (generation_ > 0) rebuild();  // nothing to lay out before the first snapshot
+}
+
+// The same snapshot laid out again (after the layout changed).
+void PlotView::rebuild() {
+  auto work = work_;
+  const PlotKind kind = kind_;
+  const bool wide = wide_;
+  post([work, kind, wide](detail::VtkWindow&) {
+    detail::buildPlot(work->chart.actor->GetScene(), kind, work->snapshot, wide);
   });
 }
 

@@ -18,13 +18,22 @@ class PlotView : public VtkView {
   void setSnapshot(std::shared_ptr<const SceneSnapshot> snapshot);  // shared, no copy
   void setSelectedSample(int index);
   PlotKind kind() const { return kind_; }
+  // Whether the two stacked charts are laid out side by side: the view is more than
+  // kWideAspect times wider than tall (set on resize; tests read it).
+  bool wideLayout() const { return wide_; }
+  static constexpr double kWideAspect = 2.5;
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
+  void rebuild();
   struct Work;
   std::shared_ptr<Work> work_;  // the render thread's side
   PlotKind kind_;
   int selected_ = -1;
   long long generation_ = 0;
+  bool wide_ = false;
 };
 
 }  // namespace hew::widgets

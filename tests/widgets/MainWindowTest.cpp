@@ -14,6 +14,7 @@
 #include "gui/MainWindow.h"
 #include "gui/SolverPanel.h"
 #include "session/ResultJson.h"
+#include "widgets/PlotView.h"
 #include "widgets/SceneView.h"
 
 #include <QAbstractItemModel>
@@ -282,6 +283,21 @@ class MainWindowTest : public QObject {
     QVERIFY(gui.assessment.verdict.passed);
     QVERIFY(testdata::sameAnswerFromTheCommandLine(file, dir, gui));
     screenshot(&w, "visp-solved");
+  }
+
+  void stackedPlotsGoSideBySideInALowWideDock() {
+    // The plots dock along the bottom of a 1366×768 screen is a strip about 1300×190 px: the
+    // residual and invariant plots' two stacked charts are then laid side by side, so that
+    // each keeps a readable height; a taller view stacks them again.
+    widgets::PlotView view(widgets::PlotKind::SampleResiduals);
+    view.resize(1300, 190);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QVERIFY(view.wideLayout());
+    view.resize(700, 500);
+    QVERIFY(!view.wideLayout());
+    view.resize(1300, 190);
+    QVERIFY(view.wideLayout());
   }
 
   void liveAcquisitionInTheSimulatedCell() {

@@ -223,7 +223,7 @@ void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const Scene
 
 }  // namespace
 
-void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s) {
+void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, bool wide) {
   scene->ClearItems();
   vtkNew<vtkChartMatrix> matrix;
   scene->AddItem(matrix);
@@ -233,18 +233,22 @@ void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s) {
   };
   switch (kind) {
     case PlotKind::SampleResiduals: {
-      matrix->SetSize(vtkVector2i(1, 2));
-      sampleResidualChart(chartAt(0, 1), s, true);  // row 1 is the top one
-      sampleResidualChart(chartAt(0, 0), s, false);
-      chartAt(0, 1)->SetShowLegend(true);
-      chartAt(0, 0)->SetShowLegend(false);
+      // Stacked: rotation on top (row 1 is the top one); wide: rotation on the left.
+      matrix->SetSize(wide ? vtkVector2i(2, 1) : vtkVector2i(1, 2));
+      vtkChartXY* rotation = wide ? chartAt(0, 0) : chartAt(0, 1);
+      vtkChartXY* translation = wide ? chartAt(1, 0) : chartAt(0, 0);
+      sampleResidualChart(rotation, s, true);
+      sampleResidualChart(translation, s, false);
+      (wide ? translation : rotation)->SetShowLegend(true);
+      (wide ? rotation : translation)->SetShowLegend(false);
       break;
     }
     case PlotKind::InvariantMismatch: {
-      matrix->SetSize(vtkVector2i(1, 2));
-      invariantChart(chartAt(0, 1), s, true);
-      invariantChart(chartAt(0, 0), s, false);
-      chartAt(0, 1)->SetShowLegend(true);
+      matrix->SetSize(wide ? vtkVector2i(2, 1) : vtkVector2i(1, 2));
+      vtkChartXY* angle = wide ? chartAt(0, 0) : chartAt(0, 1);
+      invariantChart(angle, s, true);
+      invariantChart(wide ? chartAt(1, 0) : chartAt(0, 0), s, false);
+      angle->SetShowLegend(true);
       break;
     }
     case PlotKind::SolverComparison: {

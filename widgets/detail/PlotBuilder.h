@@ -7,6 +7,9 @@ class vtkContextScene;
 
 namespace hew::widgets::detail {
 
-void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& snapshot);
+// `wide`: the two charts that are otherwise stacked (residuals, invariants) side by side, for
+// a view much wider than tall (a plots dock along the bottom of a 768-px screen).
+void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& snapshot,
+               bool wide = false);
 
 }  // namespace hew::widgets::detail
