@@ -108,8 +108,12 @@ void MainWindow::fitDocksToWindow() {
   auto* plots = findChild<QDockWidget*>("dock_plots");
   if (!samples || !image || !solver || !plots) return;
   const QSize form = solver_->sizeHint();
-  resizeDocks({samples, image}, {300, form.width() + 24}, Qt::Horizontal);
-  const int plotHeight = std::max(220, height() / 3);
+  // The 3D view stays the largest single view: the samples column takes a fifth of the width
+  // (220–300 px), the plots a quarter of the height (at least 190 px: their two charts then
+  // sit side by side, PlotView::wideLayout).
+  const int samplesWidth = std::clamp(width() / 5, 220, 300);
+  resizeDocks({samples, image}, {samplesWidth, form.width() + 24}, Qt::Horizontal);
+  const int plotHeight = std::max(190, height() / 4);
   const int column = height() - plotHeight - 80;  // menu, page bar, status bar
   const int solverHeight = std::min(form.height() + 40, std::max(200, column - 160));
   resizeDocks({image, solver}, {std::max(160, column - solverHeight), solverHeight}, Qt::Vertical);
@@ -345,6 +349,9 @@ void MainWindow::buildMenus() {
   viewMenu_->addAction(tr("Reset &Layout"), this, [this] {
     showPage(Page::HandEye);
     restoreState(defaultState_);
+    // The default state has the docks but not sizes for this window: fit them again, once
+    // the restored layout is in place.
+    QTimer::singleShot(0, this, &MainWindow::fitDocksToWindow);
   });
   viewMenu_->addSeparator();
   for (QAction* a : pageActions_) viewMenu_->addAction(a);

@@ -14,7 +14,10 @@
 #include "gui/SessionDocument.h"
 
 #include <QMainWindow>
+#include <QSizePolicy>
 #include <QTimer>
+
+#include <vector>
 
 class QTableView;
 class QProgressBar;
@@ -101,6 +104,8 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void fitDocksToWindow();
   void buildPages();
+  // The page stack's minimum is the current page's (a hidden page's is ignored).
+  void minimumFromCurrentPage();
   void runCurrentPage();     // F5: solve, or the page's run
   void cancelCurrentPage();  // Esc: cancel the solve, or the page's run
   void scheduleRefresh();
@@ -154,6 +159,7 @@ class MainWindow : public QMainWindow {
   QByteArray defaultState_;
   bool docksFitted_ = false;  // the first show sizes the docks, unless a saved layout did
   QStackedWidget* pages_ = nullptr;
+  std::vector<QSizePolicy> pagePolicies_;  // each page's own, restored when it is shown
   SelfCalibPanel* selfCalib_ = nullptr;
   ServoPanel* servo_ = nullptr;
   QAction* pageActions_[3] = {nullptr, nullptr, nullptr};

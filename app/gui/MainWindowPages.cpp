@@ -21,6 +21,9 @@ void MainWindow::buildPages() {
   pages_->addWidget(scene_);  // Page::HandEye
   pages_->addWidget(selfCalib_);
   pages_->addWidget(servo_);
+  for (int i = 0; i < pages_->count(); ++i)
+    pagePolicies_.push_back(pages_->widget(i)->sizePolicy());
+  minimumFromCurrentPage();
   setCentralWidget(pages_);
   auto message = [this](const QString& text, bool error) { setMessage(text, error); };
   connect(selfCalib_, &SelfCalibPanel::statusMessage, this, message);
@@ -55,12 +58,24 @@ void MainWindow::showPage(Page page) {
   if (page_ == Page::HandEye) handEyeState_ = saveState();
   page_ = page;
   pages_->setCurrentIndex(static_cast<int>(page));
+  minimumFromCurrentPage();
   if (page == Page::HandEye)
     restoreState(handEyeState_);
   else
     for (auto* d : findChildren<QDockWidget*>()) d->hide();
   pageActions_[static_cast<int>(page)]->setChecked(true);
   pages_->currentWidget()->setFocus();
+}
+
+// A QStackedWidget is at least as large as its largest page's minimum: the servo page's
+// controls (722 × 488) left the hand-eye page's plots dock at most 171 px of a 1366×768
+// window. A hidden page's size policy is set to Ignored, so that only the shown page counts.
+void MainWindow::minimumFromCurrentPage() {
+  for (int i = 0; i < pages_->count(); ++i)
+    pages_->widget(i)->setSizePolicy(i == pages_->currentIndex()
+                                         ? pagePolicies_[static_cast<size_t>(i)]
+                                         : QSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored));
+  pages_->updateGeometry();
 }
 
 void MainWindow::runCurrentPage() {

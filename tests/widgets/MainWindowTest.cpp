@@ -300,6 +300,33 @@ class MainWindowTest : public QObject {
     QVERIFY(view.wideLayout());
   }
 
+  void resetLayoutGivesThePlotsTheirHeightBack() {
+    // A technician drags the plots dock down to its minimum; View > Reset Layout brings back
+    // the layout that fits the window (the plots about a third of its height).
+    gui::MainWindow w;
+    w.resize(1366, 740);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* plots = w.findChild<QDockWidget*>("dock_plots");
+    QVERIFY(plots);  // (its first height comes from the test machine's saved layout)
+    w.resizeDocks({plots}, {40}, Qt::Vertical);  // as low as its minimum allows
+    QTRY_VERIFY(plots->height() < 185);
+    QAction* reset = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text() == "Reset &Layout") reset = a;
+    QVERIFY(reset);
+    reset->trigger();
+    QTRY_VERIFY(plots->height() >= 185);  // fitDocksToWindow: max(190, a quarter of 740)
+    // The 3D view is the largest single view (the plots dock holds two charts side by side).
+    const QSize scene = w.sceneView()->size();
+    QVERIFY2(scene.width() * scene.height() > plots->width() * plots->height() / 2,
+             qPrintable(QString("3D view %1×%2, plots %3×%4")
+                            .arg(scene.width())
+                            .arg(scene.height())
+                            .arg(plots->width())
+                            .arg(plots->height())));
+  }
+
   void liveAcquisitionInTheSimulatedCell() {
     // Connect the simulated cell, see the target, take samples at the guided suggestions
     // (sending the virtual arm there), and solve: X near the cell's hidden truth.
