@@ -219,6 +219,8 @@ Expected<Tally> recordSamples(const AcquireArgs& a, AcquireRun& r,
       continue;
     }
     failures = 0;
+    if (!rec->warning.empty())
+      std::cerr << "warning: " << rec->sample.id << ": " << rec->warning << "\n";
     auto what = afterRecording(r, *rec, policy, frameRetakes);
     if (!what) return what.status();
     if (*what == Recorded::TakeAgain) continue;

@@ -374,6 +374,7 @@ void LiveAcquisition::takeSample(const session::Session& s, const QString& sessi
         if (const session::Sample* smp = shared->find(rec->sample.id);
             smp && smp->state != session::SampleState::Detected)
           text += "; " + QString::fromStdString(smp->reason);
+        if (!rec->warning.empty()) text += "; warning: " + QString::fromStdString(rec->warning);
         onGuiThread(self, [shared, id, text](LiveAcquisition* a) {
           emit a->sampleTaken(shared, id, text);
         });

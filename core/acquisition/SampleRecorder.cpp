@@ -20,6 +20,11 @@ bool RecorderOptions::check(std::string* why) const {
     if (why) *why = "motion tolerances must be >= 0";
     return false;
   }
+  if (!(duplicateDeg > 0 && duplicateMm > 0 && std::isfinite(duplicateDeg) &&
+        std::isfinite(duplicateMm))) {
+    if (why) *why = "duplicate-pose tolerances must be > 0";
+    return false;
+  }
   if (!(frameTimeoutS > 0 && frameTimeoutS < 600)) {
     if (why) *why = "frame timeout must be in (0, 600) s";
     return false;
@@ -39,6 +44,33 @@ std::string nextSampleId(const session::Session& s) {
     std::snprintf(id, sizeof id, "%03ld", k);
     if (!s.find(id)) return id;
   }
+}
+
+std::string duplicatePoseWarning(const session::Session& s, const geometry::Rigid3& baseFromGripper,
+                                 double maxDeg, double maxMm) {
+  const session::Sample* nearest = nullptr;
+  double nearestDeg = 0.0, nearestMm = 0.0;
+  for (const auto& x : s.samples) {
+    const double deg =
+        geometry::angleBetween(x.baseFromGripper.rotation(), baseFromGripper.rotation()) * 180.0 /
+        M_PI;
+    const double mm =
+        (x.baseFromGripper.translation() - baseFromGripper.translation()).norm() * 1e3;
+    if (deg > maxDeg || mm > maxMm) continue;
+    if (nearest == nullptr || deg / maxDeg + mm / maxMm < nearestDeg / maxDeg + nearestMm / maxMm) {
+      nearest = &x;
+      nearestDeg = deg;
+      nearestMm = mm;
+    }
+  }
+  if (nearest == nullptr) return "";
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "the robot pose is within %.2f deg / %.1f mm of sample %s (closer than %.1f deg "
+                "/ %.1f mm): it adds almost nothing to the calibration; move the robot to a "
+                "different pose (rotate it by 20 deg or more)",
+                nearestDeg, nearestMm, nearest->id.c_str(), maxDeg, maxMm);
+  return b;
 }
 
 Expected<RecordedSample> takeSample(session::Session& s, const std::string& sessionPath,
@@ -81,6 +113,7 @@ Expected<RecordedSample> takeSample(session::Session& s, const std::string& sess
   x.image = "images/" + x.id + ".png";
   x.baseFromGripper = first->baseFromGripper;
   x.state = session::SampleState::Pending;
+  r.warning = duplicatePoseWarning(s, x.baseFromGripper, o.duplicateDeg, o.duplicateMm);
   std::error_code ec;
   fs::create_directories(dir / "images", ec);
   if (ec)

@@ -20,6 +20,10 @@ namespace hew::acquisition {
 struct RecorderOptions {
   double maxMotionDeg = 0.05, maxMotionMm = 0.2;  // between the two pose reads
   double frameTimeoutS = 2.0;
+  // A sample whose robot pose is within both of these of an existing sample's is taken with
+  // a warning: it adds almost nothing to the calibration (a sample is kept: the user may
+  // retake on purpose).
+  double duplicateDeg = 1.0, duplicateMm = 2.0;
   bool check(std::string* why) const;
 };
 
@@ -30,7 +34,13 @@ struct RecordedSample {
   uint64_t frameIndex = 0;
   std::string imagePath;  // absolute path of the written image
   cv::Mat image;          // the frame as written
+  std::string warning;    // empty, or why the sample is of little use (duplicatePoseWarning)
 };
+
+// "" or, when `baseFromGripper` lies within `maxDeg` and `maxMm` of a sample of `s`, a
+// warning naming the nearest such sample and what to do.
+std::string duplicatePoseWarning(const session::Session& s, const geometry::Rigid3& baseFromGripper,
+                                 double maxDeg, double maxMm);
 
 // The next free sample id of the session: 3 digits after the largest numeric id ("001", ...).
 std::string nextSampleId(const session::Session& s);

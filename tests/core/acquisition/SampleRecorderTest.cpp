@@ -73,6 +73,9 @@ TEST(SampleRecorder, WritesImageAndSessionTogether) {
     EXPECT_EQ(r->motionDeg, 0.0);
     EXPECT_TRUE(fs::exists(r->imagePath));
     EXPECT_FALSE(r->image.empty());
+    // The same pose again: taken, with a warning naming the sample it repeats.
+    if (i == 0) EXPECT_EQ(r->warning, "");
+    if (i > 0) EXPECT_NE(r->warning.find("of sample 00"), std::string::npos) << r->warning;
   }
   ASSERT_EQ(s.samples.size(), 3u);
   EXPECT_EQ(s.samples[0].id, "001");
@@ -165,4 +168,35 @@ TEST(SampleRecorder, NextIdSkipsTakenOnes) {
   s.samples.push_back({});
   s.samples.back().id = "calib_a";
   EXPECT_EQ(nextSampleId(s), "008");
+}
+
+// Review of the GUI: three identical poses were accepted without a word. A pose within
+// 1° / 2 mm of an existing sample is now taken with a warning that names it; a pose moved
+// by more is not.
+TEST(SampleRecorder, WarnsAboutAPoseThatRepeatsASample) {
+  session::Session s;
+  session::Sample a;
+  a.id = "007";
+  a.baseFromGripper = geometry::Rigid3(
+      geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.3), Eigen::Vector3d(0.4, 0, 0.5));
+  s.samples.push_back(a);
+  const auto near = geometry::Rigid3(
+      a.baseFromGripper.rotation() *
+          geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 0.5 * M_PI / 180),
+      a.baseFromGripper.translation() + Eigen::Vector3d(0.001, 0, 0));
+  const std::string w = duplicatePoseWarning(s, near, 1.0, 2.0);
+  EXPECT_NE(w.find("within 0.50 deg / 1.0 mm of sample 007"), std::string::npos) << w;
+  EXPECT_NE(w.find("move the robot"), std::string::npos) << w;
+  const auto turned = geometry::Rigid3(
+      a.baseFromGripper.rotation() *
+          geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), 1.5 * M_PI / 180),
+      a.baseFromGripper.translation());
+  EXPECT_EQ(duplicatePoseWarning(s, turned, 1.0, 2.0), "");
+  const auto shifted = geometry::Rigid3(
+      a.baseFromGripper.rotation(), a.baseFromGripper.translation() + Eigen::Vector3d(0, 0.003, 0));
+  EXPECT_EQ(duplicatePoseWarning(s, shifted, 1.0, 2.0), "");
+  RecorderOptions o;
+  o.duplicateMm = 0.0;
+  std::string why;
+  EXPECT_FALSE(o.check(&why));
 }
