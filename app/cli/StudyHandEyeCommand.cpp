@@ -33,20 +33,15 @@ void registerStudyHandEyeCommand(CLI::App& app, CommandContext& context) {
       "handeye",
       "Thesis section 2.8 stability study (fig. 2.8–2.12; also an absolute-pose variant "
       "with OpenCV's five methods)");
-  cmd->add_option("--out", args->out, "output folder (handeye-study.csv, handeye-study.md)")
-      ->capture_default_str();
-  cmd->add_option("--trials", args->options.trials, "random configurations per point")
-      ->capture_default_str();
+  addRowStudyOptions(cmd, args->out, args->options, "handeye-study",
+                     "random configurations per point");
   cmd->add_option("--poses", args->options.poses, "samples per configuration (absolute protocol)")
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "random seed")->capture_default_str();
   cmd->add_option("--protocol", args->protocols,
                   "positions (the thesis'), motions, absolute; repeatable (default: all)")
       ->check(CLI::IsMember({"positions", "motions", "absolute"}));
   cmd->add_option("--figure", args->options.figures,
                   "only these figures: 2.8 … 2.12, absolute; repeatable (default: all)");
-  cmd->add_option("--threads", args->options.threads, "worker threads (0: one per core)")
-      ->capture_default_str();
   cmd->callback([args, &context] { context.exitCode = runStudy(*args); });
 }
 

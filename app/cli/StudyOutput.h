@@ -4,6 +4,8 @@
 #include "base/Progress.h"
 #include "base/Status.h"
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -26,6 +28,19 @@ bool prepareStudyFolder(const std::string& folder);
 // failure prints the reason and returns false.
 bool writeStudyFiles(const std::string& folder,
                      const std::vector<std::pair<std::string, const std::string*>>& files);
+
+// The options every row study takes: --out (its STEM.csv and STEM.md), --trials, --seed,
+// --threads.
+template <typename Options>
+void addRowStudyOptions(CLI::App* cmd, std::string& folder, Options& o, const std::string& stem,
+                        const std::string& trialsHelp) {
+  cmd->add_option("--out", folder, "output folder (" + stem + ".csv, " + stem + ".md)")
+      ->capture_default_str();
+  cmd->add_option("--trials", o.trials, trialsHelp)->capture_default_str();
+  cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
+  cmd->add_option("--threads", o.threads, "worker threads (0: one per core)")
+      ->capture_default_str();
+}
 
 // The flow of a study whose controller returns rows (core/study): check the options, create
 // the folder, run with progress on stderr, write STEM.csv and STEM.md, print the summary.

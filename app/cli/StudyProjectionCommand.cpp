@@ -25,13 +25,7 @@ void registerStudyProjectionCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = studyCommand(app)->add_subcommand(
       "projection",
       "Thesis Tab. 2.2–2.3: MY = M'YB against AX = XB on a synthetic non-coplanar rig");
-  cmd->add_option("--out", args->out, "output folder (projection-study.csv, .md)")
-      ->capture_default_str();
-  cmd->add_option("--trials", args->options.trials, "configurations per row")
-      ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "random seed")->capture_default_str();
-  cmd->add_option("--threads", args->options.threads, "worker threads (0: one per core)")
-      ->capture_default_str();
+  addRowStudyOptions(cmd, args->out, args->options, "projection-study", "configurations per row");
   cmd->callback([args, &context] { context.exitCode = runStudy(*args); });
 }
 

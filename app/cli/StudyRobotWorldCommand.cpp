@@ -24,15 +24,10 @@ void registerStudyRobotWorldCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = studyCommand(app)->add_subcommand(
       "robot-world",
       "Thesis section 2.10.3: AX = ZB linear vs nonlinear, with OpenCV's Shah and Li");
-  cmd->add_option("--out", args->out, "output folder (robot-world-study.csv, .md)")
-      ->capture_default_str();
-  cmd->add_option("--trials", args->options.trials, "noise configurations per point")
-      ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "random seed")->capture_default_str();
+  addRowStudyOptions(cmd, args->out, args->options, "robot-world-study",
+                     "noise configurations per point");
   cmd->add_option("--figure", args->options.figures,
                   "only these figures: 2.16 … 2.19; repeatable (default: all)");
-  cmd->add_option("--threads", args->options.threads, "worker threads (0: one per core)")
-      ->capture_default_str();
   cmd->callback([args, &context] { context.exitCode = runStudy(*args); });
 }
 

@@ -4,6 +4,7 @@
 // stated rule; and the markdown summary (a README section: tables and bullets, no top-level
 // heading). Both are pure functions of PoseStudyNumbers: the same numbers give the same text.
 
+#include "base/ThesisClaim.h"
 #include "pose/PoseStudyNumbers.h"
 
 #include <string>
@@ -11,17 +12,8 @@
 
 namespace hew::pose {
 
-enum class ClaimVerdict { Reproduced, PartlyReproduced, NotReproduced, NotTestable };
-
-struct PoseStudyClaim {
-  std::string id;        // stable key, e.g. "fig4.12a-orthogonalisation"
-  std::string figure;    // "Fig. 4.12a", "Tab. 4.1"
-  std::string claim;     // the thesis' claim, paraphrased or quoted
-  std::string protocol;  // "as the thesis" or the assumption made
-  std::string measured;  // our numbers
-  ClaimVerdict verdict = ClaimVerdict::NotTestable;
-  std::string verdictText;  // "reproduced", "partly reproduced (…)", "not reproduced (…)", …
-};
+using hew::ClaimVerdict;
+using PoseStudyClaim = ThesisClaim;  // base/ThesisClaim.h, shared with core/study
 
 std::vector<PoseStudyClaim> poseStudyClaims(const PoseStudyNumbers& numbers);
 const PoseStudyClaim* findClaim(const std::vector<PoseStudyClaim>& claims, const std::string& id);

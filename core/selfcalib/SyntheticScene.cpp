@@ -1,5 +1,6 @@
 #include "selfcalib/SyntheticScene.h"
 
+#include "geometry/LookAt.h"
 #include "geometry/Rotation.h"
 
 #include <cmath>
@@ -26,18 +27,6 @@ std::vector<Eigen::Vector3d> gridInBase(int depths) {
   return out;
 }
 
-// base_from_camera looking at `target` from `eye`, rolled by `roll` about the optical axis.
-geometry::Rigid3 lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, double roll) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z);
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d r;
-  r << x, y, z;
-  return {r * geometry::rotationFromAxisAngle(Eigen::Vector3d::UnitZ(), roll), eye};
-}
-
 std::vector<geometry::Rigid3> cameraPoses(const SceneOptions& o, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::Vector3d centre(0.6, 0.0, 0.025);
@@ -47,7 +36,8 @@ std::vector<geometry::Rigid3> cameraPoses(const SceneOptions& o, std::mt19937& r
     if (o.motions == SceneMotions::ParallelAxes) {
       // Camera looking straight down, rotated about the vertical, moved horizontally.
       const Eigen::Vector3d eye = centre + Eigen::Vector3d(0.03 * u(rng), 0.03 * u(rng), 1.0);
-      out.push_back(lookAt(eye, eye - Eigen::Vector3d(0, 0, 1), (-40.0 + 80.0 * a) * kDeg));
+      out.push_back(geometry::worldFromCameraLookingAt(eye, eye - Eigen::Vector3d(0, 0, 1),
+                                                       (-40.0 + 80.0 * a) * kDeg));
       continue;
     }
     // Tilt 8–25° from the vertical in a direction that turns with i, roll ±35°.
@@ -58,7 +48,7 @@ std::vector<geometry::Rigid3> cameraPoses(const SceneOptions& o, std::mt19937& r
     const Eigen::Vector3d dir(std::sin(tilt) * std::cos(azimuth),
                               std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
     const double roll = (o.motions == SceneMotions::Spherical ? 25.0 : 35.0) * u(rng) * kDeg;
-    out.push_back(lookAt(centre + distance * dir, centre, roll));
+    out.push_back(geometry::worldFromCameraLookingAt(centre + distance * dir, centre, roll));
   }
   return out;
 }

@@ -24,24 +24,6 @@ const char* handEyeProtocolName(HandEyeProtocol p) {
   return "?";
 }
 
-bool HandEyeStudyOptions::check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why != nullptr) *why = m;
-    return false;
-  };
-  if (trials < 1 || trials > 1000000)
-    return fail("trials must be from 1 to 1000000, not " + std::to_string(trials));
-  if (poses < 3 || poses > 200)
-    return fail("poses must be from 3 to 200, not " + std::to_string(poses));
-  if (protocols.empty()) return fail("no protocol selected");
-  if (threads < 0) return fail("threads must be ≥ 0");
-  static const std::vector<std::string> known = {"2.8", "2.9", "2.10", "2.11", "2.12", "absolute"};
-  for (const auto& f : figures)
-    if (std::find(known.begin(), known.end(), f) == known.end())
-      return fail("unknown figure '" + f + "' (2.8, 2.9, 2.10, 2.11, 2.12 or absolute)");
-  return true;
-}
-
 namespace {
 
 struct IndexedCase {
@@ -84,6 +66,25 @@ std::vector<IndexedCase> selectedCases(const HandEyeStudyOptions& o) {
 }
 
 }  // namespace
+
+bool HandEyeStudyOptions::check(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why != nullptr) *why = m;
+    return false;
+  };
+  if (trials < 1 || trials > 1000000)
+    return fail("trials must be from 1 to 1000000, not " + std::to_string(trials));
+  if (poses < 3 || poses > 200)
+    return fail("poses must be from 3 to 200, not " + std::to_string(poses));
+  if (protocols.empty()) return fail("no protocol selected");
+  if (threads < 0) return fail("threads must be ≥ 0");
+  std::vector<HandEyeCase> all;
+  for (const auto& ic : allCases(*this)) all.push_back(ic.c);
+  for (const auto& f : figures)
+    if (!detail::hasFigure(all, f))
+      return fail("unknown figure '" + f + "' (" + detail::figureNames(all) + ")");
+  return true;
+}
 
 std::vector<HandEyeCase> handEyeStudyCases(const HandEyeStudyOptions& options) {
   std::vector<HandEyeCase> out;

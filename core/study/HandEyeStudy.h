@@ -78,8 +78,8 @@ Expected<std::vector<HandEyeStudyRow>> runHandEyeStudy(const HandEyeStudyOptions
 
 std::string handEyeStudyCsv(const std::vector<HandEyeStudyRow>& rows);
 // The thesis' claims of §2.8 (fig. 2.8–2.12) on one motion-based protocol's rows.
-std::vector<StudyClaim> handEyeStudyClaims(const std::vector<HandEyeStudyRow>& rows,
-                                           HandEyeProtocol protocol);
+std::vector<ThesisClaim> handEyeThesisClaims(const std::vector<HandEyeStudyRow>& rows,
+                                             HandEyeProtocol protocol);
 // Tables per protocol (levels 1, 3, 6 % and n = 2, 3, 4, 6, 9) and the thesis' claims with
 // a verdict computed from the rows.
 std::string handEyeStudyMarkdown(const std::vector<HandEyeStudyRow>& rows);

@@ -66,7 +66,7 @@ void motionTable(std::ostream& out, const std::vector<HandEyeStudyRow>& rows, Ha
 
 // Fig. 2.8–2.11 (n = 2): the nonlinear method against the two-step ones.
 void stabilityClaims(const std::vector<HandEyeStudyRow>& rows, HandEyeProtocol p,
-                     std::vector<StudyClaim>& out) {
+                     std::vector<ThesisClaim>& out) {
   int cases = 0, nonlinearBest = 0, tsaiEqualsQuat = 0, gains = 0;
   double gainRotationOnly = 0.0, gainBoth = 0.0;
   for (const char* figure : {"2.8", "2.9", "2.10", "2.11"})
@@ -97,55 +97,58 @@ void stabilityClaims(const std::vector<HandEyeStudyRow>& rows, HandEyeProtocol p
     }
   if (cases == 0) return;
   const std::string of = std::to_string(cases);
-  out.push_back({"2.8-2.11/nonlinear-most-stable", "Fig. 2.8–2.11",
-                 "the nonlinear method is the most stable in every case",
-                 "lower e_rot and e_tr than both two-step methods in " +
-                     std::to_string(nonlinearBest) + "/" + of + " configurations",
-                 nonlinearBest == cases            ? Verdict::Reproduced
-                 : nonlinearBest * 10 >= cases * 9 ? Verdict::Partly
-                                                   : Verdict::NotReproduced});
-  out.push_back({"2.8-2.11/tsai-equals-analytic", "Fig. 2.8–2.11",
-                 "Tsai–Lenz and the analytic method have almost the same stability",
-                 "within 5 % of each other in both errors in " + std::to_string(tsaiEqualsQuat) +
-                     "/" + of + " configurations (the bar: 90 %)",
-                 tsaiEqualsQuat * 10 >= cases * 9 ? Verdict::Reproduced : Verdict::NotReproduced});
+  out.push_back(thesisClaim("2.8-2.11/nonlinear-most-stable", "Fig. 2.8–2.11",
+                            "the nonlinear method is the most stable in every case",
+                            "lower e_rot and e_tr than both two-step methods in " +
+                                std::to_string(nonlinearBest) + "/" + of + " configurations",
+                            nonlinearBest == cases            ? ClaimVerdict::Reproduced
+                            : nonlinearBest * 10 >= cases * 9 ? ClaimVerdict::PartlyReproduced
+                                                              : ClaimVerdict::NotReproduced));
+  out.push_back(thesisClaim(
+      "2.8-2.11/tsai-equals-analytic", "Fig. 2.8–2.11",
+      "Tsai–Lenz and the analytic method have almost the same stability",
+      "within 5 % of each other in both errors in " + std::to_string(tsaiEqualsQuat) + "/" + of +
+          " configurations (the bar: 90 %)",
+      tsaiEqualsQuat * 10 >= cases * 9 ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced));
   if (gains == 0) return;
   gainRotationOnly /= gains;
   gainBoth /= gains;
-  out.push_back({"2.8-2.11/gain-larger-precise-translations", "§2.8",
-                 "the nonlinear method's advantage is larger when the translations are precise",
-                 "mean translation gain " + md::percent(gainRotationOnly) +
-                     " with exact translations (fig. 2.8, 2.10) against " + md::percent(gainBoth) +
-                     " with noisy ones (fig. 2.9, 2.11)",
-                 gainRotationOnly > gainBoth ? Verdict::Reproduced : Verdict::NotReproduced});
+  out.push_back(thesisClaim(
+      "2.8-2.11/gain-larger-precise-translations", "§2.8",
+      "the nonlinear method's advantage is larger when the translations are precise",
+      "mean translation gain " + md::percent(gainRotationOnly) +
+          " with exact translations (fig. 2.8, 2.10) against " + md::percent(gainBoth) +
+          " with noisy ones (fig. 2.9, 2.11)",
+      gainRotationOnly > gainBoth ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced));
 }
 
 // Fig. 2.9b's printed numbers and the thesis' own weights.
 void figure29Claims(const std::vector<HandEyeStudyRow>& rows, HandEyeProtocol p,
-                    std::vector<StudyClaim>& out) {
+                    std::vector<ThesisClaim>& out) {
   const auto* ts = find(rows, p, "2.9", 3.0, 2, "tsai-lenz");
   const auto* qu = find(rows, p, "2.9", 3.0, 2, "quaternion");
   const auto* nl = find(rows, p, "2.9", 3.0, 2, "nonlinear");
   const auto* th = find(rows, p, "2.9", 3.0, 2, "nonlinear-thesis");
   if (ts == nullptr || qu == nullptr || nl == nullptr || th == nullptr) return;
   const double two = twoStep(ts, qu).eTr;
-  out.push_back({"2.9b/nonlinear-5.8-vs-7.5", "Fig. 2.9b, 3 % uniform",
-                 "5.8 % (nonlinear) against 7.5 % (two-step), ratio 0.77",
-                 md::percent(nl->eTrRel) + " against " + md::percent(two) + ", ratio " +
-                     md::fixed(nl->eTrRel / two, 2),
-                 nl->eTrRel >= two                 ? Verdict::NotReproduced
-                 : nl->eTrRel / two <= 0.77 + 0.05 ? Verdict::Reproduced
-                                                   : Verdict::Partly});
-  out.push_back({"2.9b/thesis-weights", "Fig. 2.9b with eq. 2.43's λ1 = λ2 = 1 (mm)",
-                 "the printed estimator is more accurate than the two-step methods",
-                 md::percent(th->eTrRel) + " against " + md::percent(two) +
-                     " (our inverse-variance weights: " + md::percent(nl->eTrRel) + ")",
-                 th->eTrRel < two ? Verdict::Reproduced : Verdict::NotReproduced});
+  out.push_back(thesisClaim("2.9b/nonlinear-5.8-vs-7.5", "Fig. 2.9b, 3 % uniform",
+                            "5.8 % (nonlinear) against 7.5 % (two-step), ratio 0.77",
+                            md::percent(nl->eTrRel) + " against " + md::percent(two) + ", ratio " +
+                                md::fixed(nl->eTrRel / two, 2),
+                            nl->eTrRel >= two                 ? ClaimVerdict::NotReproduced
+                            : nl->eTrRel / two <= 0.77 + 0.05 ? ClaimVerdict::Reproduced
+                                                              : ClaimVerdict::PartlyReproduced));
+  out.push_back(
+      thesisClaim("2.9b/thesis-weights", "Fig. 2.9b with eq. 2.43's λ1 = λ2 = 1 (mm)",
+                  "the printed estimator is more accurate than the two-step methods",
+                  md::percent(th->eTrRel) + " against " + md::percent(two) +
+                      " (our inverse-variance weights: " + md::percent(nl->eTrRel) + ")",
+                  th->eTrRel < two ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced));
 }
 
 // Fig. 2.12: n = 2..9.
 void figure212Claims(const std::vector<HandEyeStudyRow>& rows, HandEyeProtocol p,
-                     std::vector<StudyClaim>& out) {
+                     std::vector<ThesisClaim>& out) {
   auto at = [&](int n, const char* m) { return find(rows, p, "2.12", 6.0, n, m); };
   for (int n : {2, 4, 9})
     if (at(n, "tsai-lenz") == nullptr || at(n, "quaternion") == nullptr ||
@@ -156,26 +159,26 @@ void figure212Claims(const std::vector<HandEyeStudyRow>& rows, HandEyeProtocol p
   const TwoStep t9 = twoStep(at(9, "tsai-lenz"), at(9, "quaternion"));
   const auto *nl2 = at(2, "nonlinear"), *nl4 = at(4, "nonlinear"), *nl9 = at(9, "nonlinear");
   const double ratio4 = nl4->eTrRel / t4.eTr;
-  out.push_back({"2.12/n4-4-vs-6.5", "Fig. 2.12, n = 4",
-                 "4 % (nonlinear) against 6.5 % (two-step), ratio 0.62",
-                 md::percent(nl4->eTrRel) + " against " + md::percent(t4.eTr) + ", ratio " +
-                     md::fixed(ratio4, 2) + "; rotation " + md::fixed(nl4->eRot, 4) + " against " +
-                     md::fixed(t4.eRot, 4),
-                 ratio4 >= 1.0           ? Verdict::NotReproduced
-                 : ratio4 <= 0.62 + 0.05 ? Verdict::Reproduced
-                                         : Verdict::Partly});
+  out.push_back(thesisClaim("2.12/n4-4-vs-6.5", "Fig. 2.12, n = 4",
+                            "4 % (nonlinear) against 6.5 % (two-step), ratio 0.62",
+                            md::percent(nl4->eTrRel) + " against " + md::percent(t4.eTr) +
+                                ", ratio " + md::fixed(ratio4, 2) + "; rotation " +
+                                md::fixed(nl4->eRot, 4) + " against " + md::fixed(t4.eRot, 4),
+                            ratio4 >= 1.0           ? ClaimVerdict::NotReproduced
+                            : ratio4 <= 0.62 + 0.05 ? ClaimVerdict::Reproduced
+                                                    : ClaimVerdict::PartlyReproduced));
   const bool falls = nl9->eTrRel < nl2->eTrRel && nl9->eRot < nl2->eRot;
   const bool grows = nl9->eRot / t9.eRot < nl2->eRot / t2.eRot;
-  out.push_back({"2.12/errors-fall-gap-grows", "Fig. 2.12",
-                 "the errors fall with n and the nonlinear method's advantage grows",
-                 "nonlinear e_tr " + md::percent(nl2->eTrRel) + " (n = 2) → " +
-                     md::percent(nl9->eTrRel) +
-                     " (n = 9); rotation ratio to the best two-step "
-                     "method " +
-                     md::fixed(nl2->eRot / t2.eRot, 2) + " → " + md::fixed(nl9->eRot / t9.eRot, 2),
-                 falls && grows ? Verdict::Reproduced
-                 : falls        ? Verdict::Partly
-                                : Verdict::NotReproduced});
+  out.push_back(thesisClaim(
+      "2.12/errors-fall-gap-grows", "Fig. 2.12",
+      "the errors fall with n and the nonlinear method's advantage grows",
+      "nonlinear e_tr " + md::percent(nl2->eTrRel) + " (n = 2) → " + md::percent(nl9->eTrRel) +
+          " (n = 9); rotation ratio to the best two-step "
+          "method " +
+          md::fixed(nl2->eRot / t2.eRot, 2) + " → " + md::fixed(nl9->eRot / t9.eRot, 2),
+      falls && grows ? ClaimVerdict::Reproduced
+      : falls        ? ClaimVerdict::PartlyReproduced
+                     : ClaimVerdict::NotReproduced));
 }
 
 void absoluteTable(std::ostream& out, const std::vector<HandEyeStudyRow>& rows) {
@@ -211,9 +214,9 @@ void absoluteTable(std::ostream& out, const std::vector<HandEyeStudyRow>& rows) 
 
 }  // namespace
 
-std::vector<StudyClaim> handEyeStudyClaims(const std::vector<HandEyeStudyRow>& rows,
-                                           HandEyeProtocol protocol) {
-  std::vector<StudyClaim> claims;
+std::vector<ThesisClaim> handEyeThesisClaims(const std::vector<HandEyeStudyRow>& rows,
+                                             HandEyeProtocol protocol) {
+  std::vector<ThesisClaim> claims;
   stabilityClaims(rows, protocol, claims);
   figure29Claims(rows, protocol, claims);
   figure212Claims(rows, protocol, claims);
@@ -234,7 +237,7 @@ std::string handEyeStudyMarkdown(const std::vector<HandEyeStudyRow>& rows) {
                 : "Protocol `motions` (the project's: motions drawn directly)")
         << ", e_rot / e_tr, " << trials << " configurations per point:\n\n";
     motionTable(out, rows, p);
-    out << "\nClaims of §2.8 on this protocol:\n\n" << claimsMarkdown(handEyeStudyClaims(rows, p));
+    out << "\nClaims of §2.8 on this protocol:\n\n" << claimsMarkdown(handEyeThesisClaims(rows, p));
   }
   absoluteTable(out, rows);
   return out.str();

@@ -1,6 +1,7 @@
 #include "study/ProjectionStudy.h"
 
 #include "camera/ProjectionMatrix.h"
+#include "geometry/LookAt.h"
 #include "geometry/Rotation.h"
 #include "handeye/HandEye.h"
 #include "handeye/ProjectionHandEye.h"
@@ -51,12 +52,7 @@ Rigid3 cameraFromTarget(std::mt19937& rng) {
   const Eigen::Vector3d position =
       centre + distance(rng) * Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth),
                                                std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
-  const Eigen::Vector3d zAxis = (centre - position).normalized();  // optical axis
-  Eigen::Vector3d xAxis = zAxis.unitOrthogonal();
-  xAxis = geometry::rotationFromAxisAngle(zAxis, roll) * xAxis;
-  Eigen::Matrix3d targetFromCameraR;
-  targetFromCameraR << xAxis, zAxis.cross(xAxis), zAxis;
-  return Rigid3(targetFromCameraR, position).inverse();
+  return geometry::worldFromCameraLookingAt(position, centre, roll).inverse();
 }
 
 // Lines of sight of a 5 × 5 pixel grid of image 1 in the gripper frame; truth and estimate.
@@ -244,7 +240,7 @@ std::string projectionStudyCsv(const std::vector<ProjectionStudyRow>& rows) {
   return csv.str();
 }
 
-std::vector<StudyClaim> projectionStudyClaims(const std::vector<ProjectionStudyRow>& rows) {
+std::vector<ThesisClaim> projectionThesisClaims(const std::vector<ProjectionStudyRow>& rows) {
   int comparisons = 0, better = 0;
   for (size_t i = 0; i + 5 < rows.size(); i += 6)
     for (size_t m = 0; m < 3; ++m) {
@@ -254,13 +250,14 @@ std::vector<StudyClaim> projectionStudyClaims(const std::vector<ProjectionStudyR
       better += b.lineAngleDeg < a.lineAngleDeg && b.lineDistanceMm < a.lineDistanceMm ? 1 : 0;
     }
   if (comparisons == 0) return {};
-  return {{"2.2-2.3/projective-more-accurate", "Tab. 2.2–2.3",
-           "the new formulation (MY = M'YB) gives more accurate results than the classical one",
-           "lower line-of-sight errors (angle and distance) in " + std::to_string(better) + "/" +
-               std::to_string(comparisons) + " rows",
-           better == comparisons      ? Verdict::Reproduced
-           : better * 2 > comparisons ? Verdict::Partly
-                                      : Verdict::NotReproduced}};
+  return {thesisClaim(
+      "2.2-2.3/projective-more-accurate", "Tab. 2.2–2.3",
+      "the new formulation (MY = M'YB) gives more accurate results than the classical one",
+      "lower line-of-sight errors (angle and distance) in " + std::to_string(better) + "/" +
+          std::to_string(comparisons) + " rows",
+      better == comparisons      ? ClaimVerdict::Reproduced
+      : better * 2 > comparisons ? ClaimVerdict::PartlyReproduced
+                                 : ClaimVerdict::NotReproduced)};
 }
 
 std::string projectionStudyMarkdown(const std::vector<ProjectionStudyRow>& rows) {
@@ -290,7 +287,7 @@ std::string projectionStudyMarkdown(const std::vector<ProjectionStudyRow>& rows)
       out << md::row({std::to_string(a.c.n), md::fixed(a.c.imageSigmaPx, 1) + " px", robot,
                       a.method, line(a), line(b), residuals(a), residuals(b)});
     }
-  out << "\n" << claimsMarkdown(projectionStudyClaims(rows));
+  out << "\n" << claimsMarkdown(projectionThesisClaims(rows));
   return out.str();
 }
 

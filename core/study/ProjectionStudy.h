@@ -62,7 +62,7 @@ Expected<std::vector<ProjectionStudyRow>> runProjectionStudy(const ProjectionStu
                                                              const StopToken& stop);
 
 std::string projectionStudyCsv(const std::vector<ProjectionStudyRow>& rows);
-std::vector<StudyClaim> projectionStudyClaims(const std::vector<ProjectionStudyRow>& rows);
+std::vector<ThesisClaim> projectionThesisClaims(const std::vector<ProjectionStudyRow>& rows);
 std::string projectionStudyMarkdown(const std::vector<ProjectionStudyRow>& rows);
 
 }  // namespace hew::study

@@ -41,7 +41,8 @@ std::string handEyeResidualTable(const handeye::HandEyeReport& report,
         "\n- Tab. 2.1–2.3, \"the nonlinear method gives the most precise translation\" (of "
         "tsai-lenz, quaternion, nonlinear): smallest here: " +
         std::string(handeye::methodName(best->method)) + ": **" +
-        verdictName(best == nonlinear ? Verdict::Reproduced : Verdict::NotReproduced) +
+        claimVerdictName(best == nonlinear ? ClaimVerdict::Reproduced
+                                           : ClaimVerdict::NotReproduced) +
         "** on these data.\n";
   return out;
 }
@@ -76,7 +77,7 @@ std::string robotWorldResidualTable(const handeye::RobotWorldReport& report) {
         "\n- Tab. 2.4–2.5, \"the nonlinear method's translation residual is smaller than the "
         "linear one's\": " +
         md::fixed(non, 6) + " against " + md::fixed(lin, 6) + ": **" +
-        verdictName(non < lin ? Verdict::Reproduced : Verdict::NotReproduced) +
+        claimVerdictName(non < lin ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced) +
         "** on these data.\n";
   }
   return out;

@@ -119,18 +119,32 @@ bool RobotWorldStudyOptions::check(std::string* why) const {
   if (trials < 1 || trials > 1000000)
     return fail("trials must be from 1 to 1000000, not " + std::to_string(trials));
   if (threads < 0) return fail("threads must be ≥ 0");
+  const auto all = allCases();
   for (const auto& f : figures)
-    if (f != "2.16" && f != "2.17" && f != "2.18" && f != "2.19")
-      return fail("unknown figure '" + f + "' (2.16, 2.17, 2.18 or 2.19)");
+    if (!detail::hasFigure(all, f))
+      return fail("unknown figure '" + f + "' (" + detail::figureNames(all) + ")");
   return true;
 }
 
-std::vector<RobotWorldCase> robotWorldStudyCases(const RobotWorldStudyOptions& o) {
-  std::vector<RobotWorldCase> out;
-  for (const auto& c : allCases())
+namespace {
+
+// The indices into allCases() of the cases `o` selects (an index is also a case's stream).
+std::vector<std::uint32_t> selectedIndices(const std::vector<RobotWorldCase>& all,
+                                           const RobotWorldStudyOptions& o) {
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t k = 0; k < all.size(); ++k)
     if (o.figures.empty() ||
-        std::find(o.figures.begin(), o.figures.end(), c.figure) != o.figures.end())
-      out.push_back(c);
+        std::find(o.figures.begin(), o.figures.end(), all[k].figure) != o.figures.end())
+      indices.push_back(k);
+  return indices;
+}
+
+}  // namespace
+
+std::vector<RobotWorldCase> robotWorldStudyCases(const RobotWorldStudyOptions& o) {
+  const auto all = allCases();
+  std::vector<RobotWorldCase> out;
+  for (std::uint32_t k : selectedIndices(all, o)) out.push_back(all[k]);
   return out;
 }
 
@@ -140,11 +154,7 @@ Expected<std::vector<RobotWorldStudyRow>> runRobotWorldStudy(const RobotWorldStu
   std::string why;
   if (!o.check(&why)) return Status::invalidInput("study robot-world: " + why);
   const auto all = allCases();
-  std::vector<std::uint32_t> indices;
-  for (std::uint32_t k = 0; k < all.size(); ++k)
-    if (o.figures.empty() ||
-        std::find(o.figures.begin(), o.figures.end(), all[k].figure) != o.figures.end())
-      indices.push_back(k);
+  const auto indices = selectedIndices(all, o);
   std::vector<std::vector<Accumulator>> results(indices.size());
   const Status st = detail::runCases(
       indices.size(), o.threads, "study robot-world", progress, stop, [&](size_t k) {
@@ -225,8 +235,8 @@ std::string cell(const RobotWorldStudyRow* r) {
 
 }  // namespace
 
-std::vector<StudyClaim> robotWorldStudyClaims(const std::vector<RobotWorldStudyRow>& rows) {
-  std::vector<StudyClaim> claims;
+std::vector<ThesisClaim> robotWorldThesisClaims(const std::vector<RobotWorldStudyRow>& rows) {
+  std::vector<ThesisClaim> claims;
   for (const char* figure : {"2.16", "2.17", "2.18", "2.19"}) {
     int points = 0, better = 0, betterRotation = 0;
     for (const auto& r : rows) {
@@ -240,25 +250,26 @@ std::vector<StudyClaim> robotWorldStudyClaims(const std::vector<RobotWorldStudyR
     }
     if (points == 0) continue;
     const std::string f(figure), of = "/" + std::to_string(points) + " points";
-    claims.push_back({f + "/nonlinear-beats-linear", "Fig. " + f,
-                      "the nonlinear method is more accurate than the linear one",
-                      "better in all four errors (X, Z; rotation, translation) at " +
-                          std::to_string(better) + of + ", in both rotations at " +
-                          std::to_string(betterRotation) + of,
-                      better == points           ? Verdict::Reproduced
-                      : betterRotation == points ? Verdict::Partly
-                                                 : Verdict::NotReproduced});
+    claims.push_back(thesisClaim(f + "/nonlinear-beats-linear", "Fig. " + f,
+                                 "the nonlinear method is more accurate than the linear one",
+                                 "better in all four errors (X, Z; rotation, translation) at " +
+                                     std::to_string(better) + of + ", in both rotations at " +
+                                     std::to_string(betterRotation) + of,
+                                 better == points           ? ClaimVerdict::Reproduced
+                                 : betterRotation == points ? ClaimVerdict::PartlyReproduced
+                                                            : ClaimVerdict::NotReproduced));
     if (f != "2.18" && f != "2.19") continue;
     const auto* n3 = find(rows, figure, 6.0, 3, "nonlinear");
     const auto* n8 = find(rows, figure, 6.0, 8, "nonlinear");
     if (n3 == nullptr || n8 == nullptr) continue;
     const bool falls = n8->xRotDeg < n3->xRotDeg && n8->zRotDeg < n3->zRotDeg &&
                        n8->xTrRel < n3->xTrRel && n8->zTrRel < n3->zTrRel;
-    claims.push_back({f + "/errors-fall-with-n", "Fig. " + f, "the errors fall with n",
-                      "nonlinear X rotation " + md::fixed(n3->xRotDeg, 2) + "° (n = 3) → " +
-                          md::fixed(n8->xRotDeg, 2) + "° (n = 8), X translation " +
-                          md::percent(n3->xTrRel) + " → " + md::percent(n8->xTrRel),
-                      falls ? Verdict::Reproduced : Verdict::NotReproduced});
+    claims.push_back(thesisClaim(f + "/errors-fall-with-n", "Fig. " + f, "the errors fall with n",
+                                 "nonlinear X rotation " + md::fixed(n3->xRotDeg, 2) +
+                                     "° (n = 3) → " + md::fixed(n8->xRotDeg, 2) +
+                                     "° (n = 8), X translation " + md::percent(n3->xTrRel) + " → " +
+                                     md::percent(n8->xTrRel),
+                                 falls ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced));
   }
   return claims;
 }
@@ -295,7 +306,7 @@ std::string robotWorldStudyMarkdown(const std::vector<RobotWorldStudyRow>& rows)
     cells.push_back(nl->coverage1SigmaX >= 0.0 ? md::percent(nl->coverage1SigmaX, 0) : "—");
     out << md::row(cells);
   }
-  out << "\nClaims of §2.10.3:\n\n" << claimsMarkdown(robotWorldStudyClaims(rows));
+  out << "\nClaims of §2.10.3:\n\n" << claimsMarkdown(robotWorldThesisClaims(rows));
   return out.str();
 }
 

@@ -55,7 +55,7 @@ Expected<std::vector<RobotWorldStudyRow>> runRobotWorldStudy(const RobotWorldStu
                                                              const StopToken& stop);
 
 std::string robotWorldStudyCsv(const std::vector<RobotWorldStudyRow>& rows);
-std::vector<StudyClaim> robotWorldStudyClaims(const std::vector<RobotWorldStudyRow>& rows);
+std::vector<ThesisClaim> robotWorldThesisClaims(const std::vector<RobotWorldStudyRow>& rows);
 std::string robotWorldStudyMarkdown(const std::vector<RobotWorldStudyRow>& rows);
 
 }  // namespace hew::study

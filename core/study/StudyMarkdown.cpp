@@ -30,31 +30,15 @@ std::string rule(size_t columns) {
   return out + "\n";
 }
 
-const char* verdict(bool holds) { return holds ? "reproduced" : "not reproduced"; }
-
 }  // namespace hew::study::md
 
 namespace hew::study {
 
-const char* verdictName(Verdict v) {
-  switch (v) {
-    case Verdict::Reproduced:
-      return "reproduced";
-    case Verdict::Partly:
-      return "partly reproduced";
-    case Verdict::NotReproduced:
-      return "not reproduced";
-    case Verdict::NotTestable:
-      return "not testable";
-  }
-  return "?";
-}
-
-std::string claimsMarkdown(const std::vector<StudyClaim>& claims) {
+std::string claimsMarkdown(const std::vector<ThesisClaim>& claims) {
   std::string out;
   for (const auto& c : claims)
-    out += "- " + c.where + ", \"" + c.statement + "\": " + c.evidence + ": **" +
-           verdictName(c.verdict) + "**.\n";
+    out +=
+        "- " + c.figure + ", \"" + c.claim + "\": " + c.measured + ": **" + c.verdictText + "**.\n";
   return out;
 }
 

@@ -27,15 +27,20 @@ struct Verdict {
   ClaimVerdict kind;
   std::string text;
 };
-inline Verdict reproduced() { return {ClaimVerdict::Reproduced, "reproduced"}; }
+// The verdict's name (base/ThesisClaim.h) and, but for "reproduced", why in parentheses.
+inline Verdict verdictWithReason(ClaimVerdict kind, const std::string& why) {
+  const std::string name = claimVerdictName(kind);
+  return {kind, why.empty() ? name : name + " (" + why + ")"};
+}
+inline Verdict reproduced() { return verdictWithReason(ClaimVerdict::Reproduced, ""); }
 inline Verdict partly(const std::string& why) {
-  return {ClaimVerdict::PartlyReproduced, "partly reproduced (" + why + ")"};
+  return verdictWithReason(ClaimVerdict::PartlyReproduced, why);
 }
 inline Verdict notReproduced(const std::string& why) {
-  return {ClaimVerdict::NotReproduced, "not reproduced (" + why + ")"};
+  return verdictWithReason(ClaimVerdict::NotReproduced, why);
 }
 inline Verdict notTestable(const std::string& why) {
-  return {ClaimVerdict::NotTestable, "not testable (" + why + ")"};
+  return verdictWithReason(ClaimVerdict::NotTestable, why);
 }
 
 // Mean of f(d) over the 13 distances 2, 4, …, 26 of studies A and B, NaN values skipped.

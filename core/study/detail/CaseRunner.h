@@ -16,6 +16,22 @@
 
 namespace hew::study::detail {
 
+// Whether `figure` names a case of `cases` (each with a `figure` member), and the names of
+// them all ("2.16, 2.17, …"), for the message that refuses an unknown one.
+template <typename Case>
+bool hasFigure(const std::vector<Case>& cases, const std::string& figure) {
+  return std::any_of(cases.begin(), cases.end(), [&](const Case& c) { return c.figure == figure; });
+}
+template <typename Case>
+std::string figureNames(const std::vector<Case>& cases) {
+  std::vector<std::string> names;
+  for (const auto& c : cases)
+    if (std::find(names.begin(), names.end(), c.figure) == names.end()) names.push_back(c.figure);
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 // runCase(k) computes case k (k < count) and returns false when it stopped on `stop`.
 template <typename RunCase>
 Status runCases(size_t count, int threads, const std::string& label, ProgressSink& progress,

@@ -13,21 +13,21 @@
 namespace hew::study {
 namespace {
 
-std::map<std::string, StudyClaim> byId(const std::vector<StudyClaim>& claims) {
-  std::map<std::string, StudyClaim> m;
+std::map<std::string, ThesisClaim> byId(const std::vector<ThesisClaim>& claims) {
+  std::map<std::string, ThesisClaim> m;
   for (const auto& c : claims) m[c.id] = c;
   return m;
 }
 
-void expectVerdict(const std::map<std::string, StudyClaim>& claims, const std::string& id,
-                   Verdict expected) {
+void expectVerdict(const std::map<std::string, ThesisClaim>& claims, const std::string& id,
+                   ClaimVerdict expected) {
   const auto it = claims.find(id);
   ASSERT_NE(it, claims.end()) << id;
-  EXPECT_EQ(verdictName(it->second.verdict), std::string(verdictName(expected)))
-      << id << ": " << it->second.evidence;
+  EXPECT_EQ(claimVerdictName(it->second.verdict), std::string(claimVerdictName(expected)))
+      << id << ": " << it->second.measured;
 }
 
-std::map<std::string, StudyClaim> handEyeClaims(HandEyeProtocol protocol) {
+std::map<std::string, ThesisClaim> handEyeClaims(HandEyeProtocol protocol) {
   HandEyeStudyOptions o;
   o.trials = 300;
   o.protocols = {protocol};
@@ -35,21 +35,21 @@ std::map<std::string, StudyClaim> handEyeClaims(HandEyeProtocol protocol) {
   const auto rows = runHandEyeStudy(o, progress, StopToken());
   EXPECT_TRUE(rows) << rows.status().message();
   if (!rows) return {};
-  return byId(handEyeStudyClaims(*rows, protocol));
+  return byId(handEyeThesisClaims(*rows, protocol));
 }
 
 // On both protocols: the nonlinear method is the most stable at n = 2 and its advantage
 // grows with n (reproduced); the size of the printed gaps is not (fig. 2.9b: ratio 0.97 on
 // the thesis' protocol where the thesis prints 0.77; fig. 2.12 at n = 4: 0.71 against 0.62);
 // the printed λ1 = λ2 = 1 (mm) loses to the two-step methods at n = 2 (28.7 % against 10.5 %).
-void expectSection28(const std::map<std::string, StudyClaim>& c) {
-  expectVerdict(c, "2.8-2.11/nonlinear-most-stable", Verdict::Reproduced);
-  expectVerdict(c, "2.8-2.11/tsai-equals-analytic", Verdict::Reproduced);
-  expectVerdict(c, "2.8-2.11/gain-larger-precise-translations", Verdict::Reproduced);
-  expectVerdict(c, "2.9b/nonlinear-5.8-vs-7.5", Verdict::Partly);
-  expectVerdict(c, "2.9b/thesis-weights", Verdict::NotReproduced);
-  expectVerdict(c, "2.12/n4-4-vs-6.5", Verdict::Partly);
-  expectVerdict(c, "2.12/errors-fall-gap-grows", Verdict::Reproduced);
+void expectSection28(const std::map<std::string, ThesisClaim>& c) {
+  expectVerdict(c, "2.8-2.11/nonlinear-most-stable", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.8-2.11/tsai-equals-analytic", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.8-2.11/gain-larger-precise-translations", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.9b/nonlinear-5.8-vs-7.5", ClaimVerdict::PartlyReproduced);
+  expectVerdict(c, "2.9b/thesis-weights", ClaimVerdict::NotReproduced);
+  expectVerdict(c, "2.12/n4-4-vs-6.5", ClaimVerdict::PartlyReproduced);
+  expectVerdict(c, "2.12/errors-fall-gap-grows", ClaimVerdict::Reproduced);
 }
 
 TEST(ThesisClaims, HandEyeSection28OnTheThesisProtocol) {
@@ -66,15 +66,15 @@ TEST(ThesisClaims, RobotWorldSection2103) {
   NullProgress progress;
   const auto rows = runRobotWorldStudy(o, progress, StopToken());
   ASSERT_TRUE(rows) << rows.status().message();
-  const auto c = byId(robotWorldStudyClaims(*rows));
+  const auto c = byId(robotWorldThesisClaims(*rows));
   // Fig. 2.16: in rotation at every point, in translation not at one (the mean X translation
   // error at 4 %, pulled by a few configurations).
-  expectVerdict(c, "2.16/nonlinear-beats-linear", Verdict::Partly);
-  expectVerdict(c, "2.17/nonlinear-beats-linear", Verdict::Reproduced);
-  expectVerdict(c, "2.18/nonlinear-beats-linear", Verdict::Reproduced);
-  expectVerdict(c, "2.19/nonlinear-beats-linear", Verdict::Reproduced);
-  expectVerdict(c, "2.18/errors-fall-with-n", Verdict::Reproduced);
-  expectVerdict(c, "2.19/errors-fall-with-n", Verdict::Reproduced);
+  expectVerdict(c, "2.16/nonlinear-beats-linear", ClaimVerdict::PartlyReproduced);
+  expectVerdict(c, "2.17/nonlinear-beats-linear", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.18/nonlinear-beats-linear", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.19/nonlinear-beats-linear", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.18/errors-fall-with-n", ClaimVerdict::Reproduced);
+  expectVerdict(c, "2.19/errors-fall-with-n", ClaimVerdict::Reproduced);
 }
 
 TEST(ThesisClaims, ProjectionTables22And23) {
@@ -83,8 +83,8 @@ TEST(ThesisClaims, ProjectionTables22And23) {
   NullProgress progress;
   const auto rows = runProjectionStudy(o, progress, StopToken());
   ASSERT_TRUE(rows) << rows.status().message();
-  expectVerdict(byId(projectionStudyClaims(*rows)), "2.2-2.3/projective-more-accurate",
-                Verdict::Reproduced);
+  expectVerdict(byId(projectionThesisClaims(*rows)), "2.2-2.3/projective-more-accurate",
+                ClaimVerdict::Reproduced);
 }
 
 }  // namespace

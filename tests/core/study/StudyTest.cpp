@@ -153,7 +153,7 @@ TEST(HandEyeStudy, CsvAndSummaryArePureFunctionsOfTheRows) {
   const std::string md = handEyeStudyMarkdown(*rows);
   EXPECT_EQ(md, handEyeStudyMarkdown(*rows));
   EXPECT_NE(md.find("Fig. 2.12, n = 4"), std::string::npos) << md;
-  const auto claims = handEyeStudyClaims(*rows, HandEyeProtocol::Positions);
+  const auto claims = handEyeThesisClaims(*rows, HandEyeProtocol::Positions);
   // Fig. 2.9 alone: the two stability claims (not the precise-translation one, which needs
   // fig. 2.8), 2.9b (2) and 2.12 (2).
   ASSERT_EQ(claims.size(), 6u);
