@@ -9,6 +9,7 @@
 #include "handeye/HandEye.h"
 #include "jobs/Calibration.h"
 #include "session/AtomicFile.h"
+#include "session/EasyHandEye.h"
 #include "session/ReprojectionRefinement.h"
 #include "session/ResultJson.h"
 #include "session/SampleTargetPose.h"
@@ -117,6 +118,7 @@ int runCalibrate(const CalibrateArgs& a) {
   const session::CalibrationResult& r = outcome->result;
   std::cout << outcome->usedSamples << " of " << s.samples.size() << " samples usable\n";
   if (r.report) std::cout << handEyeReportToText(*r.report);
+  if (const std::string c = session::compareWithAttached(s, r); !c.empty()) std::cout << c << "\n";
   if (r.refinement)
     std::cout << "reprojection refinement over " << r.refinement->sampleCount << " images: RMS "
               << r.refinement->rmsBeforePx << " -> " << r.refinement->rmsAfterPx << " px\n";

@@ -1,8 +1,9 @@
-// `handeye-workbench import visp|csv|moveit ... -o SESSION`: build a session file.
+// `handeye-workbench import visp|csv|moveit|easy-handeye ... -o SESSION`: build a session file.
 #include "camera/IntrinsicsIo.h"
 #include "cli/Command.h"
 #include "cli/TargetArgs.h"
 #include "handeye/HandEye.h"
+#include "session/EasyHandEye.h"
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"
 
@@ -14,6 +15,7 @@ namespace {
 
 struct ImportArgs {
   std::string dir, robot, camera, images, moveit, output, setup = "eye-in-hand", intrinsics;
+  std::string easySamples, easyCalibration;
   TargetArgs target;
 };
 
@@ -126,6 +128,37 @@ void registerImportCommand(CLI::App& app, CommandContext& context) {
     in.cameraPoses = c->camera;
     in.imagesDir = c->images;
     context.exitCode = finishImport(session::importCsv(in, c->output), *c);
+  });
+
+  auto e = std::make_shared<ImportArgs>();
+  e->setup.clear();
+  CLI::App* easy = imp->add_subcommand(
+      "easy-handeye", "easy_handeye2 samples (.samples), with its calibration (.calib) if given");
+  easy->add_option("file", e->easySamples, "samples file (YAML)")->required();
+  easy->add_option("--calibration", e->easyCalibration,
+                   "easy_handeye or easy_handeye2 calibration file, kept to compare solves with");
+  easy->add_option("--setup", e->setup,
+                   "eye-in-hand or eye-to-hand, when the samples file does not say");
+  easy->add_option("--intrinsics", e->intrinsics,
+                   "intrinsics file (OpenCV, ROS camera_info, ViSP XML)");
+  easy->add_option("-o,--output", e->output, "session file to write")->required();
+  easy->callback([e, &context] {
+    std::optional<handeye::Setup> setup;
+    if (!e->setup.empty()) {
+      handeye::Setup given;
+      if (!parseSetupArg(e->setup, &given)) {
+        context.exitCode = 2;
+        return;
+      }
+      setup = given;
+    }
+    auto s = session::importEasyHandEyeSamples(e->easySamples, setup);
+    if (s && !e->easyCalibration.empty()) {
+      auto c = session::readEasyHandEyeCalibration(e->easyCalibration);
+      Status st = c ? session::attachCalibration(*s, *c, e->easyCalibration) : c.status();
+      if (!st) s = st;
+    }
+    context.exitCode = finishImport(std::move(s), *e);
   });
 
   auto m = std::make_shared<ImportArgs>();

@@ -103,7 +103,9 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
   listRetakes(c.in.retakes, snap);
   const handeye::HandEyeReport* report = doc.report();
   c.solved = report != nullptr && report->selected >= 0;
-  c.exported = c.solved && !doc.isModified() && !doc.filePath().isEmpty();
+  c.exported =
+      c.solved && !doc.isModified() && !doc.filePath().isEmpty() && !doc.exportedTo().isEmpty();
+  c.exportedTo = doc.exportedTo();
   c.setup = handeye::setupName(doc.session().setup);
   c.hasTarget = doc.session().target.has_value();
   c.target = c.hasTarget ? tr("%1, %2×%3, %4 mm")
@@ -168,7 +170,8 @@ void GuidedPanel::apply(const Context& c, const jobs::Proposal& p) {
        tr("%1 samples, %2 motions with an axis").arg(in.views.size()).arg(cov.axes.size())},
       {tr("Solve"), c.solved, c.solved ? tr("done") : tr("F5")},
       {tr("Verify"), verified, c.solved ? tr("%1 sample(s) to re-take").arg(flagged) : QString()},
-      {tr("Export"), c.exported, tr("save and export the result")}};
+      {tr("Export"), c.exported,
+       c.exported ? c.exportedTo : tr("save, then File ▸ Export… (ROS 2, URDF, OpenCV, …)")}};
   steps_->clear();
   currentStep_ = 6;
   for (int i = 0; i < 7; ++i)

@@ -50,6 +50,7 @@ class GuidedPanel : public QWidget {
   struct Context {
     jobs::GuidedInput in;
     bool solved = false, exported = false, hasTarget = false, cameraKnown = false;
+    QString exportedTo;
     QString setup, target, camera, degenerateReason;
   };
   void apply(const Context& c, const jobs::Proposal& p);

@@ -238,7 +238,7 @@ void MainWindow::buildDocks() {
 
   result_ = new ResultPanel;
   auto* resultDock = dock(tr("Result"), "dock_result", result_, Qt::RightDockWidgetArea, true);
-  connect(result_, &ResultPanel::exportRequested, this, &MainWindow::exportResult);
+  connect(result_, &ResultPanel::exportRequested, this, &MainWindow::openExportDialog);
 
   guided_ = new GuidedPanel;
   auto* guidedDock =
@@ -292,6 +292,7 @@ void MainWindow::buildMenus() {
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addAction(tr("&Import Pose CSV…"), QKeySequence(tr("Ctrl+I")), this,
                   &MainWindow::importCsvDialog);
+  file->addAction(tr("Import easy_&handeye Samples…"), this, &MainWindow::importEasyHandEyeDialog);
   file->addSeparator();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
     if (doc_.filePath().isEmpty()) {
@@ -309,8 +310,9 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("Recover &Autosave"), this, [this] { recoverAutosave(); });
   file->addSeparator();
-  file->addAction(tr("&Export Result JSON…"), QKeySequence(tr("Ctrl+E")), this,
-                  &MainWindow::exportResult);
+  file->addAction(tr("&Export…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::openExportDialog)
+      ->setToolTip(tr("The transform for ROS 2 / ROS 1, URDF, OpenCV, easy_handeye, or the "
+                      "samples for MoveIt, easy_handeye and CSV"));
   file->addAction(tr("Export &Report…"), QKeySequence(tr("Ctrl+Shift+E")), this,
                   &MainWindow::exportReport);
   file->addSeparator();

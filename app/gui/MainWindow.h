@@ -45,6 +45,7 @@ class GuidedPanel;
 class LivePanel;
 class SelfCalibPanel;
 class ServoPanel;
+class ExportDialog;
 
 // What the central area shows: the hand-eye workbench (3D view and its docks) or a page.
 enum class Page { HandEye = 0, SelfCalibration = 1, Servo = 2 };
@@ -78,6 +79,9 @@ class MainWindow : public QMainWindow {
   // The mode switch: a page takes the central area and hides the hand-eye docks, which come
   // back as they were when the hand-eye page returns.
   void showPage(Page page);
+  // File ▸ Export…: the export dialog on the document as it is now (non-modal, one at a time);
+  // null when there is nothing to export.
+  ExportDialog* openExportDialog();
   Page page() const { return page_; }
   SelfCalibPanel* selfCalibPanel() { return selfCalib_; }
   ServoPanel* servoPanel() { return servo_; }
@@ -119,9 +123,10 @@ class MainWindow : public QMainWindow {
   void removeSelected();
   bool maybeSave();
   std::vector<size_t> selectedRows() const;
-  void exportResult();
   void exportReport();
   void importCsvDialog();
+  void importEasyHandEyeDialog();
+  void importEasyHandEye(const QString& path);
   void importCsv(const QString& robot, const QString& camera);
   void onSolveFinished(const JobOutput& out);
   void onPrepareFinished(const JobOutput& out);

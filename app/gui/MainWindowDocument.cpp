@@ -2,12 +2,14 @@
 // jobs (prepare and solve through core/jobs in the JobRunner), import, drag and drop, and the
 // exports. The shell (docks, menus, refresh, selection) is in MainWindow.cpp.
 #include "gui/DocumentCommands.h"
+#include "gui/ExportDialog.h"
 #include "gui/MainWindow.h"
 #include "gui/ReportFigures.h"
 #include "gui/ResultPanel.h"
 #include "gui/SolverPanel.h"
 #include "jobs/Calibration.h"
 #include "jobs/Report.h"
+#include "session/EasyHandEye.h"
 #include "session/ResultJson.h"
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"
@@ -18,6 +20,7 @@
 #include <QCloseEvent>
 #include <QCryptographicHash>
 #include <QDir>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -180,6 +183,9 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   }
   refresh();
   scene_->resetCamera();
+  // A session saved with its result opens on it (the review: "Not solved yet" was on top).
+  if (doc_.result())
+    if (auto* resultDock = findChild<QDockWidget*>("dock_result")) resultDock->raise();
   emit sessionOpened(true);
 }
 
@@ -382,20 +388,21 @@ void MainWindow::onSolveFinished(const JobOutput& out) {
   emit solveFinished(true);
 }
 
-void MainWindow::exportResult() {
-  if (!doc_.result() || !doc_.report()) {
-    setMessage(tr("Nothing to export: solve first"), true);
-    return;
+ExportDialog* MainWindow::openExportDialog() {
+  if (doc_.samples().empty()) {
+    setMessage(tr("Nothing to export: open or collect a session first"), true);
+    return nullptr;
   }
-  const QString p =
-      QFileDialog::getSaveFileName(this, tr("Export result"), "result.json", tr("JSON (*.json)"));
-  if (p.isEmpty()) return;
-  std::string why;
-  if (!session::writeJsonFile(
-          p.toStdString(), session::calibrationResultToJson(*doc_.result(), doc_.session()), &why))
-    setMessage(QString::fromStdString(why), true);
-  else
-    setMessage(tr("Exported %1").arg(p));
+  // One dialog at a time, on the document as it is now.
+  if (auto* old = findChild<ExportDialog*>()) old->deleteLater();
+  auto* dialog = new ExportDialog(doc_.session(), doc_.filePath(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &ExportDialog::exported, this, [this](const QString& summary) {
+    setMessage(summary);
+    doc_.noteExported(summary);
+  });
+  dialog->show();
+  return dialog;
 }
 
 void MainWindow::exportReport() {
@@ -459,6 +466,34 @@ void MainWindow::appendSamples(session::Session imported, const QString& what) {
     all.push_back(std::move(s));
   }
   doc_.undoStack()->push(new SetSamplesCommand(&doc_, all, what.arg(imported.samples.size())));
+}
+
+void MainWindow::importEasyHandEyeDialog() {
+  const QString p = QFileDialog::getOpenFileName(this, tr("easy_handeye2 samples"), {},
+                                                 tr("easy_handeye2 samples (*.samples *.yaml)"));
+  if (p.isEmpty()) return;
+  importEasyHandEye(p);
+}
+
+void MainWindow::importEasyHandEye(const QString& path) {
+  // Into an empty document the file brings its setup and frame names; into a session its
+  // samples must be of the session's setup.
+  const bool empty = doc_.samples().empty();
+  auto imported = session::importEasyHandEyeSamples(
+      path.toStdString(),
+      empty ? std::nullopt : std::optional<handeye::Setup>(doc_.session().setup));
+  if (!imported) {
+    const QString why = QString::fromStdString(imported.status().message());
+    setMessage(why, true);
+    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot import %1").arg(path), why);
+    return;
+  }
+  if (!empty) {
+    appendSamples(std::move(*imported), tr("Import %1 easy_handeye samples"));
+    return;
+  }
+  const QString title = QFileInfo(path).completeBaseName();
+  finishOpen(std::move(*imported), QString(), title, QString());
 }
 
 void MainWindow::importCsvDialog() {

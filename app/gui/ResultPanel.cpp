@@ -22,7 +22,7 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(text_, 1);
   auto* buttons = new QHBoxLayout;
   copy_ = new QPushButton(tr("Copy"));
-  export_ = new QPushButton(tr("Export result JSON…"));
+  export_ = new QPushButton(tr("Export…"));
   buttons->addWidget(copy_);
   buttons->addWidget(export_);
   buttons->addStretch(1);

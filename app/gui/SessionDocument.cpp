@@ -108,6 +108,12 @@ void SessionDocument::setSettingsInternal(const SolverSettings& s) {
 void SessionDocument::setResultInternal(std::optional<session::CalibrationResult> result) {
   session_.result = std::move(result);
   if (!session_.result) displayedMethod_ = -1;
+  exportedTo_.clear();
+  emit changed();
+}
+
+void SessionDocument::noteExported(const QString& summary) {
+  exportedTo_ = summary;
   emit changed();
 }
 

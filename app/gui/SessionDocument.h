@@ -62,6 +62,10 @@ class SessionDocument : public QObject {
   void adoptRecordedSample(session::Session s, const std::string& sampleId);
   Status save(const QString& path);  // atomic; marks clean
   void clear();
+  // The files the current result was last exported to ("" when it was not, or when the result
+  // changed since): the guided checklist's last step.
+  QString exportedTo() const { return exportedTo_; }
+  void noteExported(const QString& summary);
 
   // Mutators used by the undo commands only.
   void setSamplesInternal(std::vector<session::Sample> samples);
@@ -78,6 +82,7 @@ class SessionDocument : public QObject {
   session::Session session_;
   QString title_, filePath_;
   int displayedMethod_ = -1;
+  QString exportedTo_;
   QUndoStack undo_;
 };
 

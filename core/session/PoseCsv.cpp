@@ -138,7 +138,7 @@ Expected<std::vector<IdentifiedProjection>> readProjectionCsv(const std::string&
 
 // writeFileAtomically: AtomicFile.cpp.
 
-Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& poses) {
+std::string poseCsvText(const std::vector<IdentifiedPose>& poses) {
   std::ostringstream s;
   s << "id,tx,ty,tz,qx,qy,qz,qw\n" << std::setprecision(17);
   for (const auto& p : poses) {
@@ -147,11 +147,14 @@ Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& 
     s << p.id << ',' << t.x() << ',' << t.y() << ',' << t.z() << ',' << q(0) << ',' << q(1) << ','
       << q(2) << ',' << q(3) << '\n';
   }
-  return writeFileAtomically(path, s.str());
+  return s.str();
 }
 
-Status writeProjectionCsv(const std::string& path,
-                          const std::vector<IdentifiedProjection>& projections) {
+Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& poses) {
+  return writeFileAtomically(path, poseCsvText(poses));
+}
+
+std::string projectionCsvText(const std::vector<IdentifiedProjection>& projections) {
   std::ostringstream s;
   s << "id,m11,m12,m13,m14,m21,m22,m23,m24,m31,m32,m33,m34\n" << std::setprecision(17);
   for (const auto& p : projections) {
@@ -160,7 +163,12 @@ Status writeProjectionCsv(const std::string& path,
       for (int c = 0; c < 4; ++c) s << ',' << p.projection(r, c);
     s << '\n';
   }
-  return writeFileAtomically(path, s.str());
+  return s.str();
+}
+
+Status writeProjectionCsv(const std::string& path,
+                          const std::vector<IdentifiedProjection>& projections) {
+  return writeFileAtomically(path, projectionCsvText(projections));
 }
 
 }  // namespace hew::session

@@ -29,6 +29,9 @@ struct IdentifiedProjection {
 Expected<std::vector<IdentifiedPose>> readPoseCsv(const std::string& path, const std::string& what);
 Expected<std::vector<IdentifiedProjection>> readProjectionCsv(const std::string& path);
 
+// The files' text (header line, then one line per pose, 17 significant digits).
+std::string poseCsvText(const std::vector<IdentifiedPose>& poses);
+std::string projectionCsvText(const std::vector<IdentifiedProjection>& projections);
 // Writes atomically (temporary file renamed over the target).
 Status writePoseCsv(const std::string& path, const std::vector<IdentifiedPose>& poses);
 Status writeProjectionCsv(const std::string& path,

@@ -7,7 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core/persistence.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <iomanip>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -15,9 +18,17 @@ namespace hew::session {
 
 Status exportOpenCvYaml(const std::string& path, const std::string& name, const geometry::Rigid3& t,
                         const camera::CameraIntrinsics* c) {
+  auto text = openCvYamlText(name, t, c);
+  if (!text) return Status::ioError("cannot write " + path + ": " + text.status().message());
+  return writeFileAtomically(path, *text);
+}
+
+Expected<std::string> openCvYamlText(const std::string& name, const geometry::Rigid3& t,
+                                     const camera::CameraIntrinsics* c) {
   try {
-    cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) return Status::ioError("cannot write " + path);
+    cv::FileStorage fs(
+        ".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) return Status::internal("OpenCV cannot open a YAML string");
     cv::Mat m(4, 4, CV_64F);
     const Eigen::Matrix4d e = t.matrix();
     for (int r = 0; r < 4; ++r)
@@ -29,10 +40,10 @@ Status exportOpenCvYaml(const std::string& path, const std::string& name, const 
       fs << "distortion_coefficients"
          << (c->distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : c->distCoeffs());
     }
+    return fs.releaseAndGetString();
   } catch (const std::exception& e) {  // cv::Exception, or std::bad_alloc
-    return Status::ioError("cannot write " + path + ": " + e.what());
+    return Status::internal(e.what());
   }
-  return Status::ok();
 }
 
 Expected<geometry::Rigid3> readOpenCvYamlTransform(const std::string& path,
@@ -94,6 +105,93 @@ Expected<geometry::Rigid3> parseRosStaticTransformLaunch(const std::string& text
                                                          v[6]);
 }
 
+namespace {
+
+// --x … --qw values and the frames, in the order of static_transform_publisher's help.
+std::vector<std::pair<std::string, std::string>> ros2Arguments(const geometry::Rigid3& t,
+                                                               const FramePair& f) {
+  const Eigen::Vector4d q = t.quaternionXyzw();
+  const double v[7] = {
+      t.translation().x(), t.translation().y(), t.translation().z(), q.x(), q.y(), q.z(), q.w()};
+  const char* keys[7] = {"--x", "--y", "--z", "--qx", "--qy", "--qz", "--qw"};
+  std::vector<std::pair<std::string, std::string>> out;
+  for (int k = 0; k < 7; ++k) {
+    std::ostringstream s;
+    s << std::setprecision(12) << v[k];
+    out.emplace_back(keys[k], s.str());
+  }
+  out.emplace_back("--frame-id", f.parent);
+  out.emplace_back("--child-frame-id", f.child);
+  return out;
+}
+
+}  // namespace
+
+std::string ros2StaticTransformLaunch(const geometry::Rigid3& t, const FramePair& f) {
+  std::ostringstream s;
+  s << "# " << f.parent << "_from_" << f.child << " (HandEye Workbench): the pose of " << f.child
+    << " in " << f.parent << ".\n"
+    << "# ros2 launch <this file>\n"
+    << "from launch import LaunchDescription\n"
+    << "from launch_ros.actions import Node\n\n\n"
+    << "def generate_launch_description():\n"
+    << "    return LaunchDescription([\n"
+    << "        Node(\n"
+    << "            package='tf2_ros',\n"
+    << "            executable='static_transform_publisher',\n"
+    << "            name='" << f.child << "_broadcaster',\n"
+    << "            arguments=[";
+  bool first = true;
+  for (const auto& [key, value] : ros2Arguments(t, f)) {
+    s << (first ? "" : ",\n                       ") << "'" << key << "', '" << value << "'";
+    first = false;
+  }
+  s << "],\n        ),\n    ])\n";
+  return s.str();
+}
+
+std::string ros2StaticTransformCommand(const geometry::Rigid3& t, const FramePair& f) {
+  std::ostringstream s;
+  s << "ros2 run tf2_ros static_transform_publisher";
+  for (const auto& [key, value] : ros2Arguments(t, f)) s << ' ' << key << ' ' << value;
+  s << "\n";
+  return s.str();
+}
+
+Expected<geometry::Rigid3> parseRos2StaticTransformArguments(const std::string& text,
+                                                             FramePair* frames) {
+  // Tokens of the command line or of the launch file's list ('--x', '0.1', …).
+  std::vector<std::string> tokens;
+  const std::regex token(R"re([^\s,'"\[\]()]+)re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), token);
+       it != std::sregex_iterator(); ++it)
+    tokens.push_back(it->str());
+  auto valueOf = [&tokens](const std::string& key) -> std::optional<std::string> {
+    for (size_t k = 0; k + 1 < tokens.size(); ++k)
+      if (tokens[k] == key) return tokens[k + 1];
+    return std::nullopt;
+  };
+  double v[7];
+  const char* keys[7] = {"--x", "--y", "--z", "--qx", "--qy", "--qz", "--qw"};
+  for (int k = 0; k < 7; ++k) {
+    const auto x = valueOf(keys[k]);
+    if (!x) return Status::invalidInput(std::string("static_transform_publisher lacks ") + keys[k]);
+    char* end = nullptr;
+    v[k] = std::strtod(x->c_str(), &end);
+    if (end == x->c_str() || *end != '\0' || !std::isfinite(v[k]))
+      return Status::invalidInput(std::string(keys[k]) + " '" + *x + "' is not a number");
+  }
+  FramePair f;
+  const auto parent = valueOf("--frame-id"), child = valueOf("--child-frame-id");
+  if (!parent || !child)
+    return Status::invalidInput("static_transform_publisher lacks --frame-id or --child-frame-id");
+  f.parent = *parent;
+  f.child = *child;
+  if (frames) *frames = f;
+  return geometry::Rigid3::fromTranslationQuaternionXyzw({v[0], v[1], v[2]}, v[3], v[4], v[5],
+                                                         v[6]);
+}
+
 std::string urdfJoint(const geometry::Rigid3& t, const FramePair& f, const std::string& jointName) {
   const auto rpy = geometry::rollPitchYawFromRotation(t.rotation());
   std::ostringstream s;
@@ -128,6 +226,12 @@ Expected<geometry::Rigid3> parseUrdfJoint(const std::string& text, FramePair* fr
 }
 
 Status exportMoveItSamples(const std::string& path, const Session& s) {
+  auto text = moveItSamplesText(s);
+  if (!text) return text.status();
+  return writeFileAtomically(path, *text);
+}
+
+Expected<std::string> moveItSamplesText(const Session& s) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& x : s.samples) {
     if (x.state != SampleState::Detected || !x.pose) continue;
@@ -139,7 +243,7 @@ Status exportMoveItSamples(const std::string& path, const Session& s) {
   if (out.empty())
     return Status::invalidInput(
         "no detected sample with a camera pose to export: run detect or calibrate first");
-  return writeFileAtomically(path, out.dump(1) + "\n");
+  return out.dump(1) + "\n";
 }
 
 }  // namespace hew::session

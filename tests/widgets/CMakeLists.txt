@@ -30,6 +30,9 @@ function(hew_add_window_test name timeout)
 endfunction()
 
 hew_add_window_test(MainWindowTest 300)
+# The guided path from setup to an export in every format and a reopen, at 1366×768 and
+# 1920×1080 (issue 15).
+hew_add_window_test(GuidedPathTest 600)
 # The self-calibration and visual-servoing pages (issues 13, 14).
 hew_add_window_test(PagesTest 600)
 # Random actions on the sample and a synthetic session (issue 17): no crash, no stuck worker.

@@ -3,6 +3,7 @@
 // running solve, linked selection, drag-free CSV import. HEW_NO_DIALOGS=1 keeps modal
 // dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
 #include "CommandLineAnswer.h"
+#include "LiveCollect.h"
 #include "SyntheticSamples.h"
 #include "VispSession.h"
 #include "acquisition/SimulatedCell.h"
@@ -335,54 +336,20 @@ class MainWindowTest : public QObject {
     w.resize(1600, 1000);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    auto* liveDock = w.findChild<QDockWidget*>("dock_live");
-    QVERIFY(liveDock);
-    liveDock->raise();
-    gui::LivePanel* live = w.livePanel();
-    live->findChild<QComboBox*>("liveCamera")->setCurrentText("sim");
-    live->findChild<QComboBox*>("liveRobot")->setCurrentText("sim");
-    live->findChild<QLineEdit*>("liveSessionDir")->setText(dir.filePath("live"));
-    QSignalSpy connected(live->acquisition(), &gui::LiveAcquisition::connected);
-    QTest::mouseClick(live->findChild<QPushButton*>("liveConnect"), Qt::LeftButton);
-    QVERIFY(connected.count() == 1 || connected.wait(30000));
-    QVERIFY2(connected.at(0).at(0).toBool(), qPrintable(connected.at(0).at(1).toString()));
-    QTRY_VERIFY_WITH_TIMEOUT(live->framesShown() >= 3 && live->lastFrameHadTarget(), 30000);
+    QString why;
+    QVERIFY2(testdata::connectSimulatedCell(w, dir.filePath("live"), &why), qPrintable(why));
     screenshot(&w, "live-simulated-cell");
-    QSignalSpy recorded(live, &gui::LivePanel::sampleRecorded);
-    QObject::connect(live, &gui::LivePanel::statusMessage, [](const QString& t, bool error) {
-      if (error) qWarning("live: %s", qPrintable(t));
-    });
-    // The technician's loop: take a sample, send the (simulated) arm to the suggestion, take
-    // the next one when the overlay shows the board. The suggestions (core/jobs'
-    // GuidedAcquisition, the same policy as `acquire`) assume a nominal mount for the first
-    // views, then a quick estimate; a refused pose backs off down the policy's ladder. A view
-    // the detector misses is kept, rejected with its reason, and the next one is taken.
+    QObject::connect(w.livePanel(), &gui::LivePanel::statusMessage,
+                     [](const QString& t, bool error) {
+                       if (error) qWarning("live: %s", qPrintable(t));
+                     });
+    // The suggestions (core/jobs' GuidedAcquisition, the same policy as `acquire`) assume a
+    // nominal mount for the first views, then a quick estimate; a refused pose backs off down
+    // the policy's ladder.
     const size_t wanted = 8;
-    size_t usable = 0, taken = 0, moved = 0;
-    while (usable < wanted && taken < wanted + 4) {
-      live->takeSample();
-      QVERIFY(recorded.wait(30000));
-      ++taken;
-      QCOMPARE(w.document()->samples().size(), taken);
-      if (w.document()->samples().back().state == session::SampleState::Detected)
-        ++usable;
-      else
-        qInfo("sample %zu rejected: %s", taken, w.document()->samples().back().reason.c_str());
-      if (usable == wanted) break;
-      // The next suggestion is computed in a worker after the sample is in the document.
-      QTRY_VERIFY_WITH_TIMEOUT(!live->advicePending(), 20000);
-      QVERIFY2(live->suggestion().has_value(),
-               qPrintable("the guided mode suggests a next pose: " +
-                          live->findChild<QLabel*>("liveNext")->text()));
-      QVERIFY(live->findChild<QLabel*>("liveNext")->text().contains("Distance to go"));
-      QSignalSpy note(live->acquisition(), &gui::LiveAcquisition::message);
-      live->moveSimulatedRobotToSuggestion();
-      QVERIFY(note.wait(10000));
-      qInfo("move: %s", qPrintable(note.at(0).at(0).toString()));
-      moved += note.at(0).at(0).toString().contains("moved");
-      const long long before = live->framesShown();
-      QTRY_VERIFY_WITH_TIMEOUT(live->framesShown() >= before + 2, 10000);  // frames of the new view
-    }
+    const testdata::LiveCollect c = testdata::collectInSimulatedCell(w, wanted);
+    QVERIFY2(c.failure.isEmpty(), qPrintable(c.failure));
+    const size_t usable = c.usable, taken = c.taken, moved = c.moved;
     QCOMPARE(usable, wanted);
     QVERIFY2(moved + 2 >= wanted,
              "the arm reached (at least part of the way to) nearly every suggestion");

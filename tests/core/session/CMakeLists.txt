@@ -9,3 +9,5 @@ target_include_directories(convention_check_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 hew_add_gtest(atomic_file_test SOURCES AtomicFileTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(image_containment_test SOURCES ImageContainmentTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(yaml_alias_bomb_test SOURCES YamlAliasBombTest.cpp DEPS hew::session LABELS unit)
+hew_add_gtest(session_exporter_test SOURCES SessionExporterTest.cpp DEPS hew::session LABELS unit)
+target_include_directories(session_exporter_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

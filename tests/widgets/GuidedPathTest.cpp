@@ -1,0 +1,210 @@
+// The whole guided path a technician walks, at the two screen sizes of issue 15: the simulated
+// cell connected in the Live panel, samples taken at the guided suggestions, solved, saved,
+// exported in every format from the Export dialog (each file the same bytes as `export` writes
+// from the saved session, the transform read back), and the session reopened with its result
+// on screen. On the way: the 3D view is the largest view, the plots have a usable height and no
+// dock is clipped by the window. HEW_SCREENSHOT_DIR=/path writes screenshots.
+#include "LiveCollect.h"
+#include "gui/ExportDialog.h"
+#include "gui/MainWindow.h"
+#include "session/SessionExport.h"
+#include "session/SessionExporter.h"
+#include "session/SessionJson.h"
+#include "widgets/PlotView.h"
+#include "widgets/SceneView.h"
+
+#include <QDockWidget>
+#include <QFile>
+#include <QListWidget>
+#include <QProcess>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+
+#include <fstream>
+#include <sstream>
+
+using namespace hew;
+
+namespace {
+
+void screenshot(QWidget* w, const QString& name) {
+  const QString dir = qEnvironmentVariable("HEW_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  QTest::qWait(400);
+  w->grab().save(dir + "/" + name + ".png");
+}
+
+QByteArray readAll(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+int runCli(const QStringList& args, QString* err) {
+  QProcess p;
+  p.start(QStringLiteral(HEW_WORKBENCH_EXE), args);
+  if (!p.waitForFinished(60000)) return -1;
+  *err = QString::fromUtf8(p.readAllStandardError());
+  return p.exitCode();
+}
+
+// Every visible dock lies inside the window's client area (nothing cut off at the edges).
+QString clippedDock(QMainWindow& w) {
+  const QRect inside = w.rect();
+  for (auto* d : w.findChildren<QDockWidget*>()) {
+    // A dock tabbed behind another is not on screen (its geometry is stale).
+    if (!d->isVisible() || d->isFloating() || d->visibleRegion().isEmpty()) continue;
+    const QRect r(d->mapTo(&w, QPoint(0, 0)), d->size());
+    if (!inside.contains(r))
+      return QString("%1 at %2,%3 %4×%5 in %6×%7")
+          .arg(d->objectName())
+          .arg(r.x())
+          .arg(r.y())
+          .arg(r.width())
+          .arg(r.height())
+          .arg(inside.width())
+          .arg(inside.height());
+  }
+  return {};
+}
+
+// The transform a transform-format file carries, read back by the core readers.
+std::optional<geometry::Rigid3> readBack(session::ExportFormat f, const QString& path,
+                                         const std::string& key) {
+  std::ifstream in(path.toStdString());
+  std::stringstream s;
+  s << in.rdbuf();
+  using F = session::ExportFormat;
+  Expected<geometry::Rigid3> t = Status::invalidInput("no reader");
+  if (f == F::OpenCvYaml) t = session::readOpenCvYamlTransform(path.toStdString(), key);
+  if (f == F::Ros2Launch || f == F::Ros2Command)
+    t = session::parseRos2StaticTransformArguments(s.str());
+  if (f == F::Ros1Launch) t = session::parseRosStaticTransformLaunch(s.str());
+  if (f == F::Urdf) t = session::parseUrdfJoint(s.str());
+  if (f == F::EasyHandEye) {
+    auto c = session::readEasyHandEyeCalibration(path.toStdString());
+    if (c) t = c->handEye;
+  }
+  if (!t) return std::nullopt;
+  return *t;
+}
+
+}  // namespace
+
+class GuidedPathTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    qputenv("HEW_NO_DIALOGS", "1");
+    QStandardPaths::setTestModeEnabled(true);
+  }
+
+  void walk_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("1366x768") << QSize(1366, 768);
+    QTest::newRow("1920x1080") << QSize(1920, 1080);
+  }
+
+  void walk() {
+    QFETCH(QSize, size);
+    const QString tag = QString("%1x%2").arg(size.width()).arg(size.height());
+    QTemporaryDir dir;
+    const QString file = dir.filePath("live/session.json");
+    gui::MainWindow w;
+    w.resize(size);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.width() <= size.width() && w.height() <= size.height(),
+             "the window fits the screen it was given");
+
+    // Setup to samples: the simulated cell, six usable views at the guided suggestions.
+    QString why;
+    QVERIFY2(testdata::connectSimulatedCell(w, dir.filePath("live"), &why), qPrintable(why));
+    const testdata::LiveCollect c = testdata::collectInSimulatedCell(w, 6);
+    QVERIFY2(c.failure.isEmpty(), qPrintable(c.failure));
+
+    // Solve, then save.
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(w.lastMessage()));
+    QVERIFY(w.saveTo(file));
+    QTest::qWait(300);
+
+    // The layout at this size: the 3D view is the largest view, the plots are readable and
+    // no dock is cut off.
+    screenshot(&w, "guided-solved-" + tag);
+    const QSize scene = w.sceneView()->size();
+    // At 1366×768 the plots dock is a quarter of the height (190 px); its tabs leave the
+    // charts about 145 px, side by side (PlotView's wide layout), which the screenshot shows
+    // readable with their axes.
+    auto* plotsDock = w.findChild<QDockWidget*>("dock_plots");
+    QVERIFY(plotsDock);
+    QVERIFY2(plotsDock->height() >= 185,
+             qPrintable(tag + ": plots dock height " + QString::number(plotsDock->height())));
+    for (auto* plot : w.findChildren<widgets::PlotView*>()) {
+      if (!plot->isVisible() || plot->visibleRegion().isEmpty()) continue;
+      QVERIFY2(plot->height() >= 140, qPrintable(tag + ": " + plot->objectName() + " height " +
+                                                 QString::number(plot->height())));
+      QVERIFY2(scene.width() * scene.height() > plot->width() * plot->height() / 2,
+               qPrintable(tag + ": the 3D view is smaller than the plots"));
+    }
+    QVERIFY2(clippedDock(w).isEmpty(), qPrintable(tag + ": dock clipped: " + clippedDock(w)));
+
+    // Export: every format from the dialog, each the bytes `export` writes from the saved file.
+    gui::ExportDialog* dialog = w.openExportDialog();
+    QVERIFY(dialog);
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    const auto& report = *w.document()->report();
+    const geometry::Rigid3 x = report.results[static_cast<size_t>(report.selected)].handEye;
+    const std::string key = handeye::frameNames(report.setup).handEye;
+    for (const auto& f : session::exportFormats()) {
+      const QString name = QString::fromLatin1(f.name);
+      const QString gui = dir.filePath("gui/" + name + f.extension);
+      const QString cli = dir.filePath("cli/" + name + f.extension);
+      QDir().mkpath(dir.filePath("gui"));
+      QDir().mkpath(dir.filePath("cli"));
+      dialog->setFormat(f.format);
+      dialog->setOutputPath(gui);
+      QVERIFY2(!dialog->preview().isEmpty(), qPrintable(name + ": " + dialog->banner()));
+      if (f.format == session::ExportFormat::Ros2Launch) screenshot(dialog, "export-dialog-" + tag);
+      QVERIFY2(dialog->exportNow(), qPrintable(name + ": " + dialog->banner()));
+      QString err;
+      QCOMPARE(runCli({"export", file, "--format", name, "-o", cli}, &err), 0);
+      QVERIFY2(readAll(gui) == readAll(cli), qPrintable(name + ": GUI and CLI files differ"));
+      QVERIFY2(!readAll(gui).isEmpty(), qPrintable(name));
+      if (auto t = readBack(f.format, gui, key)) {
+        QVERIFY2((t->matrix() - x.matrix()).cwiseAbs().maxCoeff() < 1e-8,
+                 qPrintable(name + ": not the recommended transform"));
+      }
+    }
+    QVERIFY(QFile::exists(dir.filePath("gui/pose-csv_robot.csv")));
+    // The checklist's last step is done and says where the export went.
+    auto* steps = w.findChild<QListWidget*>("guidedSteps");
+    QVERIFY(steps);
+    QTRY_VERIFY(steps->count() == 7 && steps->item(6)->text().startsWith("✔"));
+    dialog->close();
+
+    // Reopen: the result is on screen without solving again.
+    w.close();
+    gui::MainWindow again;
+    again.resize(size);
+    again.show();
+    QVERIFY(again.openPath(file));
+    QVERIFY(again.document()->report() != nullptr);
+    auto* text = again.findChild<QTextBrowser*>("resultText");
+    QVERIFY(text);
+    QTRY_VERIFY(!text->toPlainText().contains("Not solved yet"));
+    QVERIFY2(!text->visibleRegion().isEmpty(), "the result is on top, not behind the Solver tab");
+    QTest::qWait(1500);  // the scene's first frame, for the screenshot
+    QVERIFY2(text->toPlainText().contains(
+                 handeye::methodName(report.results[static_cast<size_t>(report.selected)].method)),
+             qPrintable(text->toPlainText().left(300)));
+    screenshot(&again, "guided-reopened-" + tag);
+  }
+};
+
+QTEST_MAIN(GuidedPathTest)
+#include "GuidedPathTest.moc"
