@@ -2,13 +2,16 @@
 
 #include "gui/AxisCoverageWidget.h"
 #include "gui/SampleTableModel.h"
+#include "session/RobotPoseTarget.h"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QPointer>
+#include <QSettings>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -55,6 +58,28 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Max rotation per move"), maxMove_);
   form->addRow(tr("Max gripper height"), maxHeight_);
   form->addRow(tr("Max gripper reach"), maxRadius_);
+  convention_ = new QComboBox;
+  convention_->setObjectName("robotConvention");
+  convention_->addItem(tr("base_from_gripper (mm, roll pitch yaw)"), QString());
+  convention_->addItem(tr("UR (x y z rx ry rz)"), QStringLiteral("ur"));
+  convention_->addItem(tr("KUKA (X Y Z A B C)"), QStringLiteral("kuka"));
+  convention_->addItem(tr("FANUC (X Y Z W P R)"), QStringLiteral("fanuc"));
+  convention_->addItem(tr("ABB (robtarget)"), QStringLiteral("abb"));
+  convention_->addItem(tr("Franka (O_T_EE)"), QStringLiteral("franka"));
+  convention_->setToolTip(
+      tr("How the suggested pose is written: the numbers your robot's "
+         "controller takes for the target (its own convention)"));
+  convention_->setCurrentIndex(
+      std::max(0, convention_->findData(QSettings().value("guided/robotConvention").toString())));
+  connect(convention_, &QComboBox::currentIndexChanged, this, [this] {
+    QSettings().setValue("guided/robotConvention", robotConvention());
+    emit limitsChanged();
+  });
+  form->addRow(tr("Robot convention"), convention_);
+  maxTilt_->setToolTip(tr("The board is not shown more obliquely than this to the camera"));
+  maxMove_->setToolTip(tr("No suggested move rotates the gripper by more than this"));
+  maxHeight_->setToolTip(tr("The gripper stays below this height above the robot base"));
+  maxRadius_->setToolTip(tr("The gripper stays within this distance of the base axis"));
   layout->addWidget(lim);
   layout->addWidget(new QLabel(tr("Samples to re-take (double-click to select):")));
   retake_ = new QListWidget;
@@ -66,6 +91,8 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
       emit retakeSampleActivated(retakeIndex_[static_cast<size_t>(row)]);
   });
 }
+
+QString GuidedPanel::robotConvention() const { return convention_->currentData().toString(); }
 
 jobs::GuidedAcquisitionOptions GuidedPanel::options() const {
   jobs::GuidedAcquisitionOptions o;
@@ -211,7 +238,12 @@ void GuidedPanel::apply(const Context& c, const jobs::Proposal& p) {
   if (!c.degenerateReason.isEmpty())
     m += "<br><b style='color:#c00000'>" + c.degenerateReason.toHtmlEscaped() + "</b>";
   metrics_->setText(m);
-  suggestion_->setText(QString::fromStdString(cov.next.message));
+  QString next = QString::fromStdString(cov.next.message);
+  if (cov.next.found && cov.next.baseFromGripper)
+    next += "\n" + tr("Target: %1")
+                       .arg(QString::fromStdString(session::describeRobotPose(
+                           *cov.next.baseFromGripper, robotConvention().toStdString())));
+  suggestion_->setText(next);
 }
 
 }  // namespace hew::gui

@@ -14,6 +14,7 @@
 #include <optional>
 
 class QLabel;
+class QComboBox;
 class QListWidget;
 class QDoubleSpinBox;
 
@@ -30,6 +31,9 @@ class GuidedPanel : public QWidget {
   int currentStep() const { return currentStep_; }
   // The policy's options with the limits the user set (the live panel uses them too).
   jobs::GuidedAcquisitionOptions options() const;
+  // The robot convention the suggested pose is written in ("" base_from_gripper, or a preset of
+  // session::RobotPoseFormat: "ur", "kuka", …), remembered across runs.
+  QString robotConvention() const;
   // The proposal on display (computed in a worker; empty before the first answer).
   const std::optional<jobs::Proposal>& proposal() const { return proposal_; }
   // True while the newest request is still being computed.
@@ -59,6 +63,7 @@ class GuidedPanel : public QWidget {
   int applied_ = 0;
   std::optional<jobs::Proposal> proposal_;
   QListWidget* steps_;
+  QComboBox* convention_ = nullptr;
   AxisCoverageWidget* coverage_;
   QLabel* metrics_;
   QLabel* suggestion_;

@@ -2,6 +2,7 @@
 
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
+#include "session/RobotPoseTarget.h"
 #include "session/SessionJson.h"
 
 #include <QComboBox>
@@ -261,6 +262,11 @@ void LivePanel::onPose(const LivePose& p) {
   updateDistance();
 }
 
+void LivePanel::setRobotConvention(const QString& preset) {
+  robotConvention_ = preset;
+  updateDistance();
+}
+
 void LivePanel::setGuidedOptions(const jobs::GuidedAcquisitionOptions& options) {
   guidedOptions_ = options;
   if (isVisible()) documentChanged();
@@ -301,8 +307,13 @@ void LivePanel::updateDistance() {
             .arg(deg, 0, 'f', 1)
             .arg(mm, 0, 'f', 1)
             .arg(nominalMount_ ? tr(" (nominal camera mount until the first solve)") : QString()) +
-        text;
+        QString::fromStdString(
+            session::describeToolMove(pose_->baseFromGripper, *suggestion_->baseFromGripper)) +
+        "\n" + text;
   }
+  text += "\n" + tr("Target: %1")
+                     .arg(QString::fromStdString(session::describeRobotPose(
+                         *suggestion_->baseFromGripper, robotConvention_.toStdString())));
   nextLabel_->setText(text);
 }
 

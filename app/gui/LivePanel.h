@@ -52,6 +52,8 @@ class LivePanel : public QWidget {
   // The policy's answer on display (found or not), and the options it was asked with.
   const std::optional<jobs::Proposal>& proposal() const { return proposal_; }
   void setGuidedOptions(const jobs::GuidedAcquisitionOptions& options);
+  // The convention the target pose is written in (GuidedPanel::robotConvention).
+  void setRobotConvention(const QString& preset);
   // True while the newest next-pose request is still being computed.
   bool advicePending() const { return adviceApplied_ != adviceGeneration_; }
 
@@ -96,6 +98,7 @@ class LivePanel : public QWidget {
   LiveSourceInfo info_;
   std::optional<LivePose> pose_;
   jobs::GuidedAcquisitionOptions guidedOptions_;
+  QString robotConvention_;
   std::optional<acquisition::PoseSuggestion> suggestion_;
   std::optional<jobs::Proposal> proposal_;
   jobs::GuidedInput proposalInput_;  // what proposal_ was computed from (for the back-off)

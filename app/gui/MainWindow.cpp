@@ -247,8 +247,11 @@ void MainWindow::buildDocks() {
   connect(guided_, &GuidedPanel::limitsChanged, this, &MainWindow::scheduleRefresh);
 
   live_ = new LivePanel(&doc_);
-  connect(guided_, &GuidedPanel::limitsChanged, live_,
-          [this] { live_->setGuidedOptions(guided_->options()); });
+  connect(guided_, &GuidedPanel::limitsChanged, live_, [this] {
+    live_->setGuidedOptions(guided_->options());
+    live_->setRobotConvention(guided_->robotConvention());
+  });
+  live_->setRobotConvention(guided_->robotConvention());
   auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea, true);
   connect(live_, &LivePanel::statusMessage, this,
           [this](const QString& t, bool error) { setMessage(t, error); });

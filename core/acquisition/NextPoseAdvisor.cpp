@@ -199,9 +199,11 @@ CoverageReport adviseNextPose(const AdvisorInput& in) {
       b, sizeof b,
       "Next pose: orbit the camera by %.0f deg about axis %s (camera frame of sample %s) through "
       "the board "
-      "centre; tilt %.0f deg, distance %.2f m. Smallest axis singular value %.3f -> %.3f.",
+      "centre; tilt %.0f deg, distance %.2f m. Axis coverage (smallest singular value of the "
+      "stacked motion axes, which a new motion never lowers) %.3f -> %.3f.",
       best.angleDeg, vec(best.axisInCamera, 2).c_str(), best.baseSampleId.c_str(), best.tiltDeg,
-      best.distanceM, oldMin, best.predictedSigmaMin);
+      best.distanceM, oldMin * std::sqrt(static_cast<double>(n)),
+      best.predictedSigmaMin * std::sqrt(static_cast<double>(n + 1)));
   best.message = b;
   if (best.baseFromGripper) {
     const auto rpy = geometry::rollPitchYawFromRotation(best.baseFromGripper->rotation());

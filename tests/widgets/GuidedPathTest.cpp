@@ -13,8 +13,10 @@
 #include "widgets/PlotView.h"
 #include "widgets/SceneView.h"
 
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
+#include <QLabel>
 #include <QListWidget>
 #include <QProcess>
 #include <QScreen>
@@ -124,6 +126,18 @@ class GuidedPathTest : public QObject {
     QVERIFY2(testdata::connectSimulatedCell(w, dir.filePath("live"), &why), qPrintable(why));
     const testdata::LiveCollect c = testdata::collectInSimulatedCell(w, 6);
     QVERIFY2(c.failure.isEmpty(), qPrintable(c.failure));
+
+    // The next pose in the robot's own terms: the convention chosen in the guided panel is the
+    // live panel's too, with the move from where the tool is, in tool coordinates.
+    auto* convention = w.findChild<QComboBox*>("robotConvention");
+    QVERIFY(convention);
+    // The advice for the next pose after the last sample (computed in a worker).
+    QTRY_VERIFY_WITH_TIMEOUT(!w.livePanel()->advicePending(), 20000);
+    convention->setCurrentIndex(convention->findData("kuka"));
+    auto* next = w.livePanel()->findChild<QLabel*>("liveNext");
+    QTRY_VERIFY_WITH_TIMEOUT(next->text().contains("Target: KUKA (X Y Z A B C): X "), 20000);
+    QVERIFY2(next->text().contains("in tool coordinates: move x "), qPrintable(next->text()));
+    convention->setCurrentIndex(0);
 
     // Solve, then save.
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);

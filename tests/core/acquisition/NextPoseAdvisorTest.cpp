@@ -54,8 +54,15 @@ TEST(NextPoseAdvisor, SuggestionsAreReachableAndWidenTheAxes) {
     EXPECT_TRUE(r.singularValues.allFinite());
     if (in.samples.size() < 4) EXPECT_EQ(r.singularValues[2], 0.0);  // fewer than 3 axes
     EXPECT_LE(r.next.tiltDeg, in.limits.maxTiltDeg);
-    EXPECT_GE(r.next.predictedSigmaMin, previousSigma - 0.05);
-    previousSigma = r.next.predictedSigmaMin;
+    // The coverage the message reports, σ_min of the stacked unit axes (not divided by √n),
+    // never drops with a new motion (a row added to a matrix lowers none of its singular
+    // values); divided by √n, as singularValues is, it may.
+    const double n = static_cast<double>(r.axes.size());
+    const double now = r.singularValues.minCoeff() * std::sqrt(n);
+    const double after = r.next.predictedSigmaMin * std::sqrt(n + 1);
+    EXPECT_GE(after, now - 1e-12);
+    EXPECT_GE(now, previousSigma - 1e-12);  // and what was predicted is what the view gave
+    previousSigma = after;
     const Status st = (*cell)->moveTo(*r.next.baseFromGripper);
     ASSERT_TRUE(st.isOk()) << st.message();  // the board stays in view from the suggested pose
     in.samples.push_back(sampleAt(**cell, std::to_string(k)));

@@ -11,3 +11,5 @@ hew_add_gtest(image_containment_test SOURCES ImageContainmentTest.cpp DEPS hew::
 hew_add_gtest(yaml_alias_bomb_test SOURCES YamlAliasBombTest.cpp DEPS hew::session LABELS unit)
 hew_add_gtest(session_exporter_test SOURCES SessionExporterTest.cpp DEPS hew::session LABELS unit)
 target_include_directories(session_exporter_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+hew_add_gtest(robot_pose_target_test SOURCES RobotPoseTargetTest.cpp DEPS hew::session LABELS unit)
+target_include_directories(robot_pose_target_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
