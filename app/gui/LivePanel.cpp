@@ -98,6 +98,9 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   sessionDir_ = new QLineEdit;
   sessionDir_->setObjectName("liveSessionDir");
   sessionDir_->setPlaceholderText(tr("folder for a new session (when none is open)"));
+  sessionDir_->setToolTip(
+      tr("Where Take sample starts a new session (session.json and the "
+         "images) when no session is open"));
   form->addRow(tr("Camera"), camera_);
   form->addRow(tr("Robot"), robot_);
   form->addRow(tr("New session in"), sessionDir_);
@@ -105,7 +108,9 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   auto* buttons = new QHBoxLayout;
   connect_ = new QPushButton(tr("Connect"));
   connect_->setObjectName("liveConnect");
+  connect_->setToolTip(tr("Open the camera and the robot (or close them)"));
   reconnect_ = new QPushButton(tr("Reconnect"));
+  reconnect_->setToolTip(tr("Close and reopen both, e.g. after a cable was unplugged"));
   reconnect_->setEnabled(false);
   buttons->addWidget(connect_);
   buttons->addWidget(reconnect_);
@@ -128,16 +133,24 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   take_ = new QPushButton(tr("Take sample (F9)"));
   take_->setObjectName("liveTake");
   take_->setEnabled(false);
+  take_->setToolTip(
+      tr("Record the current frame and robot pose as one sample (atomically), "
+         "detect the target in it and add it to the session (undoable)"));
   move_ = new QPushButton(tr("Send simulated arm to the suggestion"));
   move_->setObjectName("liveMove");
   move_->setEnabled(false);
+  move_->setToolTip(tr("Simulated cell only: move the virtual arm to the suggested pose"));
   actions->addWidget(take_);
   actions->addWidget(move_);
   layout->addLayout(actions);
   auto* manual = new QHBoxLayout;
   manualPose_ = new QLineEdit;
   manualPose_->setPlaceholderText(tr("manual robot: paste x y z rx ry rz (robot's convention)"));
+  manualPose_->setToolTip(
+      tr("For a robot without a connection: the pose its pendant shows, in "
+         "its own convention"));
   setPose_ = new QPushButton(tr("Set pose"));
+  setPose_->setToolTip(tr("Use the pasted pose for the next sample"));
   manual->addWidget(manualPose_, 1);
   manual->addWidget(setPose_);
   layout->addLayout(manual);
@@ -146,12 +159,15 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   exposure_->setRange(0, 1e6);
   exposure_->setSuffix(" µs");
   exposure_->setSpecialValueText(tr("exposure: keep"));
+  exposure_->setToolTip(tr("Camera exposure time (0: leave the camera's setting)"));
   gain_ = new QDoubleSpinBox;
   gain_->setRange(-1, 48);
   gain_->setSuffix(" dB");
   gain_->setValue(-1);
   gain_->setSpecialValueText(tr("gain: keep"));
+  gain_->setToolTip(tr("Camera gain (−1: leave the camera's setting)"));
   auto* apply = new QPushButton(tr("Apply"));
+  apply->setToolTip(tr("Send the exposure and gain to the camera"));
   settings->addWidget(exposure_);
   settings->addWidget(gain_);
   settings->addWidget(apply);

@@ -62,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   progress_->hide();
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("statusCancel");
+  cancel_->setToolTip(tr("Stop the running job (Esc); nothing it did is kept"));
   cancel_->hide();
   status_ = new QLabel;
   status_->setObjectName("statusText");
@@ -204,6 +205,9 @@ void MainWindow::buildDocks() {
   magnification_->setRange(1, 500);
   magnification_->setValue(20);
   magnification_->setPrefix("×");
+  magnification_->setToolTip(
+      tr("How many times the residual vectors (predicted − detected "
+         "corner) are drawn longer than they are"));
   magRow->addWidget(magnification_);
   magRow->addStretch(1);
   il->addLayout(magRow);

@@ -22,7 +22,11 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(text_, 1);
   auto* buttons = new QHBoxLayout;
   copy_ = new QPushButton(tr("Copy"));
+  copy_->setToolTip(tr("Copy the result as text"));
   export_ = new QPushButton(tr("Export…"));
+  export_->setToolTip(
+      tr("Write the transform for ROS 2 / ROS 1, URDF, OpenCV or easy_handeye, "
+         "or the samples (Ctrl+E)"));
   buttons->addWidget(copy_);
   buttons->addWidget(export_);
   buttons->addStretch(1);

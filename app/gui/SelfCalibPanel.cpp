@@ -43,9 +43,12 @@ SelfCalibPanel::SelfCalibPanel(QWidget* parent) : QWidget(parent) {
   auto* buttons = new QHBoxLayout;
   run_ = new QPushButton(tr("&Run self-calibration"));
   run_->setObjectName("selfCalibRun");
-  run_->setToolTip(tr("Ctrl+Return"));
+  run_->setToolTip(
+      tr("Recover the intrinsics and X from the images alone, in a worker "
+         "(Ctrl+Return)"));
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("selfCalibCancel");
+  cancel_->setToolTip(tr("Stop the running self-calibration (Esc)"));
   cancel_->setEnabled(false);
   buttons->addWidget(run_);
   buttons->addWidget(cancel_);
@@ -111,6 +114,9 @@ QWidget* SelfCalibPanel::buildInputBox() {
   source_->setObjectName("selfCalibSource");
   source_->addItems(
       {tr("Synthetic scene (thesis Tab. 3.1, with truth)"), tr("Eye-in-hand session file")});
+  source_->setToolTip(
+      tr("A synthetic scene with known truth (thesis §3.6), or the images of "
+         "an eye-in-hand session"));
   l->addWidget(source_);
   sourcePages_ = new QStackedWidget;
   auto* synthetic = new QWidget;
@@ -120,18 +126,24 @@ QWidget* SelfCalibPanel::buildInputBox() {
   positions_->setObjectName("selfCalibPositions");
   positions_->setRange(3, 7);
   positions_->setValue(7);
+  positions_->setToolTip(tr("How many robot positions observe the scene (the thesis uses 7)"));
   sf->addRow(tr("Robot positions"), positions_);
   noise_ = doubleSpin(0, 5, 0.2, 2, 0.1, tr(" px"), "selfCalibNoise");
+  noise_->setToolTip(tr("Gaussian noise added to the synthetic image points"));
   sf->addRow(tr("Image noise σ"), noise_);
   motions_ = new QComboBox;
   motions_->setObjectName("selfCalibMotions");
   motions_->addItems({tr("general (both conditions hold)"), tr("parallel axes (SCARA: refused)"),
                       tr("spherical, zero pitch (refused)")});
+  motions_->setToolTip(
+      tr("The robot motions: general, or one of the two degenerate sets the "
+         "method must refuse (§3.5)"));
   sf->addRow(tr("Motions"), motions_);
   seed_ = new QSpinBox;
   seed_->setObjectName("selfCalibSeed");
   seed_->setRange(0, 1000000);
   seed_->setValue(1995);
+  seed_->setToolTip(tr("The same seed draws the same scene and noise"));
   sf->addRow(tr("Random seed"), seed_);
   sourcePages_->addWidget(synthetic);
 
@@ -142,7 +154,9 @@ QWidget* SelfCalibPanel::buildInputBox() {
   sessionPath_ = new QLineEdit;
   sessionPath_->setObjectName("selfCalibSessionPath");
   sessionPath_->setPlaceholderText(tr("session.json"));
+  sessionPath_->setToolTip(tr("The eye-in-hand session whose images give the tracks"));
   auto* browse = new QPushButton(tr("&Browse…"));
+  browse->setToolTip(tr("Choose the session file"));
   pathRow->addWidget(sessionPath_, 1);
   pathRow->addWidget(browse);
   ff->addRow(tr("Session"), pathRow);
@@ -170,11 +184,17 @@ QWidget* SelfCalibPanel::buildBundleBox() {
   bundle_ = new QCheckBox(tr("refine intrinsics, X and points"));
   bundle_->setObjectName("selfCalibBundle");
   bundle_->setChecked(true);
+  bundle_->setToolTip(
+      tr("After the closed form, refine everything by minimising the "
+         "reprojection error with the robot poses as noisy measurements"));
   f->addRow(bundle_);
   const selfcalib::SelfCalibSettings d;
   pixelSigma_ = doubleSpin(0.01, 10, d.pixelSigmaPx, 2, 0.1, tr(" px"), "selfCalibPixelSigma");
   robotSigmaDeg_ = doubleSpin(0, 10, d.robotSigmaDeg, 2, 0.1, tr(" °"), "selfCalibRobotSigmaDeg");
   robotSigmaMm_ = doubleSpin(0, 100, d.robotSigmaMm, 1, 0.5, tr(" mm"), "selfCalibRobotSigmaMm");
+  pixelSigma_->setToolTip(tr("The image noise the bundle's weights assume"));
+  robotSigmaDeg_->setToolTip(tr("The robot's rotation noise the bundle's weights assume"));
+  robotSigmaMm_->setToolTip(tr("The robot's translation noise the bundle's weights assume"));
   f->addRow(tr("Image noise σ"), pixelSigma_);
   f->addRow(tr("Robot rotation σ"), robotSigmaDeg_);
   f->addRow(tr("Robot translation σ"), robotSigmaMm_);
@@ -309,6 +329,7 @@ QWidget* SelfCalibPanel::buildTrackView() {
   imageIndex_ = new QSpinBox;
   imageIndex_->setObjectName("selfCalibImageIndex");
   imageIndex_->setRange(1, 1);
+  imageIndex_->setToolTip(tr("Which image's tracks and residuals to show"));
   row->addWidget(imageIndex_);
   imageNote_ = new QLabel(tr("Run to see each image's tracks."));
   imageNote_->setWordWrap(true);

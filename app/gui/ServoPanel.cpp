@@ -181,12 +181,16 @@ QWidget* ServoPanel::buildSettings() {
   experiment_->setObjectName("servoExperiment");
   for (const auto& e : servo::thesisExperiments())
     experiment_->addItem(QString("%1: %2").arg(e.id).arg(QString::fromStdString(e.name)));
+  experiment_->setToolTip(tr("The goal pose of one of the thesis' experiments (§5.7)"));
   tf->addRow(tr("Goal (§5.7 experiment)"), experiment_);
   errorCase_ = new QComboBox;
   errorCase_->setObjectName("servoErrorCase");
   for (servo::ErrorCase c : servo::allErrorCases())
     errorCase_->addItem(
         QString("%1: %2").arg(servo::errorCaseLetter(c)).arg(servo::errorCaseDescription(c)));
+  errorCase_->setToolTip(
+      tr("Which calibration errors the controller works with (§5.8: "
+         "intrinsics, X, depths), to see how the loop copes"));
   tf->addRow(tr("Model errors (case)"), errorCase_);
   l->addWidget(task);
 
@@ -197,12 +201,19 @@ QWidget* ServoPanel::buildSettings() {
   sensor_ = new QComboBox;
   sensor_->setObjectName("servoSensor");
   sensor_->addItems({tr("exact projections"), tr("rendered blobs + tracker (§5.9)")});
+  sensor_->setToolTip(
+      tr("Exact projections, or blobs rendered into images and tracked as a "
+         "camera would see them (§5.9)"));
   sf->addRow(tr("Image points"), sensor_);
   window_ = new QComboBox;
   window_->setObjectName("servoWindow");
   window_->addItems({tr("fixed"), tr("depth-adapted")});
+  window_->setToolTip(
+      tr("The tracker's search windows: a fixed size, or scaled with the "
+         "estimated depth"));
   sf->addRow(tr("Tracking windows"), window_);
   noise_ = doubleSpin(0, 50, 1.0, 1, 0.5, tr(" grey"), "servoNoise");
+  noise_->setToolTip(tr("Grey-level noise added to the rendered images"));
   sf->addRow(tr("Image noise σ"), noise_);
   l->addWidget(sensing);
   auto enableImages = [this](int i) {
@@ -215,13 +226,14 @@ QWidget* ServoPanel::buildSettings() {
   auto* buttons = new QHBoxLayout;
   start_ = new QPushButton(tr("&Start"));
   start_->setObjectName("servoStart");
-  start_->setToolTip(tr("Ctrl+Return"));
+  start_->setToolTip(tr("Run the servo loop in a worker (Ctrl+Return)"));
   stop_ = new QPushButton(tr("S&top"));
   stop_->setObjectName("servoStop");
-  stop_->setToolTip(tr("Ctrl+."));
+  stop_->setToolTip(tr("Stop the loop (Ctrl+.)"));
   stop_->setEnabled(false);
   pause_ = new QPushButton(tr("&Pause"));
   pause_->setObjectName("servoPause");
+  pause_->setToolTip(tr("Hold the loop where it is (the worker waits); Resume goes on"));
   pause_->setEnabled(false);
   step_ = new QPushButton(tr("St&ep"));
   step_->setObjectName("servoStep");
@@ -252,17 +264,26 @@ QWidget* ServoPanel::buildControllerBox() {
   jacobian_ = new QComboBox;
   jacobian_->setObjectName("servoJacobian");
   jacobian_->addItems({tr("variable (pose every step)"), tr("constant (at the goal)")});
+  jacobian_->setToolTip(
+      tr("The interaction matrix: recomputed from the current pose at every "
+         "step, or the one at the goal (eq. 5.34)"));
   cf->addRow(tr("Jacobian Ĵ"), jacobian_);
   gain_ = doubleSpin(0.01, 5, d.gain, 2, 0.05, QString(), "servoGain");
+  gain_->setToolTip(tr("The loop gain of the exponential decrease of the error"));
   cf->addRow(tr("Gain g"), gain_);
   period_ = doubleSpin(0.001, 1, d.periodS, 3, 0.01, tr(" s"), "servoPeriod");
+  period_->setToolTip(tr("The sampling period of the loop"));
   cf->addRow(tr("Period t_e"), period_);
   tolerance_ = doubleSpin(0.01, 50, d.tolerancePx, 2, 0.1, tr(" px"), "servoTolerance");
+  tolerance_->setToolTip(tr("The loop stops when the image error falls below this"));
   cf->addRow(tr("Stop at ‖s* − s‖ <"), tolerance_);
   maxIterations_ = new QSpinBox;
   maxIterations_->setObjectName("servoMaxIterations");
   maxIterations_->setRange(1, 100000);
   maxIterations_->setValue(d.maxIterations);
+  maxIterations_->setToolTip(
+      tr("The loop stops after this many commands if it has not "
+         "converged"));
   cf->addRow(tr("Max iterations"), maxIterations_);
   return control;
 }

@@ -25,6 +25,38 @@ const handeye::Method kMethods[kMethodCount] = {
 const handeye::MotionSet kMotionSets[4] = {handeye::MotionSet::Auto, handeye::MotionSet::First,
                                            handeye::MotionSet::Consecutive,
                                            handeye::MotionSet::AllPairs};
+QString methodTip(handeye::Method m) {
+  switch (m) {
+    case handeye::Method::TsaiLenzWeighted:
+      return QObject::tr(
+          "Tsai–Lenz closed form (eq. 2.40), each motion weighted by the "
+          "precision of its rotation axis");
+    case handeye::Method::QuaternionWeighted:
+      return QObject::tr(
+          "Unit-quaternion closed form (eq. 2.41), weighted likewise (as OpenCV's "
+          "Horaud)");
+    case handeye::Method::Nonlinear:
+      return QObject::tr(
+          "Rotation and translation together by nonlinear least squares "
+          "(eq. 2.43)");
+    case handeye::Method::MaximumLikelihood:
+      return QObject::tr(
+          "Errors in variables over the robot and camera poses, weighted by "
+          "their estimated noise; its 1σ is checked by Monte-Carlo");
+    case handeye::Method::TsaiLenz:
+      return QObject::tr(
+          "Eq. 2.40 as printed, every motion weighted equally (for the thesis' "
+          "studies)");
+    case handeye::Method::Quaternion:
+      return QObject::tr("Eq. 2.41 as printed, every motion weighted equally");
+    case handeye::Method::NonlinearReduced:
+      return QObject::tr(
+          "The nonlinear objective summed exactly into 12 residuals (cf. eq. "
+          "2.44): the same answer, faster on many motions");
+  }
+  return {};
+}
+
 }  // namespace
 
 SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
@@ -35,10 +67,18 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   setup_->setObjectName("setupCombo");
   setup_->addItems({tr("eye-in-hand (camera on the gripper)"),
                     tr("eye-to-hand (camera fixed, target on the gripper)")});
+  setup_->setToolTip(
+      tr("Eye-in-hand: the camera rides on the flange and sees a fixed target "
+         "(X = gripper_from_camera). Eye-to-hand: the camera is fixed and the "
+         "target rides on the flange (X = base_from_camera)."));
   form->addRow(tr("Setup"), setup_);
   motions_ = new QComboBox;
   motions_->setObjectName("motionSetCombo");
   motions_->addItems({tr("auto"), tr("first (eq. 2.9)"), tr("consecutive"), tr("all pairs")});
+  motions_->setToolTip(
+      tr("Which pairs of samples make the motions A, B of AX = XB: auto (all "
+         "pairs up to 40 samples, consecutive beyond), the motions from the "
+         "first sample (eq. 2.9), consecutive samples, or all pairs"));
   form->addRow(tr("Motions"), motions_);
   auto* methodsBox = new QGridLayout;
   const char* labels[kMethodCount] = {"Tsai–Lenz, weighted (2.40)", "quaternion, weighted (2.41)",
@@ -48,6 +88,7 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   for (int i = 0; i < kMethodCount; ++i) {
     methods_[i] = new QCheckBox(tr(labels[i]));
     methods_[i]->setObjectName(QString("method_%1").arg(handeye::methodName(kMethods[i])));
+    methods_[i]->setToolTip(methodTip(kMethods[i]));
     methodsBox->addWidget(methods_[i], i / 2, i % 2);
     connect(methods_[i], &QCheckBox::toggled, this, [this] { emitEdit(tr("Change methods")); });
   }
@@ -77,6 +118,10 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Translation tolerance"), maxTrans_);
   rejectOutliers_ = new QCheckBox(tr("Exclude outliers automatically (beyond 3σ, listed)"));
   rejectOutliers_->setObjectName("rejectOutliers");
+  rejectOutliers_->setToolTip(
+      tr("Leave out, and list with the reason, the samples that break "
+         "the screw invariants or fail the 3σ test against the others; "
+         "Edit ▸ Keep Selected Samples brings one back"));
   form->addRow(QString(), rejectOutliers_);
   connect(rejectOutliers_, &QCheckBox::toggled, this,
           [this] { emitEdit(tr("Change outlier rejection")); });
@@ -94,6 +139,10 @@ SolverPanel::SolverPanel(QWidget* parent) : QWidget(parent) {
   solve_->setObjectName("solveButton");
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("cancelButton");
+  cancel_->setToolTip(tr("Stop the running solve (Esc); the session stays as it was"));
+  solve_->setToolTip(
+      tr("Solve with every ticked method in a worker (F5); the recommended "
+         "result is the best leave-one-out predictor"));
   cancel_->setEnabled(false);
   buttons->addWidget(solve_);
   buttons->addWidget(cancel_);

@@ -5,6 +5,7 @@
 // on screen. On the way: the 3D view is the largest view, the plots have a usable height and no
 // dock is clipped by the window. HEW_SCREENSHOT_DIR=/path writes screenshots.
 #include "LiveCollect.h"
+#include "SyntheticSamples.h"
 #include "gui/ExportDialog.h"
 #include "gui/MainWindow.h"
 #include "session/SessionExport.h"
@@ -13,13 +14,17 @@
 #include "widgets/PlotView.h"
 #include "widgets/SceneView.h"
 
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QProcess>
 #include <QScreen>
+#include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -101,6 +106,76 @@ class GuidedPathTest : public QObject {
   void initTestCase() {
     qputenv("HEW_NO_DIALOGS", "1");
     QStandardPaths::setTestModeEnabled(true);
+  }
+
+  // Every control of every page says what it does when hovered (the review counted two).
+  void everyControlHasATooltip() {
+    gui::MainWindow w;
+    w.resize(1366, 768);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(QStringLiteral(HEW_SOURCE_DIR "/projects/sample-eye-in-hand")));
+    gui::ExportDialog* dialog = w.openExportDialog();
+    QVERIFY(dialog);
+    QStringList missing;
+    auto check = [&missing](QWidget* root, const QString& where) {
+      for (QWidget* c : root->findChildren<QWidget*>()) {
+        const bool control =
+            qobject_cast<QAbstractButton*>(c) || qobject_cast<QComboBox*>(c) ||
+            qobject_cast<QAbstractSpinBox*>(c) || qobject_cast<QSlider*>(c) ||
+            (qobject_cast<QLineEdit*>(c) && !qobject_cast<QComboBox*>(c->parent()) &&
+             !qobject_cast<QAbstractSpinBox*>(c->parent()));
+        if (!control || c->inherits("QTabBar") || c->parent()->inherits("QTabBar") ||
+            c->inherits("QDockWidgetTitleButton") || c->parent()->inherits("QDialogButtonBox") ||
+            c->inherits("QToolBoxButton") || c->inherits("QTableCornerButton") ||
+            c->objectName().startsWith("qt_"))
+          continue;
+        if (!c->toolTip().isEmpty()) continue;
+        const auto* b = qobject_cast<QAbstractButton*>(c);
+        missing << QString("%1: %2 '%3' (%4)")
+                       .arg(where, c->metaObject()->className(), b ? b->text() : QString(),
+                            c->objectName());
+      }
+    };
+    for (auto page : {gui::Page::HandEye, gui::Page::SelfCalibration, gui::Page::Servo}) {
+      w.showPage(page);
+      QTest::qWait(50);
+    }
+    w.showPage(gui::Page::HandEye);
+    check(&w, "main window");
+    check(dialog, "export dialog");
+    for (const QString& m : missing) qWarning("no tooltip: %s", qPrintable(m));
+    QVERIFY2(missing.isEmpty(),
+             qPrintable(QString::number(missing.size()) + " controls without a tooltip"));
+  }
+
+  // Esc cancels a running solve wherever the keyboard focus is (the review: not from a combo
+  // box, which kept the key).
+  void escapeCancelsFromAComboBox() {
+    QTemporaryDir dir;
+    testdata::SyntheticOptions o;
+    o.count = 400;
+    o.corrupted = {};
+    const auto samples = testdata::syntheticSamples(o);
+    testdata::writePoseCsv(samples, dir.filePath("robot_poses.csv").toStdString(),
+                           dir.filePath("camera_poses.csv").toStdString());
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(dir.path()));
+    auto* motions = w.findChild<QComboBox*>("motionSetCombo");
+    QVERIFY(motions);
+    motions->setCurrentIndex(3);  // all pairs: 79,800 motions, long enough to cancel
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(w.jobRunner()->isBusy());
+    w.activateWindow();
+    motions->setFocus();
+    QTRY_VERIFY(motions->hasFocus());
+    QTest::keyClick(motions, Qt::Key_Escape);
+    QVERIFY(finished.wait(20000));
+    QCOMPARE(finished.at(0).at(0).toBool(), false);
+    QVERIFY2(w.lastMessage().contains("cancelled"), qPrintable(w.lastMessage()));
   }
 
   void walk_data() {
