@@ -105,6 +105,11 @@ struct SceneSnapshot {
   std::optional<Rigid3> baseFromCamera;     // eye-to-hand
   std::optional<Rigid3> gripperFromTarget;  // eye-to-hand
   std::vector<MotionView> motions;
+  // The next pose the guided mode suggests (base_from_gripper), with the camera mount it assumes
+  // (the solved X, or the guided policy's estimate): drawn as a ghost gripper and camera whose
+  // frustum reaches the board, so that the technician sees where the robot is to go.
+  std::optional<Rigid3> suggestedBaseFromGripper;
+  std::optional<Rigid3> suggestedGripperFromCamera;
   // Scene points without a target (self-calibration's metric reconstruction, thesis
   // chapter 3), in the base frame; drawn as dots.
   std::vector<Eigen::Vector3d> pointsInBase;

@@ -157,6 +157,7 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
     self->applied_ = generation;
     self->proposal_ = p;
     self->apply(c, p);
+    emit self->adviceUpdated();
   });
 }
 

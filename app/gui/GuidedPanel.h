@@ -42,6 +42,8 @@ class GuidedPanel : public QWidget {
  signals:
   void retakeSampleActivated(int sampleIndex);
   void limitsChanged();
+  // A new proposal (computed in a worker) is on display.
+  void adviceUpdated();
 
  protected:
   void showEvent(QShowEvent* e) override;

@@ -248,6 +248,8 @@ void MainWindow::buildDocks() {
   auto* guidedDock =
       dock(tr("Guided calibration"), "dock_guided", guided_, Qt::LeftDockWidgetArea, true);
   connect(guided_, &GuidedPanel::retakeSampleActivated, this, &MainWindow::selectSample);
+  connect(guided_, &GuidedPanel::adviceUpdated, this, &MainWindow::updateSuggestion);
+  connect(live_, &LivePanel::adviceUpdated, this, &MainWindow::updateSuggestion);
   connect(guided_, &GuidedPanel::limitsChanged, this, &MainWindow::scheduleRefresh);
 
   live_ = new LivePanel(&doc_);
@@ -389,6 +391,38 @@ void MainWindow::buildMenus() {
   });
 }
 
+void MainWindow::updateSuggestion() {
+  const jobs::Proposal* p = nullptr;
+  if (live_->acquisition()->isConnected() && live_->proposal() && live_->proposal()->found())
+    p = &*live_->proposal();
+  else if (guided_->proposal() && guided_->proposal()->found())
+    p = &*guided_->proposal();
+  std::optional<geometry::Rigid3> pose, mount;
+  if (p && p->next().baseFromGripper) {
+    pose = p->next().baseFromGripper;
+    mount = p->gripperFromCamera;
+  }
+  auto same = [](const std::optional<geometry::Rigid3>& a,
+                 const std::optional<geometry::Rigid3>& b) {
+    return a.has_value() == b.has_value() && (!a || a->matrix() == b->matrix());
+  };
+  if (same(pose, suggestedPose_) && same(mount, suggestedMount_)) return;
+  suggestedPose_ = pose;
+  suggestedMount_ = mount;
+  if (!snapshot_) return;
+  auto next = std::make_shared<widgets::SceneSnapshot>(*snapshot_);
+  applySuggestion(*next);
+  snapshot_ = std::move(next);
+  scene_->setSnapshot(snapshot_);
+}
+
+void MainWindow::applySuggestion(widgets::SceneSnapshot& snap) const {
+  snap.suggestedBaseFromGripper = suggestedPose_;
+  // The solved mount when there is one: the ghost camera is where the camera will be.
+  snap.suggestedGripperFromCamera =
+      snap.gripperFromCamera ? snap.gripperFromCamera : suggestedMount_;
+}
+
 void MainWindow::scheduleRefresh() {
   // Coalesce: several document signals from one command give one refresh, after the
   // command returns (no view re-reads a half-applied edit).
@@ -407,6 +441,7 @@ void MainWindow::refresh() {
   std::shared_ptr<widgets::SceneSnapshot> next = std::move(precomputed_);
   if (!next) next = std::make_shared<widgets::SceneSnapshot>(doc_.snapshot(selected_));
   next->selectedSample = selected_;
+  applySuggestion(*next);
   snapshot_ = std::move(next);
   model_->setSnapshot(snapshot_);
   scene_->setSnapshot(snapshot_);

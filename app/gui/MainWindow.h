@@ -113,6 +113,10 @@ class MainWindow : public QMainWindow {
   void runCurrentPage();     // F5: solve, or the page's run
   void cancelCurrentPage();  // Esc: cancel the solve, or the page's run
   void scheduleRefresh();
+  // The ghost of the next pose in the 3D view: the live panel's suggestion while connected,
+  // else the guided panel's (one policy: the same pose).
+  void updateSuggestion();
+  void applySuggestion(widgets::SceneSnapshot& snap) const;
   void refresh();
   void updateTitle();
   void addRecent(const QString& path);
@@ -138,6 +142,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const widgets::SceneSnapshot> snapshot_ =
       std::make_shared<const widgets::SceneSnapshot>();
   int selected_ = -1;
+  std::optional<geometry::Rigid3> suggestedPose_, suggestedMount_;
   QTimer* refreshTimer_ = nullptr;
   std::shared_ptr<widgets::SceneSnapshot> precomputed_;  // built by the solve worker
   int solveStartIndex_ = -1;                             // undo index when the solve started

@@ -213,6 +213,15 @@ class GuidedPathTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(next->text().contains("Target: KUKA (X Y Z A B C): X "), 20000);
     QVERIFY2(next->text().contains("in tool coordinates: move x "), qPrintable(next->text()));
     convention->setCurrentIndex(0);
+    // The same pose as a ghost gripper and camera in the 3D view.
+    QTRY_VERIFY(w.snapshot().suggestedBaseFromGripper.has_value());
+    QVERIFY(w.livePanel()->suggestion() && w.livePanel()->suggestion()->baseFromGripper);
+    QTRY_VERIFY((w.snapshot().suggestedBaseFromGripper->matrix() -
+                 w.livePanel()->suggestion()->baseFromGripper->matrix())
+                    .cwiseAbs()
+                    .maxCoeff() < 1e-12);
+    QVERIFY(w.snapshot().suggestedGripperFromCamera.has_value());
+    screenshot(&w, "guided-next-pose-" + tag);
 
     // Solve, then save.
     QSignalSpy finished(&w, &gui::MainWindow::solveFinished);

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace hew::widgets::detail {
@@ -131,6 +132,35 @@ void frustum(LineBatch& lines, const Rigid3& baseFromCamera, const CameraIntrins
   const Vector3d mid = 0.5 * (corner[0] + corner[1]);
   const Vector3d up = camToBase(baseFromCamera, Vector3d(0, -k.cy / k.fy * depth * 1.25, depth));
   lines.add(mid, up, c);
+}
+
+// The suggested next pose: the gripper's axes, the camera's frustum (eye-in-hand) in orange,
+// and lines from its centre to the board's outer corners (the board in its view), labelled.
+void ghostPose(const SceneSnapshot& snap, double axisLength, double frustumDepth,
+               const std::function<void(vtkSmartPointer<vtkProp>)>& add) {
+  if (!snap.suggestedBaseFromGripper) return;
+  const Rgb orange{0.95, 0.55, 0.10};
+  LineBatch ghost;
+  ghost.axes(*snap.suggestedBaseFromGripper, 1.2 * axisLength);
+  Vector3d at = snap.suggestedBaseFromGripper->translation();
+  if (snap.eyeInHand && snap.suggestedGripperFromCamera) {
+    const Rigid3 baseFromCamera = *snap.suggestedBaseFromGripper * *snap.suggestedGripperFromCamera;
+    frustum(ghost, baseFromCamera, snap.camera, 1.5 * frustumDepth, orange);
+    ghost.add(at, baseFromCamera.translation(), orange);
+    if (snap.baseFromTarget && !snap.target.points.empty()) {
+      Eigen::Vector2d lo = snap.target.points.front().head<2>(), hi = lo;
+      for (const Vector3d& p : snap.target.points) {
+        lo = lo.cwiseMin(p.head<2>());
+        hi = hi.cwiseMax(p.head<2>());
+      }
+      for (const Vector3d& c : {Vector3d(lo.x(), lo.y(), 0), Vector3d(hi.x(), lo.y(), 0),
+                                Vector3d(hi.x(), hi.y(), 0), Vector3d(lo.x(), hi.y(), 0)})
+        ghost.add(baseFromCamera.translation(), *snap.baseFromTarget * c, faint(orange));
+    }
+    at = baseFromCamera.translation();
+  }
+  add(ghost.actor(2.5));
+  add(label(at + Vector3d(0, 0, 0.6 * axisLength), "next pose", {0.75, 0.40, 0.05}, 14));
 }
 
 vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const TargetLayoutView& t,
@@ -368,6 +398,8 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     add(label(snap.baseFromCamera->translation(), "camera (base_from_camera)", {0.1, 0.2, 0.6},
               14));
   }
+
+  ghostPose(snap, axisLength, frustumDepth, add);
 
   // Screw axes of the motions (thesis section 1.4, eq. 2.22–2.25): the robot's (tube) and
   // the camera's mapped into the base frame (thin line), coloured by how well the angle and
