@@ -17,6 +17,7 @@ target_compile_definitions(hew_cli PUBLIC HEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
 
 add_executable(handeye-workbench main.cpp)
 target_link_libraries(handeye-workbench PRIVATE hew_cli)
+target_compile_definitions(handeye-workbench PRIVATE HEW_VERSION="${PROJECT_VERSION}")
 if(HEW_BUILD_GUI AND TARGET hew_widgets)
   add_subdirectory(gui)  # the main window and the headless report (app/gui/CMakeLists.txt)
   target_link_libraries(handeye-workbench PRIVATE hew_widgets hew_gui)

@@ -13,12 +13,30 @@
 #include "cli/ReportFigures.h"
 #include "gui/GuiMain.h"
 #include "gui/ReportFigures.h"
+#include "widgets/OffscreenContext.h"
 #endif
+
+namespace {
+
+// `--version`: the version and the OpenGL renderer the views and the report's figures use
+// (README "Rendering"), so that a user can tell llvmpipe from a hardware driver, or learn
+// why there is none. Exits 0 either way.
+std::string versionText() {
+  std::string text = std::string("handeye-workbench ") + HEW_VERSION + "\nGL renderer: ";
+#ifdef HEW_HAVE_GUI
+  text += hew::widgets::probeSoftwareRenderer();
+#else
+  text += "none (built without the GUI: no views, no figures)";
+#endif
+  return text;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"HandEye Workbench: hand-eye and robot-world calibration", "handeye-workbench"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("handeye-workbench 0.1.0"));
+  app.set_version_flag("--version", versionText);
   hew::cli::CommandContext context;
   for (const auto registrar : hew::cli::commandRegistrars()) registrar(app, context);
 #ifdef HEW_HAVE_GUI

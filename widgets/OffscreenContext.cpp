@@ -145,4 +145,17 @@ std::string OffscreenContext::rendererName() const {
   return s ? s : "";
 }
 
+std::string OffscreenContext::rendererDescription() {
+  if (!makeCurrent()) return "unavailable: the EGL context cannot be made current";
+  const std::string name = rendererName();
+  return (name.empty() ? std::string("an unnamed renderer") : name) + " via EGL surfaceless";
+}
+
+std::string probeSoftwareRenderer() {
+  std::string why;
+  const auto context = OffscreenContext::create(&why);
+  if (!context) return "unavailable: " + why + " (the report gets no figures, the GUI no views)";
+  return context->rendererDescription();
+}
+
 }  // namespace hew::widgets

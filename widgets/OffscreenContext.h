@@ -30,11 +30,18 @@ class OffscreenContext {
   // (Format_RGB32, top row first; reused when the size matches): the views' path.
   void readPixelsInto(QImage* image, int width, int height) const;
   std::string rendererName() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  // GL_RENDERER of this context and the platform: "llvmpipe (...) via EGL surfaceless", the
+  // line the report and `--version` print. Makes the context current.
+  std::string rendererDescription();
 
  private:
   OffscreenContext();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// `--version`'s line: creates a context (a few milliseconds, no display needed) and describes
+// it, or says in words why there is none ("unavailable: EGL has no Mesa surfaceless ...").
+std::string probeSoftwareRenderer();
 
 }  // namespace hew::widgets

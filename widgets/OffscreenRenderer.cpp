@@ -34,6 +34,10 @@ std::unique_ptr<OffscreenRenderer> OffscreenRenderer::create(std::string* why) {
 
 std::string OffscreenRenderer::rendererName() const { return impl_->context->rendererName(); }
 
+std::string OffscreenRenderer::rendererDescription() {
+  return impl_->context->rendererDescription();
+}
+
 namespace {
 
 // A generic render window on the EGL context: it is always current (we make it so) and

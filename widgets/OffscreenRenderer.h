@@ -24,6 +24,8 @@ class OffscreenRenderer {
   Expected<QImage> renderScene(const SceneSnapshot& snapshot, int width, int height);
   Expected<QImage> renderPlot(PlotKind kind, const SceneSnapshot& snapshot, int width, int height);
   std::string rendererName() const;
+  // "llvmpipe (LLVM 15.0.6, 256 bits) via EGL surfaceless": what the figures are drawn with.
+  std::string rendererDescription();
 
  private:
   OffscreenRenderer();

@@ -95,6 +95,7 @@ int runReport(const ReportArgs& a) {
     FigureOutcome f = render(req);
     for (const auto& w : f.warnings) std::cerr << "warning: " << w << "\n";
     content.figures = std::move(f.written);
+    content.glRenderer = std::move(f.glRenderer);
   }
   if (Status st = jobs::writeReport(a.reportDir, s, r, content); !st) {
     std::cerr << "error: " << st.message() << "\n";

@@ -24,6 +24,7 @@ struct FigureRequest {
 struct FigureOutcome {
   std::vector<std::string> written;   // file names in dir
   std::vector<std::string> warnings;  // "no figures: ..." and the like
+  std::string glRenderer;             // what drew them ("llvmpipe (...) via EGL surfaceless")
 };
 
 using FigureRenderer = std::function<FigureOutcome(const FigureRequest&)>;

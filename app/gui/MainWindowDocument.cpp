@@ -426,6 +426,7 @@ void MainWindow::writeReport(const QString& dir) {
     jobs::ReportContent content;
     content.sessionLabel = label;
     content.figures = figures.written;
+    content.glRenderer = figures.glRenderer;
     content.generatedBy = "the HandEye Workbench GUI";
     const Status st = jobs::writeReport(dir, *s, *s->result, content);
     QMetaObject::invokeMethod(

@@ -22,6 +22,7 @@ cli::FigureOutcome writeReportFigures(const cli::FigureRequest& r) {
     out.warnings.push_back("no figures (software rendering unavailable: " + why + ")");
     return out;
   }
+  out.glRenderer = renderer->rendererDescription();
   const QDir dir(QString::fromStdString(r.dir));
   auto save = [&](const Expected<QImage>& image, const char* name) {
     if (!image) {

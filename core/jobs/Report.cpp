@@ -236,6 +236,8 @@ std::string reportHtml(const session::Session& s, const session::CalibrationResu
   } else if (!r.refinementError.empty()) {
     h += "<p>Image-space refinement: " + esc(r.refinementError) + "</p>";
   }
+  if (!c.glRenderer.empty())
+    h += "<p class='renderer'>Figures drawn by the GL renderer: " + esc(c.glRenderer) + ".</p>";
   for (const auto& f : c.figures)
     h += "<h2>" + esc(f) + "</h2><img src='" + esc(f) + "' alt='" + esc(f) + "'>";
   h += "<h2>Samples</h2><table><tr><th>sample</th><th>state</th><th>residual (°)</th>"
@@ -268,6 +270,7 @@ Status writeReport(const std::string& dir, const session::Session& s,
   j["session"] = content.sessionLabel;
   j["passed"] = r.assessment.verdict.passed;
   j["figures"] = content.figures;
+  if (!content.glRenderer.empty()) j["gl_renderer"] = content.glRenderer;
   const std::filesystem::path d(dir);
   if (Status st = checkJsonFinite(j, (d / "result.json").string()); !st) return st;
   if (Status st = session::writeFileAtomically((d / "result.json").string(), j.dump(2) + "\n"); !st)

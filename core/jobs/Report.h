@@ -18,6 +18,9 @@ struct ReportContent {
   std::string sessionLabel;          // shown in the report ("projects/sample/session.json")
   std::vector<std::string> figures;  // file names in the report folder, in display order
   std::string generatedBy = "handeye-workbench report";
+  // The OpenGL renderer the figures were drawn with, as the caller's renderer names it
+  // ("llvmpipe (LLVM 15.0.6, 256 bits) via EGL surfaceless"); empty: no figures drawn.
+  std::string glRenderer;
 };
 
 // One transform as HTML: the 4×4 matrix, translation in mm, quaternion, axis-angle and

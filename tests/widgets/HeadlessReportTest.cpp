@@ -27,10 +27,11 @@ struct RunResult {
   std::string output;
 };
 
-// Runs the executable with no display at all (and no Qt platform override).
-RunResult runHeadless(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " +
-                          std::string(HEW_WORKBENCH_EXE) + " --headless " + args + " 2>&1";
+// Runs the executable with no display at all (and no Qt platform override); `env` is put
+// before it ("VAR=value ...").
+RunResult runWithoutDisplay(const std::string& args, const std::string& env = {}) {
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + env + " " +
+                          std::string(HEW_WORKBENCH_EXE) + " " + args + " 2>&1";
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -40,6 +41,8 @@ RunResult runHeadless(const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+RunResult runHeadless(const std::string& args) { return runWithoutDisplay("--headless " + args); }
 
 fs::path tempDir(const std::string& name) {
   const fs::path d =
@@ -95,6 +98,31 @@ TEST(HeadlessReport, CleanSessionPassesAndWritesEveryFile) {
   EXPECT_NE(ss.str().find("PASS"), std::string::npos);
   EXPECT_NE(ss.str().find("scene.png"), std::string::npos);
   EXPECT_NE(ss.str().find("gripper_from_camera"), std::string::npos);
+  // The renderer the figures were drawn with (README "Rendering"), in the HTML and the JSON.
+  const std::string renderer = j.value("gl_renderer", std::string());
+  EXPECT_NE(renderer.find(" via EGL surfaceless"), std::string::npos) << j.dump();
+  EXPECT_GT(renderer.size(), std::string(" via EGL surfaceless").size()) << renderer;
+  EXPECT_NE(ss.str().find("Figures drawn by the GL renderer: " + renderer), std::string::npos);
+}
+
+// `--version` names the GL renderer (the same EGL surfaceless context as the figures), with no
+// display; the report's line is the same string.
+TEST(HeadlessReport, VersionNamesTheGlRenderer) {
+  const RunResult r = runWithoutDisplay("--version");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("handeye-workbench 0.1.0\n", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("\nGL renderer: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" via EGL surfaceless"), std::string::npos) << r.output;
+}
+
+// Without a usable EGL (libglvnd finds no vendor library here), `--version` says so in words
+// and still exits 0; `report` writes its files without figures and says why.
+TEST(HeadlessReport, VersionSaysWhenThereIsNoGlRenderer) {
+  const std::string noEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json";
+  const RunResult r = runWithoutDisplay("--version", noEgl);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("GL renderer: unavailable: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("via EGL surfaceless"), std::string::npos) << r.output;
 }
 
 // The two corrupted samples are outliers: excluded automatically, named with their reason and
