@@ -19,6 +19,9 @@ packages=(
   libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # packaging tests (ctest -L package): desktop-file-validate, appstreamcli, xmllint,
+  # update-mime-database; CPack's DEB needs dpkg-shlibdeps (dpkg-dev, in build-essential)
+  desktop-file-utils appstream libxml2-utils shared-mime-info dpkg-dev
   # habits enforced by .ci/run: formatting, clang-tidy (run-clang-tidy-14 is in clang-tidy-14),
   # clang with its sanitizer/libFuzzer runtime (`clang` gives the unversioned clang++ the fuzz
   # preset names), and ccache (used by CMake when found)

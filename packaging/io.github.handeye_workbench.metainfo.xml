@@ -19,9 +19,26 @@
     </p>
   </description>
   <launchable type="desktop-id">handeye-workbench.desktop</launchable>
+  <!-- The project has no website of its own: its URLs are the repository's on GitHub (the id
+       io.github.handeye_workbench is its reverse-DNS form), and the screenshots are the PNGs
+       of packaging/screenshots/ in that repository, served raw from its main branch. -->
+  <url type="homepage">https://github.com/handeye-workbench/handeye-workbench</url>
+  <url type="bugtracker">https://github.com/handeye-workbench/handeye-workbench/issues</url>
+  <url type="vcs-browser">https://github.com/handeye-workbench/handeye-workbench</url>
   <provides>
     <binary>handeye-workbench</binary>
+    <mediatype>application/x-handeye-workbench-session</mediatype>
   </provides>
+  <screenshots>
+    <screenshot type="default">
+      <caption>A real eye-in-hand data set solved: the 3D scene, the samples, the solvers and the residual plots</caption>
+      <image type="source" width="1920" height="1080">https://raw.githubusercontent.com/handeye-workbench/handeye-workbench/main/packaging/screenshots/solved-session.png</image>
+    </screenshot>
+    <screenshot>
+      <caption>Guided mode: the next robot pose, what the samples constrain, two outliers excluded and named</caption>
+      <image type="source" width="1920" height="1080">https://raw.githubusercontent.com/handeye-workbench/handeye-workbench/main/packaging/screenshots/guided-mode.png</image>
+    </screenshot>
+  </screenshots>
   <categories>
     <category>Science</category>
     <category>Engineering</category>

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(app)
+add_subdirectory(packaging)
 foreach(dir widgets)
   if(HEW_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

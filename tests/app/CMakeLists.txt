@@ -15,6 +15,13 @@ if(HEW_BUILD_GUI AND TARGET hew_gui)
   add_test(NAME SessionDocumentTest COMMAND SessionDocumentTest)
   set_tests_properties(SessionDocumentTest PROPERTIES LABELS unit TIMEOUT 120
                        ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen")
+  # The session MIME type and the desktop entry (resources/mime, resources/*.desktop).
+  add_executable(SessionMimeTypeTest gui/SessionMimeTypeTest.cpp)
+  target_link_libraries(SessionMimeTypeTest PRIVATE Qt6::Core GTest::gtest)
+  target_compile_definitions(SessionMimeTypeTest PRIVATE HEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME SessionMimeTypeTest COMMAND SessionMimeTypeTest)
+  set_tests_properties(SessionMimeTypeTest PROPERTIES LABELS unit TIMEOUT 60
+                       ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=offscreen")
   # The guided and live panels against `acquire --suggest` (the CLI executable, simulated cell).
   add_executable(GuidedPanelsTest gui/GuidedPanelsTest.cpp)
   set_target_properties(GuidedPanelsTest PROPERTIES AUTOMOC ON)
