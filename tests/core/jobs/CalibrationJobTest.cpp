@@ -102,6 +102,13 @@ TEST(CalibrationJob, RunsThePipelineOnARenderedSession) {
   ASSERT_TRUE(writeReport((dir / "report").string(), *s, r, content).isOk());
   EXPECT_TRUE(fs::exists(dir / "report" / "report.html"));
   EXPECT_TRUE(fs::exists(dir / "report" / "result.json"));
+  // The renderer line appears only when the caller drew figures, as the caller names it.
+  EXPECT_EQ(reportHtml(*s, r, content).find("GL renderer"), std::string::npos);
+  content.glRenderer = "llvmpipe <LLVM> via EGL surfaceless";
+  EXPECT_NE(
+      reportHtml(*s, r, content)
+          .find("Figures drawn by the GL renderer: llvmpipe &lt;LLVM&gt; via EGL surfaceless."),
+      std::string::npos);
   fs::remove_all(dir);
 }
 
