@@ -15,8 +15,10 @@
 #include <iostream>
 #include <memory>
 
-// The .qrc lives in the static library hew_gui: its initialiser must be referenced.
-static void initWorkbenchResources() { Q_INIT_RESOURCE(workbench); }
+// The .qrc lives in the static library hew_gui: its initialiser must be referenced (by the
+// window too, so that a window made without `gui`, as in the widget tests, has its icon).
+void hewInitWorkbenchResources() { Q_INIT_RESOURCE(workbench); }
+static void initWorkbenchResources() { hewInitWorkbenchResources(); }
 
 namespace hew::gui {
 

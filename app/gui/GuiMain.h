@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+// Registers the workbench's Qt resources (the icon); idempotent.
+void hewInitWorkbenchResources();
+
 namespace hew::gui {
 
 void registerGuiCommand(CLI::App& app, cli::CommandContext& context);

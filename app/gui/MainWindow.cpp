@@ -1,5 +1,7 @@
 #include "gui/MainWindow.h"
 
+#include "gui/GuiMain.h"
+
 #include "gui/DocumentCommands.h"
 #include "gui/GuidedPanel.h"
 #include "gui/LivePanel.h"
@@ -46,6 +48,7 @@ bool dialogsEnabled() { return qEnvironmentVariableIntValue("HEW_NO_DIALOGS") ==
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
+  hewInitWorkbenchResources();
   setWindowIcon(QIcon(":/hew/handeye-workbench.svg"));
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks |
@@ -249,7 +252,6 @@ void MainWindow::buildDocks() {
       dock(tr("Guided calibration"), "dock_guided", guided_, Qt::LeftDockWidgetArea, true);
   connect(guided_, &GuidedPanel::retakeSampleActivated, this, &MainWindow::selectSample);
   connect(guided_, &GuidedPanel::adviceUpdated, this, &MainWindow::updateSuggestion);
-  connect(live_, &LivePanel::adviceUpdated, this, &MainWindow::updateSuggestion);
   connect(guided_, &GuidedPanel::limitsChanged, this, &MainWindow::scheduleRefresh);
 
   live_ = new LivePanel(&doc_);
@@ -259,6 +261,7 @@ void MainWindow::buildDocks() {
   });
   live_->setRobotConvention(guided_->robotConvention());
   auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea, true);
+  connect(live_, &LivePanel::adviceUpdated, this, &MainWindow::updateSuggestion);
   connect(live_, &LivePanel::statusMessage, this,
           [this](const QString& t, bool error) { setMessage(t, error); });
   connect(live_, &LivePanel::sessionCreated, this,

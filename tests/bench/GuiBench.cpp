@@ -10,7 +10,12 @@
 //                              max_stall_ms; goal < 50); peer: OpenCV calibrateHandEye
 //                              (Tsai) on the same 1000 samples, timed in the same run,
 //                              ratio = our full 4-method solve / OpenCV's Tsai.
+//   BM_GuiMemoryOfALargeSolve  the process's resident memory before, at its peak during, and
+//                              after a solve and its display (1000 samples auto; 632 all pairs)
+//   BM_GuiCancelLatency        Cancel pressed 100–1800 ms into a 632-sample all-pairs solve →
+//                              the window's solveFinished (goal ≤ 200 ms)
 #include "../widgets/SyntheticSamples.h"
+#include "gui/DocumentCommands.h"
 #include "gui/MainWindow.h"
 #include "jobs/Calibration.h"
 #include "study/OpenCvPeer.h"
@@ -28,6 +33,9 @@
 #include <opencv2/calib3d.hpp>
 
 #include <chrono>
+#include <cstring>
+#include <fstream>
+#include <memory>
 
 using namespace hew;
 
@@ -179,6 +187,118 @@ void BM_GuiStallDuring1000SampleSolve(benchmark::State& state) {
   state.counters["ratio_vs_opencv"] = solveMs / std::max(cvMs, 1e-6);
 }
 BENCHMARK(BM_GuiStallDuring1000SampleSolve)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Resident memory of this process from /proc/self/status (kB): VmRSS now, VmHWM the peak since
+// the last resetPeakRss().
+long statusKb(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0) return std::atol(line.c_str() + std::strlen(key));
+  return -1;
+}
+bool resetPeakRss() { return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5"); }
+
+// A window with `count` synthetic samples open and its motion set chosen, settled.
+std::unique_ptr<gui::MainWindow> windowWith(const QTemporaryDir& dir, int count,
+                                            handeye::MotionSet motions) {
+  testdata::SyntheticOptions o;
+  o.count = count;
+  o.corrupted = {};
+  const auto samples = testdata::syntheticSamples(o);
+  testdata::writePoseCsv(samples, dir.filePath("robot_poses.csv").toStdString(),
+                         dir.filePath("camera_poses.csv").toStdString());
+  auto w = std::make_unique<gui::MainWindow>();
+  w->resize(1600, 1000);
+  w->show();
+  w->openPath(dir.path());
+  auto settings = w->document()->settings();
+  settings.calibration.motions = motions;
+  w->document()->undoStack()->push(
+      new gui::SetSettingsCommand(w->document(), settings, "Change motion set"));
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 1500) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  return w;
+}
+
+bool waitForSolve(gui::MainWindow& w, bool* ok) {
+  bool done = false;
+  auto conn = QObject::connect(&w, &gui::MainWindow::solveFinished, [&](bool r) {
+    done = true;
+    *ok = r;
+  });
+  QElapsedTimer clock;
+  clock.start();
+  while (!done && clock.elapsed() < 300000) QApplication::processEvents(QEventLoop::AllEvents, 5);
+  QObject::disconnect(conn);
+  return done;
+}
+
+// Peak memory of the GUI process during a solve and its display: arg 0 the samples, arg 1 all
+// pairs (1) or auto (0). 1000 samples all pairs (499 500 motions) is refused by the solver's
+// 200 000-motion limit, so the largest all-pairs solve is 632 samples (199 396 motions).
+void BM_GuiMemoryOfALargeSolve(benchmark::State& state) {
+  QTemporaryDir dir;
+  auto w = windowWith(dir, static_cast<int>(state.range(0)),
+                      state.range(1) ? handeye::MotionSet::AllPairs : handeye::MotionSet::Auto);
+  const long before = statusKb("VmRSS:");
+  long peak = 0, after = 0;
+  bool ok = false;
+  for (auto _ : state) {
+    if (!resetPeakRss()) state.SkipWithError("cannot reset the peak RSS (/proc/self/clear_refs)");
+    w->solve();
+    if (!waitForSolve(*w, &ok) || !ok) state.SkipWithError("the solve did not finish");
+    QElapsedTimer shown;
+    shown.start();
+    while (shown.elapsed() < 800) QApplication::processEvents(QEventLoop::AllEvents, 10);
+    peak = std::max(peak, statusKb("VmHWM:"));
+    after = statusKb("VmRSS:");
+  }
+  state.counters["rss_before_mb"] = before / 1024.0;
+  state.counters["peak_mb"] = peak / 1024.0;
+  state.counters["rss_after_mb"] = after / 1024.0;
+}
+BENCHMARK(BM_GuiMemoryOfALargeSolve)
+    ->Args({1000, 0})
+    ->Args({632, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// Cancel latency in the GUI: Cancel pressed `arg` ms into a 632-sample all-pairs solve, until
+// the window says the solve ended (the event delivery included).
+void BM_GuiCancelLatency(benchmark::State& state) {
+  QTemporaryDir dir;
+  auto w = windowWith(dir, 632, handeye::MotionSet::AllPairs);
+  double worst = 0, sum = 0;
+  int runs = 0;
+  for (auto _ : state) {
+    w->solve();
+    QElapsedTimer into;
+    into.start();
+    while (into.elapsed() < state.range(0)) QApplication::processEvents(QEventLoop::AllEvents, 2);
+    QElapsedTimer clock;
+    clock.start();
+    w->cancelSolve();
+    bool ok = true;
+    if (!waitForSolve(*w, &ok)) state.SkipWithError("the solve did not end");
+    const double ms = clock.nsecsElapsed() / 1e6;
+    if (ok) continue;  // it finished before the cancel: no latency
+    worst = std::max(worst, ms);
+    sum += ms;
+    ++runs;
+  }
+  state.counters["latency_ms_mean"] = runs > 0 ? sum / runs : 0.0;
+  state.counters["latency_ms_worst"] = worst;
+  state.counters["cancelled_runs"] = runs;
+}
+BENCHMARK(BM_GuiCancelLatency)
+    ->Arg(100)
+    ->Arg(600)
+    ->Arg(1200)
+    ->Arg(1800)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 
