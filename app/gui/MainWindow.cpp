@@ -172,6 +172,9 @@ void MainWindow::buildDocks() {
   // The check box and the id as narrow as they are: the state stays in view in a narrow dock.
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->resizeSection(SampleTableModel::Reason, 120);
+  table_->setTextElideMode(Qt::ElideRight);
   table_->setAlternatingRowColors(true);
   sl->addWidget(table_);
   connect(model_, &SampleTableModel::includeToggled, this, [this](int row, bool include) {

@@ -166,10 +166,19 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   doc_.adopt(std::move(s), sessionFile, title);
   selected_ = -1;
   if (!recentPath.isEmpty()) addRecent(recentPath);
-  setMessage(tr("Opened %1 (%2 samples)%3")
+  size_t rejected = 0;
+  std::string firstReason;
+  for (const auto& x : doc_.samples())
+    if (x.state == session::SampleState::Rejected && rejected++ == 0) firstReason = x.id + ": " + x.reason;
+  setMessage(tr("Opened %1 (%2 samples)%3%4")
                  .arg(sessionFile.isEmpty() ? title : sessionFile)
                  .arg(doc_.samples().size())
-                 .arg(doc_.result() ? tr(", with its saved result") : QString()));
+                 .arg(doc_.result() ? tr(", with its saved result") : QString())
+                 .arg(rejected == 0 ? QString()
+                                    : tr(" — %1 rejected (the Why column says why), e.g. %2")
+                                          .arg(rejected)
+                                          .arg(QString::fromStdString(firstReason))),
+             rejected > 0);
   const QFileInfo autosave(autosavePath());
   if (!sessionFile.isEmpty() && autosave.exists() &&
       autosave.lastModified() > QFileInfo(sessionFile).lastModified() && dialogsEnabled()) {

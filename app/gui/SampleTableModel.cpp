@@ -93,6 +93,7 @@ QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
     case State:
       if (role == Qt::DisplayRole) return QString(widgets::sampleStateName(s.state));
       if (role == Qt::DecorationRole) return stateIcon(s.state);
+      if (role == Qt::ToolTipRole && !s.reason.empty()) return QString::fromStdString(s.reason);
       break;
     case RotationResidual:
       if (role == Qt::DisplayRole)

@@ -19,10 +19,10 @@ class SampleTableModel : public QAbstractTableModel {
     Include,
     Id,
     State,
+    Reason,  // beside the state, so that it is in view in the default narrow dock (elided)
     RotationResidual,
     TranslationResidual,
     Test,
-    Reason,
     ColumnCount
   };
   explicit SampleTableModel(QObject* parent = nullptr);
