@@ -129,8 +129,8 @@ SceneSnapshot makeSnapshot(const SnapshotInput& in) {
   const session::Session& s = *in.session;
   snap.eyeInHand = s.setup == handeye::Setup::EyeInHand;
   snap.title = in.title;
-  snap.cameraKnown = s.camera.has_value();
-  snap.camera = s.camera ? s.camera->intrinsics : nominalCamera();
+  snap.cameraKnown = session::intrinsicsKnown(s);
+  snap.camera = snap.cameraKnown ? s.camera->intrinsics : nominalCamera();
   snap.target = targetView(s);
   snap.maxRotationResidualDeg = s.settings.maxRotationResidualDeg;
   snap.maxTranslationResidualMm = s.settings.maxTranslationResidualMm;

@@ -5,9 +5,10 @@
 #include "cli/Command.h"
 #include "cli/JsonOutput.h"
 #include "cli/TargetArgs.h"
+#include "jobs/ImageIntrinsics.h"
 #include "session/SessionImport.h"
 #include "session/SessionJson.h"
-#include "targets/TargetDetector.h"
+#include "session/SessionPipeline.h"
 
 #include <filesystem>
 #include <iostream>
@@ -24,11 +25,11 @@ struct IntrinsicsArgs {
   int subpix = 0, threads = 0;
 };
 
-int runIntrinsics(const IntrinsicsArgs& a) {
+// The images of a folder (sorted), or of a session (its target too); "" or the error.
+std::string collectImages(const IntrinsicsArgs& a, std::vector<std::string>& paths,
+                          std::optional<targets::TargetSpec>& spec,
+                          std::optional<session::Session>& sess) {
   namespace fs = std::filesystem;
-  std::vector<std::string> paths;
-  std::optional<targets::TargetSpec> spec;
-  std::optional<session::Session> sess;
   std::error_code ec;
   if (fs::is_directory(a.input, ec)) {
     for (const auto& e : fs::directory_iterator(a.input, ec)) {
@@ -39,90 +40,62 @@ int runIntrinsics(const IntrinsicsArgs& a) {
         paths.push_back(e.path().string());
     }
     std::sort(paths.begin(), paths.end());
-    if (paths.empty()) {
-      std::cerr << "error: no images (png, jpg, bmp, pgm, tif) in " << a.input << "\n";
-      return 2;
-    }
+    if (paths.empty()) return "no images (png, jpg, bmp, pgm, tif) in " + a.input;
   } else if (fs::is_regular_file(a.input, ec)) {
     auto s = session::loadSession(a.input);
-    if (!s) {
-      std::cerr << "error: " << s.status().message() << "\n";
-      return 2;
-    }
+    if (!s) return s.status().message();
     sess = std::move(*s);
-    for (const auto& x : sess->samples)
-      if (!x.image.empty() && x.state != session::SampleState::Excluded)
-        paths.push_back(session::resolveImage(x.image, a.input));
+    // The command line names the file: its images are opened wherever they are.
+    paths = jobs::sessionImages(*sess, a.input, true).paths;
     spec = sess->target;
   } else {
-    std::cerr << "error: " << a.input << " is neither a folder of images nor a session file\n";
-    return 2;
+    return a.input + " is neither a folder of images nor a session file";
   }
   if (a.target.given()) {
     auto t = a.target.spec();
-    if (!t) {
-      std::cerr << "error: " << t.status().message() << "\n";
-      return 2;
-    }
+    if (!t) return t.status().message();
     spec = *t;
   }
-  if (!spec) {
-    std::cerr << "error: give the target (--target chessboard --cols 9 --rows 6 --square 0.025)\n";
+  if (!spec) return "give the target (--target chessboard --cols 9 --rows 6 --square 0.025)";
+  return {};
+}
+
+int runIntrinsics(const IntrinsicsArgs& a) {
+  std::vector<std::string> paths;
+  std::optional<targets::TargetSpec> spec;
+  std::optional<session::Session> sess;
+  if (std::string why = collectImages(a, paths, spec, sess); !why.empty()) {
+    std::cerr << "error: " << why << "\n";
     return 2;
   }
-  camera::IntrinsicCalibrationOptions o;
+  jobs::ImageIntrinsicsOptions o;
   auto model = camera::distortionModelFromName(a.model);
   if (!model) {
     std::cerr << "error: --model must be none, plumb-bob, rational or fisheye\n";
     return 2;
   }
-  o.model = *model;
-  o.fixAspectRatio = a.fixAspect;
-  o.zeroTangential = a.zeroTangent;
-  o.fixK3 = a.fixK3;
-  o.fixPrincipalPoint = a.fixPrincipalPoint;
-  targets::DetectOptions d;
-  d.subPixHalfWindow = a.subpix;
+  o.calibration.model = *model;
+  o.calibration.fixAspectRatio = a.fixAspect;
+  o.calibration.zeroTangential = a.zeroTangent;
+  o.calibration.fixK3 = a.fixK3;
+  o.calibration.fixPrincipalPoint = a.fixPrincipalPoint;
+  o.detect.subPixHalfWindow = a.subpix;
+  o.threads = a.threads;
   NullProgress progress;
-  auto dets = targets::detectBatch(paths, *spec, d, progress, StopToken(), a.threads);
-  if (!dets) {
-    std::cerr << "error: " << dets.status().message() << "\n";
-    return 2;
+  auto outcome = jobs::calibrateIntrinsicsFromImages(paths, *spec, o, progress, StopToken());
+  if (!outcome) {
+    std::cerr << "error: " << outcome.status().message() << "\n";
+    return outcome.status().code() == StatusCode::Degenerate ? 1 : 2;
   }
-  std::map<std::pair<int, int>, int> sizes;
-  for (size_t i = 0; i < dets->size(); ++i) {
-    const auto& x = (*dets)[i];
-    if (!x.found)
-      std::cerr << "warning: " << paths[i] << ": " << x.reason << "\n";
-    else
-      ++sizes[{x.imageWidth, x.imageHeight}];
-  }
-  if (sizes.empty()) {
-    std::cerr << "error: the target was found in none of the " << paths.size()
-              << " images (check --cols/--rows/--target)\n";
-    return 1;
-  }
-  if (sizes.size() > 1)
-    std::cerr << "warning: images of different sizes; using the most common size\n";
-  auto best = std::max_element(sizes.begin(), sizes.end(), [](auto& x, auto& y) {
-                return x.second < y.second;
-              })->first;
-  auto r = camera::calibrateIntrinsics(*dets, best.first, best.second, o);
-  if (!r) {
-    std::cerr << "error: " << r.status().message() << "\n";
-    return r.status().code() == StatusCode::Degenerate ? 1 : 2;
-  }
+  for (const std::string& w : outcome->warnings) std::cerr << "warning: " << w << "\n";
+  const camera::IntrinsicCalibrationResult* r = &outcome->result;
   const auto& c = r->intrinsics;
   nlohmann::json j = session::intrinsicsToJson(c);
   j["rms_px"] = r->rmsPx;
   j["target"] = session::targetToJson(*spec);
-  const char* names[] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
-  if (c.model == camera::DistortionModel::Fisheye) {
-    for (size_t k = 0; k < c.distortion.size(); ++k)
-      j["k" + std::to_string(k + 1)] = c.distortion[k];
-  } else {
-    for (size_t k = 0; k < c.distortion.size(); ++k) j[names[k]] = c.distortion[k];
-  }
+  const std::vector<std::string> names = camera::distortionCoefficientNames(c.model);
+  for (size_t k = 0; k < c.distortion.size() && k < names.size(); ++k)
+    j[names[k]] = c.distortion[k];
   j["fix_aspect_ratio"] = a.fixAspect;
   nlohmann::json images = nlohmann::json::array();
   std::cout << "intrinsics from " << r->views.size() << " of " << paths.size()
@@ -152,7 +125,14 @@ int runIntrinsics(const IntrinsicsArgs& a) {
     }
   }
   if (sess && a.writeSession) {
-    sess->camera = session::CameraInfo{c, "calibrated", r->rmsPx};
+    // The target poses were estimated with the old intrinsics: estimated again.
+    session::PipelineReport report;
+    if (Status s = session::applyIntrinsics(*sess, session::CameraInfo{c, "calibrated", r->rmsPx},
+                                            session::PipelineOptions{}, report);
+        !s) {
+      std::cerr << "error: " << s.message() << "\n";
+      return 2;
+    }
     if (Status s = session::saveSession(a.input, *sess); !s) {
       std::cerr << "error: " << s.message() << "\n";
       return 2;

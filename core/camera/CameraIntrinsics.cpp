@@ -46,6 +46,13 @@ size_t distortionCount(DistortionModel m) {
   return 0;
 }
 
+std::vector<std::string> distortionCoefficientNames(DistortionModel m) {
+  if (m == DistortionModel::Fisheye) return {"k1", "k2", "k3", "k4"};
+  std::vector<std::string> names = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
+  names.resize(distortionCount(m));
+  return names;
+}
+
 bool CameraIntrinsics::check(std::string* why) const {
   auto fail = [&](const std::string& m) {
     if (why) *why = m;

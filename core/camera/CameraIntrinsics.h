@@ -23,6 +23,8 @@ enum class DistortionModel {
 const char* distortionModelName(DistortionModel m);  // "none", "plumb-bob", "rational", "fisheye"
 std::optional<DistortionModel> distortionModelFromName(const std::string& name);
 size_t distortionCount(DistortionModel m);
+// The coefficients' names in OpenCV order: "k1" "k2" "p1" "p2" "k3" … (fisheye: "k1" … "k4").
+std::vector<std::string> distortionCoefficientNames(DistortionModel m);
 
 struct CameraIntrinsics {
   int width = 0, height = 0;  // pixels (0: unknown)

@@ -7,12 +7,27 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <string>
 
 namespace hew::camera {
 
 namespace {
+
+// K of a plumb-bob calibrateCamera on the same views; empty when that fails.
+cv::Mat pinholeGuess(const std::vector<std::vector<cv::Point3f>>& obj,
+                     const std::vector<std::vector<cv::Point2f>>& img, cv::Size size) {
+  cv::Mat k = cv::Mat::eye(3, 3, CV_64F), dist;
+  std::vector<cv::Mat> rvecs, tvecs;
+  try {
+    cv::calibrateCamera(obj, img, size, k, dist, rvecs, tvecs);
+  } catch (const cv::Exception&) {
+    return {};
+  }
+  if (!(k.at<double>(0, 0) > 0 && k.at<double>(1, 1) > 0)) return {};
+  return k;
+}
 
 std::string fixed(double v, int digits) {
   std::ostringstream s;
@@ -81,6 +96,22 @@ bool IntrinsicCalibrationOptions::check(std::string* why) const {
   return true;
 }
 
+ImageSizeVote mostCommonImageSize(const std::vector<targets::TargetDetection>& detections) {
+  std::map<std::pair<int, int>, int> sizes;
+  for (const auto& d : detections)
+    if (d.found) ++sizes[{d.imageWidth, d.imageHeight}];
+  ImageSizeVote vote;
+  vote.distinctSizes = sizes.size();
+  int best = 0;
+  for (const auto& [size, n] : sizes)
+    if (n > best) {
+      best = n;
+      vote.width = size.first;
+      vote.height = size.second;
+    }
+  return vote;
+}
+
 Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
     const std::vector<targets::TargetDetection>& detections, int width, int height,
     const IntrinsicCalibrationOptions& o) {
@@ -127,8 +158,18 @@ Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
         obj64.emplace_back(obj[v].begin(), obj[v].end());
         img64.emplace_back(img[v].begin(), img[v].end());
       }
-      k.at<double>(0, 2) = width / 2.0;
-      k.at<double>(1, 2) = height / 2.0;
+      // cv::fisheye::calibrate starts from f = max(w, h) / π and, from there, often stops in a
+      // wrong minimum (the rendered fisheye views of DistortionModelsTest: f 204 for a true
+      // 380, RMS 44 px). Zhang's closed form inside calibrateCamera finds K robustly: the
+      // fisheye fit starts from its K with no distortion.
+      if (cv::Mat guess = pinholeGuess(obj, img, cv::Size(width, height)); !guess.empty()) {
+        k = guess;
+        flags |= cv::fisheye::CALIB_USE_INTRINSIC_GUESS;
+        dist = cv::Mat::zeros(1, 4, CV_64F);
+      } else {
+        k.at<double>(0, 2) = width / 2.0;
+        k.at<double>(1, 2) = height / 2.0;
+      }
       cv::fisheye::calibrate(obj64, img64, cv::Size(width, height), k, dist, rvecs, tvecs, flags,
                              term);
     } else {

@@ -49,6 +49,14 @@ struct IntrinsicCalibrationResult {
   std::vector<double> sigmaPx;
 };
 
+// The most common image size among the found detections (0×0 when none) and how many
+// different sizes they have: a calibration uses the images of one size.
+struct ImageSizeVote {
+  int width = 0, height = 0;
+  size_t distinctSizes = 0;
+};
+ImageSizeVote mostCommonImageSize(const std::vector<targets::TargetDetection>& detections);
+
 // `detections` with found = false or too few points are skipped (not an error).
 Expected<IntrinsicCalibrationResult> calibrateIntrinsics(
     const std::vector<targets::TargetDetection>& detections, int imageWidth, int imageHeight,

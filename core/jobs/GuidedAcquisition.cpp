@@ -101,12 +101,15 @@ GuidedInput guidedInput(const session::Session& s,
   GuidedInput in;
   in.setup = s.setup;
   in.views = session::poseSamples(s);
-  if (s.camera)
+  in.cameraKnown = session::intrinsicsKnown(s);
+  if (in.cameraKnown) {
     in.camera = s.camera->intrinsics;
-  else if (fallbackCamera)
+  } else if (fallbackCamera) {
     in.camera = fallbackCamera;
-  else
+    in.cameraKnown = true;
+  } else {
     in.camera = camera::nominalIntrinsics();  // as the drawings assume (a CSV import has none)
+  }
   // The whole print stays in view: a detector needs the outer squares too, not only the
   // inner corners.
   if (auto layout = targets::makeLayout(s.target ? *s.target : targets::TargetSpec{})) {
@@ -147,6 +150,7 @@ nlohmann::json proposalToJson(const Proposal& p) {
       {"base_sample_id", n.baseSampleId}};
   if (n.baseFromGripper) j["base_from_gripper"] = session::rigidToJson16(*n.baseFromGripper);
   if (p.gripperFromCamera) j["gripper_from_camera"] = session::rigidToJson16(*p.gripperFromCamera);
+  j["intrinsics_known"] = p.cameraKnown;
   j["retakes"] = nlohmann::json::array();
   for (const Retake& r : p.retakes) j["retakes"].push_back({{"id", r.id}, {"reason", r.reason}});
   return j;
@@ -181,6 +185,7 @@ Proposal GuidedAcquisition::proposeFrom(
   p.mount = mount;
   p.gripperFromCamera = gripperFromCamera;
   p.retakes = in.retakes;
+  p.cameraKnown = in.cameraKnown;
   p.rung = rungs();
   if (!in.camera) {
     p.coverage.next.message =

@@ -85,6 +85,9 @@ struct GuidedInput {
   handeye::Setup setup = handeye::Setup::EyeInHand;
   std::vector<handeye::PoseSample> views;  // used samples (detected, with a pose), in order
   std::optional<camera::CameraIntrinsics> camera;
+  // The camera is real (session::intrinsicsKnown, or the caller's fallback), not the nominal
+  // one assumed until the intrinsics are loaded or calibrated.
+  bool cameraKnown = false;
   // Target frame, metres: the layout's points and the outline a detector needs in view.
   std::vector<Eigen::Vector3d> boardPoints;
   // The session's result, when it was solved over exactly `views` (eye-in-hand only).
@@ -111,6 +114,7 @@ struct Proposal {
   MountSource mount = MountSource::None;
   std::optional<geometry::Rigid3> gripperFromCamera;  // the mount the robot pose assumes
   std::vector<Retake> retakes;
+  bool cameraKnown = false;  // GuidedInput::cameraKnown: false when it assumed nominal intrinsics
 
   bool found() const { return coverage.next.found; }
   const acquisition::PoseSuggestion& next() const { return coverage.next; }
@@ -127,7 +131,8 @@ class CommandedCell {
 
 // {"found", "message", "rung", "mount", "axis_in_camera", "angle_deg", "tilt_deg",
 // "distance_m", "base_sample_id", "base_from_gripper" (16 numbers, row-major, when known),
-// "gripper_from_camera" (the mount it assumes), "retakes": [{"id", "reason"}]}: what
+// "gripper_from_camera" (the mount it assumes), "retakes": [{"id", "reason"}],
+// "intrinsics_known" (false: the suggestion assumed nominal intrinsics)}: what
 // `acquire --suggest` writes.
 nlohmann::json proposalToJson(const Proposal& p);
 

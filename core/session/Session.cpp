@@ -2,6 +2,13 @@
 
 namespace hew::session {
 
+bool intrinsicsKnown(const Session& s) {
+  if (!s.camera || !s.camera->intrinsics.check(nullptr)) return false;
+  const std::string& src = s.camera->source;
+  return src.rfind("file:", 0) == 0 || src == "calibrated" || src == "given" ||
+         src == "ground-truth";
+}
+
 const char* sampleStateName(SampleState s) {
   switch (s) {
     case SampleState::Pending:

@@ -103,4 +103,10 @@ struct Session {
   Sample* find(const std::string& id);
 };
 
+// Whether the session's intrinsics are real: loaded from a file, calibrated, given by the user
+// or the simulated cell's ground truth, and valid. False with no intrinsics, or for a guess
+// (source "nominal", or any source not listed in CameraInfo). The guided checklist, the drawings
+// and `acquire --suggest` all ask this, so no front end ticks a nominal 600 px as done.
+bool intrinsicsKnown(const Session& s);
+
 }  // namespace hew::session

@@ -77,21 +77,10 @@ Status detectSession(Session& s, const std::string& sessionPath, const PipelineO
 Status ensureIntrinsics(Session& s, const PipelineOptions& o, PipelineReport& report) {
   if (s.camera) return Status::ok();
   std::vector<targets::TargetDetection> dets;
-  int w = 0, h = 0;
-  std::map<std::pair<int, int>, int> sizes;
-  for (const auto& x : s.samples)
-    if (x.state == SampleState::Detected && x.detection && x.detection->found)
-      ++sizes[{x.detection->imageWidth, x.detection->imageHeight}];
-  int best = 0;
-  for (const auto& [sz, n] : sizes)
-    if (n > best) {
-      best = n;
-      w = sz.first;
-      h = sz.second;
-    }
   for (const auto& x : s.samples)
     if (x.state == SampleState::Detected && x.detection) dets.push_back(*x.detection);
-  auto r = camera::calibrateIntrinsics(dets, w, h, o.intrinsics);
+  const camera::ImageSizeVote size = camera::mostCommonImageSize(dets);
+  auto r = camera::calibrateIntrinsics(dets, size.width, size.height, o.intrinsics);
   if (!r)
     return Status(r.status().code(),
                   "the session has no intrinsics and they cannot be calibrated from its images: " +
@@ -157,6 +146,25 @@ Status estimatePoses(Session& s, const PipelineOptions& o, PipelineReport& repor
   }
   countStates(s, report);
   return Status::ok();
+}
+
+Status applyIntrinsics(Session& s, CameraInfo camera, const PipelineOptions& o,
+                       PipelineReport& report) {
+  std::string why;
+  if (!camera.intrinsics.check(&why)) return Status::invalidInput("intrinsics: " + why);
+  s.camera = std::move(camera);
+  for (auto& x : s.samples) {
+    if (x.pose && x.pose->source != "given") x.pose.reset();
+    // Rejected by the pose step (wrong intrinsics, an ambiguous pose): judged again.
+    const bool poseRejected =
+        x.state == SampleState::Rejected && x.detection && x.detection->found &&
+        (x.reason.rfind("target pose", 0) == 0 || x.reason == "ambiguous target pose");
+    if (poseRejected) {
+      x.state = SampleState::Detected;
+      x.reason.clear();
+    }
+  }
+  return estimatePoses(s, o, report);
 }
 
 std::vector<handeye::PoseSample> poseSamples(const Session& s) {

@@ -48,6 +48,11 @@ Status detectSession(Session& s, const std::string& sessionPath, const PipelineO
 Status ensureIntrinsics(Session& s, const PipelineOptions& o, PipelineReport& report);
 // camera_from_target for every detected sample (given poses are kept).
 Status estimatePoses(Session& s, const PipelineOptions& o, PipelineReport& report);
+// New intrinsics for `s` (loaded, calibrated): the estimated target poses were computed with
+// the old ones, so they are estimated again, and samples the pose step had rejected are judged
+// again. Given poses are kept. The caller drops any result computed with the old intrinsics.
+Status applyIntrinsics(Session& s, CameraInfo camera, const PipelineOptions& o,
+                       PipelineReport& report);
 // Detected samples with a pose, in session order.
 std::vector<handeye::PoseSample> poseSamples(const Session& s);
 void countStates(const Session& s, PipelineReport& report);

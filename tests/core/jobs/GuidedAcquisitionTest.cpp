@@ -286,6 +286,26 @@ TEST(GuidedAcquisition, TheSameSessionGivesTheSameProposal) {
   }
 }
 
+// The suggestion says when it assumed the nominal camera (no intrinsics, or a "nominal" one),
+// as the GUI's checklist does: the same core function decides.
+TEST(GuidedAcquisition, SaysWhenTheIntrinsicsAreOnlyNominal) {
+  auto cell = quietCell();
+  session::Session s = emptySession(*cell);
+  EXPECT_TRUE(guidedInput(s).cameraKnown);
+  const GuidedAcquisition policy;
+  EXPECT_TRUE(proposalToJson(policy.propose(guidedInput(s)))["intrinsics_known"].get<bool>());
+  s.camera->source = "nominal";
+  EXPECT_FALSE(guidedInput(s).cameraKnown);
+  s.camera.reset();
+  const GuidedInput in = guidedInput(s);
+  EXPECT_FALSE(in.cameraKnown);
+  ASSERT_TRUE(in.camera.has_value());
+  EXPECT_EQ(in.camera->fx, camera::nominalIntrinsics().fx);
+  EXPECT_FALSE(proposalToJson(policy.propose(in))["intrinsics_known"].get<bool>());
+  // The live panel's simulated cell gives its true camera: known.
+  EXPECT_TRUE(guidedInput(s, cell->intrinsics()).cameraKnown);
+}
+
 TEST(GuidedAcquisition, OptionsAreChecked) {
   std::string why;
   EXPECT_TRUE(GuidedAcquisitionOptions{}.check(&why)) << why;

@@ -325,3 +325,52 @@ TEST(SessionPipeline, FailedDetectionsKeepThePairing) {
   EXPECT_EQ(samples[2].id, "4");
   for (const auto& x : samples) EXPECT_LT(s->find(x.id)->pose->reprojectionRmsPx, 1.0);
 }
+
+// Only real intrinsics count as known (the guided checklist of the GUI and `acquire --suggest`
+// ask this): none, a "nominal" guess or invalid values do not.
+TEST(Session, IntrinsicsKnownOnlyForRealIntrinsics) {
+  Session s;
+  EXPECT_FALSE(intrinsicsKnown(s));
+  camera::CameraIntrinsics k = camera::nominalIntrinsics();
+  for (const char* source : {"file:camera.yaml", "calibrated", "given", "ground-truth"}) {
+    s.camera = CameraInfo{k, source, 0.0};
+    EXPECT_TRUE(intrinsicsKnown(s)) << source;
+  }
+  s.camera = CameraInfo{k, "nominal", 0.0};
+  EXPECT_FALSE(intrinsicsKnown(s));
+  k.fx = 0;
+  s.camera = CameraInfo{k, "calibrated", 0.0};
+  EXPECT_FALSE(intrinsicsKnown(s));
+}
+
+// New intrinsics: the poses estimated with wrong ones are estimated again, and the samples the
+// pose step rejected for them are used again.
+TEST(SessionPipeline, NewIntrinsicsEstimateThePosesAgain) {
+  if (!fs::exists(kVisp)) GTEST_SKIP() << "dataset missing: " << kVisp;
+  const std::string path = (tempDir("apply") / "s.json").string();
+  auto s = importVispFolder(kVisp, path, handeye::Setup::EyeInHand, vispBoard());
+  ASSERT_TRUE(s.hasValue());
+  ASSERT_TRUE(s->camera.has_value());
+  const CameraInfo real = *s->camera;
+  CameraInfo wrong = real;
+  wrong.intrinsics.fx *= 1.4;
+  wrong.intrinsics.cx += 60;
+  PipelineOptions o;
+  PipelineReport r;
+  NullProgress progress;
+  s->camera = wrong;
+  ASSERT_TRUE(detectSession(*s, path, o, r, progress, StopToken()).isOk());
+  ASSERT_TRUE(estimatePoses(*s, o, r).isOk());
+  ASSERT_GT(r.rejected, 0u) << "the wrong intrinsics reproject badly";
+  ASSERT_TRUE(applyIntrinsics(*s, real, o, r).isOk());
+  EXPECT_EQ(s->camera->source, real.source);
+  EXPECT_EQ(r.detected, 8u);
+  for (const auto& x : s->samples) {
+    ASSERT_TRUE(x.pose.has_value()) << x.id;
+    EXPECT_LT(x.pose->reprojectionRmsPx, 1.0) << x.id;
+  }
+  CameraInfo invalid = real;
+  invalid.intrinsics.fy = -1;
+  EXPECT_FALSE(applyIntrinsics(*s, invalid, o, r).isOk());
+  EXPECT_EQ(s->camera->intrinsics.fy, real.intrinsics.fy);  // unchanged on an error
+}
