@@ -119,4 +119,37 @@ SetResultCommand::SetResultCommand(SessionDocument* doc, session::CalibrationRes
 void SetResultCommand::redo() { doc_->setResultInternal(after_); }
 void SetResultCommand::undo() { doc_->setResultInternal(before_); }
 
+SetIntrinsicsCommand::SetIntrinsicsCommand(SessionDocument* doc, session::CameraInfo camera,
+                                           std::vector<session::Sample> after, const QString& text)
+    : doc_(doc),
+      before_(doc->session().camera),
+      after_(std::move(camera)),
+      samplesBefore_(doc->samples()),
+      samplesAfter_(std::move(after)),
+      result_(doc->result()) {
+  setText(text);
+}
+
+void SetIntrinsicsCommand::redo() {
+  doc_->setCameraInternal(after_);
+  doc_->setSamplesInternal(samplesAfter_);
+  doc_->setResultInternal(std::nullopt);
+}
+
+void SetIntrinsicsCommand::undo() {
+  doc_->setCameraInternal(before_);
+  doc_->setSamplesInternal(samplesBefore_);
+  doc_->setResultInternal(result_);
+}
+
+Status pushIntrinsics(SessionDocument& doc, session::CameraInfo camera, const QString& text) {
+  session::Session probe = doc.session();
+  session::PipelineReport report;
+  if (Status st = session::applyIntrinsics(probe, camera, session::PipelineOptions{}, report); !st)
+    return st;
+  doc.undoStack()->push(
+      new SetIntrinsicsCommand(&doc, std::move(camera), std::move(probe.samples), text));
+  return Status::ok();
+}
+
 }  // namespace hew::gui

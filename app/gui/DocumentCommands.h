@@ -67,4 +67,27 @@ class SetResultCommand : public QUndoCommand {
   std::optional<session::CalibrationResult> before_, after_;
 };
 
+// New intrinsics (loaded from a file or calibrated) with the samples' target poses estimated
+// again with them (session::applyIntrinsics). The result computed with the old intrinsics is
+// dropped; undo gives back the old intrinsics, samples and result.
+class SetIntrinsicsCommand : public QUndoCommand {
+ public:
+  // `after`: the samples as applyIntrinsics left them for `camera`.
+  SetIntrinsicsCommand(SessionDocument* doc, session::CameraInfo camera,
+                       std::vector<session::Sample> after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  SessionDocument* doc_;
+  std::optional<session::CameraInfo> before_;
+  session::CameraInfo after_;
+  std::vector<session::Sample> samplesBefore_, samplesAfter_;
+  std::optional<session::CalibrationResult> result_;
+};
+
+// Pushes a SetIntrinsicsCommand for `camera`; on an error (invalid intrinsics) nothing is
+// pushed and the document is unchanged.
+Status pushIntrinsics(SessionDocument& doc, session::CameraInfo camera, const QString& text);
+
 }  // namespace hew::gui

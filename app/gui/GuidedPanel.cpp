@@ -116,7 +116,7 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
   c.camera = snap.cameraKnown ? tr("fx %1 px, from %2")
                                     .arg(snap.camera.fx, 0, 'f', 1)
                                     .arg(QString::fromStdString(doc.session().camera->source))
-                              : tr("none: open a session with images or load intrinsics");
+                              : tr("none: load or calibrate them in the Intrinsics panel");
   if (report != nullptr && report->diagnostics.degenerate)
     c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);
   const int generation = ++generation_;

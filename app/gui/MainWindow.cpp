@@ -2,6 +2,7 @@
 
 #include "gui/DocumentCommands.h"
 #include "gui/GuidedPanel.h"
+#include "gui/IntrinsicsPanel.h"
 #include "gui/LivePanel.h"
 #include "gui/ResultPanel.h"
 #include "gui/SampleTableModel.h"
@@ -265,6 +266,11 @@ void MainWindow::buildDocks() {
   imageDock->raise();
 
   tabifyDockWidget(solverDock, resultDock);
+  auto* intrinsics = new IntrinsicsPanel(&doc_);
+  tabifyDockWidget(resultDock, dock(tr("Intrinsics"), "dock_intrinsics", intrinsics,
+                                    Qt::RightDockWidgetArea, true));
+  connect(intrinsics, &IntrinsicsPanel::statusMessage, this,
+          [this](const QString& t, bool error) { setMessage(t, error); });
   solverDock->raise();
   tabifyDockWidget(samplesDock, guidedDock);
   samplesDock->raise();

@@ -111,6 +111,11 @@ void SessionDocument::setResultInternal(std::optional<session::CalibrationResult
   emit changed();
 }
 
+void SessionDocument::setCameraInternal(std::optional<session::CameraInfo> camera) {
+  session_.camera = std::move(camera);
+  emit changed();
+}
+
 bool isSessionPath(const QString& path, QString* sessionFile) {
   QFileInfo info(path);
   QString file;

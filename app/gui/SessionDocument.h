@@ -68,6 +68,7 @@ class SessionDocument : public QObject {
   void setSampleStateInternal(size_t index, session::SampleState state, const std::string& reason);
   void setSettingsInternal(const SolverSettings& s);
   void setResultInternal(std::optional<session::CalibrationResult> result);
+  void setCameraInternal(std::optional<session::CameraInfo> camera);
 
  signals:
   void changed();

@@ -34,3 +34,5 @@ hew_add_window_test(MainWindowTest 300)
 hew_add_window_test(PagesTest 600)
 # Random actions on the sample and a synthetic session (issue 17): no crash, no stuck worker.
 hew_add_window_test(MonkeyTest 900)
+# The intrinsics dock: load, bad file, calibrate in the worker, undo (issue 15).
+hew_add_window_test(IntrinsicsPanelTest 300)
