@@ -60,6 +60,28 @@ std::string collectImages(const IntrinsicsArgs& a, std::vector<std::string>& pat
   return {};
 }
 
+// fx, fy, cx, cy, the model and its coefficients by name, rms_px, the target and each image.
+nlohmann::json outcomeJson(const jobs::ImageIntrinsicsOutcome& outcome,
+                           const targets::TargetSpec& spec) {
+  const camera::IntrinsicCalibrationResult& r = outcome.result;
+  const auto& c = r.intrinsics;
+  nlohmann::json j = session::intrinsicsToJson(c);
+  j["rms_px"] = r.rmsPx;
+  j["target"] = session::targetToJson(spec);
+  const std::vector<std::string> names = camera::distortionCoefficientNames(c.model);
+  for (size_t k = 0; k < c.distortion.size() && k < names.size(); ++k)
+    j[names[k]] = c.distortion[k];
+  nlohmann::json images = nlohmann::json::array();
+  for (size_t k = 0; k < r.views.size(); ++k)
+    images.push_back({{"image", outcome.paths[r.views[k]]},
+                      {"rms_px", r.viewRmsPx[k]},
+                      {"outlier", static_cast<bool>(r.viewOutlier[k])}});
+  j["images"] = images;
+  j["images_used"] = r.views.size();
+  j["images_total"] = outcome.paths.size();
+  return j;
+}
+
 int runIntrinsics(const IntrinsicsArgs& a) {
   std::vector<std::string> paths;
   std::optional<targets::TargetSpec> spec;
@@ -90,27 +112,14 @@ int runIntrinsics(const IntrinsicsArgs& a) {
   for (const std::string& w : outcome->warnings) std::cerr << "warning: " << w << "\n";
   const camera::IntrinsicCalibrationResult* r = &outcome->result;
   const auto& c = r->intrinsics;
-  nlohmann::json j = session::intrinsicsToJson(c);
-  j["rms_px"] = r->rmsPx;
-  j["target"] = session::targetToJson(*spec);
-  const std::vector<std::string> names = camera::distortionCoefficientNames(c.model);
-  for (size_t k = 0; k < c.distortion.size() && k < names.size(); ++k)
-    j[names[k]] = c.distortion[k];
-  j["fix_aspect_ratio"] = a.fixAspect;
-  nlohmann::json images = nlohmann::json::array();
   std::cout << "intrinsics from " << r->views.size() << " of " << paths.size()
             << " images: " << c.describe() << "\nRMS reprojection " << r->rmsPx << " px\n";
-  for (size_t k = 0; k < r->views.size(); ++k) {
-    images.push_back({{"image", paths[r->views[k]]},
-                      {"rms_px", r->viewRmsPx[k]},
-                      {"outlier", static_cast<bool>(r->viewOutlier[k])}});
+  for (size_t k = 0; k < r->views.size(); ++k)
     if (r->viewOutlier[k])
       std::cout << "  outlier: " << paths[r->views[k]] << " at " << r->viewRmsPx[k]
                 << " px (remove it or check its corners)\n";
-  }
-  j["images"] = images;
-  j["images_used"] = r->views.size();
-  j["images_total"] = paths.size();
+  nlohmann::json j = outcomeJson(*outcome, *spec);
+  j["fix_aspect_ratio"] = a.fixAspect;
   if (!writeJsonOutput(a.json, j)) return 2;
   if (!a.saveOpenCv.empty()) {
     if (Status s = camera::saveIntrinsicsOpenCv(a.saveOpenCv, c); !s) {

@@ -4,6 +4,7 @@
 #include "gui/SampleTableModel.h"
 
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -113,9 +114,10 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
                                .arg(snap.target.squareM * 1000, 0, 'f', 1)
                          : tr("none set (a 9×6 / 25 mm chessboard is assumed for the drawings)");
   c.cameraKnown = snap.cameraKnown;
-  c.camera = snap.cameraKnown ? tr("fx %1 px, from %2")
-                                    .arg(snap.camera.fx, 0, 'f', 1)
-                                    .arg(QString::fromStdString(doc.session().camera->source))
+  // A file by its name only: the list is narrow, the Intrinsics panel shows the path.
+  QString source = snap.cameraKnown ? QString::fromStdString(doc.session().camera->source) : "";
+  if (source.startsWith("file:")) source = QFileInfo(source.mid(5)).fileName();
+  c.camera = snap.cameraKnown ? tr("fx %1 px, from %2").arg(snap.camera.fx, 0, 'f', 1).arg(source)
                               : tr("none: load or calibrate them in the Intrinsics panel");
   if (report != nullptr && report->diagnostics.degenerate)
     c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);

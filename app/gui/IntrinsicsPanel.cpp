@@ -75,8 +75,11 @@ IntrinsicsPanel::IntrinsicsPanel(SessionDocument* doc, QWidget* parent)
   buildCameraBox();
   buildCalibrationBox();
   connect(doc_, &SessionDocument::changed, this, &IntrinsicsPanel::refresh);
-  // Another session: a calibration of the previous one's images is not offered for this one.
+  // Another session (opened or new: its undo stack starts empty; a save keeps the stack): a
+  // calibration of the previous one's images is not offered for this one.
   connect(doc_, &SessionDocument::fileChanged, this, [this] {
+    if (doc_->undoStack()->count() != 0) return;
+    ++generation_;
     job_.cancel();
     discardCandidate();
     banner_->hide();
@@ -368,6 +371,7 @@ bool IntrinsicsPanel::startCalibration() {
   discardCandidate();
   candidateIds_ = images.sampleIds;
   const targets::TargetSpec target = *s.target;
+  startedGeneration_ = generation_;
   const bool started = job_.start(
       tr("Calibrating intrinsics"),
       [paths = std::move(images.paths), target, o](ProgressSink& progress, const StopToken& stop) {
@@ -384,6 +388,11 @@ bool IntrinsicsPanel::startCalibration() {
 }
 
 void IntrinsicsPanel::onCalibrationFinished(const JobOutput& out) {
+  if (startedGeneration_ != generation_) {  // started on the session before this one
+    refresh();
+    emit calibrationFinished(false);
+    return;
+  }
   if (!out.status) {
     const bool cancelled = out.status.code() == StatusCode::Cancelled;
     calibSummary_->setText(cancelled ? tr("Calibration cancelled.") : QString());
@@ -474,7 +483,12 @@ void IntrinsicsPanel::discardCandidate() {
   candidate_.reset();
   candidateIds_.clear();
   views_->setRowCount(0);
-  calibSummary_->setText(tr("Not calibrated in this window yet."));
+  const auto& samples = doc_->samples();
+  const bool hasImages =
+      std::any_of(samples.begin(), samples.end(), [](const auto& x) { return !x.image.empty(); });
+  calibSummary_->setText(hasImages ? tr("Not calibrated in this window yet.")
+                                   : tr("This session has no images: load the intrinsics from "
+                                        "a file instead."));
   refresh();
 }
 

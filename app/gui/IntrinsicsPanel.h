@@ -66,6 +66,8 @@ class IntrinsicsPanel : public QWidget {
   JobRunner job_;
   std::optional<jobs::ImageIntrinsicsOutcome> candidate_;
   std::vector<std::string> candidateIds_;  // the sample id of each candidate image
+  int generation_ = 0;                     // bumped when another session is opened
+  int startedGeneration_ = 0;              // generation_ when the running calibration started
 
   QBoxLayout* boxes_ = nullptr;  // the camera and the calibration boxes
   QLabel* banner_ = nullptr;

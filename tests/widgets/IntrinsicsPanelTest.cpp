@@ -1,9 +1,10 @@
 // Widget tests (label gui) of the intrinsics dock in a real MainWindow under Xvfb: loading an
 // OpenCV YAML shows its values and ticks the guided checklist (a nominal camera does not); a
 // bad file is named in the banner and leaves the session as it was; calibrating from a
-// simulated session's images runs in the worker and fills the per-image RMS; applying and
-// loading are undone by Ctrl+Z. HEW_SCREENSHOT_DIR=/path writes screenshots of the dock at the
-// Xvfb screen's size (intrinsics-WxH.png).
+// simulated session's images (one bent out of shape) runs in the worker, fills the per-image
+// RMS and highlights the outlier; applying and loading are undone by Ctrl+Z; the overlays
+// project with the loaded model; Cancel leaves the session as it was. HEW_SCREENSHOT_DIR=/path
+// writes screenshots of the window and the dock at the Xvfb screen's size.
 #include "camera/IntrinsicsIo.h"
 #include "gui/IntrinsicsPanel.h"
 #include "gui/MainWindow.h"
@@ -22,6 +23,11 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace hew;
 
@@ -36,6 +42,22 @@ bool copyProject(const QString& src, const QTemporaryDir& dir) {
     if (!QFile::copy(src + "/images/" + f, dir.filePath("images/" + f))) return false;
   if (!QFile::copy(src + "/session.json", dir.filePath("session.json"))) return false;
   return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
+}
+
+// Bends an image with a wave of a few pixels: its corners then fit no camera (as a smeared or
+// rolling-shutter frame's would not), the outlier the panel must show.
+bool bendImage(const QString& path) {
+  const cv::Mat image = cv::imread(path.toStdString(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) return false;
+  cv::Mat mapX(image.size(), CV_32F), mapY(image.size(), CV_32F);
+  for (int v = 0; v < image.rows; ++v)
+    for (int u = 0; u < image.cols; ++u) {
+      mapX.at<float>(v, u) = static_cast<float>(u + 3.0 * std::sin(v / 9.0));
+      mapY.at<float>(v, u) = static_cast<float>(v + 3.0 * std::cos(u / 11.0));
+    }
+  cv::Mat bent;
+  cv::remap(image, bent, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return cv::imwrite(path.toStdString(), bent);
 }
 
 gui::IntrinsicsPanel* showPanel(gui::MainWindow& w) {
@@ -163,6 +185,7 @@ class IntrinsicsPanelTest : public QObject {
   void calibratesFromTheSessionImagesInAWorkerAndUndoRestores() {
     QTemporaryDir dir;
     QVERIFY(copyProject(kSynthetic, dir));
+    QVERIFY(bendImage(dir.filePath("images/004.png")));
     gui::MainWindow w;
     fullScreen(w);
     w.show();
@@ -196,13 +219,22 @@ class IntrinsicsPanelTest : public QObject {
     auto* views = w.findChild<QTableWidget*>("intrinsicsViews");
     QVERIFY(views);
     QVERIFY2(views->rowCount() >= 8, "most synthetic images are used");
+    QStringList highlighted;
     for (int r = 0; r < views->rowCount(); ++r) {
       bool ok = false;
       const double rms = views->item(r, 1)->text().toDouble(&ok);
       QVERIFY(ok);
-      QVERIFY2(rms > 0.0 && rms < 1.0, qPrintable(views->item(r, 1)->text()));
       QVERIFY(!views->item(r, 0)->text().isEmpty());  // the sample id
+      if (views->item(r, 0)->font().bold()) {
+        highlighted << views->item(r, 0)->text();
+        QVERIFY2(rms > 0.5, qPrintable(views->item(r, 1)->text()));
+      } else {
+        QVERIFY2(rms > 0.0 && rms < 0.5, qPrintable(views->item(r, 1)->text()));
+      }
     }
+    // The bent image is the one outlier: highlighted in the table and named in the summary.
+    QCOMPARE(highlighted, QStringList{"004"});
+    QVERIFY(label(w, "intrinsicsCalibSummary").contains("Outlier images: 004"));
     QVERIFY(label(w, "intrinsicsCalibSummary").contains("RMS"));
     screenshot(&w, "intrinsics-calibrated");
 
@@ -231,6 +263,81 @@ class IntrinsicsPanelTest : public QObject {
     QCOMPARE(restored.intrinsics.distortion, before.intrinsics.distortion);
     QVERIFY(!w.document()->isModified());
     QVERIFY(label(w, "intrinsicsSource").contains("ground truth"));
+  }
+
+  // The image overlays project with the session's model: after loading fisheye intrinsics the
+  // corners drawn from a sample's pose are the fisheye projection, not a plumb-bob one.
+  void theOverlaysUseTheLoadedDistortionModel() {
+    QTemporaryDir dir;
+    camera::CameraIntrinsics k = opencvCamera();
+    k.fx = k.fy = 300.0;
+    k.model = camera::DistortionModel::Fisheye;
+    k.distortion = {0.06, -0.02, 0.01, -0.004};
+    const QString yaml = dir.filePath("fisheye.yaml");
+    QVERIFY(camera::saveIntrinsicsOpenCv(yaml.toStdString(), k).isOk());
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(kSample));  // given camera poses, no images: corners drawn from the pose
+    gui::IntrinsicsPanel* panel = showPanel(w);
+    QVERIFY(panel && panel->loadFile(yaml));
+    QCOMPARE(w.document()->session().camera->intrinsics.model, camera::DistortionModel::Fisheye);
+    QVERIFY(label(w, "intrinsicsModel").contains("fisheye"));
+    QTRY_VERIFY(w.snapshot().cameraKnown);
+    const auto& snap = w.snapshot();
+    QCOMPARE(snap.camera.model, camera::DistortionModel::Fisheye);
+    QVERIFY(!snap.samples.empty());
+    const auto& v = snap.samples[0];
+    QVERIFY(v.cornersFromPose);
+    std::vector<Eigen::Vector3d> inCamera;
+    for (const auto& p : snap.target.points) inCamera.push_back(v.cameraFromTarget * p);
+    camera::CameraIntrinsics plumbBob = k;
+    plumbBob.model = camera::DistortionModel::RadialTangential;
+    plumbBob.distortion = {0.06, -0.02, 0.0, 0.0, 0.01};
+    const auto fisheye = k.project(inCamera);
+    const auto other = plumbBob.project(inCamera);
+    QCOMPARE(v.detectedCorners.size(), fisheye.size());
+    double worstFisheye = 0.0, worstOther = 0.0;
+    for (size_t i = 0; i < fisheye.size(); ++i) {
+      const Eigen::Vector2d drawn = v.detectedCorners[i];
+      worstFisheye =
+          std::max(worstFisheye, std::hypot(drawn.x() - fisheye[i].x, drawn.y() - fisheye[i].y));
+      worstOther = std::max(worstOther, std::hypot(drawn.x() - other[i].x, drawn.y() - other[i].y));
+    }
+    QVERIFY2(worstFisheye < 1e-9, qPrintable(QString::number(worstFisheye)));
+    QVERIFY2(worstOther > 1.0, "the two models put the corners apart: the check can fail");
+  }
+
+  // Cancel stops the worker; whether it ended first or not, the session is unchanged until Apply.
+  void cancellingLeavesTheSessionUnchanged() {
+    QTemporaryDir dir;
+    QVERIFY(copyProject(kSynthetic, dir));
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy opened(&w, &gui::MainWindow::sessionOpened);
+    QVERIFY(w.openPath(dir.path()));
+    QVERIFY(opened.wait(60000));
+    const double fx = w.document()->session().camera->intrinsics.fx;
+    const int undoCount = w.document()->undoStack()->count();
+    gui::IntrinsicsPanel* panel = showPanel(w);
+    QVERIFY(panel);
+    auto* model = w.findChild<QComboBox*>("intrinsicsCalibModel");
+    model->setCurrentIndex(2);  // fisheye
+    QSignalSpy finished(panel, &gui::IntrinsicsPanel::calibrationFinished);
+    QVERIFY(panel->startCalibration());
+    QTest::mouseClick(w.findChild<QPushButton*>("intrinsicsCancel"), Qt::LeftButton);
+    QVERIFY(finished.count() == 1 || finished.wait(120000));
+    QVERIFY(!panel->jobRunner()->isBusy());
+    qInfo("the calibration %s",
+          finished.at(0).at(0).toBool() ? "ended before the cancel" : "was cancelled");
+    if (!finished.at(0).at(0).toBool()) {
+      QVERIFY(label(w, "intrinsicsCalibSummary").contains("cancelled"));
+      QVERIFY(!w.findChild<QPushButton*>("intrinsicsApply")->isEnabled());
+    }
+    QCOMPARE(w.document()->session().camera->intrinsics.fx, fx);
+    QCOMPARE(w.document()->undoStack()->count(), undoCount);
+    QVERIFY(!w.document()->isModified());
   }
 
  private:
