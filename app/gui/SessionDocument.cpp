@@ -117,6 +117,11 @@ void SessionDocument::noteExported(const QString& summary) {
   emit changed();
 }
 
+void SessionDocument::setCameraInternal(std::optional<session::CameraInfo> camera) {
+  session_.camera = std::move(camera);
+  emit changed();
+}
+
 bool isSessionPath(const QString& path, QString* sessionFile) {
   QFileInfo info(path);
   QString file;
