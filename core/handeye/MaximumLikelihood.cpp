@@ -37,14 +37,20 @@ struct State {
 // The noise groups whose variances scale the per-sample covariance.
 enum Group { kRobotRotation, kRobotTranslation, kCameraRotation, kCameraTranslation, kGroups };
 
+// The residual, its Jacobian and the square-root factors of the noise groups' contributions
+// to C_i at unit variance: group g adds v_g F_g F_gᵀ. The translation groups' F F ᵀ are
+// [0 0; 0 I] (a rotation times its transpose) and the isotropic camera rotation's [I 0; 0 0],
+// so only the robot rotation's factor depends on the sample; the PnP camera block is kept as
+// its 6×6 product (it never enters the variance-component sums explicitly, see Pass).
 struct Terms {
   Vector6d e;
   Matrix6x12 j;
-  Matrix6d m[kGroups];  // each group's contribution to C_i at unit variance
+  Matrix6x3 robotRotation;
+  Matrix6d cameraPnp;  // J_A Σ_A,i J_Aᵀ at 1 px (PnP only)
 };
 
 // The residual of a sample, its Jacobian in (φ_G, δt_G, φ_W, δt_W) (rotations right-
-// multiplied, translations added) and the noise Jacobians' products (see the header).
+// multiplied, translations added) and the noise factors (see the header).
 void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d* cameraAtOnePx,
                Terms* out) {
   const Vector3d q = x.rG * s.tA + x.tG;  // target origin in the frame of P
@@ -57,35 +63,24 @@ void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d
   out->e << r, res;
   const Matrix3d half = 0.5 * skew(r);
   const Matrix3d rWtP = rWt * s.rP;
+  const Matrix3d rWtPG = rWtP * x.rG;
   Matrix6x12& j = out->j;
   j.setZero();
   j.block<3, 3>(0, 0) = (Matrix3d::Identity() + half) * s.rA.transpose();
   j.block<3, 3>(0, 6) = -(Matrix3d::Identity() - half);
-  j.block<3, 3>(3, 0) = -rWtP * x.rG * skew(s.tA);
+  j.block<3, 3>(3, 0) = -rWtPG * skew(s.tA);
   j.block<3, 3>(3, 3) = rWtP;
   j.block<3, 3>(3, 6) = skew(res);
   j.block<3, 3>(3, 9) = -rWt;
-
-  Matrix6x3 robotRot, robotTr, cameraRot, cameraTr;
-  if (!eyeToHand) {
-    robotRot << (x.rG * s.rA).transpose(), -rWtP * skew(q);
-    robotTr << Matrix3d::Zero(), rWt;
-  } else {
-    robotRot << -rT.transpose(), rWt * skew(tT);
-    robotTr << Matrix3d::Zero(), -rWtP;
-  }
-  cameraRot << s.rA.transpose(), Matrix3d::Zero();
-  cameraTr << Matrix3d::Zero(), rWtP * x.rG;
-  out->m[kRobotRotation] = robotRot * robotRot.transpose();
-  out->m[kRobotTranslation] = robotTr * robotTr.transpose();
+  if (!eyeToHand)
+    out->robotRotation << (x.rG * s.rA).transpose(), -rWtP * skew(q);
+  else
+    out->robotRotation << -rT.transpose(), rWt * skew(tT);
   if (cameraAtOnePx) {
-    Matrix6d jc;
-    jc << cameraRot, cameraTr;
-    out->m[kCameraRotation] = jc * *cameraAtOnePx * jc.transpose();
-    out->m[kCameraTranslation].setZero();
-  } else {
-    out->m[kCameraRotation] = cameraRot * cameraRot.transpose();
-    out->m[kCameraTranslation] = cameraTr * cameraTr.transpose();
+    Matrix6d jc = Matrix6d::Zero();
+    jc.topLeftCorner<3, 3>() = s.rA.transpose();
+    jc.bottomRightCorner<3, 3>() = rWtPG;
+    out->cameraPnp.noalias() = jc * *cameraAtOnePx * jc.transpose();
   }
 }
 
@@ -118,10 +113,19 @@ void modelFrom(const double* v, bool pnp, PoseNoiseModel* n) {
     n->camera = {std::sqrt(v[kCameraRotation]), std::sqrt(v[kCameraTranslation])};
 }
 
-Matrix6d covarianceOf(const Terms& t, const double* v) {
+// C_i = Σ_g v_g F_g F_gᵀ (see Terms): the robot rotation's product plus diagonal blocks.
+Matrix6d covarianceOf(const Terms& t, const double* v, bool pnp) {
   Matrix6d c = Matrix6d::Zero();
-  for (int g = 0; g < kGroups; ++g)
-    if (v[g] > 0.0) c.noalias() += v[g] * t.m[g];
+  if (v[kRobotRotation] > 0.0)
+    c.noalias() = v[kRobotRotation] * t.robotRotation.lazyProduct(t.robotRotation.transpose());
+  double translation = std::max(0.0, v[kRobotTranslation]);
+  if (pnp) {
+    if (v[kCameraRotation] > 0.0) c.noalias() += v[kCameraRotation] * t.cameraPnp;
+  } else {
+    c.diagonal().head<3>().array() += std::max(0.0, v[kCameraRotation]);
+    translation += std::max(0.0, v[kCameraTranslation]);
+  }
+  c.diagonal().tail<3>().array() += translation;
   return c;
 }
 
@@ -139,13 +143,18 @@ struct Pass {
   bool ok = true;
 };
 
-// The estimated factor groups: for each, the member groups (−1 ends the list).
+// The estimated factor groups: for each, the member groups (−1 ends the list). When the
+// factors' D_f add up to C_i (every group with a variance is a member), one factor's sums
+// follow from the others': Σ_f D_f = C gives Σ_f yᵀ D_f y = χ², Σ_f tr(D_f C⁻¹) = 6 and
+// Σ_f K_f = N. That factor (`complement`) is the one holding the camera rotation, whose PnP
+// block has no cheap factor; the others hold only the robot rotation and the translations.
 struct FactorGroups {
   int count = 0;
   int members[kGroups][3] = {};
+  int complement = -1;
 };
 
-FactorGroups factorGroups(NoiseEstimation mode) {
+FactorGroups factorGroups(NoiseEstimation mode, const double* v) {
   FactorGroups f;
   if (mode == NoiseEstimation::Tied) {
     f.count = 2;
@@ -156,6 +165,12 @@ FactorGroups factorGroups(NoiseEstimation mode) {
     f.members[0][0] = kRobotRotation, f.members[0][1] = -1;
     f.members[1][0] = kRobotTranslation, f.members[1][1] = -1;
   }
+  bool covered[kGroups] = {};
+  for (int k = 0; k < f.count; ++k)
+    for (const int* g = f.members[k]; *g >= 0; ++g) covered[*g] = true;
+  bool all = f.count > 0;
+  for (int g = 0; g < kGroups; ++g) all = all && (covered[g] || v[g] <= 0.0);
+  if (all) f.complement = 0;  // both modes list the rotation groups first
   return f;
 }
 
@@ -168,48 +183,104 @@ struct Problem {
   }
 };
 
-// C_i⁻¹ column by column (vector solves stay fixed-size and unblocked in Eigen).
-bool inverseOf(const Matrix6d& c, Matrix6d* inv) {
-  const Eigen::LLT<Matrix6d> llt(c);
-  if (llt.info() != Eigen::Success) return false;
-  for (int k = 0; k < 6; ++k) inv->col(k) = llt.solve(Vector6d::Unit(k));
+// The whitened columns L⁻¹ [J | e | F_robotRotation | (0; I)] with C = L Lᵀ: then
+// N = J̃ᵀ J̃, g = J̃ᵀ ẽ, χ² = |ẽ|², and for a factor with D = Σ v F Fᵀ: yᵀ D y = Σ v |F̃ᵀ ẽ|²,
+// tr(D C⁻¹) = Σ v |F̃|² and Wᵀ D W = Σ v (F̃ᵀ J̃)ᵀ (F̃ᵀ J̃). Row-major, so that the forward
+// substitution works on contiguous rows.
+constexpr int kJ = 0, kE = 12, kFr = 13, kFt = 16, kColumns = 19;
+using Whitened = Eigen::Matrix<double, 6, kColumns, Eigen::RowMajor>;
+
+// C = L Lᵀ and X ← L⁻¹ X; false when C is not positive definite.
+bool whiten(const Matrix6d& c, Whitened* x) {
+  Matrix6d l;
+  for (int j = 0; j < 6; ++j) {
+    double d = c(j, j);
+    for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > 0.0)) return false;
+    l(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < 6; ++i) {
+      double s = c(i, j);
+      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
+      l(i, j) = s / l(j, j);
+    }
+  }
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < r; ++k) x->row(r) -= l(r, k) * x->row(k);
+    x->row(r) *= 1.0 / l(r, r);
+  }
   return true;
 }
 
-// N = Σ Jᵀ C⁻¹ J, g = Σ Jᵀ C⁻¹ e; with y = C⁻¹ e and W = C⁻¹ J the variance-component terms
-// yᵀ D y, tr(D C⁻¹) and K = Σ Wᵀ D W. Products are coefficient-based (lazyProduct): these
-// fixed sizes are too small for Eigen's blocked kernels to pay.
+void fillColumns(const Terms& t, Whitened* x) {
+  x->middleCols<12>(kJ) = t.j;
+  x->col(kE) = t.e;
+  x->middleCols<3>(kFr) = t.robotRotation;
+  x->middleCols<3>(kFt).setZero();
+  x->block<3, 3>(3, kFt).setIdentity();
+}
+
+// A factor's variance-component sums from the whitened columns (not the complement's).
+void addFactor(const Whitened& x, const double* v, const int* members, Pass* pass, int f) {
+  double rotation = 0.0, translation = 0.0;
+  for (const int* g = members; *g >= 0; ++g) {
+    if (v[*g] <= 0.0) continue;
+    (*g == kRobotRotation ? rotation : translation) += v[*g];  // see FactorGroups
+  }
+  const auto add = [&](double w, int column) {
+    if (w <= 0.0) return;
+    const auto z = x.middleCols<3>(column);
+    const Eigen::Matrix<double, 3, 12> b = z.transpose().lazyProduct(x.middleCols<12>(kJ));
+    pass->num[f] += w * (z.transpose() * x.col(kE)).squaredNorm();
+    pass->den[f] += w * z.squaredNorm();
+    pass->k[f].noalias() += w * b.transpose().lazyProduct(b);
+  };
+  add(rotation, kFr);
+  add(translation, kFt);
+}
+
+// The complement factor's sums from the totals (see FactorGroups).
+void completeFactors(const FactorGroups& groups, size_t samples, Pass* pass) {
+  const int c = groups.complement;
+  if (c < 0) return;
+  pass->num[c] = pass->chi2;
+  pass->den[c] = 6.0 * static_cast<double>(samples);
+  pass->k[c] = pass->n;
+  for (int f = 0; f < groups.count; ++f) {
+    if (f == c) continue;
+    pass->num[c] -= pass->num[f];
+    pass->den[c] -= pass->den[f];
+    pass->k[c] -= pass->k[f];
+  }
+}
+
+// N = Σ Jᵀ C⁻¹ J, g = Σ Jᵀ C⁻¹ e, and the variance-component terms yᵀ D y, tr(D C⁻¹) and
+// K = Σ Wᵀ D W (y = C⁻¹ e, W = C⁻¹ J), all from one whitening of each sample's columns.
+// Products are coefficient-based (lazyProduct): these fixed sizes are too small for Eigen's
+// blocked kernels to pay.
 Pass accumulate(const Problem& p, const State& x, const double* v, const FactorGroups& groups,
                 std::vector<double>* perSampleChi2 = nullptr) {
   Pass pass;
-  const bool wantVce = groups.count > 0;
+  const bool pnp = p.cameraAtOnePx != nullptr;
   for (auto& k : pass.k) k.setZero();
   Terms t;
-  Matrix6d cInv;
+  Whitened w;
   for (size_t i = 0; i < p.samples.size(); ++i) {
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    if (!inverseOf(covarianceOf(t, v), &cInv)) {
+    fillColumns(t, &w);
+    if (!whiten(covarianceOf(t, v, pnp), &w)) {
       pass.ok = false;
       return pass;
     }
-    const Matrix6x12 w = cInv.lazyProduct(t.j);
-    const Vector6d y = cInv * t.e;
-    pass.n.noalias() += t.j.transpose().lazyProduct(w);
-    pass.g.noalias() += t.j.transpose() * y;
-    const double chi2 = t.e.dot(y);
+    const auto jw = w.middleCols<12>(kJ);
+    pass.n.noalias() += jw.transpose().lazyProduct(jw);
+    pass.g.noalias() += jw.transpose() * w.col(kE);
+    const double chi2 = w.col(kE).squaredNorm();
     pass.chi2 += chi2;
     if (perSampleChi2) perSampleChi2->push_back(chi2);
-    if (!wantVce) continue;
-    for (int f = 0; f < groups.count; ++f) {
-      Matrix6d d = Matrix6d::Zero();
-      for (const int* g = groups.members[f]; *g >= 0; ++g)
-        if (v[*g] > 0.0) d.noalias() += v[*g] * t.m[*g];
-      pass.num[f] += y.dot(d * y);
-      pass.den[f] += d.cwiseProduct(cInv).sum();
-      const Matrix6x12 dw = d.lazyProduct(w);
-      pass.k[f].noalias() += w.transpose().lazyProduct(dw);
-    }
+    for (int f = 0; f < groups.count; ++f)
+      if (f != groups.complement) addFactor(w, v, groups.members[f], &pass, f);
   }
+  completeFactors(groups, p.samples.size(), &pass);
   return pass;
 }
 
@@ -267,7 +338,7 @@ std::vector<LeaveOneOutPrediction> leaveOneOut(const Problem& p, const State& x,
   for (size_t i = 0; i < p.samples.size(); ++i) {
     if (stop && (i & 0xff) == 0 && stop->stopRequested()) return {};
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    const Matrix6d c = covarianceOf(t, v);
+    const Matrix6d c = covarianceOf(t, v, p.cameraAtOnePx != nullptr);
     const Eigen::LLT<Matrix6d> llt(c);
     const Matrix12d ni = n - t.j.transpose() * llt.solve(t.j);
     const Eigen::LDLT<Matrix12d> nl(ni);
@@ -310,7 +381,7 @@ double predictionMahalanobis2(const PoseSample& s, const MaximumLikelihoodResult
   back.block<3, 3>(0, 0) = x.rG.transpose();
   back.block<3, 3>(6, 6) = x.rW.transpose();
   const Matrix12d sigma = back * fit.covariance * back.transpose();
-  const Matrix6d c = covarianceOf(t, v) + t.j * sigma * t.j.transpose();
+  const Matrix6d c = covarianceOf(t, v, cameraAtOnePx != nullptr) + t.j * sigma * t.j.transpose();
   const Eigen::LDLT<Matrix6d> ldlt(c);
   const double m2 = t.e.dot(ldlt.solve(t.e));
   return std::isfinite(m2) ? m2 : 1e300;
@@ -356,7 +427,7 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
 
   double v[kGroups];
   initialVariances(p, x, o, v);
-  const FactorGroups groups = factorGroups(o.estimate);
+  const FactorGroups groups = factorGroups(o.estimate, v);
   const bool estimate = groups.count > 0;
   MaximumLikelihoodResult r;
   int it = 0;
