@@ -2,6 +2,7 @@
 
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
+#include "handeye/detail/VarianceComponents.h"
 
 #include <Eigen/Cholesky>
 
@@ -12,12 +13,19 @@ namespace hew::handeye {
 
 namespace {
 
+using detail::completeFactors;
+using detail::FactorGroups;
+using detail::factorGroups;
+using detail::Pass;
+using detail::updateVariances;
+using detail::Vector12d;
+using detail::Vector6d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using geometry::Rigid3;
 using geometry::skew;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Vector12d = Eigen::Matrix<double, 12, 1>;
+using enum detail::Group;
+using enum detail::Part;
 using Matrix6x12 = Eigen::Matrix<double, 6, 12>;
 using Matrix6x3 = Eigen::Matrix<double, 6, 3>;
 
@@ -33,9 +41,6 @@ struct State {
   Matrix3d rW = Matrix3d::Identity();
   Vector3d tW = Vector3d::Zero();
 };
-
-// The noise groups whose variances scale the per-sample covariance.
-enum Group { kRobotRotation, kRobotTranslation, kCameraRotation, kCameraTranslation, kGroups };
 
 // The residual, its Jacobian and the square-root factors of the noise groups' contributions
 // to C_i at unit variance: group g adds v_g F_g F_gᵀ. The translation groups' F F ᵀ are
@@ -129,51 +134,6 @@ Matrix6d covarianceOf(const Terms& t, const double* v, bool pnp) {
   return c;
 }
 
-// One pass over the samples: normal equations, and the variance-component statistics
-// Σ yᵀ D_g y and Σ tr(D_g C⁻¹) with y = C⁻¹ e and D_g = v_g M_g (Förstner).
-// The redundancy of a group is Σ_i tr(D_g (C_i⁻¹ − C_i⁻¹ J_i N⁻¹ J_iᵀ C_i⁻¹)); its second term
-// is tr(N⁻¹ K_g) with K_g = Σ_i (C_i⁻¹ J_i)ᵀ D_g (C_i⁻¹ J_i), accumulated in the same pass.
-// Groups estimated with one factor (tied) share their D, num, den and K.
-struct Pass {
-  Matrix12d n = Matrix12d::Zero();
-  Vector12d g = Vector12d::Zero();
-  double chi2 = 0.0;
-  double num[kGroups] = {}, den[kGroups] = {};
-  Matrix12d k[kGroups];
-  bool ok = true;
-};
-
-// The estimated factor groups: for each, the member groups (−1 ends the list). When the
-// factors' D_f add up to C_i (every group with a variance is a member), one factor's sums
-// follow from the others': Σ_f D_f = C gives Σ_f yᵀ D_f y = χ², Σ_f tr(D_f C⁻¹) = 6 and
-// Σ_f K_f = N. That factor (`complement`) is the one holding the camera rotation, whose PnP
-// block has no cheap factor; the others hold only the robot rotation and the translations.
-struct FactorGroups {
-  int count = 0;
-  int members[kGroups][3] = {};
-  int complement = -1;
-};
-
-FactorGroups factorGroups(NoiseEstimation mode, const double* v) {
-  FactorGroups f;
-  if (mode == NoiseEstimation::Tied) {
-    f.count = 2;
-    f.members[0][0] = kRobotRotation, f.members[0][1] = kCameraRotation, f.members[0][2] = -1;
-    f.members[1][0] = kRobotTranslation, f.members[1][1] = kCameraTranslation, f.members[1][2] = -1;
-  } else if (mode == NoiseEstimation::RobotOnly) {
-    f.count = 2;
-    f.members[0][0] = kRobotRotation, f.members[0][1] = -1;
-    f.members[1][0] = kRobotTranslation, f.members[1][1] = -1;
-  }
-  bool covered[kGroups] = {};
-  for (int k = 0; k < f.count; ++k)
-    for (const int* g = f.members[k]; *g >= 0; ++g) covered[*g] = true;
-  bool all = f.count > 0;
-  for (int g = 0; g < kGroups; ++g) all = all && (covered[g] || v[g] <= 0.0);
-  if (all) f.complement = 0;  // both modes list the rotation groups first
-  return f;
-}
-
 struct Problem {
   std::vector<Prepared> samples;
   const std::vector<Matrix6d>* cameraAtOnePx = nullptr;
@@ -193,20 +153,21 @@ using Whitened = Eigen::Matrix<double, 6, kColumns, Eigen::RowMajor>;
 // C = L Lᵀ and X ← L⁻¹ X; false when C is not positive definite.
 bool whiten(const Matrix6d& c, Whitened* x) {
   Matrix6d l;
+  Vector6d inverseDiagonal;  // one division per column, not per coefficient
   for (int j = 0; j < 6; ++j) {
     double d = c(j, j);
     for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
     if (!(d > 0.0)) return false;
-    l(j, j) = std::sqrt(d);
+    inverseDiagonal(j) = 1.0 / std::sqrt(d);
     for (int i = j + 1; i < 6; ++i) {
       double s = c(i, j);
       for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
-      l(i, j) = s / l(j, j);
+      l(i, j) = s * inverseDiagonal(j);
     }
   }
   for (int r = 0; r < 6; ++r) {
     for (int k = 0; k < r; ++k) x->row(r) -= l(r, k) * x->row(k);
-    x->row(r) *= 1.0 / l(r, r);
+    x->row(r) *= inverseDiagonal(r);
   }
   return true;
 }
@@ -219,37 +180,56 @@ void fillColumns(const Terms& t, Whitened* x) {
   x->block<3, 3>(3, kFt).setIdentity();
 }
 
-// A factor's variance-component sums from the whitened columns (not the complement's).
-void addFactor(const Whitened& x, const double* v, const int* members, Pass* pass, int f) {
-  double rotation = 0.0, translation = 0.0;
-  for (const int* g = members; *g >= 0; ++g) {
-    if (v[*g] <= 0.0) continue;
-    (*g == kRobotRotation ? rotation : translation) += v[*g];  // see FactorGroups
+// N += J̃ᵀ J̃ and g += J̃ᵀ ẽ by rows. The rotation rows of J (and so of J̃, L being lower
+// triangular) are zero in the translation columns: their products are summed over the
+// rotation columns (φ_G, φ_W) only and scattered into N once per pass.
+void addNormal(const Whitened& x, Pass* pass) {
+  for (int r = 3; r < 6; ++r) {
+    const Vector12d u = x.row(r).segment<12>(kJ).transpose();
+    pass->n.noalias() += u * u.transpose();
+    pass->g.noalias() += x(r, kE) * u;
   }
-  const auto add = [&](double w, int column) {
-    if (w <= 0.0) return;
-    const auto z = x.middleCols<3>(column);
-    const Eigen::Matrix<double, 3, 12> b = z.transpose().lazyProduct(x.middleCols<12>(kJ));
-    pass->num[f] += w * (z.transpose() * x.col(kE)).squaredNorm();
-    pass->den[f] += w * z.squaredNorm();
-    pass->k[f].noalias() += w * b.transpose().lazyProduct(b);
-  };
-  add(rotation, kFr);
-  add(translation, kFt);
+  for (int r = 0; r < 3; ++r) {
+    Vector6d u;
+    u << x.row(r).segment<3>(kJ).transpose(), x.row(r).segment<3>(kJ + 6).transpose();
+    pass->nRotationRows.noalias() += u * u.transpose();
+    pass->gRotationRows.noalias() += x(r, kE) * u;
+  }
 }
 
-// The complement factor's sums from the totals (see FactorGroups).
-void completeFactors(const FactorGroups& groups, size_t samples, Pass* pass) {
-  const int c = groups.complement;
-  if (c < 0) return;
-  pass->num[c] = pass->chi2;
-  pass->den[c] = 6.0 * static_cast<double>(samples);
-  pass->k[c] = pass->n;
-  for (int f = 0; f < groups.count; ++f) {
-    if (f == c) continue;
-    pass->num[c] -= pass->num[f];
-    pass->den[c] -= pass->den[f];
-    pass->k[c] -= pass->k[f];
+void scatterRotationRows(Pass* pass) {
+  constexpr Eigen::Index kAt[2] = {0, 6};
+  for (Eigen::Index a = 0; a < 2; ++a) {
+    pass->g.segment<3>(kAt[a]) += pass->gRotationRows.segment<3>(3 * a);
+    for (Eigen::Index b = 0; b < 2; ++b)
+      pass->n.block<3, 3>(kAt[a], kAt[b]) += pass->nRotationRows.block<3, 3>(3 * a, 3 * b);
+  }
+}
+
+// The parts' sums from the whitened columns: with Z_a = L⁻¹ (F_i or (0; I)),
+// yᵀ D y = |Zᵀ ẽ|², tr(D C⁻¹) = |Z|², Wᵀ D W = (Zᵀ J̃)ᵀ (Zᵀ J̃), tr(C⁻¹ D_a C⁻¹ D_b) = |Z_aᵀ Z_b|².
+void addParts(const Whitened& x, const FactorGroups& groups, Pass* pass) {
+  constexpr int kColumn[kParts] = {kFr, kFt};
+  constexpr int kFirstRow[kParts] = {0, 3};  // L⁻¹ (0; I) is zero in the rotation rows
+  for (int a = 0; a < kParts; ++a) {
+    if (!groups.usesPart[a]) continue;
+    const auto z = x.middleCols<3>(kColumn[a]);
+    for (int k = 0; k < 3; ++k) {
+      Vector12d b = Vector12d::Zero();  // row k of Zᵀ J̃, by rows of J̃ (contiguous)
+      double ze = 0.0;
+      for (int r = kFirstRow[a]; r < 6; ++r) {
+        b.noalias() += z(r, k) * x.row(r).segment<12>(kJ).transpose();
+        ze += z(r, k) * x(r, kE);
+      }
+      pass->partNum[a] += ze * ze;
+      pass->partCross[a].noalias() += ze * b;
+      pass->partK[a].noalias() += b * b.transpose();
+    }
+    pass->partDen[a] += z.squaredNorm();
+    for (int c = 0; c <= a; ++c)
+      if (groups.usesPart[c])
+        pass->partGram[c][a] +=
+            z.transpose().lazyProduct(x.middleCols<3>(kColumn[c])).squaredNorm();
   }
 }
 
@@ -261,7 +241,6 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
                 std::vector<double>* perSampleChi2 = nullptr) {
   Pass pass;
   const bool pnp = p.cameraAtOnePx != nullptr;
-  for (auto& k : pass.k) k.setZero();
   Terms t;
   Whitened w;
   for (size_t i = 0; i < p.samples.size(); ++i) {
@@ -271,39 +250,15 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
       pass.ok = false;
       return pass;
     }
-    const auto jw = w.middleCols<12>(kJ);
-    pass.n.noalias() += jw.transpose().lazyProduct(jw);
-    pass.g.noalias() += jw.transpose() * w.col(kE);
+    addNormal(w, &pass);
     const double chi2 = w.col(kE).squaredNorm();
     pass.chi2 += chi2;
     if (perSampleChi2) perSampleChi2->push_back(chi2);
-    for (int f = 0; f < groups.count; ++f)
-      if (f != groups.complement) addFactor(w, v, groups.members[f], &pass, f);
+    addParts(w, groups, &pass);
   }
-  completeFactors(groups, p.samples.size(), &pass);
+  scatterRotationRows(&pass);
+  completeFactors(groups, v, p.samples.size(), &pass);
   return pass;
-}
-
-// Rescales each factor group's variances by its weighted residual over its redundancy
-// (Förstner's variance-component estimate). Tied: the robot's and the camera's rotation (and
-// translation) groups share one factor.
-bool updateVariances(const Pass& pass, const Eigen::LDLT<Matrix12d>& nInv,
-                     const FactorGroups& groups, double* v) {
-  double f[kGroups] = {1.0, 1.0, 1.0, 1.0};
-  for (int k = 0; k < groups.count; ++k) {
-    const double redundancy = pass.den[k] - nInv.solve(pass.k[k]).trace();
-    const double factor = redundancy > 1e-9 ? pass.num[k] / redundancy : 1.0;
-    for (const int* g = groups.members[k]; *g >= 0; ++g) f[*g] = factor;
-  }
-  constexpr double kFloor[kGroups] = {1e-16, 1e-16, 1e-16, 1e-16};  // (1e-8 rad, 1e-8 m)²
-  bool changed = false;
-  for (int g = 0; g < kGroups; ++g) {
-    if (v[g] <= 0.0) continue;
-    const double next = std::max(kFloor[g], v[g] * std::clamp(f[g], 1e-4, 1e4));
-    changed = changed || std::abs(next - v[g]) > 3e-2 * v[g];  // 1.5 % in σ
-    v[g] = next;
-  }
-  return changed;
 }
 
 // Initial levels from the spread of the chain at the first estimate: both poses share it.
@@ -443,7 +398,7 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
       return Status::degenerate(
           "maximum likelihood: the poses do not determine the hand-eye transform");
     apply(x, d);
-    const bool changed = estimate && updateVariances(pass, ldlt, groups, v);
+    const bool changed = estimate && updateVariances(pass, ldlt, groups, d, v);
     const double step = std::max(d.segment<3>(0).norm() + d.segment<3>(6).norm(),
                                  d.segment<3>(3).norm() + d.segment<3>(9).norm());
     if (step < 1e-9 && !changed) {

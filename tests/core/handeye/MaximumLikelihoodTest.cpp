@@ -131,6 +131,151 @@ TEST(MaximumLikelihood, ReportedSigmaCoversTheTruth) {
   EXPECT_NEAR(coverage, 0.683, 0.05);
 }
 
+// Förstner's equations at the estimate, recomputed here independently of the solver (numeric
+// Jacobians, general inverses): each estimated factor's weighted residual equals its
+// redundancy, yᵀ D_f y = tr(D_f P), and the Gauss–Newton gradient vanishes. The solver reaches
+// this fixed point by Helmert's equations and the residuals after the step; this checks that
+// it is the same fixed point as Förstner's update's. Tolerances: the solver's Jacobians are
+// first order in the residual (Log's Jacobian as I + ½[r]×, r ≈ 3e-3 rad here), these exact.
+using Matrix6x12 = Eigen::Matrix<double, 6, 12>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+Vector6d chainResidual(const Rigid3& robot, const Rigid3& camera, const Rigid3& handEye,
+                       const Rigid3& world, Setup setup) {
+  const Rigid3 p = setup == Setup::EyeInHand ? robot : robot.inverse();
+  const Rigid3 chain = p * handEye * camera;
+  Vector6d e;
+  e << geometry::rotationVectorFromRotation(world.rotation().transpose() * chain.rotation()),
+      world.rotation().transpose() * (chain.translation() - world.translation());
+  return e;
+}
+
+// Central differences of the residual in 6 perturbation coordinates (rotation, translation).
+template <class Perturbed>
+Eigen::Matrix<double, 6, 6> numericJacobian(const Perturbed& residualAt) {
+  constexpr double h = 1e-6;
+  Eigen::Matrix<double, 6, 6> j;
+  for (int k = 0; k < 6; ++k) {
+    Vector6d d = Vector6d::Zero();
+    d(k) = h;
+    j.col(k) = (residualAt(d) - residualAt(-d)) / (2.0 * h);
+  }
+  return j;
+}
+
+Rigid3 rightPerturbed(const Rigid3& x, const Vector6d& d) {
+  return {x.rotation() * geometry::rotationFromRotationVector(d.head<3>()),
+          x.translation() + d.tail<3>()};
+}
+
+Rigid3 leftPerturbed(const Rigid3& x, const Vector6d& d) {
+  return {geometry::rotationFromRotationVector(d.head<3>()) * x.rotation(),
+          x.translation() + d.tail<3>()};
+}
+
+struct FixedPointCheck {
+  double ratio[2] = {0.0, 0.0};  // yᵀ D_f y / r_f of the rotation and translation factors
+  double gradientStep = 0.0;     // |N⁻¹ g|
+};
+
+FixedPointCheck forstnerAtEstimate(const Truth& t, const MaximumLikelihoodResult& r, Setup setup,
+                                   bool tied, const std::vector<Matrix6d>& cameraAtOnePx) {
+  const double vr = std::pow(r.noise.robot.rotationRad, 2),
+               vt = std::pow(r.noise.robot.translationM, 2);
+  const double vc = cameraAtOnePx.empty() ? std::pow(r.noise.camera.rotationRad, 2)
+                                          : std::pow(r.noise.cornerSigmaPx, 2);
+  const double vct = cameraAtOnePx.empty() ? std::pow(r.noise.camera.translationM, 2) : 0.0;
+  std::vector<Matrix6x12> js;
+  std::vector<Matrix6d> cs, ds[2];
+  std::vector<Vector6d> es;
+  Matrix12d n = Matrix12d::Zero();
+  Eigen::Matrix<double, 12, 1> g = Eigen::Matrix<double, 12, 1>::Zero();
+  for (size_t i = 0; i < t.samples.size(); ++i) {
+    const Rigid3& b = t.samples[i].baseFromGripper;
+    const Rigid3& a = t.samples[i].cameraFromTarget;
+    Matrix6x12 j;
+    j.leftCols<6>() = numericJacobian([&](const Vector6d& d) {
+      return chainResidual(b, a, rightPerturbed(r.handEye, d), r.world, setup);
+    });
+    j.rightCols<6>() = numericJacobian([&](const Vector6d& d) {
+      return chainResidual(b, a, r.handEye, rightPerturbed(r.world, d), setup);
+    });
+    const Eigen::Matrix<double, 6, 6> jb = numericJacobian([&](const Vector6d& d) {
+      return chainResidual(rightPerturbed(b, d), a, r.handEye, r.world, setup);
+    });
+    const Eigen::Matrix<double, 6, 6> ja = numericJacobian([&](const Vector6d& d) {
+      return chainResidual(b, leftPerturbed(a, d), r.handEye, r.world, setup);
+    });
+    Matrix6d camera = Matrix6d::Zero();
+    if (cameraAtOnePx.empty()) {
+      camera.diagonal() << vc, vc, vc, vct, vct, vct;
+      camera = ja * camera * ja.transpose();
+    } else {
+      camera = vc * ja * cameraAtOnePx[i] * ja.transpose();
+    }
+    const Matrix6d robotRotation = vr * jb.leftCols<3>() * jb.leftCols<3>().transpose();
+    const Matrix6d robotTranslation = vt * jb.rightCols<3>() * jb.rightCols<3>().transpose();
+    const Matrix6d cameraTranslation =
+        cameraAtOnePx.empty() ? Matrix6d(vct * ja.rightCols<3>() * ja.rightCols<3>().transpose())
+                              : Matrix6d(Matrix6d::Zero());
+    cs.push_back(robotRotation + robotTranslation + camera);
+    ds[0].push_back(tied ? Matrix6d(cs.back() - robotTranslation - cameraTranslation)
+                         : robotRotation);
+    ds[1].push_back(tied ? Matrix6d(robotTranslation + cameraTranslation) : robotTranslation);
+    es.push_back(chainResidual(b, a, r.handEye, r.world, setup));
+    js.push_back(j);
+    const Matrix6d cInv = cs.back().inverse();
+    n += j.transpose() * cInv * j;
+    g += j.transpose() * cInv * es.back();
+  }
+  const Matrix12d nInv = n.inverse();
+  FixedPointCheck out;
+  out.gradientStep = (nInv * g).norm();
+  for (int f = 0; f < 2; ++f) {
+    double num = 0.0, trace = 0.0;
+    Matrix12d k = Matrix12d::Zero();
+    for (size_t i = 0; i < es.size(); ++i) {
+      const Matrix6d cInv = cs[i].inverse();
+      const Vector6d y = cInv * es[i];
+      const Matrix6x12 w = cInv * js[i];
+      num += y.dot(ds[f][i] * y);
+      trace += (ds[f][i] * cInv).trace();
+      k += w.transpose() * ds[f][i] * w;
+    }
+    out.ratio[f] = num / (trace - (nInv * k).trace());
+  }
+  return out;
+}
+
+TEST(MaximumLikelihood, EstimatedLevelsSolveForstnersEquations) {
+  for (handeye::Setup setup : {handeye::Setup::EyeInHand, handeye::Setup::EyeToHand}) {
+    for (int n : {12, 60}) {
+      const Truth t = scene(300 + n, n, setup, 0.002, 0.0007);
+      std::mt19937 rng(n);
+      std::normal_distribution<double> u;
+      std::vector<Matrix6d> pnp;
+      for (int i = 0; i < n; ++i) {
+        Matrix6d a;
+        for (int k = 0; k < 36; ++k) a(k) = u(rng) * (k % 6 < 3 ? 1e-3 : 5e-4);
+        pnp.push_back(a * a.transpose() + 1e-9 * Matrix6d::Identity());
+      }
+      for (const bool tied : {true, false}) {
+        MaximumLikelihoodOptions o;
+        o.setup = setup;
+        o.estimate = tied ? NoiseEstimation::Tied : NoiseEstimation::RobotOnly;
+        o.leaveOneOut = false;
+        if (!tied) o.noise.cameraAtOnePx = pnp, o.noise.cornerSigmaPx = 0.5;
+        auto r = solveMaximumLikelihood(t.samples, t.handEye, o);
+        ASSERT_TRUE(r) << r.status().message();
+        const FixedPointCheck c = forstnerAtEstimate(t, *r, setup, tied, o.noise.cameraAtOnePx);
+        EXPECT_NEAR(c.ratio[0], 1.0, 1e-4) << n << (tied ? " tied" : " robot only");
+        EXPECT_NEAR(c.ratio[1], 1.0, 1e-4) << n << (tied ? " tied" : " robot only");
+        EXPECT_LT(c.gradientStep, 1e-5) << n << (tied ? " tied" : " robot only");
+      }
+    }
+  }
+}
+
 TEST(MaximumLikelihood, ChiSquareQuantile) {
   EXPECT_NEAR(chiSquare6Quantile(0.05), 12.592, 1e-3);
   EXPECT_NEAR(chiSquare6Quantile(0.0027), 20.062, 2e-2);
