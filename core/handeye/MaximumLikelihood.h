@@ -15,12 +15,12 @@
 // that image) carried through the chain's Jacobians. The estimate minimises Σ e_iᵀ C_i⁻¹ e_i
 // over (G, W) by Gauss–Newton on SO(3) × ℝ³ (12 unknowns, a 12×12 system per iteration).
 //
-// Noise levels are estimated from the data by variance-component estimation (Förstner):
-// each group's variance is rescaled by its share of the weighted residual over its
-// redundancy. Without images the robot's and the camera's share of a rotation (or a
-// translation) error cannot be told apart, so the two are tied (Tied); with per-image
-// covariances from the corners the camera part is known and the robot's levels are estimated
-// (RobotOnly).
+// Noise levels are estimated from the data by variance-component estimation: each group's
+// weighted residual equals its redundancy (Förstner), solved by Helmert's equations with the
+// Gauss–Newton steps (detail/VarianceComponents.h). Without images the robot's and the camera's
+// share of a rotation (or a translation) error cannot be told apart, so the two are tied (Tied);
+// with per-image covariances from the corners the camera part is known and the robot's levels are
+// estimated (RobotOnly).
 //
 // Leave-one-out: the estimate without sample i follows from the full one by one exact
 // Gauss–Newton downdate, Δ_i = (N − N_i)⁻¹ J_iᵀ C_i⁻¹ e_i, so all n predictions cost O(n).
