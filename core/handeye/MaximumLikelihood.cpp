@@ -2,6 +2,7 @@
 
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
+#include "handeye/detail/VarianceComponents.h"
 
 #include <Eigen/Cholesky>
 
@@ -12,12 +13,19 @@ namespace hew::handeye {
 
 namespace {
 
+using detail::completeFactors;
+using detail::FactorGroups;
+using detail::factorGroups;
+using detail::Pass;
+using detail::updateVariances;
+using detail::Vector12d;
+using detail::Vector6d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using geometry::Rigid3;
 using geometry::skew;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Vector12d = Eigen::Matrix<double, 12, 1>;
+using enum detail::Group;
+using enum detail::Part;
 using Matrix6x12 = Eigen::Matrix<double, 6, 12>;
 using Matrix6x3 = Eigen::Matrix<double, 6, 3>;
 
@@ -34,17 +42,20 @@ struct State {
   Vector3d tW = Vector3d::Zero();
 };
 
-// The noise groups whose variances scale the per-sample covariance.
-enum Group { kRobotRotation, kRobotTranslation, kCameraRotation, kCameraTranslation, kGroups };
-
+// The residual, its Jacobian and the square-root factors of the noise groups' contributions
+// to C_i at unit variance: group g adds v_g F_g F_gᵀ. The translation groups' F F ᵀ are
+// [0 0; 0 I] (a rotation times its transpose) and the isotropic camera rotation's [I 0; 0 0],
+// so only the robot rotation's factor depends on the sample; the PnP camera block is kept as
+// its 6×6 product (it never enters the variance-component sums explicitly, see Pass).
 struct Terms {
   Vector6d e;
   Matrix6x12 j;
-  Matrix6d m[kGroups];  // each group's contribution to C_i at unit variance
+  Matrix6x3 robotRotation;
+  Matrix6d cameraPnp;  // J_A Σ_A,i J_Aᵀ at 1 px (PnP only)
 };
 
 // The residual of a sample, its Jacobian in (φ_G, δt_G, φ_W, δt_W) (rotations right-
-// multiplied, translations added) and the noise Jacobians' products (see the header).
+// multiplied, translations added) and the noise factors (see the header).
 void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d* cameraAtOnePx,
                Terms* out) {
   const Vector3d q = x.rG * s.tA + x.tG;  // target origin in the frame of P
@@ -57,35 +68,24 @@ void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d
   out->e << r, res;
   const Matrix3d half = 0.5 * skew(r);
   const Matrix3d rWtP = rWt * s.rP;
+  const Matrix3d rWtPG = rWtP * x.rG;
   Matrix6x12& j = out->j;
   j.setZero();
   j.block<3, 3>(0, 0) = (Matrix3d::Identity() + half) * s.rA.transpose();
   j.block<3, 3>(0, 6) = -(Matrix3d::Identity() - half);
-  j.block<3, 3>(3, 0) = -rWtP * x.rG * skew(s.tA);
+  j.block<3, 3>(3, 0) = -rWtPG * skew(s.tA);
   j.block<3, 3>(3, 3) = rWtP;
   j.block<3, 3>(3, 6) = skew(res);
   j.block<3, 3>(3, 9) = -rWt;
-
-  Matrix6x3 robotRot, robotTr, cameraRot, cameraTr;
-  if (!eyeToHand) {
-    robotRot << (x.rG * s.rA).transpose(), -rWtP * skew(q);
-    robotTr << Matrix3d::Zero(), rWt;
-  } else {
-    robotRot << -rT.transpose(), rWt * skew(tT);
-    robotTr << Matrix3d::Zero(), -rWtP;
-  }
-  cameraRot << s.rA.transpose(), Matrix3d::Zero();
-  cameraTr << Matrix3d::Zero(), rWtP * x.rG;
-  out->m[kRobotRotation] = robotRot * robotRot.transpose();
-  out->m[kRobotTranslation] = robotTr * robotTr.transpose();
+  if (!eyeToHand)
+    out->robotRotation << (x.rG * s.rA).transpose(), -rWtP * skew(q);
+  else
+    out->robotRotation << -rT.transpose(), rWt * skew(tT);
   if (cameraAtOnePx) {
-    Matrix6d jc;
-    jc << cameraRot, cameraTr;
-    out->m[kCameraRotation] = jc * *cameraAtOnePx * jc.transpose();
-    out->m[kCameraTranslation].setZero();
-  } else {
-    out->m[kCameraRotation] = cameraRot * cameraRot.transpose();
-    out->m[kCameraTranslation] = cameraTr * cameraTr.transpose();
+    Matrix6d jc = Matrix6d::Zero();
+    jc.topLeftCorner<3, 3>() = s.rA.transpose();
+    jc.bottomRightCorner<3, 3>() = rWtPG;
+    out->cameraPnp.noalias() = jc * *cameraAtOnePx * jc.transpose();
   }
 }
 
@@ -118,45 +118,20 @@ void modelFrom(const double* v, bool pnp, PoseNoiseModel* n) {
     n->camera = {std::sqrt(v[kCameraRotation]), std::sqrt(v[kCameraTranslation])};
 }
 
-Matrix6d covarianceOf(const Terms& t, const double* v) {
+// C_i = Σ_g v_g F_g F_gᵀ (see Terms): the robot rotation's product plus diagonal blocks.
+Matrix6d covarianceOf(const Terms& t, const double* v, bool pnp) {
   Matrix6d c = Matrix6d::Zero();
-  for (int g = 0; g < kGroups; ++g)
-    if (v[g] > 0.0) c.noalias() += v[g] * t.m[g];
-  return c;
-}
-
-// One pass over the samples: normal equations, and the variance-component statistics
-// Σ yᵀ D_g y and Σ tr(D_g C⁻¹) with y = C⁻¹ e and D_g = v_g M_g (Förstner).
-// The redundancy of a group is Σ_i tr(D_g (C_i⁻¹ − C_i⁻¹ J_i N⁻¹ J_iᵀ C_i⁻¹)); its second term
-// is tr(N⁻¹ K_g) with K_g = Σ_i (C_i⁻¹ J_i)ᵀ D_g (C_i⁻¹ J_i), accumulated in the same pass.
-// Groups estimated with one factor (tied) share their D, num, den and K.
-struct Pass {
-  Matrix12d n = Matrix12d::Zero();
-  Vector12d g = Vector12d::Zero();
-  double chi2 = 0.0;
-  double num[kGroups] = {}, den[kGroups] = {};
-  Matrix12d k[kGroups];
-  bool ok = true;
-};
-
-// The estimated factor groups: for each, the member groups (−1 ends the list).
-struct FactorGroups {
-  int count = 0;
-  int members[kGroups][3] = {};
-};
-
-FactorGroups factorGroups(NoiseEstimation mode) {
-  FactorGroups f;
-  if (mode == NoiseEstimation::Tied) {
-    f.count = 2;
-    f.members[0][0] = kRobotRotation, f.members[0][1] = kCameraRotation, f.members[0][2] = -1;
-    f.members[1][0] = kRobotTranslation, f.members[1][1] = kCameraTranslation, f.members[1][2] = -1;
-  } else if (mode == NoiseEstimation::RobotOnly) {
-    f.count = 2;
-    f.members[0][0] = kRobotRotation, f.members[0][1] = -1;
-    f.members[1][0] = kRobotTranslation, f.members[1][1] = -1;
+  if (v[kRobotRotation] > 0.0)
+    c.noalias() = v[kRobotRotation] * t.robotRotation.lazyProduct(t.robotRotation.transpose());
+  double translation = std::max(0.0, v[kRobotTranslation]);
+  if (pnp) {
+    if (v[kCameraRotation] > 0.0) c.noalias() += v[kCameraRotation] * t.cameraPnp;
+  } else {
+    c.diagonal().head<3>().array() += std::max(0.0, v[kCameraRotation]);
+    translation += std::max(0.0, v[kCameraTranslation]);
   }
-  return f;
+  c.diagonal().tail<3>().array() += translation;
+  return c;
 }
 
 struct Problem {
@@ -168,71 +143,122 @@ struct Problem {
   }
 };
 
-// C_i⁻¹ column by column (vector solves stay fixed-size and unblocked in Eigen).
-bool inverseOf(const Matrix6d& c, Matrix6d* inv) {
-  const Eigen::LLT<Matrix6d> llt(c);
-  if (llt.info() != Eigen::Success) return false;
-  for (int k = 0; k < 6; ++k) inv->col(k) = llt.solve(Vector6d::Unit(k));
+// The whitened columns L⁻¹ [J | e | F_robotRotation | (0; I)] with C = L Lᵀ: then
+// N = J̃ᵀ J̃, g = J̃ᵀ ẽ, χ² = |ẽ|², and for a factor with D = Σ v F Fᵀ: yᵀ D y = Σ v |F̃ᵀ ẽ|²,
+// tr(D C⁻¹) = Σ v |F̃|² and Wᵀ D W = Σ v (F̃ᵀ J̃)ᵀ (F̃ᵀ J̃). Row-major, so that the forward
+// substitution works on contiguous rows.
+constexpr int kJ = 0, kE = 12, kFr = 13, kFt = 16, kColumns = 19;
+using Whitened = Eigen::Matrix<double, 6, kColumns, Eigen::RowMajor>;
+
+// C = L Lᵀ and X ← L⁻¹ X; false when C is not positive definite.
+bool whiten(const Matrix6d& c, Whitened* x) {
+  Matrix6d l;
+  Vector6d inverseDiagonal;  // one division per column, not per coefficient
+  for (int j = 0; j < 6; ++j) {
+    double d = c(j, j);
+    for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > 0.0)) return false;
+    inverseDiagonal(j) = 1.0 / std::sqrt(d);
+    for (int i = j + 1; i < 6; ++i) {
+      double s = c(i, j);
+      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
+      l(i, j) = s * inverseDiagonal(j);
+    }
+  }
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < r; ++k) x->row(r) -= l(r, k) * x->row(k);
+    x->row(r) *= inverseDiagonal(r);
+  }
   return true;
 }
 
-// N = Σ Jᵀ C⁻¹ J, g = Σ Jᵀ C⁻¹ e; with y = C⁻¹ e and W = C⁻¹ J the variance-component terms
-// yᵀ D y, tr(D C⁻¹) and K = Σ Wᵀ D W. Products are coefficient-based (lazyProduct): these
-// fixed sizes are too small for Eigen's blocked kernels to pay.
+void fillColumns(const Terms& t, Whitened* x) {
+  x->middleCols<12>(kJ) = t.j;
+  x->col(kE) = t.e;
+  x->middleCols<3>(kFr) = t.robotRotation;
+  x->middleCols<3>(kFt).setZero();
+  x->block<3, 3>(3, kFt).setIdentity();
+}
+
+// N += J̃ᵀ J̃ and g += J̃ᵀ ẽ by rows. The rotation rows of J (and so of J̃, L being lower
+// triangular) are zero in the translation columns: their products are summed over the
+// rotation columns (φ_G, φ_W) only and scattered into N once per pass.
+void addNormal(const Whitened& x, Pass* pass) {
+  for (int r = 3; r < 6; ++r) {
+    const Vector12d u = x.row(r).segment<12>(kJ).transpose();
+    pass->n.noalias() += u * u.transpose();
+    pass->g.noalias() += x(r, kE) * u;
+  }
+  for (int r = 0; r < 3; ++r) {
+    Vector6d u;
+    u << x.row(r).segment<3>(kJ).transpose(), x.row(r).segment<3>(kJ + 6).transpose();
+    pass->nRotationRows.noalias() += u * u.transpose();
+    pass->gRotationRows.noalias() += x(r, kE) * u;
+  }
+}
+
+void scatterRotationRows(Pass* pass) {
+  constexpr Eigen::Index kAt[2] = {0, 6};
+  for (Eigen::Index a = 0; a < 2; ++a) {
+    pass->g.segment<3>(kAt[a]) += pass->gRotationRows.segment<3>(3 * a);
+    for (Eigen::Index b = 0; b < 2; ++b)
+      pass->n.block<3, 3>(kAt[a], kAt[b]) += pass->nRotationRows.block<3, 3>(3 * a, 3 * b);
+  }
+}
+
+// The parts' sums from the whitened columns: with Z_a = L⁻¹ (F_i or (0; I)),
+// yᵀ D y = |Zᵀ ẽ|², tr(D C⁻¹) = |Z|², Wᵀ D W = (Zᵀ J̃)ᵀ (Zᵀ J̃), tr(C⁻¹ D_a C⁻¹ D_b) = |Z_aᵀ Z_b|².
+void addParts(const Whitened& x, const FactorGroups& groups, Pass* pass) {
+  constexpr int kColumn[kParts] = {kFr, kFt};
+  constexpr int kFirstRow[kParts] = {0, 3};  // L⁻¹ (0; I) is zero in the rotation rows
+  for (int a = 0; a < kParts; ++a) {
+    if (!groups.usesPart[a]) continue;
+    const auto z = x.middleCols<3>(kColumn[a]);
+    for (int k = 0; k < 3; ++k) {
+      Vector12d b = Vector12d::Zero();  // row k of Zᵀ J̃, by rows of J̃ (contiguous)
+      double ze = 0.0;
+      for (int r = kFirstRow[a]; r < 6; ++r) {
+        b.noalias() += z(r, k) * x.row(r).segment<12>(kJ).transpose();
+        ze += z(r, k) * x(r, kE);
+      }
+      pass->partNum[a] += ze * ze;
+      pass->partCross[a].noalias() += ze * b;
+      pass->partK[a].noalias() += b * b.transpose();
+    }
+    pass->partDen[a] += z.squaredNorm();
+    for (int c = 0; c <= a; ++c)
+      if (groups.usesPart[c])
+        pass->partGram[c][a] +=
+            z.transpose().lazyProduct(x.middleCols<3>(kColumn[c])).squaredNorm();
+  }
+}
+
+// N = Σ Jᵀ C⁻¹ J, g = Σ Jᵀ C⁻¹ e, and the variance-component terms yᵀ D y, tr(D C⁻¹) and
+// K = Σ Wᵀ D W (y = C⁻¹ e, W = C⁻¹ J), all from one whitening of each sample's columns.
+// Products are coefficient-based (lazyProduct): these fixed sizes are too small for Eigen's
+// blocked kernels to pay.
 Pass accumulate(const Problem& p, const State& x, const double* v, const FactorGroups& groups,
                 std::vector<double>* perSampleChi2 = nullptr) {
   Pass pass;
-  const bool wantVce = groups.count > 0;
-  for (auto& k : pass.k) k.setZero();
+  const bool pnp = p.cameraAtOnePx != nullptr;
   Terms t;
-  Matrix6d cInv;
+  Whitened w;
   for (size_t i = 0; i < p.samples.size(); ++i) {
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    if (!inverseOf(covarianceOf(t, v), &cInv)) {
+    fillColumns(t, &w);
+    if (!whiten(covarianceOf(t, v, pnp), &w)) {
       pass.ok = false;
       return pass;
     }
-    const Matrix6x12 w = cInv.lazyProduct(t.j);
-    const Vector6d y = cInv * t.e;
-    pass.n.noalias() += t.j.transpose().lazyProduct(w);
-    pass.g.noalias() += t.j.transpose() * y;
-    const double chi2 = t.e.dot(y);
+    addNormal(w, &pass);
+    const double chi2 = w.col(kE).squaredNorm();
     pass.chi2 += chi2;
     if (perSampleChi2) perSampleChi2->push_back(chi2);
-    if (!wantVce) continue;
-    for (int f = 0; f < groups.count; ++f) {
-      Matrix6d d = Matrix6d::Zero();
-      for (const int* g = groups.members[f]; *g >= 0; ++g)
-        if (v[*g] > 0.0) d.noalias() += v[*g] * t.m[*g];
-      pass.num[f] += y.dot(d * y);
-      pass.den[f] += d.cwiseProduct(cInv).sum();
-      const Matrix6x12 dw = d.lazyProduct(w);
-      pass.k[f].noalias() += w.transpose().lazyProduct(dw);
-    }
+    addParts(w, groups, &pass);
   }
+  scatterRotationRows(&pass);
+  completeFactors(groups, v, p.samples.size(), &pass);
   return pass;
-}
-
-// Rescales each factor group's variances by its weighted residual over its redundancy
-// (Förstner's variance-component estimate). Tied: the robot's and the camera's rotation (and
-// translation) groups share one factor.
-bool updateVariances(const Pass& pass, const Eigen::LDLT<Matrix12d>& nInv,
-                     const FactorGroups& groups, double* v) {
-  double f[kGroups] = {1.0, 1.0, 1.0, 1.0};
-  for (int k = 0; k < groups.count; ++k) {
-    const double redundancy = pass.den[k] - nInv.solve(pass.k[k]).trace();
-    const double factor = redundancy > 1e-9 ? pass.num[k] / redundancy : 1.0;
-    for (const int* g = groups.members[k]; *g >= 0; ++g) f[*g] = factor;
-  }
-  constexpr double kFloor[kGroups] = {1e-16, 1e-16, 1e-16, 1e-16};  // (1e-8 rad, 1e-8 m)²
-  bool changed = false;
-  for (int g = 0; g < kGroups; ++g) {
-    if (v[g] <= 0.0) continue;
-    const double next = std::max(kFloor[g], v[g] * std::clamp(f[g], 1e-4, 1e4));
-    changed = changed || std::abs(next - v[g]) > 3e-2 * v[g];  // 1.5 % in σ
-    v[g] = next;
-  }
-  return changed;
 }
 
 // Initial levels from the spread of the chain at the first estimate: both poses share it.
@@ -267,7 +293,7 @@ std::vector<LeaveOneOutPrediction> leaveOneOut(const Problem& p, const State& x,
   for (size_t i = 0; i < p.samples.size(); ++i) {
     if (stop && (i & 0xff) == 0 && stop->stopRequested()) return {};
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    const Matrix6d c = covarianceOf(t, v);
+    const Matrix6d c = covarianceOf(t, v, p.cameraAtOnePx != nullptr);
     const Eigen::LLT<Matrix6d> llt(c);
     const Matrix12d ni = n - t.j.transpose() * llt.solve(t.j);
     const Eigen::LDLT<Matrix12d> nl(ni);
@@ -310,7 +336,7 @@ double predictionMahalanobis2(const PoseSample& s, const MaximumLikelihoodResult
   back.block<3, 3>(0, 0) = x.rG.transpose();
   back.block<3, 3>(6, 6) = x.rW.transpose();
   const Matrix12d sigma = back * fit.covariance * back.transpose();
-  const Matrix6d c = covarianceOf(t, v) + t.j * sigma * t.j.transpose();
+  const Matrix6d c = covarianceOf(t, v, cameraAtOnePx != nullptr) + t.j * sigma * t.j.transpose();
   const Eigen::LDLT<Matrix6d> ldlt(c);
   const double m2 = t.e.dot(ldlt.solve(t.e));
   return std::isfinite(m2) ? m2 : 1e300;
@@ -356,7 +382,7 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
 
   double v[kGroups];
   initialVariances(p, x, o, v);
-  const FactorGroups groups = factorGroups(o.estimate);
+  const FactorGroups groups = factorGroups(o.estimate, v);
   const bool estimate = groups.count > 0;
   MaximumLikelihoodResult r;
   int it = 0;
@@ -372,7 +398,7 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
       return Status::degenerate(
           "maximum likelihood: the poses do not determine the hand-eye transform");
     apply(x, d);
-    const bool changed = estimate && updateVariances(pass, ldlt, groups, v);
+    const bool changed = estimate && updateVariances(pass, ldlt, groups, d, v);
     const double step = std::max(d.segment<3>(0).norm() + d.segment<3>(6).norm(),
                                  d.segment<3>(3).norm() + d.segment<3>(9).norm());
     if (step < 1e-9 && !changed) {
