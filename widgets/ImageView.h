@@ -20,11 +20,33 @@ class ImageView : public QWidget {
   void setMagnification(double m);
   double magnification() const { return magnification_; }
   QSize sizeHint() const override { return {480, 360}; }
+  // Zoom (1 = the whole image fits) about the image pixel under the cursor with the wheel, pan
+  // by dragging, double-click fits again; kept from one sample to the next, so that the same
+  // corner can be compared across samples.
+  double zoom() const { return zoom_; }
+  void setZoom(double zoom, const QPointF& aboutWidgetPoint);
+  void resetZoom();
+  // The image pixel (x, y) drawn at a widget point.
+  QPointF imagePixelAt(const QPointF& widgetPoint) const;
 
  protected:
   void paintEvent(QPaintEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
 
  private:
+  struct Frame {
+    QRectF fit;      // where the whole image is drawn at zoom 1 (the clip of the zoomed one)
+    QPointF origin;  // widget point of image pixel (0, 0)
+    double scale;    // widget pixels per image pixel
+  };
+  Frame frame() const;
+  QSizeF imageSize() const;
+  double zoom_ = 1.0;
+  QPointF centrePx_{-1, -1};  // the image pixel at the centre of `fit` (−1: the image centre)
+  QPointF dragFrom_;
   bool hasSample_ = false;
   SampleView sample_;
   CameraIntrinsics camera_;

@@ -1,8 +1,7 @@
 #include "gui/MainWindow.h"
 
-#include "gui/GuiMain.h"
-
 #include "gui/DocumentCommands.h"
+#include "gui/GuiMain.h"
 #include "gui/GuidedPanel.h"
 #include "gui/IntrinsicsPanel.h"
 #include "gui/LivePanel.h"

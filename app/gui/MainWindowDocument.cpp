@@ -169,7 +169,8 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   size_t rejected = 0;
   std::string firstReason;
   for (const auto& x : doc_.samples())
-    if (x.state == session::SampleState::Rejected && rejected++ == 0) firstReason = x.id + ": " + x.reason;
+    if (x.state == session::SampleState::Rejected && rejected++ == 0)
+      firstReason = x.id + ": " + x.reason;
   setMessage(tr("Opened %1 (%2 samples)%3%4")
                  .arg(sessionFile.isEmpty() ? title : sessionFile)
                  .arg(doc_.samples().size())

@@ -11,6 +11,7 @@
 #include "session/SessionExport.h"
 #include "session/SessionExporter.h"
 #include "session/SessionJson.h"
+#include "widgets/ImageView.h"
 #include "widgets/PlotView.h"
 #include "widgets/SceneView.h"
 
@@ -22,6 +23,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMouseEvent>
 #include <QProcess>
 #include <QScreen>
 #include <QSlider>
@@ -29,6 +31,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QWheelEvent>
 
 #include <fstream>
 #include <sstream>
@@ -176,6 +179,41 @@ class GuidedPathTest : public QObject {
     QVERIFY(finished.wait(20000));
     QCOMPARE(finished.at(0).at(0).toBool(), false);
     QVERIFY2(w.lastMessage().contains("cancelled"), qPrintable(w.lastMessage()));
+  }
+
+  // The image zooms about the pixel under the cursor, pans by dragging, fits on double-click.
+  void imageZoomsAboutTheCursorAndPans() {
+    widgets::ImageView view;
+    view.resize(488, 400);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    widgets::SampleView sample;
+    sample.id = "007";
+    widgets::CameraIntrinsics camera;
+    camera.width = 640;
+    camera.height = 480;
+    view.setSample(&sample, camera, 1.0);
+    const QPointF centre = view.imagePixelAt(QPointF(244, 32 + (400 - 40) / 2.0));
+    QVERIFY(std::abs(centre.x() - 320) < 1e-9 && std::abs(centre.y() - 240) < 1e-9);
+    const QPointF at(120, 150);
+    const QPointF before = view.imagePixelAt(at);
+    QWheelEvent wheel(at, view.mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&view, &wheel);
+    QCOMPARE(view.zoom(), 1.25 * 1.25);
+    const QPointF after = view.imagePixelAt(at);
+    QVERIFY2(std::hypot(after.x() - before.x(), after.y() - before.y()) < 1e-9,
+             "the pixel under the cursor stays under it");
+    // Drag 40 px to the right: the image follows the mouse.
+    QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(200, 200));
+    QMouseEvent move(QEvent::MouseMove, QPointF(240, 200), view.mapToGlobal(QPointF(240, 200)),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&view, &move);
+    const QPointF dragged = view.imagePixelAt(QPointF(240, 200));
+    const QPointF was = view.imagePixelAt(QPointF(200, 200));
+    QVERIFY(dragged.x() > was.x());
+    QTest::mouseDClick(&view, Qt::LeftButton, {}, QPoint(200, 200));
+    QCOMPARE(view.zoom(), 1.0);
   }
 
   void walk_data() {
