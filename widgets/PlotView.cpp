@@ -24,6 +24,12 @@ PlotView::PlotView(PlotKind kind, QWidget* parent)
   setObjectName(QString("plot_") + plotKindName(kind));
   auto work = work_;
   post([work](detail::VtkWindow& w) { work->chart.attach(w); }, false);
+  setClickHandler([work, kind, handle = guiHandle()](detail::VtkWindow&, int x, int y) {
+    const int index =
+        detail::samplePickedAt(work->chart.actor->GetScene(), kind, work->snapshot, x, y);
+    if (index < 0) return;
+    callOnGui(handle, [index](VtkView& v) { emit static_cast<PlotView&>(v).samplePicked(index); });
+  });
 }
 
 PlotView::~PlotView() = default;

@@ -1,5 +1,6 @@
 #pragma once
-// A VTK chart (detail/PlotBuilder) in a Qt widget; drag to pan, wheel to zoom.
+// A VTK chart (detail/PlotBuilder) in a Qt widget; drag to pan, wheel to zoom, click a sample
+// to select it.
 
 #include "widgets/PlotKind.h"
 #include "widgets/SceneSnapshot.h"
@@ -22,6 +23,10 @@ class PlotView : public VtkView {
   // kWideAspect times wider than tall (set on resize; tests read it).
   bool wideLayout() const { return wide_; }
   static constexpr double kWideAspect = 2.5;
+
+ signals:
+  // A click (not a drag) on a sample's point or bar: its index in the snapshot.
+  void samplePicked(int index);
 
  protected:
   void resizeEvent(QResizeEvent* e) override;

@@ -231,6 +231,8 @@ void MainWindow::buildDocks() {
       {widgets::PlotKind::Reprojection, tr("Reprojection")}};
   for (const auto& [kind, name] : kinds) {
     auto* p = new widgets::PlotView(kind);
+    p->setToolTip(tr("Click a sample's point or bar to select it; drag to pan, wheel to zoom"));
+    connect(p, &widgets::PlotView::samplePicked, this, &MainWindow::selectSample);
     plots_.push_back(p);
     plotTabs_->addTab(p, name);
   }

@@ -216,6 +216,39 @@ class GuidedPathTest : public QObject {
     QCOMPARE(view.zoom(), 1.0);
   }
 
+  // A click on a residual plot selects the sample under it (the review: plots highlight but
+  // cannot be clicked): left to right across the rotation chart, the samples in order.
+  void clickingAPlotSelectsTheSample() {
+    gui::MainWindow w;
+    w.resize(1366, 768);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openPath(QStringLiteral(HEW_SOURCE_DIR "/projects/sample-eye-in-hand")));
+    QSignalSpy finished(&w, &gui::MainWindow::solveFinished);
+    w.solve();
+    QVERIFY(finished.wait(60000));
+    widgets::PlotView* plot = nullptr;
+    for (auto* p : w.findChildren<widgets::PlotView*>())
+      if (p->kind() == widgets::PlotKind::SampleResiduals) plot = p;
+    QVERIFY(plot && plot->isVisible());
+    QTest::qWait(1500);           // the charts drawn on the render thread
+    QVERIFY(plot->wideLayout());  // the rotation chart is the left half
+    std::vector<int> picked;
+    const int y = plot->height() / 2;
+    for (int k = 1; k < 12; ++k) {
+      const int x = plot->width() / 2 * k / 12;
+      w.selectSample(-1);
+      QTest::mouseClick(plot, Qt::LeftButton, {}, QPoint(x, y));
+      QTest::qWait(150);
+      if (w.selectedSample() >= 0) picked.push_back(w.selectedSample());
+    }
+    QString seen;
+    for (int i : picked) seen += QString::number(i) + " ";
+    QVERIFY2(picked.size() >= 5, qPrintable("picked: " + seen));
+    QVERIFY2(std::is_sorted(picked.begin(), picked.end()), qPrintable("picked: " + seen));
+    QVERIFY2(picked.back() > picked.front(), qPrintable("picked: " + seen));
+  }
+
   void walk_data() {
     QTest::addColumn<QSize>("size");
     QTest::newRow("1366x768") << QSize(1366, 768);

@@ -223,6 +223,34 @@ void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const Scene
 
 }  // namespace
 
+int samplePickedAt(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, int x, int y) {
+  if (kind == PlotKind::SolverComparison || scene == nullptr || scene->GetNumberOfItems() == 0)
+    return -1;
+  auto* matrix = vtkChartMatrix::SafeDownCast(scene->GetItem(0));
+  if (matrix == nullptr) return -1;
+  const vtkVector2i size = matrix->GetSize();
+  for (int col = 0; col < size.GetX(); ++col)
+    for (int row = 0; row < size.GetY(); ++row) {
+      auto* chart = vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row)));
+      if (chart == nullptr) continue;
+      // The histogram's x is an error, not an index.
+      if (kind == PlotKind::Reprojection && col == 1) continue;
+      const int* p1 = chart->GetPoint1();  // the plot area, scene pixels
+      const int* p2 = chart->GetPoint2();
+      if (x < p1[0] || x > p2[0] || y < p1[1] || y > p2[1] || p2[0] <= p1[0]) continue;
+      vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+      const double t = static_cast<double>(x - p1[0]) / (p2[0] - p1[0]);
+      const double value = bottom->GetMinimum() + t * (bottom->GetMaximum() - bottom->GetMinimum());
+      const long index = std::lround(value);
+      if (std::abs(value - static_cast<double>(index)) > 0.5 || index < 0) return -1;
+      const auto k = static_cast<size_t>(index);
+      if (kind == PlotKind::InvariantMismatch)
+        return k < s.motions.size() ? static_cast<int>(s.motions[k].to) : -1;
+      return k < s.samples.size() ? static_cast<int>(k) : -1;
+    }
+  return -1;
+}
+
 void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, bool wide) {
   scene->ClearItems();
   vtkNew<vtkChartMatrix> matrix;
