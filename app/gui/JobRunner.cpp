@@ -4,6 +4,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
+#include <chrono>
 
 namespace hew::gui {
 
@@ -24,17 +25,26 @@ const char* jobStateName(JobState s) {
 }
 
 namespace {
-// Progress from the worker to the promise (the watcher forwards it to the GUI thread).
+// Progress from the worker to the promise (the watcher forwards it to the GUI thread), at most
+// every 40 ms: a solve reports thousands of steps (motion batches, samples screened, Ceres
+// iterations), and each one forwarded is an event the GUI thread paints before it can deliver
+// the end of a cancelled job (GuiBench measured cancels of 260–540 ms before this throttle).
 class PromiseProgress final : public ProgressSink {
  public:
   explicit PromiseProgress(QPromise<std::shared_ptr<JobOutput>>& p) : promise_(p) {}
   void report(double fraction, const std::string& message) override {
-    promise_.setProgressValueAndText(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100),
-                                     QString::fromStdString(message));
+    const int value = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100);
+    const auto now = std::chrono::steady_clock::now();
+    if (sent_ && value < 100 && now - last_ < std::chrono::milliseconds(40)) return;
+    sent_ = true;
+    last_ = now;
+    promise_.setProgressValueAndText(value, QString::fromStdString(message));
   }
 
  private:
   QPromise<std::shared_ptr<JobOutput>>& promise_;
+  bool sent_ = false;
+  std::chrono::steady_clock::time_point last_;
 };
 }  // namespace
 

@@ -8,6 +8,7 @@
 // how far the solve had come (its last progress message).
 //   ./build/default/tests/bench/CancelBench --benchmark_counters_tabular=true
 #include "geometry/Rotation.h"
+#include "../widgets/SyntheticSamples.h"
 #include "jobs/Calibration.h"
 
 #include <benchmark/benchmark.h>
@@ -67,7 +68,18 @@ class LastMessage final : public ProgressSink {
 };
 
 void BM_CancelLatency(benchmark::State& state) {
-  static const session::Session s = makeSession(632);
+  // Arg 1 chooses the data: 0 this file's poses, 1 the widget tests' synthetic samples (the
+  // GUI's GuiBench session: noise on both poses, the same 632 samples all pairs).
+  static const session::Session own = makeSession(632);
+  static const session::Session gui = [] {
+    testdata::SyntheticOptions o;
+    o.count = 632;
+    o.corrupted = {};
+    session::Session x = testdata::syntheticSession(o);
+    x.settings.motions = handeye::MotionSet::AllPairs;
+    return x;
+  }();
+  const session::Session& s = state.range(1) == 0 ? own : gui;
   const auto delay = std::chrono::milliseconds(state.range(0));
   double worstMs = 0.0, sumMs = 0.0;
   int runs = 0;
@@ -106,13 +118,7 @@ void BM_CancelLatency(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_CancelLatency)
-    ->Arg(50)
-    ->Arg(200)
-    ->Arg(400)
-    ->Arg(800)
-    ->Arg(1200)
-    ->Arg(1500)
-    ->Arg(1700)
+    ->ArgsProduct({{50, 200, 400, 800, 1200, 1500, 1700}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();

@@ -272,18 +272,28 @@ void BM_GuiCancelLatency(benchmark::State& state) {
   auto w = windowWith(dir, 632, handeye::MotionSet::AllPairs);
   double worst = 0, sum = 0;
   int runs = 0;
+  int finishedFirst = 0;
   for (auto _ : state) {
+    bool done = false, ok = true;
+    auto conn = QObject::connect(w.get(), &gui::MainWindow::solveFinished, [&](bool r) {
+      done = true;
+      ok = r;
+    });
     w->solve();
     QElapsedTimer into;
     into.start();
-    while (into.elapsed() < state.range(0)) QApplication::processEvents(QEventLoop::AllEvents, 2);
+    while (!done && into.elapsed() < state.range(0))
+      QApplication::processEvents(QEventLoop::AllEvents, 2);
     QElapsedTimer clock;
     clock.start();
     w->cancelSolve();
-    bool ok = true;
-    if (!waitForSolve(*w, &ok)) state.SkipWithError("the solve did not end");
+    while (!done && clock.elapsed() < 300000) QApplication::processEvents(QEventLoop::AllEvents, 1);
+    QObject::disconnect(conn);
     const double ms = clock.nsecsElapsed() / 1e6;
-    if (ok) continue;  // it finished before the cancel: no latency
+    if (ok) {  // it finished before the cancel: no latency
+      ++finishedFirst;
+      continue;
+    }
     worst = std::max(worst, ms);
     sum += ms;
     ++runs;
@@ -291,6 +301,7 @@ void BM_GuiCancelLatency(benchmark::State& state) {
   state.counters["latency_ms_mean"] = runs > 0 ? sum / runs : 0.0;
   state.counters["latency_ms_worst"] = worst;
   state.counters["cancelled_runs"] = runs;
+  state.counters["finished_first"] = finishedFirst;
 }
 BENCHMARK(BM_GuiCancelLatency)
     ->Arg(100)

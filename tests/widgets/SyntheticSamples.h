@@ -6,7 +6,7 @@
 #include "geometry/Rotation.h"
 #include "handeye/HandEyeTypes.h"
 #include "session/Session.h"
-#include "widgets/SnapshotFactory.h"
+#include "camera/CameraIntrinsics.h"
 
 #include <cmath>
 #include <cstdio>
@@ -93,7 +93,7 @@ inline std::vector<handeye::PoseSample> syntheticSamples(const SyntheticOptions&
 inline session::Session syntheticSession(const SyntheticOptions& o = {}) {
   session::Session s;
   s.target = targets::TargetSpec{};
-  s.camera = session::CameraInfo{widgets::nominalCamera(), "given", 0.0};
+  s.camera = session::CameraInfo{camera::nominalIntrinsics(), "given", 0.0};
   for (const auto& p : syntheticSamples(o)) {
     session::Sample x;
     x.id = p.id;
