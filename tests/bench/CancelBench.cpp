@@ -7,8 +7,8 @@
 // return is the latency the issue bounds at 200 ms. Reported: latency_ms per delay, and
 // how far the solve had come (its last progress message).
 //   ./build/default/tests/bench/CancelBench --benchmark_counters_tabular=true
-#include "geometry/Rotation.h"
 #include "../widgets/SyntheticSamples.h"
+#include "geometry/Rotation.h"
 #include "jobs/Calibration.h"
 
 #include <benchmark/benchmark.h>

@@ -3,10 +3,10 @@
 // widget, render and headless tests and the GUI benchmark. A few samples can be corrupted
 // (robot pose off by a rotation and a translation) so that the views have something to flag.
 
+#include "camera/CameraIntrinsics.h"
 #include "geometry/Rotation.h"
 #include "handeye/HandEyeTypes.h"
 #include "session/Session.h"
-#include "camera/CameraIntrinsics.h"
 
 #include <cmath>
 #include <cstdio>
