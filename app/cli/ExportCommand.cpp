@@ -46,10 +46,16 @@ int runExport(const ExportArgs& a) {
   request.method = a.method;
   request.parent = a.parent;
   request.child = a.child;
+  // Exit 2 for a bad request or a file that cannot be written, 1 for a session that lacks what
+  // the format needs (no result, no such method, no detected sample, no intrinsics).
+  if (Status st = session::checkExportRequest(*s, request); !st) {
+    std::cerr << "error: " << st.message() << "\n";
+    return 2;
+  }
   auto out = session::exportSession(*s, request);
   if (!out) {
     std::cerr << "error: " << a.session << ": " << out.status().message() << "\n";
-    return 2;
+    return out.status().code() == StatusCode::IoError ? 2 : 1;
   }
   std::cout << "wrote";
   for (size_t k = 0; k < out->files.size(); ++k)

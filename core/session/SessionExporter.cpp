@@ -180,11 +180,15 @@ FramePair exportFrames(const Session& s, const ExportRequest& r) {
   return f;
 }
 
-Expected<ExportOutcome> renderExport(const Session& s, const ExportRequest& r) {
+Status checkExportRequest(const Session& s, const ExportRequest& r) {
   if (r.output.empty()) return Status::invalidInput("no output file: choose where to write");
   const FramePair f = exportFrames(s, r);
   if (Status st = checkFrameName(f.parent, "parent"); !st) return st;
-  if (Status st = checkFrameName(f.child, "child"); !st) return st;
+  return checkFrameName(f.child, "child");
+}
+
+Expected<ExportOutcome> renderExport(const Session& s, const ExportRequest& r) {
+  if (Status st = checkExportRequest(s, r); !st) return st;
   if (r.format == F::PoseCsv || r.format == F::ProjectionCsv) return renderCsv(s, r);
   ExportOutcome o;
   if (r.format == F::MoveItSamples || r.format == F::EasyHandEyeSamples) {

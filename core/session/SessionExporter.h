@@ -63,6 +63,9 @@ struct ExportOutcome {
 // request the session cannot satisfy with a message saying what to do: no result, no such
 // method, no intrinsics for M, no camera pose, a frame name ROS would not accept.
 Expected<ExportOutcome> renderExport(const Session& s, const ExportRequest& request);
+// The request's own mistakes, before the session is looked at: no output file, or a frame name
+// ROS would not accept (renderExport checks them too).
+Status checkExportRequest(const Session& s, const ExportRequest& request);
 // renderExport, then each file written atomically; nothing is written when rendering fails.
 Expected<ExportOutcome> exportSession(const Session& s, const ExportRequest& request);
 

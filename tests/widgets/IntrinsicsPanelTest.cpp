@@ -5,6 +5,7 @@
 // RMS and highlights the outlier; applying and loading are undone by Ctrl+Z; the overlays
 // project with the loaded model; Cancel leaves the session as it was. HEW_SCREENSHOT_DIR=/path
 // writes screenshots of the window and the dock at the Xvfb screen's size.
+#include "ProjectCopy.h"
 #include "camera/IntrinsicsIo.h"
 #include "gui/IntrinsicsPanel.h"
 #include "gui/MainWindow.h"
@@ -35,14 +36,7 @@ namespace {
 const QString kSample = QStringLiteral(HEW_SOURCE_DIR "/projects/sample-eye-in-hand");
 const QString kSynthetic = QStringLiteral(HEW_SOURCE_DIR "/projects/synthetic-eye-in-hand");
 
-// A writable copy of a project with images (the source tree may be read-only).
-bool copyProject(const QString& src, const QTemporaryDir& dir) {
-  QDir().mkpath(dir.filePath("images"));
-  for (const QString& f : QDir(src + "/images").entryList(QDir::Files))
-    if (!QFile::copy(src + "/images/" + f, dir.filePath("images/" + f))) return false;
-  if (!QFile::copy(src + "/session.json", dir.filePath("session.json"))) return false;
-  return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
-}
+using testdata::copyProject;
 
 // Bends an image with a wave of a few pixels: its corners then fit no camera (as a smeared or
 // rolling-shutter frame's would not), the outlier the panel must show.

@@ -4,6 +4,7 @@
 // dialogs away. HEW_SCREENSHOT_DIR=/path writes screenshots of the window.
 #include "CommandLineAnswer.h"
 #include "LiveCollect.h"
+#include "ProjectCopy.h"
 #include "SyntheticSamples.h"
 #include "VispSession.h"
 #include "acquisition/SimulatedCell.h"
@@ -60,14 +61,7 @@ void screenshot(QWidget* w, const QString& name) {
     screen->grabWindow(w->window()->winId()).save(dir + "/" + name + "-screen.png");
 }
 
-// A writable copy of a project (the source tree may be read-only, as shared/ is in CI).
-bool copyProject(const QString& src, const QTemporaryDir& dir) {
-  QDir().mkpath(dir.filePath("images"));
-  for (const QString& f : QDir(src + "/images").entryList(QDir::Files))
-    if (!QFile::copy(src + "/images/" + f, dir.filePath("images/" + f))) return false;
-  if (!QFile::copy(src + "/session.json", dir.filePath("session.json"))) return false;
-  return QFile::setPermissions(dir.filePath("session.json"), QFile::ReadOwner | QFile::WriteOwner);
-}
+using testdata::copyProject;
 
 QString writeSyntheticSession(const QTemporaryDir& dir, int count,
                               std::vector<int> corrupted = {4, 11}) {

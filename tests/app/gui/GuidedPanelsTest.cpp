@@ -87,7 +87,10 @@ class GuidedPanelsTest : public QObject {
                                             .arg(d)));
         QCOMPARE(jobs::proposalToJson(*p).dump(), cli.dump());
       }
-      QCOMPARE(guided.suggestionText(), QString::fromStdString(cli["message"]));
+      // The panel's text is the CLI's message, then the target in the robot's convention.
+      const QString text = guided.suggestionText();
+      QVERIFY2(text.startsWith(QString::fromStdString(cli["message"])), qPrintable(text));
+      QVERIFY2(text.contains("\nTarget: "), qPrintable(text));
     }
   }
 };
