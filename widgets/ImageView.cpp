@@ -2,6 +2,7 @@
 
 #include "widgets/Palette.h"
 
+#include <QCoreApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -38,9 +39,13 @@ void ImageView::setSample(const SampleView* sample, const CameraIntrinsics& came
       loading_ = !path.isEmpty();
       if (loading_) {
         QPointer<ImageView> self(this);
+        // The continuation's context is the application, not this panel: Qt 6.4 posts it from
+        // the pool thread, and a panel destroyed meanwhile (its window closed) left a dangling
+        // receiver in the GUI thread's event queue (a crash seen in MainWindowTest). `self` is
+        // checked on the GUI thread.
         (void)QtConcurrent::run([path] {
           return QImage(path);
-        }).then(this, [self, path](const QImage& decoded) {
+        }).then(QCoreApplication::instance(), [self, path](const QImage& decoded) {
           if (!self) return;
           if (!decoded.isNull())
             self->cache_.insert(path, new QImage(decoded),

@@ -5,6 +5,7 @@
 #include "session/RobotPoseTarget.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -152,9 +153,13 @@ void GuidedPanel::setFrom(const SessionDocument& doc,
     c.degenerateReason = QString::fromStdString(report->diagnostics.degenerateReason);
   const int generation = ++generation_;
   QPointer<GuidedPanel> self(this);
+  // The continuation's context is the application, not this panel: Qt 6.4 posts it from
+  // the pool thread, and a panel destroyed meanwhile (its window closed) left a dangling
+  // receiver in the GUI thread's event queue (a crash seen in MainWindowTest). `self` is
+  // checked on the GUI thread.
   (void)QtConcurrent::run([in = c.in, policy = jobs::GuidedAcquisition(options())] {
     return policy.propose(in);
-  }).then(this, [self, generation, c](const jobs::Proposal& p) {
+  }).then(QCoreApplication::instance(), [self, generation, c](const jobs::Proposal& p) {
     if (!self || generation != self->generation_) return;
     self->applied_ = generation;
     self->proposal_ = p;

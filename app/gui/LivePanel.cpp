@@ -6,6 +6,7 @@
 #include "session/SessionJson.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -295,9 +296,13 @@ void LivePanel::documentChanged() {
   // newest request wins.
   const int generation = ++adviceGeneration_;
   QPointer<LivePanel> self(this);
+  // The continuation's context is the application, not this panel: Qt 6.4 posts it from
+  // the pool thread, and a panel destroyed meanwhile (its window closed) left a dangling
+  // receiver in the GUI thread's event queue (a crash seen in MainWindowTest). `self` is
+  // checked on the GUI thread.
   (void)QtConcurrent::run([in, policy = jobs::GuidedAcquisition(guidedOptions_)] {
     return policy.propose(in);
-  }).then(this, [self, generation, in](const jobs::Proposal& p) {
+  }).then(QCoreApplication::instance(), [self, generation, in](const jobs::Proposal& p) {
     if (!self || generation != self->adviceGeneration_) return;
     self->adviceApplied_ = generation;
     self->nominalMount_ = p.mount == jobs::MountSource::Nominal;
