@@ -485,6 +485,13 @@ void MainWindow::selectSample(int index) {
   for (auto* p : plots_) p->setSelectedSample(index);
   image_->setSample(index >= 0 ? &snapshot_->samples[static_cast<size_t>(index)] : nullptr,
                     snapshot_->camera, 1.0);
+  // The selection survives a reopen: remembered per session file (not in the file, which a
+  // selection must not make modified).
+  if (!doc_.filePath().isEmpty())
+    QSettings().setValue(
+        "selection/" + QFileInfo(doc_.filePath()).absoluteFilePath(),
+        index >= 0 ? QString::fromStdString(snapshot_->samples[static_cast<size_t>(index)].id)
+                   : QString());
   if (index >= 0) {
     const auto& s = snapshot_->samples[static_cast<size_t>(index)];
     setMessage(QString("%1: %2%3")

@@ -193,6 +193,13 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   }
   refresh();
   scene_->resetCamera();
+  // The sample selected when the session was last open.
+  if (!sessionFile.isEmpty()) {
+    const QString id =
+        QSettings().value("selection/" + QFileInfo(sessionFile).absoluteFilePath()).toString();
+    for (size_t i = 0; i < doc_.samples().size() && !id.isEmpty(); ++i)
+      if (QString::fromStdString(doc_.samples()[i].id) == id) selectSample(static_cast<int>(i));
+  }
   // A session saved with its result opens on it (the review: "Not solved yet" was on top).
   if (doc_.result())
     if (auto* resultDock = findChild<QDockWidget*>("dock_result")) resultDock->raise();

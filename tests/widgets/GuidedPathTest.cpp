@@ -356,13 +356,18 @@ class GuidedPathTest : public QObject {
     QTRY_VERIFY(steps->count() == 7 && steps->item(6)->text().startsWith("✔"));
     dialog->close();
 
-    // Reopen: the result is on screen without solving again.
+    // Reopen: the result is on screen without solving again, the selection as it was.
+    w.selectSample(2);
+    const std::string selectedId = w.document()->samples()[2].id;
     w.close();
     gui::MainWindow again;
     again.resize(size);
     again.show();
     QVERIFY(again.openPath(file));
     QVERIFY(again.document()->report() != nullptr);
+    QVERIFY(again.selectedSample() >= 0);
+    QCOMPARE(again.document()->samples()[static_cast<size_t>(again.selectedSample())].id,
+             selectedId);
     auto* text = again.findChild<QTextBrowser*>("resultText");
     QVERIFY(text);
     QTRY_VERIFY(!text->toPlainText().contains("Not solved yet"));
