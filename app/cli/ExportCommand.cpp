@@ -27,19 +27,6 @@ int runExport(const ExportArgs& a) {
     std::cerr << "error: " << s.status().message() << "\n";
     return 2;
   }
-  const bool needsResult = session::exportFormatInfo(*format).needsResult;
-  if (needsResult && !s->result && s->notes.is_object() && s->notes.contains("unreadable_result") &&
-      s->notes["unreadable_result"].is_object()) {
-    std::cerr << "error: the result in " << a.session << " cannot be read ("
-              << s->notes["unreadable_result"].value("error", std::string("?"))
-              << "): run `handeye-workbench calibrate " << a.session << "` again\n";
-    return 1;
-  }
-  if (needsResult && (!s->result || !s->result->report)) {
-    std::cerr << "error: " << a.session << " has no result yet: run `handeye-workbench calibrate "
-              << a.session << "` first\n";
-    return 1;
-  }
   session::ExportRequest request;
   request.format = *format;
   request.output = a.output;

@@ -55,15 +55,27 @@ Expected<ExportOutcome> renderCsv(const Session& s, const ExportRequest& r) {
   return o;
 }
 
+// Why `s` has no result to export (a saved result that could not be read, a failed solve, or
+// none yet), in words that say what to do; ok when it has one.
+Status resultPresent(const Session& s) {
+  if (s.result && s.result->report) return Status::ok();
+  if (!s.result && s.notes.is_object() && s.notes.contains("unreadable_result") &&
+      s.notes.at("unreadable_result").is_object())
+    return Status::invalidInput(
+        "the saved result cannot be read (" +
+        s.notes.at("unreadable_result").value("error", std::string("?")) +
+        "): solve it again (GUI) or run `handeye-workbench calibrate` again");
+  if (s.result && !s.result->solveError.empty())
+    return Status::invalidInput("the session's last solve failed (" + s.result->solveError +
+                                "): solve again");
+  return Status::invalidInput(
+      "the session has no result yet: solve it (GUI) or run `handeye-workbench calibrate` first");
+}
+
 // The hand-eye transform the request asks for, with the method it came from.
 Expected<geometry::Rigid3> requestedTransform(const Session& s, const ExportRequest& r,
                                               std::string* method, std::string* uncertainty) {
-  if (!s.result || !s.result->report)
-    return Status::invalidInput(
-        s.result && !s.result->solveError.empty()
-            ? "the session's last solve failed (" + s.result->solveError + "): solve again"
-            : std::string("the session has no result yet: solve it (GUI) or run "
-                          "`handeye-workbench calibrate` first"));
+  if (Status st = resultPresent(s); !st) return st;
   const handeye::HandEyeReport& report = *s.result->report;
   if (r.method == "refinement") {
     if (!s.result->refinement)
@@ -199,10 +211,7 @@ Expected<ExportOutcome> renderExport(const Session& s, const ExportRequest& r) {
     return o;
   }
   if (r.format == F::Json) {
-    if (!s.result || !s.result->report)
-      return Status::invalidInput(
-          "the session has no result yet: solve it (GUI) or run "
-          "`handeye-workbench calibrate` first");
+    if (Status st = resultPresent(s); !st) return st;
     const nlohmann::json j = calibrationResultToJson(*s.result, s);
     if (Status st = checkJsonFinite(j, "the result"); !st) return st;
     o.files.push_back({r.output, j.dump(2) + "\n"});
