@@ -77,13 +77,29 @@ Eigen::Matrix3d rotationFromRotationVector(const Eigen::Vector3d& v) {
   return rotationFromAxisAngle(v / angle, angle);
 }
 
+// Near the identity (θ < 2.9°: residuals, spreads) θ / sin θ = asin(s) / s by its series in
+// s² = sin²θ, whose first omitted term (63/2816 s¹⁰) is below 3e-15 there: no atan2. False
+// when r is farther from the identity.
+namespace {
+
+bool thetaOverSinNearIdentity(const Eigen::Matrix3d& r, double s2, double* f) {
+  if (!(s2 < 2.5e-3 && r.trace() > 1.0)) return false;
+  *f = 1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0 + s2 * (35.0 / 1152.0))));
+  return true;
+}
+
+}  // namespace
+
 Eigen::Vector3d rotationVectorFromRotation(const Eigen::Matrix3d& r) {
+  const Eigen::Vector3d w = antisymmetricPart(r);  // 2 sin θ n
+  if (double f = 0.0; thetaOverSinNearIdentity(r, 0.25 * w.squaredNorm(), &f)) return 0.5 * f * w;
   const AxisAngle aa = axisAngleFromRotation(r);
   return aa.angle * aa.axis;
 }
 
 double rotationAngle(const Eigen::Matrix3d& r) {
   const double sinTheta = 0.5 * antisymmetricPart(r).norm();
+  if (double f = 0.0; thetaOverSinNearIdentity(r, sinTheta * sinTheta, &f)) return f * sinTheta;
   const double cosTheta = 0.5 * (r.trace() - 1.0);
   return std::atan2(sinTheta, cosTheta);
 }

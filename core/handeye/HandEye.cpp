@@ -17,7 +17,6 @@
 #include <iomanip>
 #include <sstream>
 #include <string_view>
-#include <unordered_set>
 
 namespace hew::handeye {
 
@@ -178,6 +177,8 @@ std::string axisDegeneracy(const Diagnostics& d, const detail::RotationDetermina
                        det.spreadOverNoise < o.singleAxisSpreadOverNoise;
   const bool smallAngles = det.weightedAxisSingularValues(0) < 2.0 * std::sin(5.0 * kRadPerDeg);
   const bool axisLimited = det.axisConditioning > 3.0;
+  if (!((smallAngles && (oneAxis || sigmaTooLarge)) || oneAxis || (sigmaTooLarge && axisLimited)))
+    return "";  // determined (the common case: no message is built)
   const std::string robotFrame = o.setup == Setup::EyeInHand ? "gripper" : "base";
   const std::string determined =
       " (weighted by their angles, the axes spread by " + fixed(d.weightedAxisSpreadDeg, 2) +
@@ -422,11 +423,14 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
   std::string why;
   if (!o.check(&why)) return Status::invalidInput(why);
   {
-    std::unordered_set<std::string_view> ids;
+    // Duplicate ids by sorting views (one allocation, not one hash node per sample).
+    std::vector<std::string_view> ids;
     ids.reserve(samplesIn.size());
+    for (const auto& s : samplesIn) ids.emplace_back(s.id);
+    std::sort(ids.begin(), ids.end());
+    if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end())
+      return Status::invalidInput("sample id '" + std::string(*twice) + "' appears twice");
     for (const auto& s : samplesIn) {
-      if (!ids.insert(s.id).second)
-        return Status::invalidInput("sample id '" + s.id + "' appears twice");
       std::string w;
       if (!geometry::isValidRigid(s.baseFromGripper.matrix(), 1e-6, &w))
         return Status::invalidInput("sample " + s.id + ": robot pose base_from_gripper: " + w);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace hew::handeye {
 
@@ -23,7 +24,6 @@ using detail::Vector6d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using geometry::Rigid3;
-using geometry::skew;
 using enum detail::Group;
 using enum detail::Part;
 using Matrix6x12 = Eigen::Matrix<double, 6, 12>;
@@ -54,33 +54,49 @@ struct Terms {
   Matrix6d cameraPnp;  // J_A Σ_A,i J_Aᵀ at 1 px (PnP only)
 };
 
+// [t]× and m [t]× by columns (m [t]× e_k = m (t × e_k)), inline: the products of
+// linearize, which runs once per sample per iteration.
+Matrix3d skewOf(const Vector3d& t) {
+  Matrix3d k;
+  k << 0.0, -t.z(), t.y(), t.z(), 0.0, -t.x(), -t.y(), t.x(), 0.0;
+  return k;
+}
+
+Matrix3d timesSkew(const Matrix3d& m, const Vector3d& t) {
+  Matrix3d out;
+  out.col(0) = m.col(1) * t.z() - m.col(2) * t.y();
+  out.col(1) = m.col(2) * t.x() - m.col(0) * t.z();
+  out.col(2) = m.col(0) * t.y() - m.col(1) * t.x();
+  return out;
+}
+
 // The residual of a sample, its Jacobian in (φ_G, δt_G, φ_W, δt_W) (rotations right-
 // multiplied, translations added) and the noise factors (see the header).
 void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d* cameraAtOnePx,
                Terms* out) {
   const Vector3d q = x.rG * s.tA + x.tG;  // target origin in the frame of P
-  const Matrix3d rPG = s.rP * x.rG;
-  const Matrix3d rT = rPG * s.rA;
   const Vector3d tT = s.rP * q + s.tP;
   const Matrix3d rWt = x.rW.transpose();
-  const Vector3d r = geometry::rotationVectorFromRotation(rWt * rT);
-  const Vector3d res = rWt * (tT - x.tW);
-  out->e << r, res;
-  const Matrix3d half = 0.5 * skew(r);
   const Matrix3d rWtP = rWt * s.rP;
   const Matrix3d rWtPG = rWtP * x.rG;
-  Matrix6x12& j = out->j;
-  j.setZero();
-  j.block<3, 3>(0, 0) = (Matrix3d::Identity() + half) * s.rA.transpose();
-  j.block<3, 3>(0, 6) = -(Matrix3d::Identity() - half);
-  j.block<3, 3>(3, 0) = -rWtPG * skew(s.tA);
+  const Matrix3d rWtT = rWtPG * s.rA;  // R_Wᵀ R_chain
+  const Vector3d r = geometry::rotationVectorFromRotation(rWtT);
+  const Vector3d res = rWt * (tT - x.tW);
+  out->e << r, res;
+  const Matrix3d half = 0.5 * skewOf(r);
+  Matrix6x12& j = out->j;  // every block is written: the rotation rows' translation blocks are 0
+  j.block<3, 3>(0, 3).setZero();
+  j.block<3, 3>(0, 9).setZero();
+  j.block<3, 3>(0, 0).noalias() = s.rA.transpose() + half * s.rA.transpose();
+  j.block<3, 3>(0, 6) = half - Matrix3d::Identity();
+  j.block<3, 3>(3, 0) = -timesSkew(rWtPG, s.tA);
   j.block<3, 3>(3, 3) = rWtP;
-  j.block<3, 3>(3, 6) = skew(res);
+  j.block<3, 3>(3, 6) = skewOf(res);
   j.block<3, 3>(3, 9) = -rWt;
   if (!eyeToHand)
-    out->robotRotation << (x.rG * s.rA).transpose(), -rWtP * skew(q);
+    out->robotRotation << (x.rG * s.rA).transpose(), -timesSkew(rWtP, q);
   else
-    out->robotRotation << -rT.transpose(), rWt * skew(tT);
+    out->robotRotation << -(x.rW * rWtT).transpose(), timesSkew(rWt, tT);
   if (cameraAtOnePx) {
     Matrix6d jc = Matrix6d::Zero();
     jc.topLeftCorner<3, 3>() = s.rA.transpose();
@@ -147,7 +163,9 @@ struct Problem {
 // N = J̃ᵀ J̃, g = J̃ᵀ ẽ, χ² = |ẽ|², and for a factor with D = Σ v F Fᵀ: yᵀ D y = Σ v |F̃ᵀ ẽ|²,
 // tr(D C⁻¹) = Σ v |F̃|² and Wᵀ D W = Σ v (F̃ᵀ J̃)ᵀ (F̃ᵀ J̃). Row-major, so that the forward
 // substitution works on contiguous rows.
-constexpr int kJ = 0, kE = 12, kFr = 13, kFt = 16, kColumns = 19;
+// The robot rotation's columns last: without images and with that part unused (tied levels),
+// they are left out of the whitening.
+constexpr int kJ = 0, kE = 12, kFt = 13, kFr = 16, kColumns = 19;
 using Whitened = Eigen::Matrix<double, 6, kColumns, Eigen::RowMajor>;
 
 // C = L Lᵀ and X ← L⁻¹ X; false when C is not positive definite.
@@ -172,29 +190,111 @@ bool whiten(const Matrix6d& c, Whitened* x) {
   return true;
 }
 
-void fillColumns(const Terms& t, Whitened* x) {
+// Without per-image covariances C has the structure [a I, B; Bᵀ, D]: the robot rotation's
+// factor has an orthogonal upper block F_t (a rotation), so C₁₁ = (v_rr + v_cr) I =: a I,
+// B = v_rr F_t F_bᵀ and D = v_rr F_b F_bᵀ + τ I (τ the two translation variances). Then
+// L = [√a I, 0; Bᵀ/√a, L₂₂] with L₂₂ L₂₂ᵀ = D − Bᵀ B / a = (v_rr v_cr / a) F_b F_bᵀ + τ I, since
+// F_b F_tᵀ F_t F_bᵀ = F_b F_bᵀ: one 3×3 Cholesky factor per sample instead of a 6×6, √a per pass.
+struct PoseOnlyLevels {
+  double inverseSqrtA = 0.0, robotRotationOverSqrtA = 0.0, alpha = 0.0, tau = 0.0;
+  bool ok = false;
+};
+
+PoseOnlyLevels poseOnlyLevels(const double* v) {
+  PoseOnlyLevels l;
+  const double robot = std::max(0.0, v[kRobotRotation]);
+  const double camera = std::max(0.0, v[kCameraRotation]);
+  const double a = robot + camera;
+  if (!(a > 0.0)) return l;
+  l.inverseSqrtA = 1.0 / std::sqrt(a);
+  l.robotRotationOverSqrtA = robot * l.inverseSqrtA;
+  l.alpha = robot * camera / a;
+  l.tau = std::max(0.0, v[kRobotTranslation]) + std::max(0.0, v[kCameraTranslation]);
+  l.ok = true;
+  return l;
+}
+
+// X ← L⁻¹ X with L as above (the same factor as whiten's, by its blocks; the robot rotation's
+// columns only when withRobotRotation); false when C is not
+// positive definite.
+bool whitenPoseOnly(const Terms& t, const PoseOnlyLevels& l, bool withRobotRotation, Whitened* x) {
+  if (!l.ok) return false;
+  const auto ft = t.robotRotation.topRows<3>();
+  const auto fb = t.robotRotation.bottomRows<3>();
+  const Matrix3d l21Block = l.robotRotationOverSqrtA * fb.lazyProduct(ft.transpose());
+  Matrix3d s = l.alpha * fb.lazyProduct(fb.transpose());
+  s.diagonal().array() += l.tau;
+  // L₂₂'s pivots from the leading minors, d_j = Δ_(j+1) / Δ_j, so that the three square roots
+  // do not wait on each other (the factor's loop chains them: most of this function's time).
+  const double minor2 = s(0, 0) * s(1, 1) - s(1, 0) * s(1, 0);
+  const double cofactor21 = s(0, 0) * s(2, 1) - s(2, 0) * s(1, 0);
+  const double minor3 = s.determinant();
+  if (!(s(0, 0) > 0.0 && minor2 > 0.0 && minor3 > 0.0)) return false;
+  const double r0 = 1.0 / std::sqrt(s(0, 0));
+  const double r1 = 1.0 / std::sqrt(minor2 / s(0, 0));
+  const double r2 = 1.0 / std::sqrt(minor3 / minor2);
+  const double l10 = s(1, 0) * r0, l20 = s(2, 0) * r0, l21 = cofactor21 / s(0, 0) * r1;
+  auto substitute = [&](auto&& m) {
+    m.template topRows<3>() *= l.inverseSqrtA;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) m.row(3 + r) -= l21Block(r, k) * m.row(k);
+    m.row(3) *= r0;
+    m.row(4) -= l10 * m.row(3);
+    m.row(4) *= r1;
+    m.row(5) -= l20 * m.row(3) + l21 * m.row(4);
+    m.row(5) *= r2;
+  };
+  if (withRobotRotation)
+    substitute(*x);
+  else
+    substitute(x->leftCols<kFr>());
+  return true;
+}
+
+void fillColumns(const Terms& t, bool withRobotRotation, Whitened* x) {
   x->middleCols<12>(kJ) = t.j;
   x->col(kE) = t.e;
-  x->middleCols<3>(kFr) = t.robotRotation;
+  if (withRobotRotation) x->middleCols<3>(kFr) = t.robotRotation;
   x->middleCols<3>(kFt).setZero();
   x->block<3, 3>(3, kFt).setIdentity();
+}
+
+// The upper triangle of m += Uᵀ U for the three 12-wide rows of U (row-major, contiguous):
+// the sums are symmetric, so about half the products; mirrored once per pass (mirrorUpper).
+// Each column is summed down to an even row count (whole SIMD pairs; the one coefficient
+// below the diagonal this adds is overwritten by the mirror).
+template <int C, typename Square>
+void addUpperGramColumn(const double* u0, const double* u1, const double* u2, Square* m) {
+  constexpr int kRows = (C | 1) + 1;
+  using Head = Eigen::Map<const Eigen::Matrix<double, kRows, 1>>;
+  m->col(C).template head<kRows>() += u0[C] * Head(u0) + u1[C] * Head(u1) + u2[C] * Head(u2);
+}
+
+template <typename Rows, typename Square, int... C>
+void addUpperGram(const Rows& u, Square* m, std::integer_sequence<int, C...>) {
+  (addUpperGramColumn<C>(u.row(0).data(), u.row(1).data(), u.row(2).data(), m), ...);
+}
+
+template <typename Rows, typename Square>
+void addUpperGram(const Rows& u, Square* m) {
+  addUpperGram(u, m, std::make_integer_sequence<int, Square::ColsAtCompileTime>{});
+}
+
+template <typename Square>
+void mirrorUpper(Square* m) {
+  m->template triangularView<Eigen::StrictlyLower>() = m->transpose();
 }
 
 // N += J̃ᵀ J̃ and g += J̃ᵀ ẽ by rows. The rotation rows of J (and so of J̃, L being lower
 // triangular) are zero in the translation columns: their products are summed over the
 // rotation columns (φ_G, φ_W) only and scattered into N once per pass.
 void addNormal(const Whitened& x, Pass* pass) {
-  for (int r = 3; r < 6; ++r) {
-    const Vector12d u = x.row(r).segment<12>(kJ).transpose();
-    pass->n.noalias() += u * u.transpose();
-    pass->g.noalias() += x(r, kE) * u;
-  }
-  for (int r = 0; r < 3; ++r) {
-    Vector6d u;
-    u << x.row(r).segment<3>(kJ).transpose(), x.row(r).segment<3>(kJ + 6).transpose();
-    pass->nRotationRows.noalias() += u * u.transpose();
-    pass->gRotationRows.noalias() += x(r, kE) * u;
-  }
+  addUpperGram(x.middleRows<3>(3).middleCols<12>(kJ), &pass->n);
+  for (int r = 3; r < 6; ++r) pass->g.noalias() += x(r, kE) * x.row(r).segment<12>(kJ).transpose();
+  Eigen::Matrix<double, 3, 6, Eigen::RowMajor> u;  // the rotation rows' (φ_G, φ_W) columns
+  u << x.block<3, 3>(0, kJ), x.block<3, 3>(0, kJ + 6);
+  addUpperGram(u, &pass->nRotationRows);
+  pass->gRotationRows.noalias() += u.transpose() * x.col(kE).head<3>();
 }
 
 void scatterRotationRows(Pass* pass) {
@@ -214,17 +314,19 @@ void addParts(const Whitened& x, const FactorGroups& groups, Pass* pass) {
   for (int a = 0; a < kParts; ++a) {
     if (!groups.usesPart[a]) continue;
     const auto z = x.middleCols<3>(kColumn[a]);
+    Eigen::Matrix<double, 3, 12, Eigen::RowMajor> b;  // Zᵀ J̃, by rows of J̃ (contiguous)
     for (int k = 0; k < 3; ++k) {
-      Vector12d b = Vector12d::Zero();  // row k of Zᵀ J̃, by rows of J̃ (contiguous)
+      b.row(k).setZero();
       double ze = 0.0;
-      for (int r = kFirstRow[a]; r < 6; ++r) {
-        b.noalias() += z(r, k) * x.row(r).segment<12>(kJ).transpose();
+      // L⁻¹ (0; I) is lower triangular too: column k is zero above row 3 + k.
+      for (int r = kFirstRow[a] + (a == kTranslationPart ? k : 0); r < 6; ++r) {
+        b.row(k).noalias() += z(r, k) * x.row(r).segment<12>(kJ);
         ze += z(r, k) * x(r, kE);
       }
       pass->partNum[a] += ze * ze;
-      pass->partCross[a].noalias() += ze * b;
-      pass->partK[a].noalias() += b * b.transpose();
+      pass->partCross[a].noalias() += ze * b.row(k).transpose();
     }
+    addUpperGram(b, &pass->partK[a]);
     pass->partDen[a] += z.squaredNorm();
     for (int c = 0; c <= a; ++c)
       if (groups.usesPart[c])
@@ -241,12 +343,17 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
                 std::vector<double>* perSampleChi2 = nullptr) {
   Pass pass;
   const bool pnp = p.cameraAtOnePx != nullptr;
+  const PoseOnlyLevels poseOnly = poseOnlyLevels(v);
   Terms t;
-  Whitened w;
+  Whitened w = Whitened::Zero();
   for (size_t i = 0; i < p.samples.size(); ++i) {
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    fillColumns(t, &w);
-    if (!whiten(covarianceOf(t, v, pnp), &w)) {
+    // Without images and with the rotation part unused, the robot rotation's columns are
+    // neither filled nor whitened (whitenPoseOnly).
+    const bool withRobotRotation = pnp || groups.usesPart[kRotationPart];
+    fillColumns(t, withRobotRotation, &w);
+    if (!(pnp ? whiten(covarianceOf(t, v, pnp), &w)
+              : whitenPoseOnly(t, poseOnly, withRobotRotation, &w))) {
       pass.ok = false;
       return pass;
     }
@@ -256,25 +363,28 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
     if (perSampleChi2) perSampleChi2->push_back(chi2);
     addParts(w, groups, &pass);
   }
+  mirrorUpper(&pass.n);
+  mirrorUpper(&pass.nRotationRows);
+  for (int a = 0; a < kParts; ++a)
+    if (groups.usesPart[a]) mirrorUpper(&pass.partK[a]);
   scatterRotationRows(&pass);
   completeFactors(groups, v, p.samples.size(), &pass);
   return pass;
 }
 
-// Initial levels from the spread of the chain at the first estimate: both poses share it.
-void initialVariances(const Problem& p, const State& x, const MaximumLikelihoodOptions& o,
-                      double* v) {
-  const bool pnp = p.cameraAtOnePx != nullptr;
+// Initial levels from the spread of the chain at the first estimate (the residuals e_i there:
+// the chain against its mean w0): both poses share it.
+void initialVariances(const std::vector<Rigid3>& chain, const Rigid3& w0, bool pnp,
+                      const MaximumLikelihoodOptions& o, double* v) {
   variancesFrom(o.noise, pnp, v);
   if (o.estimate == NoiseEstimation::None) return;
-  Terms t;
   double sr = 0.0, st = 0.0;
-  for (size_t i = 0; i < p.samples.size(); ++i) {
-    linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    sr += t.e.head<3>().squaredNorm();
-    st += t.e.tail<3>().squaredNorm();
+  const Matrix3d rWt = w0.rotation().transpose();
+  for (const Rigid3& c : chain) {
+    sr += geometry::rotationVectorFromRotation(rWt * c.rotation()).squaredNorm();
+    st += (c.translation() - w0.translation()).squaredNorm();
   }
-  const double n = static_cast<double>(p.samples.size());
+  const double n = static_cast<double>(chain.size());
   const double rot = std::max(1e-16, sr / (6.0 * n)), tr = std::max(1e-16, st / (6.0 * n));
   v[kRobotRotation] = rot;
   v[kRobotTranslation] = tr;
@@ -309,6 +419,49 @@ std::vector<LeaveOneOutPrediction> leaveOneOut(const Problem& p, const State& x,
     pr.translationM = ti.e.tail<3>().norm();
     pr.mahalanobis2 = ti.e.dot(predicted.llt().solve(ti.e));
     out.push_back(pr);
+  }
+  return out;
+}
+
+// Gauss–Newton steps with the variance components. Stopped when the step is below 1 % of
+// the estimate's own standard deviation (dᵀ N d is its Mahalanobis length², N⁻¹ the
+// covariance) and no noise level moved by 0.05 % in σ; the iteration converges linearly by
+// about 20× per step there, so the estimate is within ~0.05 % σ of the fixed point. That pass
+// then serves as the final one: its N, χ² and per-sample terms are at the estimate before that
+// last step (closer than 1 % σ) and at levels within 0.05 % σ of those reported.
+struct Iterated {
+  Pass final;
+  Matrix12d covariance;  // N⁻¹ of `final`
+  int iterations = 0;
+};
+
+Expected<Iterated> iterate(const Problem& p, const FactorGroups& groups,
+                           const MaximumLikelihoodOptions& o, State* x, double* v,
+                           std::vector<double>* perSampleChi2) {
+  Iterated out;
+  bool converged = false;
+  for (; out.iterations < o.maxIterations && !converged; ++out.iterations) {
+    if (o.stop && o.stop->stopRequested())
+      return Status::cancelled("the maximum-likelihood solve was cancelled");
+    perSampleChi2->clear();
+    out.final = accumulate(p, *x, v, groups, perSampleChi2);
+    if (!out.final.ok)
+      return Status::degenerate("maximum likelihood: a sample's covariance is not positive");
+    const Eigen::LDLT<Matrix12d> ldlt(out.final.n);
+    const Vector12d d = ldlt.solve(-out.final.g);
+    if (ldlt.info() != Eigen::Success || !d.allFinite())
+      return Status::degenerate(
+          "maximum likelihood: the poses do not determine the hand-eye transform");
+    apply(*x, d);
+    out.covariance = ldlt.solve(Matrix12d::Identity());
+    const bool changed =
+        groups.count > 0 && updateVariances(out.final, out.covariance, groups, d, v);
+    converged = d.dot(out.final.n * d) < 1e-4 && !changed;
+  }
+  if (!converged) {
+    perSampleChi2->clear();
+    out.final = accumulate(p, *x, v, FactorGroups{}, perSampleChi2);
+    out.covariance = Eigen::LDLT<Matrix12d>(out.final.n).solve(Matrix12d::Identity());
   }
   return out;
 }
@@ -381,35 +534,14 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
   x.tW = w0.translation();
 
   double v[kGroups];
-  initialVariances(p, x, o, v);
+  initialVariances(chain, w0, pnp, o, v);
   const FactorGroups groups = factorGroups(o.estimate, v);
-  const bool estimate = groups.count > 0;
   MaximumLikelihoodResult r;
-  int it = 0;
-  for (; it < o.maxIterations; ++it) {
-    if (o.stop && o.stop->stopRequested())
-      return Status::cancelled("the maximum-likelihood solve was cancelled");
-    const Pass pass = accumulate(p, x, v, groups);
-    if (!pass.ok)
-      return Status::degenerate("maximum likelihood: a sample's covariance is not positive");
-    const Eigen::LDLT<Matrix12d> ldlt(pass.n);
-    const Vector12d d = ldlt.solve(-pass.g);
-    if (ldlt.info() != Eigen::Success || !d.allFinite())
-      return Status::degenerate(
-          "maximum likelihood: the poses do not determine the hand-eye transform");
-    apply(x, d);
-    const bool changed = estimate && updateVariances(pass, ldlt, groups, d, v);
-    const double step = std::max(d.segment<3>(0).norm() + d.segment<3>(6).norm(),
-                                 d.segment<3>(3).norm() + d.segment<3>(9).norm());
-    if (step < 1e-9 && !changed) {
-      ++it;
-      break;
-    }
-  }
   r.mahalanobis2.reserve(samples.size());
-  const Pass final = accumulate(p, x, v, FactorGroups{}, &r.mahalanobis2);
-  const Eigen::LDLT<Matrix12d> ldlt(final.n);
-  Matrix12d cov = ldlt.solve(Matrix12d::Identity());
+  auto solved = iterate(p, groups, o, &x, v, &r.mahalanobis2);
+  if (!solved) return solved.status();
+  const Pass& final = solved->final;
+  const Matrix12d& cov = solved->covariance;
   if (!final.ok || !cov.allFinite())
     return Status::degenerate("maximum likelihood: the estimate's covariance is singular");
   // To the left-multiplied rotation convention of Uncertainty: ω = R φ.
@@ -423,7 +555,7 @@ Expected<MaximumLikelihoodResult> solveMaximumLikelihood(const std::vector<PoseS
   modelFrom(v, pnp, &r.noise);
   r.chi2 = final.chi2;
   r.redundancy = static_cast<int>(6 * samples.size()) - 12;
-  r.iterations = it;
+  r.iterations = solved->iterations;
   if (o.leaveOneOut) {
     r.leaveOneOut = leaveOneOut(p, x, v, final.n, o.stop);
     if (o.stop && o.stop->stopRequested())

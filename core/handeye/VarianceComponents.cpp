@@ -119,15 +119,15 @@ void completeFactors(const FactorGroups& groups, const double* v, size_t samples
 // Rescales each factor group's variances (Helmert's equations; Förstner's ratio of weighted
 // residual to redundancy when they fail). Tied: the robot's and the camera's rotation (and
 // translation) groups share one factor.
-bool updateVariances(const Pass& pass, const Eigen::LDLT<Matrix12d>& nInv,
-                     const FactorGroups& groups, const Vector12d& d, double* v) {
+bool updateVariances(const Pass& pass, const Matrix12d& nInverse, const FactorGroups& groups,
+                     const Vector12d& d, double* v) {
   // The weighted residuals after the step, to first order (e + J d): the quadratic form
   // yᵀ D y at the point the weights are for (the pass's own residuals overstate it by the
   // part the step removes, and the levels would follow the iterate's lag).
   double num[kGroups] = {}, r[kGroups] = {}, s[kGroups] = {};
   for (int k = 0; k < groups.count; ++k) {
     num[k] = pass.num[k] + 2.0 * d.dot(pass.cross[k]) + d.dot(pass.k[k] * d);
-    r[k] = pass.den[k] - nInv.solve(pass.k[k]).trace();
+    r[k] = pass.den[k] - nInverse.cwiseProduct(pass.k[k]).sum();  // tr(N⁻¹ K), both symmetric
   }
   if (!helmertScales(pass, groups, num, r, s))
     for (int k = 0; k < groups.count; ++k) s[k] = r[k] > 1e-9 ? num[k] / r[k] : 1.0;
@@ -139,7 +139,7 @@ bool updateVariances(const Pass& pass, const Eigen::LDLT<Matrix12d>& nInv,
   for (int g = 0; g < kGroups; ++g) {
     if (v[g] <= 0.0) continue;
     const double next = std::max(kFloor[g], v[g] * std::clamp(f[g], 1e-4, 1e4));
-    changed = changed || std::abs(next - v[g]) > 3e-2 * v[g];  // 1.5 % in σ
+    changed = changed || std::abs(next - v[g]) > 1e-3 * v[g];  // 0.05 % in σ
     v[g] = next;
   }
   return changed;

@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 
@@ -121,8 +122,23 @@ TEST(VispAccuracy, RecommendedPredictsTheSamplesBetterThanEachOpenCvMethod) {
   for (const auto& e : c.out["samples"]) ourPx += e.value("predicted_px", 0.0) / 8.0;
   std::printf("recommended %-18s leave-one-out %.4f deg %.3f mm %.3f px\n",
               c.out["selected_method"].get<std::string>().c_str(), ourRot, 1000 * ourTr, ourPx);
+  // Per sample, ours, for the paired comparison (the gap's standard error over the samples).
+  std::vector<double> ourTrPerSample, ourPxPerSample;
+  for (const auto& e : c.out["samples"]) {
+    ourTrPerSample.push_back(e.value("predicted_translation_mm", 0.0));
+    ourPxPerSample.push_back(e.value("predicted_px", 0.0));
+  }
+  ASSERT_EQ(ourTrPerSample.size(), samples.size());
+  auto pairedGap = [](const std::vector<double>& theirs, const std::vector<double>& ours) {
+    const double n = static_cast<double>(ours.size());
+    double mean = 0.0, sq = 0.0;
+    for (size_t i = 0; i < ours.size(); ++i) mean += (theirs[i] - ours[i]) / n;
+    for (size_t i = 0; i < ours.size(); ++i) sq += std::pow(theirs[i] - ours[i] - mean, 2);
+    return std::pair{mean, std::sqrt(sq / (n - 1.0) / n)};
+  };
   for (const auto& [name, method] : hew::protocol::openCvMethods()) {
     double rot = 0.0, tr = 0.0, px = 0.0;
+    std::vector<double> trPerSample, pxPerSample;
     for (size_t i = 0; i < samples.size(); ++i) {
       std::vector<hew::handeye::PoseSample> others;
       for (size_t j = 0; j < samples.size(); ++j)
@@ -135,13 +151,21 @@ TEST(VispAccuracy, RecommendedPredictsTheSamplesBetterThanEachOpenCvMethod) {
                                                  hew::geometry::meanTransform(chain));
       rot += p.rotationDeg / static_cast<double>(samples.size());
       tr += p.translationM / static_cast<double>(samples.size());
-      px += pixels(*s, samples[i].id, *x, hew::geometry::meanTransform(chain)) /
-            static_cast<double>(samples.size());
+      trPerSample.push_back(1000.0 * p.translationM);
+      pxPerSample.push_back(pixels(*s, samples[i].id, *x, hew::geometry::meanTransform(chain)));
+      px += pxPerSample.back() / static_cast<double>(samples.size());
     }
-    std::printf("%-30s leave-one-out %.4f deg %.3f mm %.3f px\n", name.c_str(), rot, 1000 * tr, px);
+    const auto [trGap, trSe] = pairedGap(trPerSample, ourTrPerSample);
+    const auto [pxGap, pxSe] = pairedGap(pxPerSample, ourPxPerSample);
+    std::printf(
+        "%-30s leave-one-out %.4f deg %.3f mm %.3f px; theirs - ours: %+.3f ± %.3f mm, %+.3f ± "
+        "%.3f px (SE over the samples)\n",
+        name.c_str(), rot, 1000 * tr, px, trGap, trSe, pxGap, pxSe);
     // Measured: the rotation prediction is better than every OpenCV method's; in translation
     // and pixels Daniilidis' ties ours within 1 % (6.580 vs 6.588 mm, 7.16 vs 7.23 px), the
-    // others are worse. The gap to issue 12's "lower than each" is this tie, kept visible here.
+    // others are worse. The gap to issue 12's "lower than each" is this tie, kept visible here:
+    // paired over the 8 samples it is −0.009 ± 0.127 mm and −0.07 ± 0.35 px (SE), and the
+    // others' +0.02 ± 0.08 mm: with 8 samples these translation differences are not resolved.
     EXPECT_LT(ourRot, rot) << name;
     EXPECT_LT(ourTr, 1.01 * tr) << name;
     EXPECT_LT(ourPx, 1.01 * px) << name;

@@ -60,9 +60,9 @@ FactorGroups factorGroups(NoiseEstimation mode, const double* v);
 // totals (see FactorGroups).
 void completeFactors(const FactorGroups& groups, const double* v, size_t samples, Pass* pass);
 
-// The variances v after the pass and its Gauss–Newton step d (nInv: N's factorisation); true
-// when one of them changed by more than 1.5 % in σ.
-bool updateVariances(const Pass& pass, const Eigen::LDLT<Matrix12d>& nInv,
-                     const FactorGroups& groups, const Vector12d& d, double* v);
+// The variances v after the pass and its Gauss–Newton step d (nInverse: N⁻¹); true when one
+// of them changed by more than 0.05 % in σ.
+bool updateVariances(const Pass& pass, const Matrix12d& nInverse, const FactorGroups& groups,
+                     const Vector12d& d, double* v);
 
 }  // namespace hew::handeye::detail

@@ -82,6 +82,31 @@ TEST(Rotation, RotationVectorRoundTripAndTinyAngles) {
   EXPECT_LT((rotationVectorFromRotation(rotationFromRotationVector(tiny)) - tiny).norm(), 1e-20);
 }
 
+// The series used near the identity (θ < 2.9°) and the general formula (atan2) agree to
+// rounding on both sides of the switch, relative to θ.
+TEST(Rotation, RotationVectorSeriesNearTheIdentityMatchesTheGeneralFormula) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d n = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const double a =
+        std::pow(10.0, -6.0 + 5.5 * (0.5 + 0.5 * u(rng))) * kPi / 180.0;  // 1e-6..3e-1°
+    const Eigen::Matrix3d r = rotationFromAxisAngle(n, a);
+    const AxisAngle general = axisAngleFromRotation(r);
+    const Eigen::Vector3d v = rotationVectorFromRotation(r);
+    EXPECT_LT((v - general.angle * general.axis).norm(), 4e-15 * a + 1e-22) << a;
+    EXPECT_LT((v - a * n).norm(), 1e-14 * a + 1e-22) << a;
+    EXPECT_NEAR(rotationAngle(r), general.angle, 4e-15 * a + 1e-22) << a;
+  }
+  for (const double deg : {2.8, 2.86, 2.87, 2.9, 3.0}) {
+    const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+    const double a = deg * kPi / 180.0;
+    EXPECT_LT((rotationVectorFromRotation(rotationFromAxisAngle(n, a)) - a * n).norm(), 1e-15)
+        << deg;
+    EXPECT_NEAR(rotationAngle(rotationFromAxisAngle(n, a)), a, 1e-15) << deg;
+  }
+}
+
 TEST(Rotation, RollPitchYawFollowsRep103) {
   // Pure roll rotates about x, pure pitch about y, pure yaw about z.
   EXPECT_LT(
