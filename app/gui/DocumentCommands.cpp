@@ -142,6 +142,14 @@ void SetIntrinsicsCommand::undo() {
   doc_->setResultInternal(result_);
 }
 
+RecoverSessionCommand::RecoverSessionCommand(SessionDocument* doc, session::Session recovered)
+    : doc_(doc), before_(doc->session()), after_(std::move(recovered)) {
+  setText(QObject::tr("Recover autosave"));
+}
+
+void RecoverSessionCommand::redo() { doc_->setSessionInternal(after_); }
+void RecoverSessionCommand::undo() { doc_->setSessionInternal(before_); }
+
 Status pushIntrinsics(SessionDocument& doc, session::CameraInfo camera, const QString& text) {
   session::Session probe = doc.session();
   session::PipelineReport report;

@@ -86,6 +86,19 @@ class SetIntrinsicsCommand : public QUndoCommand {
   std::optional<session::CalibrationResult> result_;
 };
 
+// The whole session replaced by a recovered autosave (samples, setup and settings, target,
+// intrinsics, result, notes): one undoable step.
+class RecoverSessionCommand : public QUndoCommand {
+ public:
+  RecoverSessionCommand(SessionDocument* doc, session::Session recovered);
+  void redo() override;
+  void undo() override;
+
+ private:
+  SessionDocument* doc_;
+  session::Session before_, after_;
+};
+
 // Pushes a SetIntrinsicsCommand for `camera`; on an error (invalid intrinsics) nothing is
 // pushed and the document is unchanged.
 Status pushIntrinsics(SessionDocument& doc, session::CameraInfo camera, const QString& text);

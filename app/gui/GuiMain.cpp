@@ -68,7 +68,10 @@ int runGui(const std::string& argv0, const std::string& session) {
   QApplication::setDesktopFileName("handeye-workbench");
   MainWindow window;
   window.show();
-  if (!session.empty()) window.openPath(QString::fromStdString(session));
+  if (!session.empty())
+    window.openPath(QString::fromStdString(session));
+  else
+    window.offerRecovery();  // a new session that was never saved, left by a crash
   if (qEnvironmentVariableIsSet("HEW_STARTUP_SOLVE"))
     QTimer::singleShot(0, &window, &MainWindow::solve);
   // Benchmarks: quit as soon as the 3D view has drawn its first frame.

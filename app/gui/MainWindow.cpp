@@ -22,6 +22,7 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFrame>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -85,9 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(scene_, &widgets::SceneView::samplePicked, this, &MainWindow::selectSample);
 
   autosave_.setInterval(30000);
-  connect(&autosave_, &QTimer::timeout, this, [this] {
-    if (doc_.isModified()) writeAutosave();
-  });
+  connect(&autosave_, &QTimer::timeout, this, &MainWindow::onAutosaveTimer);
   autosave_.start();
 
   QSettings settings;
@@ -296,8 +295,10 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&New"), QKeySequence::New, this, [this] {
     if (!maybeSave()) return;
+    dropStaleAutosave();
     doc_.clear();
     selected_ = -1;
+    offerRecovery();  // a new session that was never saved, left by a crash
   });
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
@@ -512,6 +513,45 @@ void MainWindow::setMessage(const QString& text, bool error) {
   lastMessage_ = text;
   status_->setText(text);
   status_->setStyleSheet(error ? "color: #b00000; font-weight: bold" : "");
+}
+
+QWidget* MainWindow::buildErrorBanner() {
+  banner_ = new QFrame;
+  banner_->setObjectName("errorBanner");
+  banner_->setStyleSheet("#errorBanner { background: #fdecea; border-bottom: 1px solid #b00000; }");
+  auto* row = new QHBoxLayout(banner_);
+  row->setContentsMargins(8, 4, 4, 4);
+  bannerText_ = new QLabel;
+  bannerText_->setObjectName("errorBannerText");
+  bannerText_->setWordWrap(true);
+  bannerText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  bannerText_->setStyleSheet("color: #b00000;");
+  // A long path must wrap, not widen the window past the screen.
+  bannerText_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  auto* dismiss = new QPushButton(tr("Dismiss"));
+  dismiss->setObjectName("errorBannerDismiss");
+  dismiss->setToolTip(tr("Hide this message (the status line keeps it)"));
+  connect(dismiss, &QPushButton::clicked, this, &MainWindow::clearErrorBanner);
+  row->addWidget(bannerText_, 1);
+  row->addWidget(dismiss, 0, Qt::AlignTop);
+  banner_->hide();
+  return banner_;
+}
+
+void MainWindow::reportError(const QString& text, const QString& dialogTitle) {
+  setMessage(text, true);
+  bannerText_->setText(text);
+  banner_->show();
+  if (!dialogTitle.isEmpty() && dialogsEnabled()) QMessageBox::warning(this, dialogTitle, text);
+}
+
+void MainWindow::clearErrorBanner() {
+  bannerText_->clear();
+  banner_->hide();
+}
+
+QString MainWindow::errorBanner() const {
+  return banner_->isHidden() ? QString() : bannerText_->text();
 }
 
 }  // namespace hew::gui

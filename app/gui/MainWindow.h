@@ -66,9 +66,23 @@ class MainWindow : public QMainWindow {
   int selectedSample() const { return selected_; }
   SessionDocument* document() { return &doc_; }
   JobRunner* jobRunner() { return &job_; }
+  // Autosave (MainWindowAutosave.cpp): one file per session source (SessionDocument::source;
+  // "untitled" for a new session), written every 30 s while there are unsaved changes, and
+  // removed once stale: saved, closed or replaced with nothing unsaved, discarded, or back at
+  // the file's state.
   QString autosavePath() const;
   bool writeAutosave();
+  // Replaces the document with its autosave as one undoable edit (samples, settings,
+  // intrinsics, result); the autosave stays until the document is saved or discarded.
   bool recoverAutosave();
+  // Called when a session was opened or imported, and at a start without one: when the
+  // source's autosave differs from what was opened and is not older than the source, asks
+  // whether to recover it. Yes recovers; No deletes the autosave (the session stays as it was
+  // saved, and the next opening asks nothing). An autosave equal to the session is deleted.
+  void offerRecovery();
+  // File ▸ Import Pose CSV… and File ▸ Import easy_handeye Samples… (and a drop of two CSVs).
+  void importCsv(const QString& robot, const QString& camera);
+  void importEasyHandEye(const QString& path);
   // Writes the report of the current result into `dir` (figures on the render thread);
   // reportWritten tells when it is done.
   void writeReport(const QString& dir);
@@ -76,6 +90,8 @@ class MainWindow : public QMainWindow {
   LivePanel* livePanel() { return live_; }
   const widgets::SceneSnapshot& snapshot() const { return *snapshot_; }
   QString lastMessage() const { return lastMessage_; }
+  // The error banner above the 3D view and pages: its text while shown, else "".
+  QString errorBanner() const;
   // The mode switch: a page takes the central area and hides the hand-eye docks, which come
   // back as they were when the hand-eye page returns.
   void showPage(Page page);
@@ -101,8 +117,12 @@ class MainWindow : public QMainWindow {
 
  private:
   void startPrepare(session::Session s, const QString& sessionFile, const QString& title);
+  // `source`: where the session came from, when not `recentPath` (or else `sessionFile`).
   void finishOpen(session::Session s, const QString& sessionFile, const QString& title,
-                  const QString& recentPath);
+                  const QString& recentPath, const QString& source = {});
+  void onAutosaveTimer();
+  void dropStaleAutosave();  // the autosave this window wrote, when nothing is unsaved
+  void removeAutosave();     // the document's autosave (and the one this window wrote)
   void onJobFinished(const JobOutput& out);
   void buildMenus();
   void buildDocks();
@@ -122,6 +142,12 @@ class MainWindow : public QMainWindow {
   void addRecent(const QString& path);
   void rebuildRecentMenu();
   void setMessage(const QString& text, bool error = false);
+  // An error a technician must see: the status line, the banner, and a warning dialog titled
+  // `dialogTitle` when one is given (and dialogs are on). The text names the file (and line)
+  // and says what to do.
+  void reportError(const QString& text, const QString& dialogTitle = {});
+  void clearErrorBanner();
+  QWidget* buildErrorBanner();
   void excludeSelected(bool exclude);
   void keepSelected(bool keep);
   void removeSelected();
@@ -130,8 +156,6 @@ class MainWindow : public QMainWindow {
   void exportReport();
   void importCsvDialog();
   void importEasyHandEyeDialog();
-  void importEasyHandEye(const QString& path);
-  void importCsv(const QString& robot, const QString& camera);
   void onSolveFinished(const JobOutput& out);
   void onPrepareFinished(const JobOutput& out);
   void appendSamples(session::Session imported, const QString& what);
@@ -163,9 +187,12 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QLabel* status_ = nullptr;
+  QWidget* banner_ = nullptr;
+  QLabel* bannerText_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QTimer autosave_;
+  QString ownedAutosave_;  // the autosave file this window last wrote or recovered
   QByteArray defaultState_;
   bool docksFitted_ = false;  // the first show sizes the docks, unless a saved layout did
   QStackedWidget* pages_ = nullptr;

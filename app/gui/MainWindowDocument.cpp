@@ -14,7 +14,6 @@
 
 #include <QApplication>
 #include <QCloseEvent>
-#include <QCryptographicHash>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -30,7 +29,6 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QTableView>
 
 namespace hew::gui {
@@ -156,8 +154,10 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
 }
 
 void MainWindow::finishOpen(session::Session s, const QString& sessionFile, const QString& title,
-                            const QString& recentPath) {
-  doc_.adopt(std::move(s), sessionFile, title);
+                            const QString& recentPath, const QString& source) {
+  dropStaleAutosave();  // the replaced document's, when it had nothing unsaved
+  doc_.adopt(std::move(s), sessionFile, title,
+             !source.isEmpty() ? source : !recentPath.isEmpty() ? recentPath : sessionFile);
   selected_ = -1;
   if (!recentPath.isEmpty()) addRecent(recentPath);
   size_t rejected = 0;
@@ -174,17 +174,7 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
                                           .arg(rejected)
                                           .arg(QString::fromStdString(firstReason))),
              rejected > 0);
-  const QFileInfo autosave(autosavePath());
-  if (!sessionFile.isEmpty() && autosave.exists() &&
-      autosave.lastModified() > QFileInfo(sessionFile).lastModified() && dialogsEnabled()) {
-    if (QMessageBox::question(
-            this, tr("Recover unsaved changes?"),
-            tr("An autosave of this session is newer than the file (the workbench may have "
-               "stopped before saving). Recover it?")) == QMessageBox::Yes)
-      recoverAutosave();
-    else
-      QFile::remove(autosave.absoluteFilePath());
-  }
+  offerRecovery();
   refresh();
   scene_->resetCamera();
   // The sample selected when the session was last open.
@@ -210,48 +200,10 @@ bool MainWindow::saveTo(const QString& path) {
   }
   // Both the autosave of the old name (Save As) and of the new one are stale now.
   QFile::remove(oldAutosave);
-  QFile::remove(autosavePath());
+  removeAutosave();
   addRecent(doc_.filePath());
   setMessage(tr("Saved %1").arg(doc_.filePath()));
   updateTitle();
-  return true;
-}
-
-QString MainWindow::autosavePath() const {
-  const QString dir =
-      QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
-  const QString key =
-      doc_.filePath().isEmpty() ? QString("untitled-") + doc_.title() : doc_.filePath();
-  const QString hash =
-      QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex().left(12);
-  return dir + "/" + hash + ".session.json";
-}
-
-bool MainWindow::writeAutosave() {
-  const QString p = autosavePath();
-  QDir().mkpath(QFileInfo(p).absolutePath());
-  return static_cast<bool>(session::saveSession(p.toStdString(), doc_.session()));
-}
-
-bool MainWindow::recoverAutosave() {
-  auto recovered = session::loadSession(autosavePath().toStdString());
-  if (!recovered) {
-    setMessage(QFileInfo::exists(autosavePath())
-                   ? tr("The autosave cannot be read: %1")
-                         .arg(QString::fromStdString(recovered.status().message()))
-                   : tr("No autosave for this session"),
-               true);
-    return false;
-  }
-  // The recovered state goes on the undo stack, so it can be undone and saved.
-  doc_.undoStack()->beginMacro(tr("Recover autosave"));
-  doc_.undoStack()->push(
-      new SetSamplesCommand(&doc_, recovered->samples, tr("Recover autosave samples")));
-  const SolverSettings s{recovered->setup, recovered->settings};
-  if (!(s == doc_.settings()))
-    doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, tr("Recover autosave settings")));
-  doc_.undoStack()->endMacro();
-  setMessage(tr("Recovered the autosave"));
   return true;
 }
 
@@ -412,7 +364,7 @@ bool MainWindow::maybeSave() {
                                        tr("Sessions (*.json)"));
     return !p.isEmpty() && saveTo(p);
   }
-  QFile::remove(autosavePath());
+  removeAutosave();  // discarded
   return true;
 }
 
@@ -421,6 +373,9 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
+  // A close with nothing unsaved (saved, discarded, or every edit undone): the autosave is
+  // stale. With dialogs off and unsaved changes nobody was asked: it stays for recovery.
+  if (!doc_.isModified()) removeAutosave();
   showPage(Page::HandEye);  // the saved layout is the hand-eye one, with its docks
   QSettings s;
   s.setValue("window/geometry", saveGeometry());

@@ -10,6 +10,7 @@
 #include <QDockWidget>
 #include <QStackedWidget>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 namespace hew::gui {
 
@@ -24,7 +25,15 @@ void MainWindow::buildPages() {
   for (int i = 0; i < pages_->count(); ++i)
     pagePolicies_.push_back(pages_->widget(i)->sizePolicy());
   minimumFromCurrentPage();
-  setCentralWidget(pages_);
+  // The error banner above the pages: an error stays in view, in place, until dismissed or
+  // replaced (the status line alone was off-screen on a small window).
+  auto* central = new QWidget;
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  column->addWidget(buildErrorBanner());
+  column->addWidget(pages_, 1);
+  setCentralWidget(central);
   auto message = [this](const QString& text, bool error) { setMessage(text, error); };
   connect(selfCalib_, &SelfCalibPanel::statusMessage, this, message);
   connect(servo_, &ServoPanel::statusMessage, this, message);

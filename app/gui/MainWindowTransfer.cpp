@@ -129,7 +129,7 @@ void MainWindow::importEasyHandEye(const QString& path) {
     return;
   }
   const QString title = QFileInfo(path).completeBaseName();
-  finishOpen(std::move(*imported), QString(), title, QString());
+  finishOpen(std::move(*imported), QString(), title, QString(), QFileInfo(path).absoluteFilePath());
 }
 
 void MainWindow::importCsvDialog() {

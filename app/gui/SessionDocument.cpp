@@ -48,15 +48,18 @@ void SessionDocument::clear() {
   session_ = session::Session{};
   title_.clear();
   filePath_.clear();
+  source_.clear();
   displayedMethod_ = -1;
   undo_.clear();
   emit fileChanged(filePath_);
   emit changed();
 }
 
-void SessionDocument::adopt(session::Session s, const QString& sessionFile, const QString& title) {
+void SessionDocument::adopt(session::Session s, const QString& sessionFile, const QString& title,
+                            const QString& source) {
   session_ = std::move(s);
   filePath_ = sessionFile.isEmpty() ? QString() : QFileInfo(sessionFile).absoluteFilePath();
+  source_ = !source.isEmpty() ? QFileInfo(source).absoluteFilePath() : filePath_;
   title_ = !title.isEmpty() ? title : QFileInfo(sessionFile).dir().dirName();
   displayedMethod_ = -1;
   undo_.clear();
@@ -80,6 +83,7 @@ Status SessionDocument::save(const QString& path) {
   if (QFileInfo(path).isDir()) file = QDir(path).filePath("session.json");
   if (Status st = session::saveSession(file.toStdString(), session_); !st) return st;
   filePath_ = QFileInfo(file).absoluteFilePath();
+  source_ = filePath_;
   if (title_.isEmpty()) title_ = QFileInfo(file).dir().dirName();
   undo_.setClean();
   emit fileChanged(filePath_);
@@ -119,6 +123,13 @@ void SessionDocument::noteExported(const QString& summary) {
 
 void SessionDocument::setCameraInternal(std::optional<session::CameraInfo> camera) {
   session_.camera = std::move(camera);
+  emit changed();
+}
+
+void SessionDocument::setSessionInternal(session::Session s) {
+  session_ = std::move(s);
+  displayedMethod_ = -1;
+  exportedTo_.clear();
   emit changed();
 }
 

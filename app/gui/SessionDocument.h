@@ -43,6 +43,9 @@ class SessionDocument : public QObject {
   const handeye::HandEyeReport* report() const;
   QString title() const { return title_; }
   QString filePath() const { return filePath_; }
+  // Where the session came from: its file once saved or opened, else the CSV folder or
+  // easy_handeye file it was imported from; "" for a new session. Names its autosave.
+  QString source() const { return source_; }
   // The folder the session's relative image paths start from.
   std::string sessionDir() const;
   QUndoStack* undoStack() { return &undo_; }
@@ -56,8 +59,9 @@ class SessionDocument : public QObject {
   widgets::SceneSnapshot snapshot(int selectedSample) const;
 
   // Replaces everything with `s` (opened from `sessionFile`, "" for an import that has no
-  // file yet); clears the undo stack.
-  void adopt(session::Session s, const QString& sessionFile, const QString& title = {});
+  // file yet; `source`: what it was imported from, else `sessionFile`); clears the undo stack.
+  void adopt(session::Session s, const QString& sessionFile, const QString& title = {},
+             const QString& source = {});
   // Adopts `s` (the session with one more recorded and prepared sample) as an undoable edit.
   void adoptRecordedSample(session::Session s, const std::string& sampleId);
   Status save(const QString& path);  // atomic; marks clean
@@ -73,6 +77,7 @@ class SessionDocument : public QObject {
   void setSettingsInternal(const SolverSettings& s);
   void setResultInternal(std::optional<session::CalibrationResult> result);
   void setCameraInternal(std::optional<session::CameraInfo> camera);
+  void setSessionInternal(session::Session s);  // the whole session (a recovered autosave)
 
  signals:
   void changed();
@@ -81,7 +86,7 @@ class SessionDocument : public QObject {
 
  private:
   session::Session session_;
-  QString title_, filePath_;
+  QString title_, filePath_, source_;
   int displayedMethod_ = -1;
   QString exportedTo_;
   QUndoStack undo_;

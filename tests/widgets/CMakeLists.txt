@@ -30,6 +30,8 @@ function(hew_add_window_test name timeout)
 endfunction()
 
 hew_add_window_test(MainWindowTest 300)
+# Autosave and recovery of every kind of session, with the real prompts answered (issue 15).
+hew_add_window_test(AutosaveTest 300)
 # The guided path from setup to an export in every format and a reopen, at 1366×768 and
 # 1920×1080 (issue 15).
 hew_add_window_test(GuidedPathTest 600)
