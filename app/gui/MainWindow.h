@@ -158,7 +158,9 @@ class MainWindow : public QMainWindow {
   void importEasyHandEyeDialog();
   void onSolveFinished(const JobOutput& out);
   void onPrepareFinished(const JobOutput& out);
-  void appendSamples(session::Session imported, const QString& what);
+  // `from`: the file the samples came from (named in an error).
+  void appendSamples(session::Session imported, const QString& what, const QString& from);
+  void reportRejected();
 
   SessionDocument doc_;
   JobRunner job_;
@@ -192,7 +194,9 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QTimer autosave_;
-  QString ownedAutosave_;  // the autosave file this window last wrote or recovered
+  QString ownedAutosave_;
+  QString preparing_;  // the session file the open job prepares  // the autosave file this window
+                       // last wrote or recovered
   QByteArray defaultState_;
   bool docksFitted_ = false;  // the first show sizes the docks, unless a saved layout did
   QStackedWidget* pages_ = nullptr;

@@ -86,9 +86,10 @@ bool MainWindow::openPath(const QString& path) {
     opened = Status::invalidInput(path.toStdString() + ": " + e.what());
   }
   if (!opened) {
+    // The core's message names the file, the line of a parse error and what to do.
     const QString why = QString::fromStdString(opened.status().message());
-    setMessage(tr("Cannot open %1: %2").arg(path, why), true);
-    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open %1").arg(path), why);
+    reportError(tr("Cannot open %1: %2").arg(QDir::toNativeSeparators(path), why),
+                tr("Cannot open %1").arg(QFileInfo(path).fileName()));
     emit sessionOpened(false);
     return false;
   }
@@ -128,6 +129,7 @@ void MainWindow::startPrepare(session::Session s, const QString& sessionFile,
                out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
                return {Status::ok(), out};
              });
+  preparing_ = sessionFile;
   progress_->setValue(0);
   progress_->show();
   cancel_->show();
@@ -138,10 +140,12 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
   if (!out.status) {
     const QString why = QString::fromStdString(out.status.message());
     const bool cancelled = out.status.code() == StatusCode::Cancelled;
-    setMessage(cancelled ? tr("Opening cancelled: the current session is unchanged")
-                         : tr("Cannot prepare: %1").arg(why),
-               !cancelled);
-    if (!cancelled && dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open"), why);
+    if (cancelled)
+      setMessage(tr("Opening cancelled: the current session is unchanged"));
+    else
+      reportError(tr("Cannot open %1: %2. The current session is unchanged.")
+                      .arg(QDir::toNativeSeparators(preparing_), why),
+                  tr("Cannot open %1").arg(QFileInfo(preparing_).fileName()));
     emit sessionOpened(false);
     return;
   }
@@ -149,7 +153,7 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
   precomputed_ = p->snapshot;
   finishOpen(std::move(p->session), p->file, p->title, p->recent);
   // Detections and poses were added: the document differs from the file until saved.
-  if (!p->summary.isEmpty())
+  if (!p->summary.isEmpty() && errorBanner().isEmpty())  // else the rejected samples stay said
     setMessage(tr("Opened %1 — %2").arg(p->file, p->summary.section('\n', 0, 0)));
 }
 
@@ -157,23 +161,13 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
                             const QString& recentPath, const QString& source) {
   dropStaleAutosave();  // the replaced document's, when it had nothing unsaved
   doc_.adopt(std::move(s), sessionFile, title,
-             !source.isEmpty() ? source : !recentPath.isEmpty() ? recentPath : sessionFile);
+             !source.isEmpty()       ? source
+             : !recentPath.isEmpty() ? recentPath
+                                     : sessionFile);
   selected_ = -1;
   if (!recentPath.isEmpty()) addRecent(recentPath);
-  size_t rejected = 0;
-  std::string firstReason;
-  for (const auto& x : doc_.samples())
-    if (x.state == session::SampleState::Rejected && rejected++ == 0)
-      firstReason = x.id + ": " + x.reason;
-  setMessage(tr("Opened %1 (%2 samples)%3%4")
-                 .arg(sessionFile.isEmpty() ? title : sessionFile)
-                 .arg(doc_.samples().size())
-                 .arg(doc_.result() ? tr(", with its saved result") : QString())
-                 .arg(rejected == 0 ? QString()
-                                    : tr(" — %1 rejected (the Why column says why), e.g. %2")
-                                          .arg(rejected)
-                                          .arg(QString::fromStdString(firstReason))),
-             rejected > 0);
+  clearErrorBanner();
+  reportRejected();
   offerRecovery();
   refresh();
   scene_->resetCamera();
@@ -190,12 +184,37 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   emit sessionOpened(true);
 }
 
+// What opening said: the sample count, and the rejected samples in the banner with the first
+// one's reason (a missing image names its path) and what to do.
+void MainWindow::reportRejected() {
+  const QString name = doc_.filePath().isEmpty() ? doc_.title() : doc_.filePath();
+  size_t rejected = 0;
+  std::string firstReason;
+  for (const auto& x : doc_.samples())
+    if (x.state == session::SampleState::Rejected && rejected++ == 0)
+      firstReason = x.id + ": " + x.reason;
+  const QString opened = tr("Opened %1 (%2 samples)%3")
+                             .arg(QDir::toNativeSeparators(name))
+                             .arg(doc_.samples().size())
+                             .arg(doc_.result() ? tr(", with its saved result") : QString());
+  if (rejected == 0) {
+    setMessage(opened);
+    return;
+  }
+  reportError(opened + tr(": %1 rejected (the Why column says why), e.g. %2. For a missing or "
+                          "unreadable image, put the image back at that path (next to %3) and "
+                          "open the session again; else exclude or remove the sample.")
+                           .arg(rejected)
+                           .arg(QString::fromStdString(firstReason), QFileInfo(name).fileName()));
+}
+
 bool MainWindow::saveTo(const QString& path) {
   const QString oldAutosave = autosavePath();
   if (Status st = doc_.save(path); !st) {
-    const QString why = QString::fromStdString(st.message());
-    setMessage(why, true);
-    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot save %1").arg(path), why);
+    reportError(tr("Cannot save %1: %2. Nothing was written and the session is still open: "
+                   "choose another folder (File ▸ Save As…) or make this one writable.")
+                    .arg(QDir::toNativeSeparators(path), QString::fromStdString(st.message())),
+                tr("Cannot save %1").arg(QFileInfo(path).fileName()));
     return false;
   }
   // Both the autosave of the old name (Save As) and of the new one are stale now.
@@ -272,7 +291,9 @@ void MainWindow::solve() {
   if (job_.isBusy()) return;
   const size_t used = session::poseSamples(doc_.session()).size();
   if (used < 3) {
-    setMessage(tr("At least 3 used samples are needed to solve (have %1)").arg(used), true);
+    reportError(tr("At least 3 used samples are needed to solve (have %1): take or import more "
+                   "samples, or include excluded ones (Shift+X)")
+                    .arg(used));
     return;
   }
   solveStartIndex_ = doc_.undoStack()->index();
@@ -318,10 +339,10 @@ void MainWindow::onJobFinished(const JobOutput& out) {
 void MainWindow::onSolveFinished(const JobOutput& out) {
   solver_->setRunning(false);
   if (!out.status) {
-    const bool cancelled = out.status.code() == StatusCode::Cancelled;
-    setMessage(cancelled ? tr("Solve cancelled: the session is unchanged")
-                         : QString::fromStdString(out.status.message()),
-               !cancelled);
+    if (out.status.code() == StatusCode::Cancelled)
+      setMessage(tr("Solve cancelled: the session is unchanged"));
+    else
+      reportError(tr("Cannot solve: %1").arg(QString::fromStdString(out.status.message())));
     emit solveFinished(false);
     return;
   }

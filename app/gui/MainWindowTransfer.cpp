@@ -14,14 +14,11 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QMessageBox>
 #include <QPointer>
 
 #include <set>
 
 namespace hew::gui {
-
-bool dialogsEnabled();  // MainWindow.cpp
 
 ExportDialog* MainWindow::openExportDialog() {
   if (doc_.samples().empty()) {
@@ -76,7 +73,11 @@ void MainWindow::writeReport(const QString& dir) {
         [self, st, dir, n = figures.written.size()] {
           if (!self) return;
           if (!st)
-            self->setMessage(QString::fromStdString(st.message()), true);
+            self->reportError(tr("Cannot write the report to %1: %2. Choose another (writable) "
+                                 "folder; the session is unchanged.")
+                                  .arg(QDir::toNativeSeparators(QString::fromStdString(dir)),
+                                       QString::fromStdString(st.message())),
+                              tr("Cannot write the report"));
           else
             self->setMessage(
                 tr("Report written to %1 (%2 figures)").arg(QString::fromStdString(dir)).arg(n));
@@ -86,17 +87,17 @@ void MainWindow::writeReport(const QString& dir) {
   });
 }
 
-void MainWindow::appendSamples(session::Session imported, const QString& what) {
+void MainWindow::appendSamples(session::Session imported, const QString& what,
+                               const QString& from) {
   std::set<std::string> ids;
   for (const auto& s : doc_.samples()) ids.insert(s.id);
   auto all = doc_.samples();
   for (auto& s : imported.samples) {
     if (!ids.insert(s.id).second) {
-      setMessage(tr("Not imported: sample id %1 is already in the session (ids must be unique): "
-                    "rename it in the "
-                    "file or remove the existing sample")
-                     .arg(QString::fromStdString(s.id)),
-                 true);
+      reportError(tr("Not imported from %1: sample id %2 is already in the session (ids must "
+                     "be unique): rename it in the file or remove the existing sample")
+                      .arg(QDir::toNativeSeparators(from), QString::fromStdString(s.id)),
+                  tr("Cannot import %1").arg(QFileInfo(from).fileName()));
       return;
     }
     all.push_back(std::move(s));
@@ -119,13 +120,15 @@ void MainWindow::importEasyHandEye(const QString& path) {
       path.toStdString(),
       empty ? std::nullopt : std::optional<handeye::Setup>(doc_.session().setup));
   if (!imported) {
-    const QString why = QString::fromStdString(imported.status().message());
-    setMessage(why, true);
-    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot import %1").arg(path), why);
+    // The core's message names the file and line (file:line) and what is wrong there.
+    reportError(tr("Cannot import %1: %2. Nothing was imported; fix the file and import it again.")
+                    .arg(QDir::toNativeSeparators(path),
+                         QString::fromStdString(imported.status().message())),
+                tr("Cannot import %1").arg(QFileInfo(path).fileName()));
     return;
   }
   if (!empty) {
-    appendSamples(std::move(*imported), tr("Import %1 easy_handeye samples"));
+    appendSamples(std::move(*imported), tr("Import %1 easy_handeye samples"), path);
     return;
   }
   const QString title = QFileInfo(path).completeBaseName();
@@ -154,13 +157,13 @@ void MainWindow::importCsv(const QString& robot, const QString& camera) {
           : doc_.filePath().toStdString();
   auto imported = session::importCsv(in, where);
   if (!imported) {
-    setMessage(QString::fromStdString(imported.status().message()), true);
-    if (dialogsEnabled())
-      QMessageBox::warning(this, tr("Cannot import"),
-                           QString::fromStdString(imported.status().message()));
+    reportError(tr("Cannot import the pose CSV files: %1. Nothing was imported; fix the file "
+                   "and import it again.")
+                    .arg(QString::fromStdString(imported.status().message())),
+                tr("Cannot import %1").arg(QFileInfo(camera).fileName()));
     return;
   }
-  appendSamples(std::move(*imported), tr("Import %1 samples"));
+  appendSamples(std::move(*imported), tr("Import %1 samples"), camera);
 }
 
 }  // namespace hew::gui

@@ -32,6 +32,8 @@ endfunction()
 hew_add_window_test(MainWindowTest 300)
 # Autosave and recovery of every kind of session, with the real prompts answered (issue 15).
 hew_add_window_test(AutosaveTest 300)
+# Every error names its file (and line) and what to do, in place; nothing is rewritten.
+hew_add_window_test(ErrorReportTest 300)
 # The guided path from setup to an export in every format and a reopen, at 1366×768 and
 # 1920×1080 (issue 15).
 hew_add_window_test(GuidedPathTest 600)
