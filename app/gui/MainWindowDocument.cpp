@@ -14,7 +14,6 @@
 
 #include <QApplication>
 #include <QCloseEvent>
-#include <QCryptographicHash>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -30,7 +29,6 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QTableView>
 
 namespace hew::gui {
@@ -88,9 +86,10 @@ bool MainWindow::openPath(const QString& path) {
     opened = Status::invalidInput(path.toStdString() + ": " + e.what());
   }
   if (!opened) {
+    // The core's message names the file, the line of a parse error and what to do.
     const QString why = QString::fromStdString(opened.status().message());
-    setMessage(tr("Cannot open %1: %2").arg(path, why), true);
-    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open %1").arg(path), why);
+    reportError(tr("Cannot open %1: %2").arg(QDir::toNativeSeparators(path), why),
+                tr("Cannot open %1").arg(QFileInfo(path).fileName()));
     emit sessionOpened(false);
     return false;
   }
@@ -130,6 +129,7 @@ void MainWindow::startPrepare(session::Session s, const QString& sessionFile,
                out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
                return {Status::ok(), out};
              });
+  preparing_ = sessionFile;
   progress_->setValue(0);
   progress_->show();
   cancel_->show();
@@ -140,10 +140,12 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
   if (!out.status) {
     const QString why = QString::fromStdString(out.status.message());
     const bool cancelled = out.status.code() == StatusCode::Cancelled;
-    setMessage(cancelled ? tr("Opening cancelled: the current session is unchanged")
-                         : tr("Cannot prepare: %1").arg(why),
-               !cancelled);
-    if (!cancelled && dialogsEnabled()) QMessageBox::warning(this, tr("Cannot open"), why);
+    if (cancelled)
+      setMessage(tr("Opening cancelled: the current session is unchanged"));
+    else
+      reportError(tr("Cannot open %1: %2. The current session is unchanged.")
+                      .arg(QDir::toNativeSeparators(preparing_), why),
+                  tr("Cannot open %1").arg(QFileInfo(preparing_).fileName()));
     emit sessionOpened(false);
     return;
   }
@@ -151,40 +153,22 @@ void MainWindow::onPrepareFinished(const JobOutput& out) {
   precomputed_ = p->snapshot;
   finishOpen(std::move(p->session), p->file, p->title, p->recent);
   // Detections and poses were added: the document differs from the file until saved.
-  if (!p->summary.isEmpty())
+  if (!p->summary.isEmpty() && errorBanner().isEmpty())  // else the rejected samples stay said
     setMessage(tr("Opened %1 — %2").arg(p->file, p->summary.section('\n', 0, 0)));
 }
 
 void MainWindow::finishOpen(session::Session s, const QString& sessionFile, const QString& title,
-                            const QString& recentPath) {
-  doc_.adopt(std::move(s), sessionFile, title);
+                            const QString& recentPath, const QString& source) {
+  dropStaleAutosave();  // the replaced document's, when it had nothing unsaved
+  doc_.adopt(std::move(s), sessionFile, title,
+             !source.isEmpty()       ? source
+             : !recentPath.isEmpty() ? recentPath
+                                     : sessionFile);
   selected_ = -1;
   if (!recentPath.isEmpty()) addRecent(recentPath);
-  size_t rejected = 0;
-  std::string firstReason;
-  for (const auto& x : doc_.samples())
-    if (x.state == session::SampleState::Rejected && rejected++ == 0)
-      firstReason = x.id + ": " + x.reason;
-  setMessage(tr("Opened %1 (%2 samples)%3%4")
-                 .arg(sessionFile.isEmpty() ? title : sessionFile)
-                 .arg(doc_.samples().size())
-                 .arg(doc_.result() ? tr(", with its saved result") : QString())
-                 .arg(rejected == 0 ? QString()
-                                    : tr(" — %1 rejected (the Why column says why), e.g. %2")
-                                          .arg(rejected)
-                                          .arg(QString::fromStdString(firstReason))),
-             rejected > 0);
-  const QFileInfo autosave(autosavePath());
-  if (!sessionFile.isEmpty() && autosave.exists() &&
-      autosave.lastModified() > QFileInfo(sessionFile).lastModified() && dialogsEnabled()) {
-    if (QMessageBox::question(
-            this, tr("Recover unsaved changes?"),
-            tr("An autosave of this session is newer than the file (the workbench may have "
-               "stopped before saving). Recover it?")) == QMessageBox::Yes)
-      recoverAutosave();
-    else
-      QFile::remove(autosave.absoluteFilePath());
-  }
+  clearErrorBanner();
+  reportRejected();
+  offerRecovery();
   refresh();
   scene_->resetCamera();
   // The sample selected when the session was last open.
@@ -200,58 +184,45 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   emit sessionOpened(true);
 }
 
+// What opening said: the sample count, and the rejected samples in the banner with the first
+// one's reason (a missing image names its path) and what to do.
+void MainWindow::reportRejected() {
+  const QString name = doc_.filePath().isEmpty() ? doc_.title() : doc_.filePath();
+  size_t rejected = 0;
+  std::string firstReason;
+  for (const auto& x : doc_.samples())
+    if (x.state == session::SampleState::Rejected && rejected++ == 0)
+      firstReason = x.id + ": " + x.reason;
+  const QString opened = tr("Opened %1 (%2 samples)%3")
+                             .arg(QDir::toNativeSeparators(name))
+                             .arg(doc_.samples().size())
+                             .arg(doc_.result() ? tr(", with its saved result") : QString());
+  if (rejected == 0) {
+    setMessage(opened);
+    return;
+  }
+  reportError(opened + tr(": %1 rejected (the Why column says why), e.g. %2. For a missing or "
+                          "unreadable image, put the image back at that path (next to %3) and "
+                          "open the session again; else exclude or remove the sample.")
+                           .arg(rejected)
+                           .arg(QString::fromStdString(firstReason), QFileInfo(name).fileName()));
+}
+
 bool MainWindow::saveTo(const QString& path) {
   const QString oldAutosave = autosavePath();
   if (Status st = doc_.save(path); !st) {
-    const QString why = QString::fromStdString(st.message());
-    setMessage(why, true);
-    if (dialogsEnabled()) QMessageBox::warning(this, tr("Cannot save %1").arg(path), why);
+    reportError(tr("Cannot save %1: %2. Nothing was written and the session is still open: "
+                   "choose another folder (File ▸ Save As…) or make this one writable.")
+                    .arg(QDir::toNativeSeparators(path), QString::fromStdString(st.message())),
+                tr("Cannot save %1").arg(QFileInfo(path).fileName()));
     return false;
   }
   // Both the autosave of the old name (Save As) and of the new one are stale now.
   QFile::remove(oldAutosave);
-  QFile::remove(autosavePath());
+  removeAutosave();
   addRecent(doc_.filePath());
   setMessage(tr("Saved %1").arg(doc_.filePath()));
   updateTitle();
-  return true;
-}
-
-QString MainWindow::autosavePath() const {
-  const QString dir =
-      QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
-  const QString key =
-      doc_.filePath().isEmpty() ? QString("untitled-") + doc_.title() : doc_.filePath();
-  const QString hash =
-      QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex().left(12);
-  return dir + "/" + hash + ".session.json";
-}
-
-bool MainWindow::writeAutosave() {
-  const QString p = autosavePath();
-  QDir().mkpath(QFileInfo(p).absolutePath());
-  return static_cast<bool>(session::saveSession(p.toStdString(), doc_.session()));
-}
-
-bool MainWindow::recoverAutosave() {
-  auto recovered = session::loadSession(autosavePath().toStdString());
-  if (!recovered) {
-    setMessage(QFileInfo::exists(autosavePath())
-                   ? tr("The autosave cannot be read: %1")
-                         .arg(QString::fromStdString(recovered.status().message()))
-                   : tr("No autosave for this session"),
-               true);
-    return false;
-  }
-  // The recovered state goes on the undo stack, so it can be undone and saved.
-  doc_.undoStack()->beginMacro(tr("Recover autosave"));
-  doc_.undoStack()->push(
-      new SetSamplesCommand(&doc_, recovered->samples, tr("Recover autosave samples")));
-  const SolverSettings s{recovered->setup, recovered->settings};
-  if (!(s == doc_.settings()))
-    doc_.undoStack()->push(new SetSettingsCommand(&doc_, s, tr("Recover autosave settings")));
-  doc_.undoStack()->endMacro();
-  setMessage(tr("Recovered the autosave"));
   return true;
 }
 
@@ -320,7 +291,9 @@ void MainWindow::solve() {
   if (job_.isBusy()) return;
   const size_t used = session::poseSamples(doc_.session()).size();
   if (used < 3) {
-    setMessage(tr("At least 3 used samples are needed to solve (have %1)").arg(used), true);
+    reportError(tr("At least 3 used samples are needed to solve (have %1): take or import more "
+                   "samples, or include excluded ones (Shift+X)")
+                    .arg(used));
     return;
   }
   solveStartIndex_ = doc_.undoStack()->index();
@@ -366,10 +339,10 @@ void MainWindow::onJobFinished(const JobOutput& out) {
 void MainWindow::onSolveFinished(const JobOutput& out) {
   solver_->setRunning(false);
   if (!out.status) {
-    const bool cancelled = out.status.code() == StatusCode::Cancelled;
-    setMessage(cancelled ? tr("Solve cancelled: the session is unchanged")
-                         : QString::fromStdString(out.status.message()),
-               !cancelled);
+    if (out.status.code() == StatusCode::Cancelled)
+      setMessage(tr("Solve cancelled: the session is unchanged"));
+    else
+      reportError(tr("Cannot solve: %1").arg(QString::fromStdString(out.status.message())));
     emit solveFinished(false);
     return;
   }
@@ -412,7 +385,7 @@ bool MainWindow::maybeSave() {
                                        tr("Sessions (*.json)"));
     return !p.isEmpty() && saveTo(p);
   }
-  QFile::remove(autosavePath());
+  removeAutosave();  // discarded
   return true;
 }
 
@@ -421,6 +394,9 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
+  // A close with nothing unsaved (saved, discarded, or every edit undone): the autosave is
+  // stale. With dialogs off and unsaved changes nobody was asked: it stays for recovery.
+  if (!doc_.isModified()) removeAutosave();
   showPage(Page::HandEye);  // the saved layout is the hand-eye one, with its docks
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
