@@ -3,10 +3,15 @@
 #include "widgets/detail/SceneBuilder.h"
 #include "widgets/detail/VtkWindow.h"
 
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QPointer>
+#include <QWheelEvent>
 #include <vtkCamera.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 
 namespace hew::widgets {
 
@@ -71,11 +76,110 @@ void SceneView::resetCamera() {
   auto work = work_;
   post([work](detail::VtkWindow& w) {
     detail::buildScene(w.renderer, work->snapshot, &work->props, true);
+    work->props.reframePending = false;  // framed now
   });
 }
 
 void SceneView::orbitCamera(double azimuthDeg) {
   post([azimuthDeg](detail::VtkWindow& w) { w.renderer->GetActiveCamera()->Azimuth(azimuthDeg); });
+  reportCamera();
+}
+
+std::vector<double> SceneCamera::toNumbers() const {
+  std::vector<double> n(position.begin(), position.end());
+  n.insert(n.end(), focalPoint.begin(), focalPoint.end());
+  n.insert(n.end(), viewUp.begin(), viewUp.end());
+  n.push_back(viewAngleDeg);
+  return n;
+}
+
+std::optional<SceneCamera> SceneCamera::fromNumbers(const std::vector<double>& n) {
+  if (n.size() != 10 || !std::all_of(n.begin(), n.end(), [](double v) { return std::isfinite(v); }))
+    return std::nullopt;
+  SceneCamera c;
+  std::copy(n.begin(), n.begin() + 3, c.position.begin());
+  std::copy(n.begin() + 3, n.begin() + 6, c.focalPoint.begin());
+  std::copy(n.begin() + 6, n.begin() + 9, c.viewUp.begin());
+  c.viewAngleDeg = n[9];
+  return c;
+}
+
+namespace {
+SceneCamera cameraOf(vtkRenderer* renderer) {
+  vtkCamera* cam = renderer->GetActiveCamera();
+  SceneCamera c;
+  cam->GetPosition(c.position.data());
+  cam->GetFocalPoint(c.focalPoint.data());
+  cam->GetViewUp(c.viewUp.data());
+  c.viewAngleDeg = cam->GetViewAngle();
+  return c;
+}
+}  // namespace
+
+void SceneView::setCamera(const SceneCamera& c) {
+  auto work = work_;
+  post([c, work](detail::VtkWindow& w) {
+    // A camera given supersedes a re-framing a skipped snapshot left pending (it would
+    // otherwise undo a restored view with the next snapshot).
+    work->props.reframePending = false;
+    vtkCamera* cam = w.renderer->GetActiveCamera();
+    cam->SetPosition(c.position.data());
+    cam->SetFocalPoint(c.focalPoint.data());
+    cam->SetViewUp(c.viewUp.data());
+    cam->SetViewAngle(c.viewAngleDeg);
+    w.renderer->ResetCameraClippingRange();
+  });
+  reportCamera();
+}
+
+void SceneView::reportCamera() {
+  // Read behind the moves already posted; the owner is the one of the moment of the move.
+  post(
+      [owner = owner_, handle = guiHandle()](detail::VtkWindow& w) {
+        const SceneCamera c = cameraOf(w.renderer);
+        callOnGui(handle, [owner, c](VtkView& v) {
+          emit static_cast<SceneView&>(v).cameraMoved(owner, c);
+        });
+      },
+      false);
+}
+
+SceneCamera SceneView::camera() {
+  SceneCamera c;
+  runNow([&c](detail::VtkWindow& w) { c = cameraOf(w.renderer); });
+  return c;
+}
+
+SceneLabelLayout SceneView::labelLayout() {
+  SceneLabelLayout out;
+  auto work = work_;
+  runNow([work, &out](detail::VtkWindow&) {
+    if (!work->props.labels) return;
+    const detail::PlacedLabels& p = work->props.labels->placed();
+    auto rect = [](const detail::ScreenRect& r) {
+      return QRectF(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    };
+    for (const auto& r : p.labels) out.labels.push_back(rect(r));
+    for (const auto& t : p.texts) out.texts << QString::fromStdString(t);
+    for (const auto& r : p.reserved) out.reserved.push_back(rect(r));
+    out.hidden = p.hidden;
+  });
+  return out;
+}
+
+void SceneView::mouseReleaseEvent(QMouseEvent* e) {
+  VtkView::mouseReleaseEvent(e);
+  reportCamera();  // after a drag (a click leaves the camera as it was: same numbers)
+}
+
+void SceneView::wheelEvent(QWheelEvent* e) {
+  VtkView::wheelEvent(e);
+  reportCamera();
+}
+
+void SceneView::keyPressEvent(QKeyEvent* e) {
+  VtkView::keyPressEvent(e);
+  reportCamera();
 }
 
 }  // namespace hew::widgets

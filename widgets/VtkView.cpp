@@ -276,6 +276,23 @@ void VtkView::renderNow() {
   repaint();
 }
 
+void VtkView::runNow(Job job) {
+  auto core = core_;
+  auto done = std::make_shared<std::promise<void>>();
+  auto finished = done->get_future();
+  QMetaObject::invokeMethod(
+      detail::RenderThread::worker(),
+      [core, done, job = std::move(job)] {
+        if (!core->dead) {
+          detail::ensureInitialised(*core);
+          job(*core->vtk);
+        }
+        done->set_value();
+      },
+      Qt::QueuedConnection);
+  finished.wait();
+}
+
 void VtkView::receiveFrame(const QImage& image, const QString& error) {
   error_ = error;
   if (!image.isNull()) {

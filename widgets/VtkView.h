@@ -59,6 +59,9 @@ class VtkView : public QWidget {
   // GUI-side members.
   using Job = std::function<void(detail::VtkWindow&)>;
   void post(Job job, bool render = true);
+  // Runs `job` on the render thread behind the jobs already posted and waits for it (test
+  // queries only, like renderNow; never from a view's own event handling).
+  void runNow(Job job);
   // Called on the render thread for a click (press and release within a few pixels), in
   // VTK display coordinates. Like a job, it must capture only shared state and QPointers.
   using ClickHandler = std::function<void(detail::VtkWindow&, int x, int y)>;

@@ -83,6 +83,7 @@ Status SessionDocument::save(const QString& path) {
   if (title_.isEmpty()) title_ = QFileInfo(file).dir().dirName();
   undo_.setClean();
   emit fileChanged(filePath_);
+  emit saved(filePath_);
   return Status::ok();
 }
 

@@ -78,6 +78,8 @@ class SessionDocument : public QObject {
   void changed();
   void modifiedChanged(bool modified);
   void fileChanged(const QString& path);
+  // The session was written to `path` (Save, Save As), after fileChanged.
+  void saved(const QString& path);
 
  private:
   session::Session session_;

@@ -39,3 +39,6 @@ hew_add_window_test(PagesTest 600)
 hew_add_window_test(MonkeyTest 900)
 # The intrinsics dock: load, bad file, calibrate in the worker, undo (issue 15).
 hew_add_window_test(IntrinsicsPanelTest 300)
+# What a technician reads at 1366×768 and 1920×1080: one suggestion, the 3D camera kept per
+# session, unoverlapped labels, legends and columns, readable docks (issue 15).
+hew_add_window_test(WorkbenchLayoutTest 600)

@@ -1,6 +1,7 @@
 #include "widgets/detail/SceneBuilder.h"
 
 #include "widgets/Palette.h"
+#include "widgets/detail/LabelLayout.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -83,27 +84,6 @@ class LineBatch {
   }();
 };
 
-// A label anchored at a 3D point and drawn in the 2D overlay (always on top, fixed size).
-// Everything in the scene is opaque: translucent props make VTK 9.1 run its
-// order-independent translucency passes (full-screen float buffers), which llvmpipe pays
-// for on every frame.
-vtkSmartPointer<vtkTextActor> label(const Vector3d& at, const std::string& text, const Rgb& c,
-                                    int size) {
-  auto t = vtkSmartPointer<vtkTextActor>::New();
-  t->SetInput(text.c_str());
-  t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-  t->GetPositionCoordinate()->SetValue(at.x(), at.y(), at.z());
-  t->GetTextProperty()->SetFontSize(size);
-  t->GetTextProperty()->SetColor(c.r, c.g, c.b);
-  t->GetTextProperty()->SetBold(true);
-  t->GetTextProperty()->SetShadow(false);
-  t->GetTextProperty()->SetBackgroundColor(1, 1, 1);
-  t->GetTextProperty()->SetBackgroundOpacity(0.6);
-  t->GetTextProperty()->SetJustificationToCentered();
-  t->PickableOff();
-  return t;
-}
-
 // A colour mixed towards the background: reads as "faint" without translucency.
 Rgb faint(const Rgb& c) {
   return {0.45 * c.r + 0.55 * 0.90, 0.45 * c.g + 0.55 * 0.92, 0.45 * c.b + 0.55 * 0.93};
@@ -137,7 +117,7 @@ void frustum(LineBatch& lines, const Rigid3& baseFromCamera, const CameraIntrins
 // The suggested next pose: the gripper's axes, the camera's frustum (eye-in-hand) in orange,
 // and lines from its centre to the board's outer corners (the board in its view), labelled.
 void ghostPose(const SceneSnapshot& snap, double axisLength, double frustumDepth,
-               const std::function<void(vtkSmartPointer<vtkProp>)>& add) {
+               const std::function<void(vtkSmartPointer<vtkProp>)>& add, LabelPlacer& labels) {
   if (!snap.suggestedBaseFromGripper) return;
   const Rgb orange{0.95, 0.55, 0.10};
   LineBatch ghost;
@@ -160,7 +140,9 @@ void ghostPose(const SceneSnapshot& snap, double axisLength, double frustumDepth
     at = baseFromCamera.translation();
   }
   add(ghost.actor(2.5));
-  add(label(at + Vector3d(0, 0, 0.6 * axisLength), "next pose", {0.75, 0.40, 0.05}, 14));
+  auto text = sceneLabel("next pose", {0.75, 0.40, 0.05}, 14);
+  add(text);
+  labels.addLabel(text, at + Vector3d(0, 0, 0.6 * axisLength), kNextPosePriority);
 }
 
 vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const TargetLayoutView& t,
@@ -195,7 +177,7 @@ vtkSmartPointer<vtkActor> targetBoard(const Rigid3& baseFromTarget, const Target
   m->SetScalarModeToUseCellData();
   auto a = vtkSmartPointer<vtkActor>::New();
   a->SetMapper(m);
-  (void)opacity;  // opaque (see label())
+  (void)opacity;  // opaque (see sceneLabel())
   a->GetProperty()->LightingOff();
   a->PickableOff();
   return a;
@@ -258,6 +240,16 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     renderer->AddViewProp(p);
     out->props.push_back(p);
   };
+  if (out->labels) renderer->RemoveObserver(out->labelObserver);
+  out->labels = vtkSmartPointer<LabelPlacer>::New();
+  out->labelObserver = renderer->AddObserver(vtkCommand::StartEvent, out->labels);
+  LabelPlacer& labels = *out->labels;
+  auto addLabel = [&](const Vector3d& at, const std::string& text, const Rgb& c, int size,
+                      int priority) {
+    auto t = sceneLabel(text, c, size);
+    add(t);
+    labels.addLabel(t, at, priority);
+  };
   renderer->SetBackground(0.97, 0.97, 0.96);
   renderer->SetBackground2(0.82, 0.86, 0.90);
   renderer->GradientBackgroundOn();
@@ -282,7 +274,7 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
   LineBatch baseAxes;
   baseAxes.axes(Rigid3::identity(), 2.5 * axisLength);
   add(baseAxes.actor(4.0));
-  add(label(Vector3d(0, 0, -0.3 * axisLength), "base", {0.1, 0.1, 0.1}, 16));
+  addLabel(Vector3d(0, 0, -0.3 * axisLength), "base", {0.1, 0.1, 0.1}, 16, kFramePriority);
 
   // Gripper frames of every sample, the robot's path, camera frusta, target observations.
   LineBatch gripperAxes, path, frusta, observations, chain;
@@ -388,18 +380,18 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     LineBatch ta;
     ta.axes(*snap.baseFromTarget, 1.5 * axisLength);
     add(ta.actor(3.0));
-    add(label(snap.baseFromTarget->translation() + Vector3d(0, 0, 0.5 * axisLength),
-              "target (base_from_target)", {0.1, 0.1, 0.1}, 14));
+    addLabel(snap.baseFromTarget->translation() + Vector3d(0, 0, 0.5 * axisLength),
+             "target (base_from_target)", {0.1, 0.1, 0.1}, 14, kFramePriority);
   } else if (!snap.eyeInHand && snap.baseFromCamera) {
     LineBatch cam;
     frustum(cam, *snap.baseFromCamera, snap.camera, 2.0 * frustumDepth, {0.10, 0.30, 0.80});
     cam.axes(*snap.baseFromCamera, 1.5 * axisLength);
     add(cam.actor(3.0));
-    add(label(snap.baseFromCamera->translation(), "camera (base_from_camera)", {0.1, 0.2, 0.6},
-              14));
+    addLabel(snap.baseFromCamera->translation(), "camera (base_from_camera)", {0.1, 0.2, 0.6}, 14,
+             kFramePriority);
   }
 
-  ghostPose(snap, axisLength, frustumDepth, add);
+  ghostPose(snap, axisLength, frustumDepth, add, labels);
 
   // Screw axes of the motions (thesis section 1.4, eq. 2.22–2.25): the robot's (tube) and
   // the camera's mapped into the base frame (thin line), coloured by how well the angle and
@@ -436,8 +428,13 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     if (s.state == SampleState::Good) continue;
     if (snap.samples.size() > 60 && s.state == SampleState::Excluded) continue;
     const std::string text = s.id + " (" + std::string(sampleStateName(s.state)) + ")";
-    add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent), text,
-              stateColor(s.state), 13));
+    // Worst first: inconsistent, over threshold, rejected, excluded.
+    const int priority = s.state == SampleState::Inconsistent    ? 60
+                         : s.state == SampleState::OverThreshold ? 50
+                         : s.state == SampleState::Rejected      ? 40
+                                                                 : 30;
+    addLabel(s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent), text,
+             stateColor(s.state), 13, priority);
   }
 
   // Legend and title.
@@ -479,6 +476,7 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
       line->GetPositionCoordinate()->SetValue(8, -8.0 - 18.0 * static_cast<double>(k));
       line->PickableOff();
       add(line);
+      labels.addReserved(line);
     }
 
     auto title = vtkSmartPointer<vtkTextActor>::New();
@@ -498,6 +496,7 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
     title->SetPosition(10, 10);
     title->PickableOff();
     add(title);
+    labels.addReserved(title);
   }
 
   buildSelection(renderer, snap, out);
@@ -521,6 +520,7 @@ void buildScene(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* ou
 void buildSelection(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps* out) {
   for (auto& p : out->selectionProps) renderer->RemoveViewProp(p);
   out->selectionProps.clear();
+  if (out->labels) out->labels->clearSelectionLabel();
   if (snap.selectedSample < 0 || snap.selectedSample >= static_cast<int>(snap.samples.size()))
     return;
   auto add = [&](vtkSmartPointer<vtkProp> p) {
@@ -548,8 +548,12 @@ void buildSelection(vtkRenderer* renderer, const SceneSnapshot& snap, SceneProps
   add(a);
   std::string text = s.id;
   if (s.state != SampleState::Good) text += " (" + std::string(sampleStateName(s.state)) + ")";
-  add(label(s.baseFromGripper.translation() + Vector3d(0, 0, 0.17 * extent), text,
-            {0.05, 0.30, 0.85}, 15));
+  auto selected = sceneLabel(text, {0.05, 0.30, 0.85}, 15);
+  add(selected);
+  if (out->labels)
+    out->labels->setSelectionLabel(selected,
+                                   s.baseFromGripper.translation() + Vector3d(0, 0, 0.07 * extent),
+                                   kSelectionPriority);
   if (snap.eyeInHand && snap.gripperFromCamera) {
     LineBatch x;
     x.axes(s.baseFromGripper * *snap.gripperFromCamera, 2.0 * axisLength);

@@ -2,6 +2,7 @@
 // Private to hew_widgets: builds the 3D scene of a SceneSnapshot into a vtkRenderer. Used
 // by SceneView (the GUI) and by the offscreen report renderer, so both draw the same scene.
 #include "widgets/SceneSnapshot.h"
+#include "widgets/detail/LabelLayout.h"
 
 #include <vtkSmartPointer.h>
 
@@ -21,6 +22,9 @@ struct SceneProps {
   double markerRadius = 0.0;
   bool reframePending = false;  // a skipped snapshot asked to re-frame
   double sceneSize = 1.0;       // metres, for camera framing
+  // The labels and what they must not cover, placed at every render (its StartEvent).
+  vtkSmartPointer<LabelPlacer> labels;
+  unsigned long labelObserver = 0;
 };
 
 // Removes the previous props and adds the new scene. `resetCamera` frames the scene.
