@@ -2,11 +2,13 @@
 
 #include "gui/AxisCoverageWidget.h"
 #include "gui/SampleTableModel.h"
+#include "gui/SuggestionText.h"
 #include "session/RobotPoseTarget.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -14,6 +16,7 @@
 #include <QListWidget>
 #include <QPointer>
 #include <QSettings>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -24,7 +27,14 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   steps_ = new QListWidget;
   steps_->setObjectName("guidedSteps");
-  steps_->setMaximumHeight(150);
+  // Every step whole, wrapped to the dock's width (the list is as tall as its lines: the
+  // panel scrolls, not the list).
+  steps_->setWordWrap(true);
+  steps_->setResizeMode(QListView::Adjust);
+  steps_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  steps_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  steps_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  steps_->installEventFilter(this);
   layout->addWidget(steps_);
   auto* collect = new QGroupBox(tr("What the samples constrain"));
   auto* cl = new QVBoxLayout(collect);
@@ -107,7 +117,34 @@ jobs::GuidedAcquisitionOptions GuidedPanel::options() const {
   return o;
 }
 
-QString GuidedPanel::suggestionText() const { return suggestion_->text(); }
+void GuidedPanel::setSuggestionShownElsewhere(bool elsewhere) {
+  if (elsewhere == suggestionElsewhere_) return;
+  suggestionElsewhere_ = elsewhere;
+  showSuggestion();
+}
+
+void GuidedPanel::showSuggestion() {
+  suggestion_->setText(suggestionElsewhere_
+                           ? tr("Next pose: in the Live acquisition panel, with the distance to "
+                                "go from where the robot is.")
+                           : suggestionText_);
+}
+
+bool GuidedPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (watched == steps_ && e->type() == QEvent::Resize)
+    QTimer::singleShot(0, this, [this] { fitSteps(); });
+  return QWidget::eventFilter(watched, e);
+}
+
+// The list's height: its rows at the viewport's width, so that no step is cut off.
+void GuidedPanel::fitSteps() {
+  steps_->doItemsLayout();
+  int bottom = 0;
+  for (int i = 0; i < steps_->count(); ++i)
+    bottom = std::max(bottom, steps_->visualItemRect(steps_->item(i)).bottom() + 1);
+  const int h = std::max(24, bottom + 2 * steps_->frameWidth() + 2);
+  if (steps_->height() != h) steps_->setFixedHeight(h);
+}
 
 void GuidedPanel::showEvent(QShowEvent* e) {
   QWidget::showEvent(e);
@@ -224,6 +261,7 @@ void GuidedPanel::apply(const Context& c, const jobs::Proposal& p) {
     item->setFont(f);
     steps_->addItem(item);
   }
+  fitSteps();
 
   QString m;
   if (!cov.anglesDeg.empty()) {
@@ -246,12 +284,13 @@ void GuidedPanel::apply(const Context& c, const jobs::Proposal& p) {
   if (!c.degenerateReason.isEmpty())
     m += "<br><b style='color:#c00000'>" + c.degenerateReason.toHtmlEscaped() + "</b>";
   metrics_->setText(m);
-  QString next = QString::fromStdString(cov.next.message);
-  if (cov.next.found && cov.next.baseFromGripper)
-    next += "\n" + tr("Target: %1")
-                       .arg(QString::fromStdString(session::describeRobotPose(
-                           *cov.next.baseFromGripper, robotConvention().toStdString())));
-  suggestion_->setText(next);
+  // The move from the last sample's pose: where the robot stands after taking it.
+  SuggestionContext where;
+  if (!in.views.empty()) where.baseFromGripperNow = in.views.back().baseFromGripper;
+  where.convention = robotConvention();
+  where.rotationSigmaNowDeg = in.rotationSigmaDeg;
+  suggestionText_ = gui::suggestionText(p, where);
+  showSuggestion();
 }
 
 }  // namespace hew::gui

@@ -27,7 +27,11 @@ class GuidedPanel : public QWidget {
  public:
   explicit GuidedPanel(QWidget* parent = nullptr);
   void setFrom(const SessionDocument& doc, std::shared_ptr<const widgets::SceneSnapshot> snapshot);
-  QString suggestionText() const;
+  // The next-pose text (SuggestionText.h), also while the live panel shows it instead.
+  QString suggestionText() const { return suggestionText_; }
+  // True while the live panel shows the suggestion (connected and on screen): this panel then
+  // says where it is, so that one suggestion is on screen.
+  void setSuggestionShownElsewhere(bool elsewhere);
   int currentStep() const { return currentStep_; }
   // The policy's options with the limits the user set (the live panel uses them too).
   jobs::GuidedAcquisitionOptions options() const;
@@ -47,6 +51,7 @@ class GuidedPanel : public QWidget {
 
  protected:
   void showEvent(QShowEvent* e) override;
+  bool eventFilter(QObject* watched, QEvent* e) override;
 
  private:
   const SessionDocument* pendingDoc_ = nullptr;  // the window's document (outlives the panel)
@@ -64,6 +69,10 @@ class GuidedPanel : public QWidget {
   int generation_ = 0;
   int applied_ = 0;
   std::optional<jobs::Proposal> proposal_;
+  QString suggestionText_;
+  bool suggestionElsewhere_ = false;
+  void showSuggestion();
+  void fitSteps();
   QListWidget* steps_;
   QComboBox* convention_ = nullptr;
   AxisCoverageWidget* coverage_;

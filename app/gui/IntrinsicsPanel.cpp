@@ -136,6 +136,9 @@ void IntrinsicsPanel::buildCameraBox() {
   for (QLabel* shortValue : {size_, skew_, model_, rms_}) shortValue->setWordWrap(false);
   grid->setColumnStretch(1, 1);
   grid->setColumnStretch(3, 1);
+  // Tight rows: at 1366×768 the dock is about 190 px high, and every value should be in it.
+  grid->setVerticalSpacing(1);
+  grid->setContentsMargins(6, 2, 6, 2);
   const int r = 6;
   auto* buttons = new QHBoxLayout;
   load_ = new QPushButton(tr("Load…"));

@@ -2,6 +2,7 @@
 
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
+#include "gui/SuggestionText.h"
 #include "session/RobotPoseTarget.h"
 #include "session/SessionJson.h"
 
@@ -193,6 +194,7 @@ LivePanel::LivePanel(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
     take_->setEnabled(false);
     move_->setEnabled(false);
     reconnect_->setEnabled(why != tr("disconnected"));
+    updateDistance();  // the guided panel has the suggestion again
     emit statusMessage(tr("Live: %1").arg(why), why != tr("disconnected"));
   });
   connect(&live_, &LiveAcquisition::frame, this, [this](const LiveFrame& f) {
@@ -310,32 +312,35 @@ void LivePanel::documentChanged() {
     self->proposalInput_ = in;
     self->suggestion_.reset();
     if (p.found()) self->suggestion_ = p.next();
-    self->nextLabel_->setText(QString::fromStdString(p.next().message));
     self->updateDistance();
     emit self->adviceUpdated();
   });
 }
 
 void LivePanel::updateDistance() {
-  if (!suggestion_ || !suggestion_->baseFromGripper) return;
-  QString text = QString::fromStdString(suggestion_->message);
-  if (pose_) {
+  // One suggestion on screen (SuggestionText.h): here while connected, with the distance to go;
+  // in the guided panel otherwise.
+  if (!live_.isConnected() || !proposal_) {
+    nextLabel_->setText(
+        tr("Next pose: in the Guided calibration panel; connected, it is shown here with the "
+           "distance to go."));
+    return;
+  }
+  SuggestionContext where;
+  where.convention = robotConvention_;
+  where.rotationSigmaNowDeg = proposalInput_.rotationSigmaDeg;
+  if (pose_ && suggestion_ && suggestion_->baseFromGripper) {
+    where.baseFromGripperNow = pose_->baseFromGripper;
     const geometry::Rigid3 delta = pose_->baseFromGripper.inverse() * *suggestion_->baseFromGripper;
     const double deg = geometry::axisAngleFromRotation(delta.rotation()).angle * kDegPerRad;
     const double mm = delta.translation().norm() * 1000.0;
-    text =
-        tr("Distance to go: %1° / %2 mm%3\n")
+    where.distanceToGo =
+        tr("Distance to go: %1° / %2 mm%3")
             .arg(deg, 0, 'f', 1)
             .arg(mm, 0, 'f', 1)
-            .arg(nominalMount_ ? tr(" (nominal camera mount until the first solve)") : QString()) +
-        QString::fromStdString(
-            session::describeToolMove(pose_->baseFromGripper, *suggestion_->baseFromGripper)) +
-        "\n" + text;
+            .arg(nominalMount_ ? tr(" (nominal camera mount until the first solve)") : QString());
   }
-  text += "\n" + tr("Target: %1")
-                     .arg(QString::fromStdString(session::describeRobotPose(
-                         *suggestion_->baseFromGripper, robotConvention_.toStdString())));
-  nextLabel_->setText(text);
+  nextLabel_->setText(suggestionText(*proposal_, where));
 }
 
 QString LivePanel::ensureSessionFile(QString* why) {

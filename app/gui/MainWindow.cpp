@@ -6,6 +6,7 @@
 #include "gui/IntrinsicsPanel.h"
 #include "gui/LivePanel.h"
 #include "gui/ResultPanel.h"
+#include "gui/SampleTable.h"
 #include "gui/SampleTableModel.h"
 #include "gui/SolverPanel.h"
 #include "widgets/ImageView.h"
@@ -83,6 +84,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(&job_, &JobRunner::finished, this, &MainWindow::onJobFinished);
   connect(scene_, &widgets::SceneView::samplePicked, this, &MainWindow::selectSample);
+  // The 3D camera is remembered per session file in the settings, as the selection is (not in
+  // the file: looking around is no edit of the session).
+  connect(scene_, &widgets::SceneView::cameraMoved, this,
+          [](const QString& owner, const widgets::SceneCamera& c) {
+            if (owner.isEmpty()) return;
+            QVariantList numbers;
+            for (double v : c.toNumbers()) numbers << v;
+            QSettings().setValue("camera/" + owner, numbers);
+          });
+  connect(&doc_, &SessionDocument::fileChanged, scene_, &widgets::SceneView::setCameraOwner);
+  connect(&doc_, &SessionDocument::saved, scene_, &widgets::SceneView::reportCamera);
+  connect(this, &MainWindow::sessionOpened, this, &MainWindow::restoreCamera);
 
   autosave_.setInterval(30000);
   connect(&autosave_, &QTimer::timeout, this, [this] {
@@ -160,22 +173,9 @@ void MainWindow::buildDocks() {
   auto* samples = new QWidget;
   auto* sl = new QVBoxLayout(samples);
   sl->setContentsMargins(2, 2, 2, 2);
-  table_ = new QTableView;
-  table_->setObjectName("sampleTable");
+  table_ = new SampleTable;  // its columns fit the narrow dock (SampleTable.h)
   model_ = new SampleTableModel(this);
   table_->setModel(model_);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-  table_->verticalHeader()->hide();
-  table_->verticalHeader()->setDefaultSectionSize(20);
-  table_->horizontalHeader()->setStretchLastSection(true);
-  // The check box and the id as narrow as they are: the state stays in view in a narrow dock.
-  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->resizeSection(SampleTableModel::Reason, 120);
-  table_->setTextElideMode(Qt::ElideRight);
-  table_->setAlternatingRowColors(true);
   sl->addWidget(table_);
   connect(model_, &SampleTableModel::includeToggled, this, [this](int row, bool include) {
     const auto& samples = doc_.samples();
@@ -266,6 +266,14 @@ void MainWindow::buildDocks() {
   });
   live_->setRobotConvention(guided_->robotConvention());
   auto* liveDock = dock(tr("Live acquisition"), "dock_live", live_, Qt::RightDockWidgetArea, true);
+  // One suggestion on screen: whose it is depends on the connection and on which tab is up.
+  connect(liveDock, &QDockWidget::visibilityChanged, this, [this](bool inView) {
+    liveInView_ = inView;
+    updateSuggestionOwner();
+  });
+  auto owner = [this] { QTimer::singleShot(0, this, &MainWindow::updateSuggestionOwner); };
+  connect(live_->acquisition(), &LiveAcquisition::connected, this, owner);
+  connect(live_->acquisition(), &LiveAcquisition::disconnected, this, owner);
   connect(live_, &LivePanel::adviceUpdated, this, &MainWindow::updateSuggestion);
   connect(live_, &LivePanel::statusMessage, this,
           [this](const QString& t, bool error) { setMessage(t, error); });
@@ -427,6 +435,20 @@ void MainWindow::updateSuggestion() {
   applySuggestion(*next);
   snapshot_ = std::move(next);
   scene_->setSnapshot(snapshot_);
+}
+
+void MainWindow::updateSuggestionOwner() {
+  // The live panel's text has the distance to go from the robot's pose: it is the one while
+  // connected and in view; else the guided panel's (one policy, so the same pose).
+  guided_->setSuggestionShownElsewhere(live_->acquisition()->isConnected() && liveInView_);
+}
+
+void MainWindow::restoreCamera(bool opened) {
+  if (!opened || doc_.filePath().isEmpty()) return;
+  std::vector<double> numbers;
+  for (const QVariant& v : QSettings().value("camera/" + doc_.filePath()).toList())
+    numbers.push_back(v.toDouble());
+  if (auto camera = widgets::SceneCamera::fromNumbers(numbers)) scene_->setCamera(*camera);
 }
 
 void MainWindow::applySuggestion(widgets::SceneSnapshot& snap) const {

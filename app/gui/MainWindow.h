@@ -117,6 +117,11 @@ class MainWindow : public QMainWindow {
   // else the guided panel's (one policy: the same pose).
   void updateSuggestion();
   void applySuggestion(widgets::SceneSnapshot& snap) const;
+  // Which panel shows the next-pose text (only one does): the live one while connected and
+  // on screen, else the guided one.
+  void updateSuggestionOwner();
+  // The 3D camera remembered for the session just opened (settings, per file), if any.
+  void restoreCamera(bool opened);
   void refresh();
   void updateTitle();
   void addRecent(const QString& path);
@@ -143,6 +148,7 @@ class MainWindow : public QMainWindow {
       std::make_shared<const widgets::SceneSnapshot>();
   int selected_ = -1;
   std::optional<geometry::Rigid3> suggestedPose_, suggestedMount_;
+  bool liveInView_ = false;  // the live dock is on screen (not behind another tab)
   QTimer* refreshTimer_ = nullptr;
   std::shared_ptr<widgets::SceneSnapshot> precomputed_;  // built by the solve worker
   int solveStartIndex_ = -1;                             // undo index when the solve started

@@ -140,18 +140,24 @@ QVariant SampleTableModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant SampleTableModel::headerData(int section, Qt::Orientation o, int role) const {
+  if (o == Qt::Horizontal && role == Qt::ToolTipRole) {
+    // Short titles (the dock is narrow): what they stand for.
+    if (section == RotationResidual) return tr("Rotation residual (degrees)");
+    if (section == TranslationResidual) return tr("Translation residual (mm)");
+    if (section == Reason) return tr("Why the sample has its state (full text in its tooltip)");
+  }
   if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
     case Include:
       return tr("Use");
     case Id:
-      return tr("Sample");
+      return tr("Id");
     case State:
       return tr("State");
     case RotationResidual:
-      return tr("Rot. (°)");
+      return tr("Rot.°");
     case TranslationResidual:
-      return tr("Trans. (mm)");
+      return tr("mm");
     case Test:
       return tr("Test (σ)");
     case Reason:

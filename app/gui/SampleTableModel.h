@@ -19,9 +19,9 @@ class SampleTableModel : public QAbstractTableModel {
     Include,
     Id,
     State,
-    Reason,  // beside the state, so that it is in view in the default narrow dock (elided)
     RotationResidual,
     TranslationResidual,
+    Reason,  // after the residuals, the rest of the narrow dock's width (elided; SampleTable)
     Test,
     ColumnCount
   };

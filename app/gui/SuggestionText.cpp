@@ -27,8 +27,9 @@ QString suggestionText(const jobs::Proposal& p, const SuggestionContext& c) {
                  .arg(c.rotationSigmaNowDeg, 0, 'f', 4)
                  .arg(next.predictedRotationSigmaDeg, 0, 'f', 4);
   else
-    lines << tr("Predicted 1σ after this pose: not known yet (a nonlinear solve gives the "
-                "covariance it is predicted from)");
+    lines << tr(
+        "Predicted 1σ after this pose: not known yet (a nonlinear solve gives the "
+        "covariance it is predicted from)");
   lines << instruction;
   return lines.join('\n');
 }

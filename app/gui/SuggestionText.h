@@ -18,9 +18,9 @@ namespace hew::gui {
 struct SuggestionContext {
   // Where the tool is now: the live robot pose, or the last sample's when not connected.
   std::optional<geometry::Rigid3> baseFromGripperNow;
-  QString convention;             // session::RobotPoseFormat preset, "" for base_from_gripper
+  QString convention;              // session::RobotPoseFormat preset, "" for base_from_gripper
   double rotationSigmaNowDeg = 0;  // 1σ of X's rotation in the current result (0: unknown)
-  QString distanceToGo;           // "Distance to go: …" (live only), first when given
+  QString distanceToGo;            // "Distance to go: …" (live only), first when given
 };
 
 QString suggestionText(const jobs::Proposal& p, const SuggestionContext& c);
