@@ -76,7 +76,6 @@ void SceneView::resetCamera() {
   auto work = work_;
   post([work](detail::VtkWindow& w) {
     detail::buildScene(w.renderer, work->snapshot, &work->props, true);
-    work->props.reframePending = false;  // framed now
   });
 }
 
