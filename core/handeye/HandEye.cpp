@@ -392,21 +392,23 @@ std::vector<std::pair<size_t, size_t>> motionPairs(size_t n, MotionSet set) {
 }
 
 std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samplesIn,
-                                               const HandEyeOptions& o) {
+                                               const HandEyeOptions& o, const StopToken& stop) {
   std::vector<PoseSample> samples = samplesIn;
   if (o.setup == Setup::EyeToHand)
     for (auto& s : samples) s.baseFromGripper = s.baseFromGripper.inverse();
   std::vector<Motion> motions;
   if (!checkMotionCount(samples.size(), o.motions)) return {};
-  buildMotions(samples, motionPairs(samples.size(), o.motions), StopToken(), &motions);
-  RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRadPerDeg);
-  orientNearPiAxes(pr, nullptr, o.nearPiDeg * kRadPerDeg);
-  return invariantsOf(motions, pr, o);
+  if (!buildMotions(samples, motionPairs(samples.size(), o.motions), stop, &motions)) return {};
+  RotationTranslationProblem pr = buildProblem(motions, o.minAxisAngleDeg * kRadPerDeg, stop);
+  if (stop.stopRequested()) return {};
+  orientNearPiAxes(pr, nullptr, o.nearPiDeg * kRadPerDeg, stop);
+  if (stop.stopRequested()) return {};
+  return invariantsOf(motions, pr, o, stop);
 }
 
 std::vector<std::string> inconsistentSamples(const std::vector<PoseSample>& samples,
-                                             const HandEyeOptions& options) {
-  return samplesBreakingInvariants(samples, motionInvariants(samples, options));
+                                             const HandEyeOptions& options, const StopToken& stop) {
+  return samplesBreakingInvariants(samples, motionInvariants(samples, options, stop));
 }
 
 Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
@@ -461,12 +463,14 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
   // axis sign is certain, then every near-π axis against that estimate.
   const double nearPi = o.nearPiDeg * kRadPerDeg;
   progress.report(0.05, "orienting near-180° axes");
-  AxisOrientationReport orient = orientNearPiAxes(pr, nullptr, nearPi);
+  AxisOrientationReport orient = orientNearPiAxes(pr, nullptr, nearPi, stop);
   if (orient.nearPiCount > 0) {
     report.diagnostics.nearPiMotions = true;
     if (stop.stopRequested()) return cancelled;
     RotationTranslationProblem reliable;
+    reliable.reserve(pr.size());
     for (size_t i = 0; i < pr.size(); ++i) {
+      if ((i & 0xfff) == 0 && stop.stopRequested()) return cancelled;
       const bool ambiguousAndUnresolved =
           pr.angle[i] >= M_PI - nearPi && !screwConventionDecides(pr, i);
       if (!ambiguousAndUnresolved) reliable.appendFrom(pr, i);
@@ -474,7 +478,7 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
     if (stop.stopRequested()) return cancelled;
     auto first = solveRotationQuaternion(reliable);
     if (first) {
-      orient = orientNearPiAxes(pr, &*first, nearPi);
+      orient = orientNearPiAxes(pr, &*first, nearPi, stop);
     } else if (!orient.resolved) {
       report.diagnostics.warnings.push_back(
           "motions near 180° whose axis direction could not be decided: the result may be wrong; "

@@ -86,13 +86,16 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samples,
 // The screw invariants (eq. 2.22–2.23) of the motions a solve with `options` would use, with
 // the near-π axes oriented by the screw convention, without solving (the views of an
 // unsolved session show the same motions the solve will use). Indices into `samples`.
+// Stops early (with part of the invariants) when `stop` is requested: the caller checks it.
 std::vector<MotionInvariants> motionInvariants(const std::vector<PoseSample>& samples,
-                                               const HandEyeOptions& options);
+                                               const HandEyeOptions& options,
+                                               const StopToken& stop = StopToken());
 
 // The ids of the samples most of whose motions break the screw invariants (as the solve's
 // Diagnostics::inconsistentSamples), without solving.
 std::vector<std::string> inconsistentSamples(const std::vector<PoseSample>& samples,
-                                             const HandEyeOptions& options);
+                                             const HandEyeOptions& options,
+                                             const StopToken& stop = StopToken());
 
 // Spread of per-sample copies of a transform that should be constant: each against their
 // mean (chordal mean rotation, arithmetic mean translation), which is returned in `mean`.

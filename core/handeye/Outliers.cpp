@@ -124,7 +124,8 @@ Expected<OutlierScreening> screenOutliers(const std::vector<PoseSample>& samples
   auto start = closedFormStart(samples, o, stop);
   if (!start) return start.status();
   const std::set<std::string> keep(oo.keep.begin(), oo.keep.end());
-  const auto flaggedIds = inconsistentSamples(samples, o);
+  const auto flaggedIds = inconsistentSamples(samples, o, stop);
+  if (stop.stopRequested()) return Status::cancelled("the outlier screening was cancelled");
   const std::set<std::string> flagged(flaggedIds.begin(), flaggedIds.end());
   const Fitter fitter{samples, o, stop};
   std::vector<size_t> used, held;

@@ -158,9 +158,11 @@ bool screwConventionDecides(const RotationTranslationProblem& problem, size_t i)
 }
 
 AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
-                                       const Eigen::Matrix3d* firstEstimate, double nearPiRad) {
+                                       const Eigen::Matrix3d* firstEstimate, double nearPiRad,
+                                       const StopToken& stop) {
   AxisOrientationReport report;
   for (size_t i = 0; i < problem.size(); ++i) {
+    if ((i & 0xfff) == 0 && stop.stopRequested()) break;
     if (problem.angle[i] < M_PI - nearPiRad) continue;
     ++report.nearPiCount;
     Eigen::Vector3d& v = problem.v[i];

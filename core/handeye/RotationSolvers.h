@@ -1,6 +1,7 @@
 #pragma once
 // Closed-form solvers for the common problem of section 2.5.
 
+#include "base/Progress.h"
 #include "base/Status.h"
 #include "handeye/RotationTranslationProblem.h"
 
@@ -33,8 +34,10 @@ Expected<Eigen::Vector3d> solveTranslationLinear(const RotationTranslationProble
 // the axes (d_A = d_B, eq. 2.23) well above zero.
 bool screwConventionDecides(const RotationTranslationProblem& problem, size_t i);
 
-// Orients near-π axes (see AxisOrientationReport). `firstEstimate` is optional.
+// Orients near-π axes (see AxisOrientationReport). `firstEstimate` is optional. Stops early
+// when `stop` is requested (the caller checks it).
 AxisOrientationReport orientNearPiAxes(RotationTranslationProblem& problem,
-                                       const Eigen::Matrix3d* firstEstimate, double nearPiRad);
+                                       const Eigen::Matrix3d* firstEstimate, double nearPiRad,
+                                       const StopToken& stop = StopToken());
 
 }  // namespace hew::handeye
