@@ -17,6 +17,7 @@
 #include <vtkPlotBar.h>
 #include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
@@ -149,6 +150,9 @@ void invariantChart(vtkChartXY* chart, const SceneSnapshot& s, bool angle) {
                 "tolerance");
   chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
   chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(tol, maxOf(y, 0.0)) * 1.15);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::BOTTOM)
+      ->SetRange(-0.5, std::max<double>(0.5, static_cast<double>(x.size()) - 0.5));
 }
 
 void solverChart(vtkChartXY* chart, const SceneSnapshot& s, int which) {
@@ -223,6 +227,31 @@ void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const Scene
 
 }  // namespace
 
+// The legend sits inside the chart at its top right, over the last samples. Room is made for
+// it on the x axis: the axes of `charts` (all, so that stacked charts stay aligned) are
+// extended to the right by the share of the plot width the legend needs, estimated from the
+// scene width, the `columns` of charts and the longest label (about 7.5 px per character, as
+// styleChart's legend font, plus the swatch and padding).
+void makeRoomForLegend(vtkContextScene* scene, vtkChartXY* withLegend,
+                       std::initializer_list<vtkChartXY*> charts, int columns) {
+  size_t longest = 0;
+  for (vtkIdType k = 0; k < withLegend->GetNumberOfPlots(); ++k)
+    longest = std::max(longest, std::string(withLegend->GetPlot(k)->GetLabel()).size());
+  if (longest == 0 || scene == nullptr) return;
+  // The scene's size is set at its first render; before it, the renderer's viewport.
+  int width = scene->GetSceneWidth();
+  if (width <= 0 && scene->GetRenderer() != nullptr) width = scene->GetRenderer()->GetSize()[0];
+  const double plotWidth = static_cast<double>(width) / std::max(1, columns) - 110.0;
+  const double legendWidth = 40.0 + 7.5 * static_cast<double>(longest);
+  if (plotWidth <= 2.0 * legendWidth) return;  // too narrow to help: the legend stays on top
+  for (vtkChartXY* chart : charts) {
+    vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+    const double range = bottom->GetMaximum() - bottom->GetMinimum();
+    bottom->SetRange(bottom->GetMinimum(),
+                     bottom->GetMaximum() + range * legendWidth / (plotWidth - legendWidth));
+  }
+}
+
 int samplePickedAt(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, int x, int y) {
   if (kind == PlotKind::SolverComparison || scene == nullptr || scene->GetNumberOfItems() == 0)
     return -1;
@@ -269,14 +298,18 @@ void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, bo
       sampleResidualChart(translation, s, false);
       (wide ? translation : rotation)->SetShowLegend(true);
       (wide ? rotation : translation)->SetShowLegend(false);
+      makeRoomForLegend(scene, wide ? translation : rotation, {rotation, translation},
+                        wide ? 2 : 1);
       break;
     }
     case PlotKind::InvariantMismatch: {
       matrix->SetSize(wide ? vtkVector2i(2, 1) : vtkVector2i(1, 2));
       vtkChartXY* angle = wide ? chartAt(0, 0) : chartAt(0, 1);
+      vtkChartXY* pitch = wide ? chartAt(1, 0) : chartAt(0, 0);
       invariantChart(angle, s, true);
-      invariantChart(wide ? chartAt(1, 0) : chartAt(0, 0), s, false);
+      invariantChart(pitch, s, false);
       angle->SetShowLegend(true);
+      makeRoomForLegend(scene, angle, {angle, pitch}, wide ? 2 : 1);
       break;
     }
     case PlotKind::SolverComparison: {

@@ -27,6 +27,8 @@ enum Group { kRobotRotation, kRobotTranslation, kCameraRotation, kCameraTranslat
 // the information between factors that the variance update uses (updateVariances).
 enum Part { kRotationPart, kTranslationPart, kParts };
 
+// NOLINTNEXTLINE(bugprone-reserved-identifier): clang-tidy 14 flags the loop index (__i0) of
+// the implicit copy assignment of the array members, not a name in this code.
 struct Pass {
   Matrix12d n = Matrix12d::Zero();
   Vector12d g = Vector12d::Zero();

@@ -87,10 +87,11 @@ class GuidedPanelsTest : public QObject {
                                             .arg(d)));
         QCOMPARE(jobs::proposalToJson(*p).dump(), cli.dump());
       }
-      // The panel's text is the CLI's message, then the target in the robot's convention.
+      // The panel's text (app/gui/SuggestionText.h): the target in the robot's convention
+      // first, the tool move and the predicted 1σ, then the CLI's message itself.
       const QString text = guided.suggestionText();
-      QVERIFY2(text.startsWith(QString::fromStdString(cli["message"])), qPrintable(text));
-      QVERIFY2(text.contains("\nTarget: "), qPrintable(text));
+      QVERIFY2(text.startsWith("Target: "), qPrintable(text));
+      QVERIFY2(text.contains("\n" + QString::fromStdString(cli["message"])), qPrintable(text));
     }
   }
 };
