@@ -1,5 +1,5 @@
 # One library per area, linking only lower areas. base and geometry are at the bottom.
-hew_core_library(base SOURCES base/Status.cpp base/JsonRead.cpp base/NumberParse.cpp
+hew_core_library(base SOURCES base/Status.cpp base/JsonRead.cpp base/NumberParse.cpp base/NumberFormat.cpp
   DEPS Threads::Threads nlohmann_json::nlohmann_json)
 add_subdirectory(geometry)
 add_subdirectory(handeye)

@@ -1,14 +1,13 @@
 #include "camera/IntrinsicCalibration.h"
 
+#include "base/NumberFormat.h"
 #include "geometry/Rotation.h"
 
 #include <opencv2/calib3d.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <map>
-#include <sstream>
 #include <string>
 
 namespace hew::camera {
@@ -29,12 +28,6 @@ cv::Mat pinholeGuess(const std::vector<std::vector<cv::Point3f>>& obj,
   return k;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
 // The largest angle between the target normals (target z in the camera frame) of two views.
 double tiltSpreadDeg(const std::vector<geometry::Rigid3>& cameraFromTarget) {
   double spread = 0.0;
@@ -53,10 +46,10 @@ Status checkDetermined(const IntrinsicCalibrationResult& r, const IntrinsicCalib
   if (r.tiltSpreadDeg < o.minTiltSpreadDeg)
     return Status::degenerate(
         "the " + n + " views do not determine the intrinsics: the target normals are within " +
-        fixed(r.tiltSpreadDeg, 2) +
+        formatFixed(r.tiltSpreadDeg, 2) +
         "° of each other (copies of one view, or a target that was "
         "never tilted; the fit says fx = " +
-        fixed(r.intrinsics.fx, 1) + " px with an RMS of " + fixed(r.rmsPx, 3) +
+        formatFixed(r.intrinsics.fx, 1) + " px with an RMS of " + formatFixed(r.rmsPx, 3) +
         " px, which means nothing here): tilt the target by 20–45° about "
         "different axes between views");
   if (r.sigmaPx.size() < 4) return Status::ok();
@@ -67,12 +60,13 @@ Status checkDetermined(const IntrinsicCalibrationResult& r, const IntrinsicCalib
   if (relFocal > o.maxRelativeSigma || relCentre > o.maxRelativeSigma || !std::isfinite(relFocal) ||
       !std::isfinite(relCentre))
     return Status::degenerate(
-        "the " + n + " views do not determine the intrinsics: fx = " + fixed(c.fx, 1) + " ± " +
-        fixed(r.sigmaPx[0], 1) + " px, fy = " + fixed(c.fy, 1) + " ± " + fixed(r.sigmaPx[1], 1) +
-        " px, cx = " + fixed(c.cx, 1) + " ± " + fixed(r.sigmaPx[2], 1) +
-        " px, cy = " + fixed(c.cy, 1) + " ± " + fixed(r.sigmaPx[3], 1) + " px (1σ, beyond " +
-        fixed(100.0 * o.maxRelativeSigma, 0) + " %; target normals spread by " +
-        fixed(r.tiltSpreadDeg, 1) +
+        "the " + n + " views do not determine the intrinsics: fx = " + formatFixed(c.fx, 1) +
+        " ± " + formatFixed(r.sigmaPx[0], 1) + " px, fy = " + formatFixed(c.fy, 1) + " ± " +
+        formatFixed(r.sigmaPx[1], 1) + " px, cx = " + formatFixed(c.cx, 1) + " ± " +
+        formatFixed(r.sigmaPx[2], 1) + " px, cy = " + formatFixed(c.cy, 1) + " ± " +
+        formatFixed(r.sigmaPx[3], 1) + " px (1σ, beyond " +
+        formatFixed(100.0 * o.maxRelativeSigma, 0) + " %; target normals spread by " +
+        formatFixed(r.tiltSpreadDeg, 1) +
         "°): add views with the target tilted by 20–45° about "
         "different axes and near the image corners");
   return Status::ok();

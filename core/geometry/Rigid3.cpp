@@ -73,4 +73,9 @@ bool isValidRigid(const Eigen::Matrix4d& m, double tolerance, std::string* why) 
   return false;
 }
 
+bool isValidRigid(const Rigid3& x, double tolerance, std::string* why) {
+  if (x.translation().allFinite() && isRotation(x.rotation(), tolerance)) return true;
+  return isValidRigid(x.matrix(), tolerance, why);  // the message
+}
+
 }  // namespace hew::geometry

@@ -52,5 +52,7 @@ class Rigid3 {
 // A 4×4 is a rigid transform when finite, its last row is (0 0 0 1) and its 3×3 block is a
 // rotation to `tolerance`. On failure `why` says which condition failed.
 bool isValidRigid(const Eigen::Matrix4d& m, double tolerance, std::string* why);
+// The same check of a Rigid3 (its last row is (0 0 0 1) by construction).
+bool isValidRigid(const Rigid3& x, double tolerance, std::string* why);
 
 }  // namespace hew::geometry

@@ -1,5 +1,6 @@
 #include "handeye/HandEye.h"
 
+#include "base/NumberFormat.h"
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
 #include "geometry/Units.h"
@@ -28,12 +29,6 @@ using geometry::kRadPerDeg;
 using Clock = std::chrono::steady_clock;
 double microsecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
 }
 
 // The problem of section 2.5 for AX = XB from motions, axes in canonical orientation.
@@ -181,9 +176,10 @@ std::string axisDegeneracy(const Diagnostics& d, const detail::RotationDetermina
     return "";  // determined (the common case: no message is built)
   const std::string robotFrame = o.setup == Setup::EyeInHand ? "gripper" : "base";
   const std::string determined =
-      " (weighted by their angles, the axes spread by " + fixed(d.weightedAxisSpreadDeg, 2) +
-      "°; X's rotation about the axis is known to ±" + fixed(d.leastDeterminedRotationDeg, 2) +
-      "° (1σ) with the rotation noise of " + fixed(d.rotationNoiseDeg, 3) + "° the motions show)";
+      " (weighted by their angles, the axes spread by " + formatFixed(d.weightedAxisSpreadDeg, 2) +
+      "°; X's rotation about the axis is known to ±" +
+      formatFixed(d.leastDeterminedRotationDeg, 2) + "° (1σ) with the rotation noise of " +
+      formatFixed(d.rotationNoiseDeg, 3) + "° the motions show)";
   if (smallAngles && (oneAxis || sigmaTooLarge))
     return "rotation angles too small to determine X's rotation" + determined +
            ": rotate the gripper by 20° or more between poses";
@@ -217,8 +213,8 @@ void judgeDegeneracy(const std::vector<double>& anglesDeg, size_t sampleCount,
     d.degenerate = true;
     d.degenerateReason =
         "rotation angles too small: the largest motion between samples rotates by " +
-        fixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
-        fixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
+        formatFixed(d.maxMotionAngleDeg, 2) + "° (need at least two motions above " +
+        formatFixed(o.minMotionAngleDeg, 1) + "°): rotate the gripper by 20° or more between poses";
   } else if (std::string why = axisDegeneracy(d, det, o); !why.empty()) {
     d.degenerate = true;
     d.singleAxis = why.rfind("the rotations are all about one axis", 0) == 0;
@@ -226,18 +222,19 @@ void judgeDegeneracy(const std::vector<double>& anglesDeg, size_t sampleCount,
   }
   if (d.degenerate) return;
   if (d.leastDeterminedRotationDeg > o.maxRotationSigmaDeg)
-    d.warnings.push_back("noisy poses: with the rotation noise of " + fixed(d.rotationNoiseDeg, 2) +
+    d.warnings.push_back("noisy poses: with the rotation noise of " +
+                         formatFixed(d.rotationNoiseDeg, 2) +
                          "° the motions show, X's rotation is determined to ±" +
-                         fixed(d.leastDeterminedRotationDeg, 2) +
+                         formatFixed(d.leastDeterminedRotationDeg, 2) +
                          "° (1σ) at best: more samples or more accurate poses improve it");
   if (d.weightedAxisSpreadDeg < 15.0)
     d.warnings.push_back(
-        "rotation axes span only " + fixed(d.weightedAxisSpreadDeg, 1) +
+        "rotation axes span only " + formatFixed(d.weightedAxisSpreadDeg, 1) +
         "° (weighted by their angles): the translation along the common axis is poorly "
         "determined; vary the rotation axes");
   if (d.medianMotionAngleDeg < 10.0)
     d.warnings.push_back(
-        "median motion angle is " + fixed(d.medianMotionAngleDeg, 1) +
+        "median motion angle is " + formatFixed(d.medianMotionAngleDeg, 1) +
         "°: larger rotations between poses (30° or more) give a more accurate result");
   for (const auto& id : d.inconsistentSamples)
     d.warnings.push_back("sample " + id +
@@ -434,9 +431,9 @@ Expected<HandEyeReport> solveHandEye(const std::vector<PoseSample>& samplesIn,
       return Status::invalidInput("sample id '" + std::string(*twice) + "' appears twice");
     for (const auto& s : samplesIn) {
       std::string w;
-      if (!geometry::isValidRigid(s.baseFromGripper.matrix(), 1e-6, &w))
+      if (!geometry::isValidRigid(s.baseFromGripper, 1e-6, &w))
         return Status::invalidInput("sample " + s.id + ": robot pose base_from_gripper: " + w);
-      if (!geometry::isValidRigid(s.cameraFromTarget.matrix(), 1e-6, &w))
+      if (!geometry::isValidRigid(s.cameraFromTarget, 1e-6, &w))
         return Status::invalidInput("sample " + s.id + ": camera pose camera_from_target: " + w);
     }
   }

@@ -1,5 +1,6 @@
 #include "handeye/detail/HandEyeMethods.h"
 
+#include "base/NumberFormat.h"
 #include "geometry/Rotation.h"
 #include "geometry/RotationMean.h"
 #include "geometry/Units.h"
@@ -9,8 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <string>
 
 namespace hew::handeye::detail {
@@ -19,12 +18,6 @@ namespace {
 
 using geometry::kDegPerRad;
 using geometry::Rigid3;
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
 
 NoiseEstimate noiseEstimateOf(const PoseNoiseModel& n, const HandEyeOptions& o) {
   NoiseEstimate e;
@@ -39,16 +32,16 @@ NoiseEstimate noiseEstimateOf(const PoseNoiseModel& n, const HandEyeOptions& o) 
     e.cameraRotationDeg = n.camera.rotationRad * kDegPerRad;
     e.cameraTranslationM = n.camera.translationM;
   }
-  const std::string robot =
-      fixed(e.robotTranslationM * 1000.0, 2) + " mm / " + fixed(e.robotRotationDeg, 3) + "°";
+  const std::string robot = formatFixed(e.robotTranslationM * 1000.0, 2) + " mm / " +
+                            formatFixed(e.robotRotationDeg, 3) + "°";
   if (e.tied)
     e.text = "robot and camera poses ≈ " + robot +
              " each (1σ per axis; without images the two cannot be told apart)";
   else if (corners)
-    e.text = "robot ≈ " + robot + ", corners ≈ " + fixed(e.cornerSigmaPx, 2) + " px";
+    e.text = "robot ≈ " + robot + ", corners ≈ " + formatFixed(e.cornerSigmaPx, 2) + " px";
   else
-    e.text = "robot ≈ " + robot + ", camera ≈ " + fixed(e.cameraTranslationM * 1000.0, 2) +
-             " mm / " + fixed(e.cameraRotationDeg, 3) + "°";
+    e.text = "robot ≈ " + robot + ", camera ≈ " + formatFixed(e.cameraTranslationM * 1000.0, 2) +
+             " mm / " + formatFixed(e.cameraRotationDeg, 3) + "°";
   if (!e.available) e.text = "noise levels given, not estimated: " + e.text;
   return e;
 }

@@ -195,6 +195,12 @@ bool whiten(const Matrix6d& c, Whitened* x) {
 // B = v_rr F_t F_bᵀ and D = v_rr F_b F_bᵀ + τ I (τ the two translation variances). Then
 // L = [√a I, 0; Bᵀ/√a, L₂₂] with L₂₂ L₂₂ᵀ = D − Bᵀ B / a = (v_rr v_cr / a) F_b F_bᵀ + τ I, since
 // F_b F_tᵀ F_t F_bᵀ = F_b F_bᵀ: one 3×3 Cholesky factor per sample instead of a 6×6, √a per pass.
+// A column range of the whitened matrix, at compile time.
+template <int At, int Width>
+struct Span {
+  static constexpr int first = At, second = Width;
+};
+
 struct PoseOnlyLevels {
   double inverseSqrtA = 0.0, robotRotationOverSqrtA = 0.0, alpha = 0.0, tau = 0.0;
   bool ok = false;
@@ -234,27 +240,45 @@ bool whitenPoseOnly(const Terms& t, const PoseOnlyLevels& l, bool withRobotRotat
   const double r1 = 1.0 / std::sqrt(minor2 / s(0, 0));
   const double r2 = 1.0 / std::sqrt(minor3 / minor2);
   const double l10 = s(1, 0) * r0, l20 = s(2, 0) * r0, l21 = cofactor21 / s(0, 0) * r1;
-  auto substitute = [&](auto&& m) {
-    m.template topRows<3>() *= l.inverseSqrtA;
+  // The rotation rows are zero in the translation columns of J and in (0; I)'s: their
+  // scaling and their elimination from the translation rows use the other columns only.
+  auto eliminate = [&](auto&& m, auto columns) {
+    constexpr int kAt = decltype(columns)::first, kWidth = decltype(columns)::second;
+    for (int k = 0; k < 3; ++k) m.row(k).template segment<kWidth>(kAt) *= l.inverseSqrtA;
     for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) m.row(3 + r) -= l21Block(r, k) * m.row(k);
+      m.row(3 + r).template segment<kWidth>(kAt) -=
+          l21Block(r, 0) * m.row(0).template segment<kWidth>(kAt) +
+          l21Block(r, 1) * m.row(1).template segment<kWidth>(kAt) +
+          l21Block(r, 2) * m.row(2).template segment<kWidth>(kAt);
+  };
+  eliminate(*x, Span<kJ, 3>{});
+  eliminate(*x, Span<kJ + 6, 3>{});
+  eliminate(*x, Span<kE, 1>{});
+  if (withRobotRotation) eliminate(*x, Span<kFr, 3>{});
+  auto byL22 = [&](auto&& m) {  // the translation rows ← L₂₂⁻¹ (those rows)
     m.row(3) *= r0;
     m.row(4) -= l10 * m.row(3);
     m.row(4) *= r1;
     m.row(5) -= l20 * m.row(3) + l21 * m.row(4);
     m.row(5) *= r2;
   };
-  if (withRobotRotation)
-    substitute(*x);
-  else
-    substitute(x->leftCols<kFr>());
+  byL22(x->leftCols<kFt>());
+  if (withRobotRotation) byL22(x->middleCols<3>(kFr));
+  // L⁻¹ (0; I) = (0; L₂₂⁻¹), written directly (fillColumns leaves these columns to it).
+  x->block<3, 3>(0, kFt).setZero();
+  x->block<3, 3>(3, kFt) << r0, 0.0, 0.0,  //
+      -l10 * r0 * r1, r1, 0.0,             //
+      (l21 * l10 * r1 - l20) * r0 * r2, -l21 * r1 * r2, r2;
   return true;
 }
 
-void fillColumns(const Terms& t, bool withRobotRotation, Whitened* x) {
+// The columns to whiten; (0; I) only for the general factor (whitenPoseOnly writes its
+// whitened form directly).
+void fillColumns(const Terms& t, bool withRobotRotation, bool withTranslationPart, Whitened* x) {
   x->middleCols<12>(kJ) = t.j;
   x->col(kE) = t.e;
   if (withRobotRotation) x->middleCols<3>(kFr) = t.robotRotation;
+  if (!withTranslationPart) return;
   x->middleCols<3>(kFt).setZero();
   x->block<3, 3>(3, kFt).setIdentity();
 }
@@ -351,7 +375,7 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
     // Without images and with the rotation part unused, the robot rotation's columns are
     // neither filled nor whitened (whitenPoseOnly).
     const bool withRobotRotation = pnp || groups.usesPart[kRotationPart];
-    fillColumns(t, withRobotRotation, &w);
+    fillColumns(t, withRobotRotation, pnp, &w);
     if (!(pnp ? whiten(covarianceOf(t, v, pnp), &w)
               : whitenPoseOnly(t, poseOnly, withRobotRotation, &w))) {
       pass.ok = false;

@@ -1,26 +1,19 @@
 #include "handeye/Outliers.h"
 
+#include "base/NumberFormat.h"
 #include "geometry/Rotation.h"
 #include "geometry/Units.h"
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <optional>
 #include <set>
-#include <sstream>
 
 namespace hew::handeye {
 
 namespace {
 
 using geometry::Rigid3;
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
 
 // The fit of the samples `use` (indices), warm-started at handEye0.
 struct Fitter {
@@ -201,9 +194,9 @@ Expected<OutlierScreening> screenOutliers(const std::vector<PoseSample>& samples
     SampleTest& t = tests[i];
     t.outlier = true;
     t.reason = "outlier: the other " + std::to_string(kept) + " samples predict its pose " +
-               fixed(t.rotationDeg, 2) + "° / " + fixed(t.translationM * 1000.0, 1) + " mm away, " +
-               fixed(t.sigmas, 1) + "σ of the estimated noise (threshold " +
-               fixed(sigmasOfChiSquare6(out.threshold), 1) + "σ for " + std::to_string(n) +
+               formatFixed(t.rotationDeg, 2) + "° / " + formatFixed(t.translationM * 1000.0, 1) +
+               " mm away, " + formatFixed(t.sigmas, 1) + "σ of the estimated noise (threshold " +
+               formatFixed(sigmasOfChiSquare6(out.threshold), 1) + "σ for " + std::to_string(n) +
                " samples)";
     if (t.breaksInvariants) t.reason += "; its motions also break the screw invariants";
   }

@@ -1,23 +1,16 @@
 #include "session/Assessment.h"
 
+#include "base/NumberFormat.h"
 #include "session/SessionPipeline.h"
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <map>
 #include <set>
-#include <sstream>
 
 namespace hew::session {
 
 namespace {
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
 
 void judgeUsedSample(SampleAssessment& a, bool inconsistent, double threshold,
                      const CalibrationSettings& settings) {
@@ -31,9 +24,9 @@ void judgeUsedSample(SampleAssessment& a, bool inconsistent, double threshold,
     add(SampleVerdict::Inconsistent,
         "its motions break the screw invariants (eq. 2.22-2.23): robot and camera disagree");
   if (a.testSigmas && threshold > 0.0 && *a.testSigmas > threshold)
-    add(SampleVerdict::OverThreshold, "the other samples predict its pose " +
-                                          fixed(*a.testSigmas, 1) + "σ away (the 3σ level for " +
-                                          "the set is " + fixed(threshold, 1) + "σ)");
+    add(SampleVerdict::OverThreshold,
+        "the other samples predict its pose " + formatFixed(*a.testSigmas, 1) +
+            "σ away (the 3σ level for " + "the set is " + formatFixed(threshold, 1) + "σ)");
   // A tolerance applies to the prediction error, or to the spread when there is none.
   const std::optional<double> rot =
       a.predictedRotationDeg ? a.predictedRotationDeg : a.rotationResidualDeg;
@@ -41,11 +34,13 @@ void judgeUsedSample(SampleAssessment& a, bool inconsistent, double threshold,
       a.predictedTranslationMm ? a.predictedTranslationMm : a.translationResidualMm;
   const char* what = a.predictedRotationDeg ? "predicted" : "residual";
   if (settings.maxRotationResidualDeg > 0.0 && rot && *rot > settings.maxRotationResidualDeg)
-    add(SampleVerdict::OverThreshold, std::string("rotation ") + what + " " + fixed(*rot, 3) +
-                                          " deg > " + fixed(settings.maxRotationResidualDeg, 3));
+    add(SampleVerdict::OverThreshold, std::string("rotation ") + what + " " + formatFixed(*rot, 3) +
+                                          " deg > " +
+                                          formatFixed(settings.maxRotationResidualDeg, 3));
   if (settings.maxTranslationResidualMm > 0.0 && tr && *tr > settings.maxTranslationResidualMm)
-    add(SampleVerdict::OverThreshold, std::string("translation ") + what + " " + fixed(*tr, 2) +
-                                          " mm > " + fixed(settings.maxTranslationResidualMm, 2));
+    add(SampleVerdict::OverThreshold, std::string("translation ") + what + " " +
+                                          formatFixed(*tr, 2) + " mm > " +
+                                          formatFixed(settings.maxTranslationResidualMm, 2));
   a.reason = why;
 }
 
@@ -181,10 +176,10 @@ std::string beyondFitLimits(const handeye::HandEyeReport& report, const FitLimit
     return "";
   return std::string("the recommended result (") + handeye::methodName(m.method) +
          ") does not fit the data: " + handeye::frameNames(report.setup).spreadOf + " spreads by " +
-         fixed(rotDeg, 2) + "° / " + fixed(trMm, 1) +
+         formatFixed(rotDeg, 2) + "° / " + formatFixed(trMm, 1) +
          " mm on average over the samples, beyond the " +
-         fixed(limits.maxMeanRotationSpreadDeg, 1) + "° / " +
-         fixed(limits.maxMeanTranslationSpreadMm, 0) +
+         formatFixed(limits.maxMeanRotationSpreadDeg, 1) + "° / " +
+         formatFixed(limits.maxMeanTranslationSpreadMm, 0) +
          " mm that consistent poses give: check the setup (eye-in-hand or eye-to-hand), the "
          "direction, units and rotation format of the robot poses, and that both files come "
          "from the same session";

@@ -1,16 +1,14 @@
 #include "study/StudyMarkdown.h"
 
+#include "base/NumberFormat.h"
+
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 namespace hew::study::md {
 
 std::string fixed(double value, int digits) {
   if (!std::isfinite(value)) return "—";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << value;
-  return s.str();
+  return formatFixed(value, digits);
 }
 
 std::string percent(double fraction, int digits) {
