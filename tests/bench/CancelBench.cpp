@@ -118,7 +118,7 @@ void BM_CancelLatency(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_CancelLatency)
-    ->ArgsProduct({{50, 200, 400, 800, 1200, 1500, 1700}, {0, 1}})
+    ->ArgsProduct({{50, 200, 400, 800, 1000, 1200}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();

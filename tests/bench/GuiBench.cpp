@@ -12,7 +12,7 @@
 //                              ratio = our full 4-method solve / OpenCV's Tsai.
 //   BM_GuiMemoryOfALargeSolve  the process's resident memory before, at its peak during, and
 //                              after a solve and its display (1000 samples auto; 632 all pairs)
-//   BM_GuiCancelLatency        Cancel pressed 100–1800 ms into a 632-sample all-pairs solve →
+//   BM_GuiCancelLatency        Cancel pressed 100–1200 ms into a 632-sample all-pairs solve →
 //                              the window's solveFinished (goal ≤ 200 ms)
 #include "../widgets/SyntheticSamples.h"
 #include "gui/DocumentCommands.h"
@@ -306,8 +306,8 @@ void BM_GuiCancelLatency(benchmark::State& state) {
 BENCHMARK(BM_GuiCancelLatency)
     ->Arg(100)
     ->Arg(600)
+    ->Arg(900)
     ->Arg(1200)
-    ->Arg(1800)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
