@@ -82,6 +82,14 @@ std::unique_ptr<gui::MainWindow> newWindow() {
   return w;
 }
 
+// An edit, a result and a crash (editSolveAndCrash) after opening `source` (a session file
+// or a CSV folder) in a new window.
+void openEditSolveAndCrash(const QString& source, size_t excluded) {
+  auto w = newWindow();
+  QVERIFY(openAndWait(*w, source));
+  editSolveAndCrash(std::move(w), excluded);
+}
+
 }  // namespace
 
 class AutosaveTest : public QObject {
@@ -101,12 +109,8 @@ class AutosaveTest : public QObject {
     QTemporaryDir dir;
     QVERIFY(testdata::copyProject(kSynthetic, dir));
     const QString file = dir.filePath("session.json");
-    {
-      auto w = newWindow();
-      QVERIFY(openAndWait(*w, file));
-      editSolveAndCrash(std::move(w), 2);
-      if (QTest::currentTestFailed()) return;
-    }
+    openEditSolveAndCrash(file, 2);
+    if (QTest::currentTestFailed()) return;
     DialogAnswer answer(QMessageBox::Yes);
     auto w = newWindow();
     QVERIFY(openAndWait(*w, file));
@@ -120,12 +124,8 @@ class AutosaveTest : public QObject {
   void csvFolderRecoversAfterACrash() {
     QTemporaryDir dir;
     const QString folder = writeCsvFolder(dir);
-    {
-      auto w = newWindow();
-      QVERIFY(openAndWait(*w, folder));
-      editSolveAndCrash(std::move(w), 3);
-      if (QTest::currentTestFailed()) return;
-    }
+    openEditSolveAndCrash(folder, 3);
+    if (QTest::currentTestFailed()) return;
     DialogAnswer answer(QMessageBox::Yes);
     auto w = newWindow();
     QVERIFY(openAndWait(*w, folder));
@@ -282,12 +282,8 @@ class AutosaveTest : public QObject {
   void declinedRecoveryDeletesTheAutosave() {
     QTemporaryDir dir;
     const QString folder = writeCsvFolder(dir);
-    {
-      auto w = newWindow();
-      QVERIFY(openAndWait(*w, folder));
-      editSolveAndCrash(std::move(w), 3);
-      if (QTest::currentTestFailed()) return;
-    }
+    openEditSolveAndCrash(folder, 3);
+    if (QTest::currentTestFailed()) return;
     DialogAnswer answer(QMessageBox::No);
     {
       auto w = newWindow();

@@ -5,6 +5,7 @@
 // on screen. On the way: the 3D view is the largest view, the plots have a usable height and no
 // dock is clipped by the window. HEW_SCREENSHOT_DIR=/path writes screenshots.
 #include "LiveCollect.h"
+#include "Screenshot.h"
 #include "SyntheticSamples.h"
 #include "gui/ExportDialog.h"
 #include "gui/MainWindow.h"
@@ -40,12 +41,7 @@ using namespace hew;
 
 namespace {
 
-void screenshot(QWidget* w, const QString& name) {
-  const QString dir = qEnvironmentVariable("HEW_SCREENSHOT_DIR");
-  if (dir.isEmpty()) return;
-  QTest::qWait(400);
-  w->grab().save(dir + "/" + name + ".png");
-}
+using testdata::screenshot;
 
 QByteArray readAll(const QString& path) {
   QFile f(path);

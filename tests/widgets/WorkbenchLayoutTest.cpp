@@ -4,6 +4,7 @@
 // samples list in view, and the guided steps and the intrinsics readable without scrolling.
 // HEW_SCREENSHOT_DIR=/path writes screenshots.
 #include "LiveCollect.h"
+#include "Screenshot.h"
 #include "SyntheticSamples.h"
 #include "VispSession.h"
 #include "gui/GuidedPanel.h"
@@ -27,12 +28,7 @@ using namespace hew;
 
 namespace {
 
-void screenshot(QWidget* w, const QString& name) {
-  const QString dir = qEnvironmentVariable("HEW_SCREENSHOT_DIR");
-  if (dir.isEmpty()) return;
-  QTest::qWait(400);
-  w->grab().save(dir + "/" + name + ".png");
-}
+using testdata::screenshot;
 
 void addSizes() {
   QTest::addColumn<QSize>("size");
