@@ -345,6 +345,15 @@ void LivePanel::updateDistance() {
 
 QString LivePanel::ensureSessionFile(QString* why) {
   if (!doc_->filePath().isEmpty()) return doc_->filePath();
+  // A new live session replaces the window's document: samples not saved to a file (an import,
+  // or an untitled session) would be lost without a word.
+  if (!doc_->samples().empty()) {
+    const size_t n = doc_->samples().size();
+    *why = (n == 1 ? tr("this window holds 1 sample") : tr("this window holds %1 samples").arg(n)) +
+           tr(" not saved to a file: save them first (File → Save As), and live samples are then "
+              "added to that session");
+    return {};
+  }
   QString dir = sessionDir_->text().trimmed();
   if (dir.isEmpty() && dialogsAllowed())
     dir = QFileDialog::getExistingDirectory(this, tr("Folder for the new live session"));

@@ -274,8 +274,12 @@ void MainWindow::buildDocks() {
   connect(live_->acquisition(), &LiveAcquisition::connected, this, owner);
   connect(live_->acquisition(), &LiveAcquisition::disconnected, this, owner);
   connect(live_, &LivePanel::adviceUpdated, this, &MainWindow::updateSuggestion);
-  connect(live_, &LivePanel::statusMessage, this,
-          [this](const QString& t, bool error) { setMessage(t, error); });
+  connect(live_, &LivePanel::statusMessage, this, [this](const QString& t, bool error) {
+    if (error)
+      reportError(t);  // in the banner too: a sample not taken must be seen
+    else
+      setMessage(t, false);
+  });
   connect(live_, &LivePanel::sessionCreated, this,
           [this](const QString& file) { addRecent(file); });
   connect(live_, &LivePanel::sampleRecorded, this,

@@ -3,6 +3,7 @@
 // action, not only on the status line; it names the file, the line of a parse error, and what
 // to do. A failed operation rewrites nothing: the session file stays byte-identical.
 #include "DialogAnswer.h"
+#include "LiveCollect.h"
 #include "ProjectCopy.h"
 #include "SyntheticSamples.h"
 #include "gui/DocumentCommands.h"
@@ -230,6 +231,26 @@ class ErrorReportTest : public QObject {
     QVERIFY(openAndWait(w, dir.path()));
     w.solve();
     QVERIFY2(w.errorBanner().contains("At least 3"), qPrintable(w.errorBanner()));
+  }
+
+  // Samples imported into a window and never saved are not replaced by a new live session:
+  // the sample is refused, the banner says to save first, and nothing is written.
+  void liveSampleOverUnsavedSamplesIsRefused() {
+    QTemporaryDir dir, live;
+    writeCsvFolder(dir.path());
+    gui::MainWindow w;
+    w.show();
+    w.importCsv(dir.filePath("robot_poses.csv"), dir.filePath("camera_poses.csv"));
+    QCOMPARE(w.document()->samples().size(), size_t(12));
+    QVERIFY(w.document()->filePath().isEmpty());
+    QString why;
+    QVERIFY2(testdata::connectSimulatedCell(w, live.path(), &why), qPrintable(why));
+    w.livePanel()->takeSample();
+    QTest::qWait(500);
+    QCOMPARE(w.document()->samples().size(), size_t(12));
+    QVERIFY(w.document()->filePath().isEmpty());
+    QVERIFY(!QFileInfo::exists(live.filePath("session.json")));
+    EXPECT_BANNER(w, "12 samples", "Save As");
   }
 };
 
