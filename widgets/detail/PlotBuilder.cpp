@@ -228,7 +228,7 @@ void reprojectionCharts(vtkChartXY* perImage, vtkChartXY* histogram, const Scene
 }  // namespace
 
 // The legend sits inside the chart at its top right, over the last samples. Room is made for
-// it on the x axis: the axes of `charts` (all, so that stacked charts stay aligned) are
+// it on the x axis: the axes of `charts` (stacked charts all, so that they stay aligned) are
 // extended to the right by the share of the plot width the legend needs, estimated from the
 // scene width, the `columns` of charts and the longest label (about 7.5 px per character, as
 // styleChart's legend font, plus the swatch and padding).
@@ -298,8 +298,11 @@ void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, bo
       sampleResidualChart(translation, s, false);
       (wide ? translation : rotation)->SetShowLegend(true);
       (wide ? rotation : translation)->SetShowLegend(false);
-      makeRoomForLegend(scene, wide ? translation : rotation, {rotation, translation},
-                        wide ? 2 : 1);
+      // Side by side only the legend's chart; stacked both, so that their samples align.
+      if (wide)
+        makeRoomForLegend(scene, translation, {translation}, 2);
+      else
+        makeRoomForLegend(scene, rotation, {rotation, translation}, 1);
       break;
     }
     case PlotKind::InvariantMismatch: {
@@ -309,7 +312,10 @@ void buildPlot(vtkContextScene* scene, PlotKind kind, const SceneSnapshot& s, bo
       invariantChart(angle, s, true);
       invariantChart(pitch, s, false);
       angle->SetShowLegend(true);
-      makeRoomForLegend(scene, angle, {angle, pitch}, wide ? 2 : 1);
+      if (wide)
+        makeRoomForLegend(scene, angle, {angle}, 2);
+      else
+        makeRoomForLegend(scene, angle, {angle, pitch}, 1);
       break;
     }
     case PlotKind::SolverComparison: {
