@@ -7,7 +7,7 @@
 namespace hew::gui {
 
 AxisCoverageWidget::AxisCoverageWidget(QWidget* parent) : QWidget(parent) {
-  setMinimumSize(220, 120);
+  setMinimumSize(180, 120);  // fits the default guided dock at 1366×768
 }
 
 void AxisCoverageWidget::setAxes(std::vector<Eigen::Vector3d> axes, std::vector<double> anglesDeg,

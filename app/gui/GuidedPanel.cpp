@@ -36,6 +36,14 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   steps_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   steps_->installEventFilter(this);
   layout->addWidget(steps_);
+  // The next pose right under the steps: in view without scrolling in a narrow, short dock.
+  suggestion_ = new QLabel;
+  suggestion_->setObjectName("nextPose");
+  suggestion_->setWordWrap(true);
+  suggestion_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  suggestion_->setStyleSheet(
+      "QLabel { background: #fff4e0; border: 1px solid #f0a030; padding: 4px; }");
+  layout->addWidget(suggestion_);
   auto* collect = new QGroupBox(tr("What the samples constrain"));
   auto* cl = new QVBoxLayout(collect);
   coverage_ = new AxisCoverageWidget;
@@ -43,16 +51,10 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
   metrics_ = new QLabel;
   metrics_->setWordWrap(true);
   cl->addWidget(metrics_);
-  suggestion_ = new QLabel;
-  suggestion_->setObjectName("nextPose");
-  suggestion_->setWordWrap(true);
-  suggestion_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  suggestion_->setStyleSheet(
-      "QLabel { background: #fff4e0; border: 1px solid #f0a030; padding: 4px; }");
-  cl->addWidget(suggestion_);
   layout->addWidget(collect);
   auto* lim = new QGroupBox(tr("Limits for the suggested pose"));
   auto* form = new QFormLayout(lim);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock: labels above the fields
   auto spin = [&](double lo, double hi, double v, const QString& suffix) {
     auto* s = new QDoubleSpinBox;
     s->setRange(lo, hi);
@@ -87,13 +89,18 @@ GuidedPanel::GuidedPanel(QWidget* parent) : QWidget(parent) {
     QSettings().setValue("guided/robotConvention", robotConvention());
     emit limitsChanged();
   });
+  // Its items are long: the box takes the dock's width, not the longest item's.
+  convention_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  convention_->setMinimumContentsLength(10);
   form->addRow(tr("Robot convention"), convention_);
   maxTilt_->setToolTip(tr("The board is not shown more obliquely than this to the camera"));
   maxMove_->setToolTip(tr("No suggested move rotates the gripper by more than this"));
   maxHeight_->setToolTip(tr("The gripper stays below this height above the robot base"));
   maxRadius_->setToolTip(tr("The gripper stays within this distance of the base axis"));
   layout->addWidget(lim);
-  layout->addWidget(new QLabel(tr("Samples to re-take (double-click to select):")));
+  auto* retakeTitle = new QLabel(tr("Samples to re-take (double-click to select):"));
+  retakeTitle->setWordWrap(true);
+  layout->addWidget(retakeTitle);
   retake_ = new QListWidget;
   retake_->setObjectName("retakeList");
   layout->addWidget(retake_, 1);

@@ -275,6 +275,14 @@ class WorkbenchLayoutTest : public QObject {
                               .arg(r.height())
                               .arg(text)));
     }
+    // The panel fits the dock's width: nothing cut at the right, no sideways scrolling.
+    auto* guidedScroll = qobject_cast<QScrollArea*>(guided->parentWidget()->parentWidget());
+    QVERIFY(guidedScroll);
+    QVERIFY2(guided->width() <= guidedScroll->viewport()->width(),
+             qPrintable(QString("the guided panel is %1 px wide in a %2 px dock (its minimum: %3)")
+                            .arg(guided->width())
+                            .arg(guidedScroll->viewport()->width())
+                            .arg(guided->minimumSizeHint().width())));
     screenshot(&w, "guided-steps-1366x768");
     w.findChild<QDockWidget*>("dock_intrinsics")->raise();
     auto* panel = w.findChild<QWidget*>("intrinsicsPanel");
