@@ -4,6 +4,7 @@
 #include "widgets/detail/PlotBuilder.h"
 #include "widgets/detail/VtkWindow.h"
 
+#include <QResizeEvent>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 
@@ -69,9 +70,11 @@ void PlotView::setSelectedSample(int index) {
 void PlotView::resizeEvent(QResizeEvent* e) {
   VtkView::resizeEvent(e);
   const bool wide = width() > kWideAspect * std::max(1, height());
-  if (wide == wide_) return;
+  // A new width changes the room the legend needs on the x axis (PlotBuilder), a new aspect
+  // the layout; nothing to lay out before the first snapshot.
+  if (wide == wide_ && e->size().width() == e->oldSize().width()) return;
   wide_ = wide;
-  if (generation_ > 0) rebuild();  // nothing to lay out before the first snapshot
+  if (generation_ > 0) rebuild();
 }
 
 // The same snapshot laid out again (after the layout changed).

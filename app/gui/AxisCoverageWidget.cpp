@@ -26,12 +26,16 @@ void AxisCoverageWidget::paintEvent(QPaintEvent*) {
   const double r = std::min(width() / 4.0, height() / 2.0) - 12;
   const QPointF centres[2] = {QPointF(width() * 0.25, height() / 2.0 + 6),
                               QPointF(width() * 0.75, height() / 2.0 + 6)};
-  const char* names[2] = {"camera +z hemisphere", "camera -z hemisphere"};
+  const char* names[2] = {"camera +z hemisphere", "camera -z hemisphere"};  // elided below
   for (int hsph = 0; hsph < 2; ++hsph) {
     p.setPen(QPen(QColor(120, 120, 120), 1));
     p.setBrush(QColor(235, 240, 245));
     p.drawEllipse(centres[hsph], r, r);
-    p.drawText(QRectF(centres[hsph].x() - r, 0, 2 * r, 14), Qt::AlignCenter, tr(names[hsph]));
+    // Over its half of the widget (wider than the disc), shortened when even that is too narrow.
+    const QRectF title(hsph * width() / 2.0, 0, width() / 2.0, 14);
+    p.drawText(title, Qt::AlignCenter,
+               p.fontMetrics().elidedText(tr(names[hsph]), Qt::ElideRight,
+                                          static_cast<int>(title.width())));
   }
   // An axis and its opposite are the same line: draw both ends, one per hemisphere.
   auto plot = [&](const Eigen::Vector3d& a, const QColor& c, double size) {
