@@ -27,8 +27,9 @@ enum Group { kRobotRotation, kRobotTranslation, kCameraRotation, kCameraTranslat
 // the information between factors that the variance update uses (updateVariances).
 enum Part { kRotationPart, kTranslationPart, kParts };
 
-// NOLINTNEXTLINE(bugprone-reserved-identifier): clang-tidy 14 flags the loop index (__i0) of
-// the implicit copy assignment of the array members, not a name in this code.
+// clang-tidy 14 flags the loop index (__i0) of the implicit copy assignment of the array
+// members as a reserved identifier: not a name in this code.
+// NOLINTNEXTLINE(bugprone-reserved-identifier)
 struct Pass {
   Matrix12d n = Matrix12d::Zero();
   Vector12d g = Vector12d::Zero();
