@@ -127,6 +127,8 @@ void MainWindow::startPrepare(session::Session s, const QString& sessionFile,
                in.title = title.toStdString();
                in.result = out->session.result ? &*out->session.result : nullptr;
                out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
+               // A Cancel during the views' snapshot still cancels: nothing is replaced.
+               if (stop.stopRequested()) return {Status::cancelled("the open was cancelled"), {}};
                return {Status::ok(), out};
              });
   preparing_ = sessionFile;
@@ -311,7 +313,10 @@ void MainWindow::solve() {
                in.title = title;
                in.result = &out->result;
                in.selectedSample = selected;
+               if (stop.stopRequested()) return {Status::cancelled("the solve was cancelled"), {}};
                out->snapshot = std::make_shared<widgets::SceneSnapshot>(widgets::makeSnapshot(in));
+               // A Cancel during the views' snapshot still cancels: the session is unchanged.
+               if (stop.stopRequested()) return {Status::cancelled("the solve was cancelled"), {}};
                return {Status::ok(), out};
              });
   solver_->setRunning(true);
