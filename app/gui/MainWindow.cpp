@@ -48,6 +48,10 @@ namespace hew::gui {
 
 bool dialogsEnabled() { return qEnvironmentVariableIntValue("HEW_NO_DIALOGS") == 0; }
 
+QString sessionSettingKey(const char* kind, const QString& sessionFile) {
+  return QString::fromLatin1(kind) + "/" + QFileInfo(sessionFile).absoluteFilePath();
+}
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
   hewInitWorkbenchResources();
@@ -92,7 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             if (owner.isEmpty()) return;
             QVariantList numbers;
             for (double v : c.toNumbers()) numbers << v;
-            QSettings().setValue("camera/" + owner, numbers);
+            QSettings().setValue(sessionSettingKey("camera", owner), numbers);
           });
   connect(&doc_, &SessionDocument::fileChanged, scene_, &widgets::SceneView::setCameraOwner);
   connect(&doc_, &SessionDocument::saved, scene_, &widgets::SceneView::reportCamera);
@@ -451,7 +455,7 @@ void MainWindow::updateSuggestionOwner() {
 void MainWindow::restoreCamera(bool opened) {
   if (!opened || doc_.filePath().isEmpty()) return;
   std::vector<double> numbers;
-  for (const QVariant& v : QSettings().value("camera/" + doc_.filePath()).toList())
+  for (const QVariant& v : QSettings().value(sessionSettingKey("camera", doc_.filePath())).toList())
     numbers.push_back(v.toDouble());
   if (auto camera = widgets::SceneCamera::fromNumbers(numbers)) scene_->setCamera(*camera);
 }
@@ -516,7 +520,7 @@ void MainWindow::selectSample(int index) {
   // selection must not make modified).
   if (!doc_.filePath().isEmpty())
     QSettings().setValue(
-        "selection/" + QFileInfo(doc_.filePath()).absoluteFilePath(),
+        sessionSettingKey("selection", doc_.filePath()),
         index >= 0 ? QString::fromStdString(snapshot_->samples[static_cast<size_t>(index)].id)
                    : QString());
   if (index >= 0) {

@@ -38,6 +38,10 @@ class PlotView;
 
 namespace hew::gui {
 
+// The settings key of what the workbench remembers per session file outside the file (the
+// selected sample, the 3D camera): "kind/<absolute path>".
+QString sessionSettingKey(const char* kind, const QString& sessionFile);
+
 class SampleTableModel;
 class SolverPanel;
 class ResultPanel;
@@ -123,6 +127,8 @@ class MainWindow : public QMainWindow {
   void onAutosaveTimer();
   void dropStaleAutosave();  // the autosave this window wrote, when nothing is unsaved
   void removeAutosave();     // the document's autosave (and the one this window wrote)
+  // The autosave at `path`, already read, onto the undo stack (recoverAutosave, offerRecovery).
+  void adoptRecovered(session::Session recovered, const QString& path);
   void onJobFinished(const JobOutput& out);
   void buildMenus();
   void buildDocks();

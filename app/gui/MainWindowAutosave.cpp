@@ -86,13 +86,17 @@ bool MainWindow::recoverAutosave() {
       setMessage(tr("No autosave for this session"), true);
     return false;
   }
+  adoptRecovered(std::move(*recovered), path);
+  return true;
+}
+
+void MainWindow::adoptRecovered(session::Session recovered, const QString& path) {
   // The recovered session goes on the undo stack: it can be undone, and saved.
-  doc_.undoStack()->push(new RecoverSessionCommand(&doc_, std::move(*recovered)));
+  doc_.undoStack()->push(new RecoverSessionCommand(&doc_, std::move(recovered)));
   ownedAutosave_ = path;
   setMessage(tr("Recovered the autosave (%1 samples%2): save to keep it")
                  .arg(doc_.samples().size())
                  .arg(doc_.result() ? tr(", with its result") : QString()));
-  return true;
 }
 
 void MainWindow::offerRecovery() {
@@ -125,7 +129,7 @@ void MainWindow::offerRecovery() {
           .arg(saved->samples.size())
           .arg(saved->result ? tr(", with a result") : QString()));
   if (answer == QMessageBox::Yes)
-    recoverAutosave();
+    adoptRecovered(std::move(*saved), path);  // read once, above
   else
     QFile::remove(path);
 }

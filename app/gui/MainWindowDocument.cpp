@@ -175,8 +175,7 @@ void MainWindow::finishOpen(session::Session s, const QString& sessionFile, cons
   scene_->resetCamera();
   // The sample selected when the session was last open.
   if (!sessionFile.isEmpty()) {
-    const QString id =
-        QSettings().value("selection/" + QFileInfo(sessionFile).absoluteFilePath()).toString();
+    const QString id = QSettings().value(sessionSettingKey("selection", sessionFile)).toString();
     for (size_t i = 0; i < doc_.samples().size() && !id.isEmpty(); ++i)
       if (QString::fromStdString(doc_.samples()[i].id) == id) selectSample(static_cast<int>(i));
   }

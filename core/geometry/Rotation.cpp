@@ -7,14 +7,6 @@
 
 namespace hew::geometry {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& n) {
-  Eigen::Matrix3d k;
-  k << 0.0, -n.z(), n.y(),  //
-      n.z(), 0.0, -n.x(),   //
-      -n.y(), n.x(), 0.0;
-  return k;
-}
-
 Eigen::Matrix3d rotationFromAxisAngle(const Eigen::Vector3d& axis, double angle) {
   const double norm = axis.norm();
   if (norm == 0.0 || angle == 0.0) return Eigen::Matrix3d::Identity();

@@ -8,7 +8,14 @@
 namespace hew::geometry {
 
 // K(n) of section 1.2.1: K(n) v = n × v.
-Eigen::Matrix3d skew(const Eigen::Vector3d& n);
+// Inline: the iterative solvers build it per sample and iteration.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& n) {
+  Eigen::Matrix3d k;
+  k << 0.0, -n.z(), n.y(),  //
+      n.z(), 0.0, -n.x(),   //
+      -n.y(), n.x(), 0.0;
+  return k;
+}
 
 struct AxisAngle {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // unit vector

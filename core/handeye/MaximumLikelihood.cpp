@@ -24,6 +24,7 @@ using detail::Vector6d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using geometry::Rigid3;
+using geometry::skew;
 using enum detail::Group;
 using enum detail::Part;
 using Matrix6x12 = Eigen::Matrix<double, 6, 12>;
@@ -54,14 +55,8 @@ struct Terms {
   Matrix6d cameraPnp;  // J_A Σ_A,i J_Aᵀ at 1 px (PnP only)
 };
 
-// [t]× and m [t]× by columns (m [t]× e_k = m (t × e_k)), inline: the products of
-// linearize, which runs once per sample per iteration.
-Matrix3d skewOf(const Vector3d& t) {
-  Matrix3d k;
-  k << 0.0, -t.z(), t.y(), t.z(), 0.0, -t.x(), -t.y(), t.x(), 0.0;
-  return k;
-}
-
+// m [t]× by columns (m [t]× e_k = m (t × e_k)): 18 products instead of the 27 of m · skew(t),
+// in linearize, which runs once per sample per iteration.
 Matrix3d timesSkew(const Matrix3d& m, const Vector3d& t) {
   Matrix3d out;
   out.col(0) = m.col(1) * t.z() - m.col(2) * t.y();
@@ -83,7 +78,7 @@ void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d
   const Vector3d r = geometry::rotationVectorFromRotation(rWtT);
   const Vector3d res = rWt * (tT - x.tW);
   out->e << r, res;
-  const Matrix3d half = 0.5 * skewOf(r);
+  const Matrix3d half = 0.5 * skew(r);
   Matrix6x12& j = out->j;  // every block is written: the rotation rows' translation blocks are 0
   j.block<3, 3>(0, 3).setZero();
   j.block<3, 3>(0, 9).setZero();
@@ -91,7 +86,7 @@ void linearize(const Prepared& s, const State& x, bool eyeToHand, const Matrix6d
   j.block<3, 3>(0, 6) = half - Matrix3d::Identity();
   j.block<3, 3>(3, 0) = -timesSkew(rWtPG, s.tA);
   j.block<3, 3>(3, 3) = rWtP;
-  j.block<3, 3>(3, 6) = skewOf(res);
+  j.block<3, 3>(3, 6) = skew(res);
   j.block<3, 3>(3, 9) = -rWt;
   if (!eyeToHand)
     out->robotRotation << (x.rG * s.rA).transpose(), -timesSkew(rWtP, q);
@@ -190,17 +185,17 @@ bool whiten(const Matrix6d& c, Whitened* x) {
   return true;
 }
 
-// Without per-image covariances C has the structure [a I, B; Bᵀ, D]: the robot rotation's
-// factor has an orthogonal upper block F_t (a rotation), so C₁₁ = (v_rr + v_cr) I =: a I,
-// B = v_rr F_t F_bᵀ and D = v_rr F_b F_bᵀ + τ I (τ the two translation variances). Then
-// L = [√a I, 0; Bᵀ/√a, L₂₂] with L₂₂ L₂₂ᵀ = D − Bᵀ B / a = (v_rr v_cr / a) F_b F_bᵀ + τ I, since
-// F_b F_tᵀ F_t F_bᵀ = F_b F_bᵀ: one 3×3 Cholesky factor per sample instead of a 6×6, √a per pass.
 // A column range of the whitened matrix, at compile time.
 template <int At, int Width>
 struct Span {
   static constexpr int first = At, second = Width;
 };
 
+// Without per-image covariances C has the structure [a I, B; Bᵀ, D]: the robot rotation's
+// factor has an orthogonal upper block F_t (a rotation), so C₁₁ = (v_rr + v_cr) I =: a I,
+// B = v_rr F_t F_bᵀ and D = v_rr F_b F_bᵀ + τ I (τ the two translation variances). Then
+// L = [√a I, 0; Bᵀ/√a, L₂₂] with L₂₂ L₂₂ᵀ = D − Bᵀ B / a = (v_rr v_cr / a) F_b F_bᵀ + τ I, since
+// F_b F_tᵀ F_t F_bᵀ = F_b F_bᵀ: one 3×3 Cholesky factor per sample instead of a 6×6, √a per pass.
 struct PoseOnlyLevels {
   double inverseSqrtA = 0.0, robotRotationOverSqrtA = 0.0, alpha = 0.0, tau = 0.0;
   bool ok = false;
@@ -221,8 +216,7 @@ PoseOnlyLevels poseOnlyLevels(const double* v) {
 }
 
 // X ← L⁻¹ X with L as above (the same factor as whiten's, by its blocks; the robot rotation's
-// columns only when withRobotRotation); false when C is not
-// positive definite.
+// columns only when withRobotRotation); false when C is not positive definite.
 bool whitenPoseOnly(const Terms& t, const PoseOnlyLevels& l, bool withRobotRotation, Whitened* x) {
   if (!l.ok) return false;
   const auto ft = t.robotRotation.topRows<3>();
@@ -368,13 +362,13 @@ Pass accumulate(const Problem& p, const State& x, const double* v, const FactorG
   Pass pass;
   const bool pnp = p.cameraAtOnePx != nullptr;
   const PoseOnlyLevels poseOnly = poseOnlyLevels(v);
+  // Without images and with the rotation part unused, the robot rotation's columns are
+  // neither filled nor whitened (whitenPoseOnly).
+  const bool withRobotRotation = pnp || groups.usesPart[kRotationPart];
   Terms t;
   Whitened w = Whitened::Zero();
   for (size_t i = 0; i < p.samples.size(); ++i) {
     linearize(p.samples[i], x, p.eyeToHand, p.cameraCov(i), &t);
-    // Without images and with the rotation part unused, the robot rotation's columns are
-    // neither filled nor whitened (whitenPoseOnly).
-    const bool withRobotRotation = pnp || groups.usesPart[kRotationPart];
     fillColumns(t, withRobotRotation, pnp, &w);
     if (!(pnp ? whiten(covarianceOf(t, v, pnp), &w)
               : whitenPoseOnly(t, poseOnly, withRobotRotation, &w))) {

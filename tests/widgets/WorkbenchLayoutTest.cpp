@@ -68,6 +68,19 @@ QStringList suggestionsOnScreen(gui::MainWindow& w) {
 
 bool inside(const QRect& r, const QRect& in) { return in.contains(r, false); }
 
+// The ViSP set imported into `dir`, opened in `w` at `size` and solved (QVERIFY-style: the
+// caller checks QTest::currentTestFailed()).
+void showSolvedVisp(gui::MainWindow& w, QTemporaryDir& dir, QSize size) {
+  const QString file = dir.filePath("visp.json");
+  QCOMPARE(testdata::importVispSession(file), 0);
+  w.resize(size);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(w.openPath(file));
+  QTRY_VERIFY_WITH_TIMEOUT(w.document()->samples().size() == 8, 20000);
+  QVERIFY(solve(w));
+}
+
 }  // namespace
 
 class WorkbenchLayoutTest : public QObject {
@@ -166,15 +179,9 @@ class WorkbenchLayoutTest : public QObject {
     QFETCH(QSize, size);
     if (!testdata::vispDatasetPresent()) QSKIP("no ViSP data set");
     QTemporaryDir dir;
-    const QString file = dir.filePath("visp.json");
-    QCOMPARE(testdata::importVispSession(file), 0);
     gui::MainWindow w;
-    w.resize(size);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openPath(file));
-    QTRY_VERIFY_WITH_TIMEOUT(w.document()->samples().size() == 8, 20000);
-    QVERIFY(solve(w));
+    showSolvedVisp(w, dir, size);
+    if (QTest::currentTestFailed()) return;
     w.selectSample(2);
     for (double turn : {0.0, 60.0, 150.0}) {
       w.sceneView()->orbitCamera(turn);
@@ -200,15 +207,9 @@ class WorkbenchLayoutTest : public QObject {
     QFETCH(QSize, size);
     if (!testdata::vispDatasetPresent()) QSKIP("no ViSP data set");
     QTemporaryDir dir;
-    const QString file = dir.filePath("visp.json");
-    QCOMPARE(testdata::importVispSession(file), 0);
     gui::MainWindow w;
-    w.resize(size);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openPath(file));
-    QTRY_VERIFY_WITH_TIMEOUT(w.document()->samples().size() == 8, 20000);
-    QVERIFY(solve(w));
+    showSolvedVisp(w, dir, size);
+    if (QTest::currentTestFailed()) return;
     auto* table = w.findChild<QTableView*>("sampleTable");
     QVERIFY(table && table->isVisible());
     QTest::qWait(300);  // the docks fitted to the window
